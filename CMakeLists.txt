@@ -1,0 +1,46 @@
+# knot: a 320x200 fixed-point demo engine driven by spline tracks.
+cmake_minimum_required(VERSION 3.25)
+project(knot VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(KNOT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(KNOT_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+option(KNOT_BUILD_PLAYER "Build the SDL2 player into knot" ON)
+
+# Every frame must be bit-exact across compilers and optimisation levels:
+# no fused multiply-add contraction, never fast-math.
+add_compile_options(-ffp-contract=off -fno-fast-math)
+if(KNOT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+# Warnings are errors in the project's own code only (not in Debian's headers,
+# which are included as system headers).
+add_library(knot_warnings INTERFACE)
+target_compile_options(knot_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+
+find_package(glm CONFIG REQUIRED)
+find_package(doctest CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+if(KNOT_BUILD_PLAYER)
+  find_package(SDL2 CONFIG REQUIRED)
+endif()
+find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
+
+add_subdirectory(splines)
+add_subdirectory(engine)
+add_subdirectory(effects)
+add_subdirectory(tools)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,40 @@
+// File and process helpers for the tests: read a file, run the knot binary.
+#pragma once
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace knot::test {
+
+inline std::string read_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error("cannot read " + path);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+struct RunResult {
+    int status = -1; // the exit status, or -1 when killed by a signal
+    std::string out; // stdout
+    std::string err; // stderr
+};
+
+// Runs `knot ARGS` through the shell (ARGS already quoted), capturing both streams.
+inline RunResult run_knot(const std::string& args, const std::string& tag = "run") {
+    const std::string base = std::string(KNOT_TEST_OUTPUT_DIR) + "/" + tag;
+    std::system(("mkdir -p '" + std::string(KNOT_TEST_OUTPUT_DIR) + "'").c_str());
+    const std::string cmd = std::string("'") + KNOT_BINARY + "' " + args + " >'" + base +
+                            ".out' 2>'" + base + ".err' </dev/null";
+    const int raw = std::system(cmd.c_str());
+    RunResult r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.out = read_file(base + ".out");
+    r.err = read_file(base + ".err");
+    return r;
+}
+
+} // namespace knot::test

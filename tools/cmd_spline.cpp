@@ -1,0 +1,131 @@
+// `knot spline`: the article's walkthrough from the shell. Builds one Hermite
+// or Bezier segment from four rows, prints its basis and samples it.
+#include "splines/segment.hpp"
+#include "tools/commands.hpp"
+#include "tools/parse_args.hpp"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace knot::cli {
+
+namespace {
+
+struct SplineArgs {
+    std::string kind;
+    std::vector<std::string> rows;
+    std::vector<std::string> ts;
+    bool json = false;
+};
+
+const char* kUsage = "usage: knot spline hermite|bezier ROW ROW ROW ROW [--t T]... [--json]";
+
+std::string join(const std::vector<std::string>& v) {
+    std::string out;
+    for (std::size_t i = 0; i < v.size(); ++i) out += (i ? "," : "") + v[i];
+    return out;
+}
+
+int run_spline(const SplineArgs& args) {
+    if (args.kind != "hermite" && args.kind != "bezier")
+        throw UsageError("unknown segment kind '" + args.kind + "': expected hermite or bezier; " +
+                         kUsage);
+    if (args.rows.size() != 4)
+        throw UsageError("expected 4 rows, got " + std::to_string(args.rows.size()) + "; " + kUsage);
+    Controls controls{};
+    int dims = 0;
+    for (int r = 0; r < 4; ++r) {
+        const std::vector<int> row = parse_row(args.rows[static_cast<std::size_t>(r)]);
+        if (r == 0) dims = static_cast<int>(row.size());
+        if (static_cast<int>(row.size()) != dims)
+            throw UsageError("row " + std::to_string(r + 1) + " has " + std::to_string(row.size()) +
+                             " values, row 1 has " + std::to_string(dims) + "; " + kUsage);
+        for (int d = 0; d < dims; ++d) controls[r][d] = static_cast<Value>(row[static_cast<std::size_t>(d)]);
+    }
+    std::vector<Param> ts;
+    for (const auto& t : args.ts) ts.push_back(parse_param(t));
+    if (ts.empty()) ts = {0, 8192, 16384, 24576, kParamOne};
+
+    const SegmentKind kind = args.kind == "hermite" ? SegmentKind::hermite : SegmentKind::bezier;
+    Segment seg;
+    try {
+        seg = make_segment(kind, dims, controls);
+    } catch (const SegmentRangeError& e) {
+        std::fprintf(stderr, "knot spline: %s\n", e.what());
+        return 1;
+    }
+
+    if (args.json) {
+        std::vector<std::string> basis, samples;
+        for (int r = 0; r < 4; ++r) {
+            std::vector<std::string> v;
+            for (int d = 0; d < dims; ++d) v.push_back(std::to_string(seg.basis[r][d]));
+            basis.push_back("[" + join(v) + "]");
+        }
+        for (Param t : ts) {
+            Value p[kMaxDims];
+            std::int32_t tr[kMaxDims];
+            eval_precise(seg, t, p);
+            eval_truncating(seg, t, tr);
+            std::vector<std::string> pv, tv, ev;
+            for (int d = 0; d < dims; ++d) {
+                pv.push_back(std::to_string(p[d]));
+                tv.push_back(std::to_string(tr[d]));
+                ev.push_back(format_double(eval_exact(seg, d, t)));
+            }
+            samples.push_back("{\"t\":" + std::to_string(t) + ",\"precise\":[" + join(pv) +
+                              "],\"truncating\":" + (t < kParamOne ? "[" + join(tv) + "]" : "null") +
+                              ",\"exact\":[" + join(ev) + "]}");
+        }
+        std::printf("{\"kind\":\"%s\",\"basis\":[%s],\"samples\":[%s]}\n", kind_name(kind),
+                    join(basis).c_str(), join(samples).c_str());
+        return 0;
+    }
+
+    std::printf("%s segment, %d dimension%s\n", kind_name(kind), dims, dims == 1 ? "" : "s");
+    std::printf("basis matrix (computed once):\n");
+    const char* names = "abcd";
+    for (int r = 0; r < 4; ++r) {
+        std::printf("  %c ", names[r]);
+        for (int d = 0; d < dims; ++d) std::printf(" %8d", seg.basis[r][d]);
+        std::printf("\n");
+    }
+    std::printf("%7s %-10s %-24s %-24s %s\n", "t", "tau", "precise", "truncating", "exact");
+    for (Param t : ts) {
+        Value p[kMaxDims];
+        std::int32_t tr[kMaxDims];
+        eval_precise(seg, t, p);
+        eval_truncating(seg, t, tr);
+        std::string ps, ts_, es;
+        for (int d = 0; d < dims; ++d) {
+            ps += (d ? " " : "") + std::to_string(p[d]);
+            ts_ += (d ? " " : "") + std::to_string(tr[d]);
+            es += (d ? " " : "") + format_double(eval_exact(seg, d, t));
+        }
+        if (t == kParamOne) ts_ = "- (t = 1.0 needs 16 bits)";
+        std::printf("%7d %-10s %-24s %-24s %s\n", t, format_double(t / 32768.0).c_str(), ps.c_str(),
+                    ts_.c_str(), es.c_str());
+    }
+    return 0;
+}
+
+} // namespace
+
+void add_spline_command(CLI::App& app, Registry& registry) {
+    auto args = std::make_shared<SplineArgs>();
+    CLI::App* sub = app.add_subcommand(
+        "spline", "Build one Hermite or Bezier segment, print its basis and evaluate it");
+    sub->add_option("kind", args->kind, "hermite (rows p0 p1 g0 g1) or bezier (rows P0 P1 P2 P3)")
+        ->required();
+    sub->add_option("rows", args->rows, "four rows of comma-separated int16 values, one per dimension")
+        ->required()
+        ->expected(4);
+    sub->add_option("--t", args->ts,
+                    "a parameter: 0..32768 (32768 = 1.0), a hex word like 0x4000, or 0.5; repeatable")
+        ->allow_extra_args(false);
+    sub->add_flag("--json", args->json, "print one JSON object");
+    registry.add(sub, [args] { return run_spline(*args); });
+}
+
+} // namespace knot::cli

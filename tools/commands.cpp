@@ -1,0 +1,11 @@
+// The list of knot's subcommands, in the order `knot --help` shows them.
+#include "tools/commands.hpp"
+
+namespace knot::cli {
+
+void register_commands(CLI::App& app, Registry& registry) {
+    add_spline_command(app, registry);
+    add_bench_command(app, registry);
+}
+
+} // namespace knot::cli

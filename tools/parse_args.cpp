@@ -1,0 +1,83 @@
+// Value syntaxes of the knot command line.
+#include "tools/parse_args.hpp"
+
+#include "tools/commands.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+
+namespace knot::cli {
+
+namespace {
+
+bool parse_whole(const std::string& s, int base, long long& out) {
+    if (s.empty()) return false;
+    const char* b = s.data();
+    const char* e = s.data() + s.size();
+    auto [p, ec] = std::from_chars(b, e, out, base);
+    return ec == std::errc{} && p == e;
+}
+
+} // namespace
+
+std::vector<int> parse_row(const std::string& text) {
+    std::vector<int> out;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t comma = text.find(',', start);
+        const std::string item =
+            text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        long long v = 0;
+        if (!parse_whole(item, 10, v))
+            throw UsageError("bad row '" + text + "': '" + item + "' is not a whole number");
+        if (v < kValueMin || v > kValueMax)
+            throw UsageError("bad row '" + text + "': " + item +
+                             " is outside the int16 range -32768..32767");
+        out.push_back(static_cast<int>(v));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    if (out.size() > static_cast<std::size_t>(kMaxDims))
+        throw UsageError("bad row '" + text + "': at most " + std::to_string(kMaxDims) +
+                         " dimensions");
+    return out;
+}
+
+Param parse_param(const std::string& text) {
+    long long v = 0;
+    const std::string bad = "bad t '" + text + "': expected 0..32768, a hex word like 0x4000 "
+                            "or a fraction like 0.5";
+    if (text.size() > 2 && (text[0] == '0') && (text[1] == 'x' || text[1] == 'X')) {
+        if (!parse_whole(text.substr(2), 16, v)) throw UsageError(bad);
+    } else if (text.find('.') != std::string::npos) {
+        // A fraction: digits '.' digits, 0..1 inclusive.
+        for (char c : text)
+            if (!(c == '.' || (c >= '0' && c <= '9'))) throw UsageError(bad);
+        char* end = nullptr;
+        const double f = std::strtod(text.c_str(), &end);
+        if (end != text.c_str() + text.size() || !(f >= 0.0 && f <= 1.0)) throw UsageError(bad);
+        v = static_cast<long long>(std::floor(f * kParamOne + 0.5));
+    } else if (!parse_whole(text, 10, v)) {
+        throw UsageError(bad);
+    }
+    if (v < 0 || v > kParamOne) throw UsageError(bad);
+    return static_cast<Param>(v);
+}
+
+long long parse_int(const std::string& text, long long lo, long long hi, const std::string& what) {
+    long long v = 0;
+    if (!parse_whole(text, 10, v) || v < lo || v > hi)
+        throw UsageError("bad " + what + " '" + text + "': expected a whole number " +
+                         std::to_string(lo) + ".." + std::to_string(hi));
+    return v;
+}
+
+std::string format_double(double v) {
+    char buf[64];
+    auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v);
+    if (ec != std::errc{}) return "nan";
+    return std::string(buf, p);
+}
+
+} // namespace knot::cli

@@ -1,0 +1,25 @@
+// Parsing of the command line's own value syntaxes (rows of int16, t values),
+// shared by the knot subcommands. Throws UsageError with a one-line reason.
+#pragma once
+
+#include "splines/fixed.hpp"
+#include "splines/segment.hpp"
+
+#include <string>
+#include <vector>
+
+namespace knot::cli {
+
+// "10,-20,30" -> {10,-20,30}; every entry an int16.
+std::vector<int> parse_row(const std::string& text);
+
+// An integer 0..32768, a hex word such as 0x4000, or a fraction such as 0.5 (0..1).
+Param parse_param(const std::string& text);
+
+// A whole decimal number in [lo, hi], for flags CLI11 reads as strings.
+long long parse_int(const std::string& text, long long lo, long long hi, const std::string& what);
+
+// Shortest round-trip form of a double ("24.375", "50").
+std::string format_double(double v);
+
+} // namespace knot::cli
