@@ -12,7 +12,9 @@ function(knot_module_tests module)
     KNOT_BINARY="$<TARGET_FILE:knot>"
     KNOT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
   add_dependencies(knot_tests_${module} knot)
+  target_include_directories(knot_tests_${module} SYSTEM PRIVATE ${STB_INCLUDE_DIR})
   add_test(NAME ${module} COMMAND knot_tests_${module})
+  set_tests_properties(${module} PROPERTIES LABELS ${module})
 endfunction()
 
 knot_module_tests(splines knot_splines)
@@ -21,5 +23,24 @@ if(TARGET knot_engine)
 endif()
 if(TARGET knot_effects)
   knot_module_tests(effects knot_effects knot_engine)
+  # Golden frames: the demo rendered headless, compared bit for bit.
+  knot_module_tests(golden knot_effects knot_engine)
+  if(TARGET knot_tests_golden)
+    target_compile_definitions(knot_tests_golden PRIVATE
+      KNOT_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+      KNOT_GOLDEN_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden_failures")
+  endif()
 endif()
 knot_module_tests(tools knot_splines)
+
+# libFuzzer target for the track-file parser and track building (clang only):
+# the splines sources are compiled into it so they carry the fuzzer's coverage.
+if(KNOT_FUZZ)
+  file(GLOB fuzz_splines CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/splines/*.cpp)
+  add_executable(knot_fuzz_tracks ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_track_file.cpp ${fuzz_splines})
+  target_include_directories(knot_fuzz_tracks PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(knot_fuzz_tracks PRIVATE -fsanitize=fuzzer,address,undefined
+                         -fno-sanitize-recover=all -g -O1)
+  target_link_options(knot_fuzz_tracks PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(knot_fuzz_tracks PRIVATE knot_warnings)
+endif()
