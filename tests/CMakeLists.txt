@@ -31,7 +31,11 @@ if(TARGET knot_effects)
       KNOT_GOLDEN_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden_failures")
   endif()
 endif()
-knot_module_tests(tools knot_splines)
+if(TARGET knot_tools_core)
+  knot_module_tests(tools knot_splines knot_tools_core)
+else()
+  knot_module_tests(tools knot_splines)
+endif()
 
 # libFuzzer target for the track-file parser and track building (clang only):
 # the splines sources are compiled into it so they carry the fuzzer's coverage.
