@@ -95,7 +95,7 @@ RangeViolation find_range_violation(const Segment& s, std::int64_t lo, std::int6
         // Extremes on the integer grid sit at the ends or next to a root of
         // v'(tau) = 3a tau^2 + 2b tau + c (rounding is monotone, so between
         // critical points the rounded values are monotone too).
-        Param candidates[12];
+        Param candidates[2 + 2 * 6];
         int n = 0;
         candidates[n++] = 0;
         candidates[n++] = kParamOne;
