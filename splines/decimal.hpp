@@ -1,0 +1,37 @@
+// Decimal text <-> raw fixed-point integers, exactly rounded and without
+// floating point, so a track file means the same raw values on every machine.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace knot {
+
+// raw = real * num / den. Q format q: {2^q, 1}; degrees in binary angle units:
+// {8192, 45} (65536 / 360); Q12 TCB parameters: {4096, 1}; seconds to frames: {50, 1}.
+// num must be 1..32768 and den 1..45 so every product below fits int64.
+struct DecimalScale {
+    std::int64_t num = 1;
+    std::int64_t den = 1;
+};
+
+inline constexpr int kMaxDecimalDigits = 14; // significant digits, and digits after the point
+
+enum class DecimalStatus { ok, malformed, too_long };
+
+struct DecimalResult {
+    DecimalStatus status = DecimalStatus::malformed;
+    std::int64_t raw = 0;
+    bool exact = false; // the decimal is exactly raw, no rounding happened
+};
+
+// Grammar: [+-] digits [. digits] or [+-] . digits. Rounds to nearest, halves
+// away from zero. More than kMaxDecimalDigits significant digits (or digits
+// after the point, trailing zeros aside) is too_long.
+DecimalResult parse_decimal(std::string_view text, DecimalScale scale);
+
+// The shortest decimal that parse_decimal turns back into raw (|raw| <= 2^40).
+std::string format_decimal(std::int64_t raw, DecimalScale scale);
+
+} // namespace knot

@@ -1,0 +1,391 @@
+// Tracks: validation, "shortest" angle unwrapping, automatic tangents and the
+// per-segment basis, all computed once in build; sampling is a binary search
+// plus one precise segment evaluation.
+#include "splines/track.hpp"
+
+#include "splines/decimal.hpp"
+#include "splines/tangents.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace knot {
+
+namespace {
+
+constexpr const char* kInterpNames[kInterpCount] = {
+    "step", "linear", "smooth", "hermite", "bezier", "catmull-rom", "tcb", "auto-clamped"};
+
+bool fits_int16(std::int64_t v) { return v >= kValueMin && v <= kValueMax; }
+
+bool automatic(Interp i) {
+    return i == Interp::catmull_rom || i == Interp::tcb || i == Interp::auto_clamped;
+}
+
+// Raw values in a track's own units, for messages.
+std::string real_text(const Track& t, std::int64_t raw) {
+    if (t.angle) return format_decimal(raw, {8192, 45}) + " degrees";
+    return format_decimal(raw, {std::int64_t{1} << std::clamp(t.q, 0, 15), 1});
+}
+
+std::string range_text(const Track& t, std::int64_t lo, std::int64_t hi) {
+    if (!t.angle) return real_text(t, lo) + " .. " + real_text(t, hi);
+    return format_decimal(lo, {8192, 45}) + " .. " + format_decimal(hi, {8192, 45}) + " degrees";
+}
+
+std::string int16_range_text(const Track& t) { return range_text(t, kValueMin, kValueMax); }
+
+class Builder {
+  public:
+    explicit Builder(Track& t) : t_(t), n_(static_cast<int>(t.keys.size())) {}
+
+    std::vector<TrackIssue> run() {
+        t_.built = false;
+        t_.resolved.clear();
+        t_.segments.clear();
+        if (!check_header() || !check_keys() || !resolve() || !check_spans()) return issues_;
+        cyclic_ = closed_loop();
+        for (int i = 0; i + 1 < n_; ++i) build_segment(i);
+        if (issues_.empty())
+            t_.built = true;
+        else
+            t_.segments.clear();
+        return issues_;
+    }
+
+  private:
+    void issue(int key, std::string message, std::string expected) {
+        TrackIssue is{std::move(message), std::move(expected), key, 0, 0};
+        if (key >= 0 && key < n_) is.line = t_.keys[static_cast<std::size_t>(key)].line,
+                                  is.column = t_.keys[static_cast<std::size_t>(key)].column;
+        issues_.push_back(std::move(is));
+    }
+
+    const Key& key(int i) const { return t_.keys[static_cast<std::size_t>(i)]; }
+    std::int64_t r(int i, int d) const {
+        return t_.resolved[static_cast<std::size_t>(i)][static_cast<std::size_t>(d)];
+    }
+    std::int64_t length(int i) const { return std::int64_t{key(i + 1).frame} - key(i).frame; }
+
+    bool check_header() {
+        if (t_.dims < 1 || t_.dims > kMaxDims)
+            issue(-1, "track has " + std::to_string(t_.dims) + " dimensions",
+                  "1 .. " + std::to_string(kMaxDims));
+        if (t_.q < 0 || t_.q > 15)
+            issue(-1, "Q format " + std::to_string(t_.q) + " is not supported", "q=0 .. q=15");
+        if (t_.angle && t_.q != 0)
+            issue(-1, "an angle track has no Q format", "q=0 with angle");
+        if (t_.shortest && !t_.angle)
+            issue(-1, "shortest applies to angle tracks only", "angle together with shortest");
+        if (t_.keys.empty()) issue(-1, "track has no keys", "at least one key");
+        if (n_ > kMaxKeysPerTrack)
+            issue(-1, "track has " + std::to_string(n_) + " keys",
+                  "at most " + std::to_string(kMaxKeysPerTrack));
+        return issues_.empty();
+    }
+
+    bool check_keys() {
+        for (int i = 0; i < n_; ++i) {
+            const Key& k = key(i);
+            if (k.frame < -kFrameLimit || k.frame > kFrameLimit)
+                issue(i, "key frame " + std::to_string(k.frame) + " out of range",
+                      "a frame within -" + std::to_string(kFrameLimit) + " .. " +
+                          std::to_string(kFrameLimit));
+            else if (i > 0 && k.frame <= key(i - 1).frame)
+                issue(i, "key frame " + std::to_string(k.frame) + " is not after the previous key",
+                      "a frame greater than " + std::to_string(key(i - 1).frame));
+            if (static_cast<int>(k.interp) >= kInterpCount)
+                issue(i, "unknown interpolation", "one of the Interp values");
+            for (int d = 0; d < t_.dims && d < kMaxDims; ++d) {
+                const std::int64_t v = k.value[static_cast<std::size_t>(d)];
+                if (t_.angle ? (v < -kAngleLimit || v > kAngleLimit) : !fits_int16(v))
+                    issue(i, "value " + real_text(t_, v) + " out of range in dimension " +
+                                 std::to_string(d + 1),
+                          t_.angle ? range_text(t_, -kAngleLimit, kAngleLimit)
+                                   : int16_range_text(t_));
+                if (k.interp == Interp::hermite || k.interp == Interp::bezier)
+                    for (const TrackValue* g : {&k.tangent_out, &k.tangent_in})
+                        if (!fits_int16((*g)[static_cast<std::size_t>(d)]))
+                            issue(i,
+                                  std::string(k.interp == Interp::hermite ? "tangent " : "handle ") +
+                                      real_text(t_, (*g)[static_cast<std::size_t>(d)]) +
+                                      " out of the 16-bit range",
+                                  int16_range_text(t_));
+            }
+            for (std::int32_t p : {k.tcb.tension, k.tcb.continuity, k.tcb.bias})
+                if (p < -kTcbOne || p > kTcbOne)
+                    issue(i, "tcb parameter " + format_decimal(p, {kTcbOne, 1}) + " out of range",
+                          "-1 .. 1");
+        }
+        return issues_.empty();
+    }
+
+    // "shortest": each angle key becomes the equivalent (mod one turn) nearest
+    // to the previous resolved key; a half turn resolves to -180 degrees.
+    bool resolve() {
+        t_.resolved.resize(static_cast<std::size_t>(n_));
+        for (int i = 0; i < n_; ++i)
+            for (int d = 0; d < t_.dims; ++d) {
+                std::int64_t v = key(i).value[static_cast<std::size_t>(d)];
+                if (t_.shortest && i > 0) {
+                    const std::int64_t prev = r(i - 1, d);
+                    const std::int64_t delta = ((v - prev) % kAngleTurn + kAngleTurn + kAngleTurn / 2) %
+                                                   kAngleTurn -
+                                               kAngleTurn / 2;
+                    v = prev + delta;
+                    if (v < -kAngleLimit || v > kAngleLimit) {
+                        issue(i, "shortest path takes the angle to " + real_text(t_, v),
+                              "unwrapped angles within " + range_text(t_, -kAngleLimit, kAngleLimit));
+                        return false;
+                    }
+                }
+                t_.resolved[static_cast<std::size_t>(i)][static_cast<std::size_t>(d)] =
+                    static_cast<std::int32_t>(v);
+            }
+        return true;
+    }
+
+    // Angle segments are relative to their first key, so their span must be a
+    // 16-bit value (whatever the kind: the neighbours' tangents use it too).
+    bool check_spans() {
+        if (!t_.angle) return true;
+        for (int i = 0; i + 1 < n_; ++i)
+            for (int d = 0; d < t_.dims; ++d) {
+                const std::int64_t span = r(i + 1, d) - r(i, d);
+                if (!fits_int16(span))
+                    issue(i,
+                          "angle segment to the next key spans " + real_text(t_, span) +
+                              " in dimension " + std::to_string(d + 1),
+                          "a span within " + int16_range_text(t_) + "; add a key in between");
+            }
+        return issues_.empty();
+    }
+
+    // A loop whose last key repeats the first (plain: the same value; angle:
+    // the same angle, whole turns apart) is closed: automatic tangents at both
+    // ends then see the keys across the seam, so the loop is C1 there too.
+    bool closed_loop() const {
+        if (t_.after != Extrapolation::loop || n_ < 3) return false;
+        for (int d = 0; d < t_.dims; ++d) {
+            const std::int64_t w = r(n_ - 1, d) - r(0, d);
+            if (t_.angle ? w % kAngleTurn != 0 : w != 0) return false;
+        }
+        return true;
+    }
+
+    TangentInput neighbours(int i, int d) const {
+        TangentInput in;
+        if (i > 0) {
+            in.has_prev = true, in.prev_delta = r(i, d) - r(i - 1, d), in.prev_length = length(i - 1);
+        } else if (cyclic_) {
+            in.has_prev = true, in.prev_delta = r(n_ - 1, d) - r(n_ - 2, d),
+            in.prev_length = length(n_ - 2);
+        }
+        if (i + 1 < n_) {
+            in.has_next = true, in.next_delta = r(i + 1, d) - r(i, d), in.next_length = length(i);
+        } else if (cyclic_) {
+            in.has_next = true, in.next_delta = r(1, d) - r(0, d), in.next_length = length(0);
+        }
+        return in;
+    }
+
+    KeyTangents automatic_tangents(Interp kind, int i, int d) const {
+        const TangentInput in = neighbours(i, d);
+        switch (kind) {
+        case Interp::tcb: return tcb_tangents(in, key(i).tcb);
+        case Interp::auto_clamped: return auto_clamped_tangents(in);
+        default: return catmull_rom_tangents(in);
+        }
+    }
+
+    void build_segment(int i) {
+        const Key& k = key(i);
+        Segment seg;
+        seg.dims = t_.dims;
+        if (k.interp == Interp::step || k.interp == Interp::linear) {
+            t_.segments.push_back(seg); // evaluated by the linear formula, no basis needed
+            return;
+        }
+        Controls rows{};
+        const SegmentKind kind = k.interp == Interp::bezier ? SegmentKind::bezier : SegmentKind::hermite;
+        for (int d = 0; d < t_.dims; ++d) {
+            const auto du = static_cast<std::size_t>(d);
+            const std::int64_t p0 = t_.angle ? 0 : r(i, d);
+            const std::int64_t p1 = t_.angle ? r(i + 1, d) - r(i, d) : r(i + 1, d);
+            std::int64_t g0 = 0, g1 = 0;
+            const char* what = "tangent";
+            if (k.interp == Interp::hermite || k.interp == Interp::bezier) {
+                g0 = k.tangent_out[du], g1 = k.tangent_in[du];
+            } else if (automatic(k.interp)) {
+                g0 = automatic_tangents(k.interp, i, d).out;
+                g1 = automatic_tangents(k.interp, i + 1, d).in;
+                what = "automatic tangent";
+            }
+            std::int64_t rows64[4] = {p0, p1, g0, g1};
+            if (kind == SegmentKind::bezier) {
+                rows64[1] = p0 + g0, rows64[2] = p1 + g1, rows64[3] = p1;
+                what = t_.angle ? "handle (relative to the segment start)" : "handle";
+            }
+            for (int row = 0; row < 4; ++row) {
+                if (!fits_int16(rows64[row])) {
+                    issue(i,
+                          std::string(what) + " " + real_text(t_, rows64[row]) +
+                              " out of the 16-bit range in dimension " + std::to_string(d + 1),
+                          "a value within " + int16_range_text(t_) +
+                              "; move the keys closer or use gentler tangents");
+                    t_.segments.push_back(seg);
+                    return;
+                }
+                rows[static_cast<std::size_t>(row)][du] = static_cast<Value>(rows64[row]);
+            }
+        }
+        try {
+            seg = make_segment(kind, t_.dims, rows);
+        } catch (const SegmentRangeError& e) {
+            issue(i,
+                  std::string("segment to the next key overshoots the 16-bit range in dimension ") +
+                      std::to_string(e.dim + 1) + ": " + (t_.angle ? "its span reaches " : "reaches ") +
+                      real_text(t_, e.worst),
+                  "a curve within " + int16_range_text(t_) +
+                      "; move the keys closer or use gentler tangents");
+        }
+        t_.segments.push_back(seg);
+    }
+
+    Track& t_;
+    int n_;
+    bool cyclic_ = false;
+    std::vector<TrackIssue> issues_;
+};
+
+std::string error_text(const std::string& track, const TrackIssue& is) {
+    std::string s = "track '" + track + "'";
+    if (is.key >= 0) s += " key " + std::to_string(is.key);
+    if (is.line > 0) s += " (line " + std::to_string(is.line) + ")";
+    return s + ": " + is.message + " (expected " + is.expected + ")";
+}
+
+} // namespace
+
+TrackError::TrackError(const std::string& track, const TrackIssue& is)
+    : std::runtime_error(error_text(track, is)), issue(is) {}
+
+std::vector<TrackIssue> try_build_track(Track& track) { return Builder(track).run(); }
+
+void build_track(Track& track) {
+    const std::vector<TrackIssue> issues = try_build_track(track);
+    if (!issues.empty()) throw TrackError(track.name, issues.front());
+}
+
+void sample(const Track& t, Frame frame, EvalMode mode, std::int32_t* out) {
+    const int dims = std::clamp(t.dims, 1, kMaxDims);
+    if (!t.built || t.keys.empty() || t.resolved.size() != t.keys.size()) {
+        std::fill(out, out + dims, 0);
+        return;
+    }
+    const std::size_t n = t.keys.size();
+    const std::int64_t first = t.keys.front().frame, last = t.keys.back().frame;
+    std::int64_t f = frame;
+    const std::int64_t period = last - first;
+    if ((f < first && t.before == Extrapolation::loop) || (f > last && t.after == Extrapolation::loop)) {
+        if (period > 0) f = first + ((f - first) % period + period) % period;
+    }
+    f = std::clamp(f, first, last); // hold
+    // The last key whose frame is <= f.
+    const auto it = std::upper_bound(t.keys.begin(), t.keys.end(), f,
+                                     [](std::int64_t v, const Key& k) { return v < k.frame; });
+    const auto i = static_cast<std::size_t>(it - t.keys.begin()) - 1;
+    const TrackValue& p0 = t.resolved[i];
+    const Interp kind = t.keys[i].interp;
+    if (i + 1 == n || kind == Interp::step || f == t.keys[i].frame) {
+        std::copy(p0.begin(), p0.begin() + dims, out);
+        return;
+    }
+    const TrackValue& p1 = t.resolved[i + 1];
+    const std::int64_t f0 = t.keys[i].frame;
+    const auto param = static_cast<Param>(((f - f0) << kParamShift) / (t.keys[i + 1].frame - f0));
+    if (mode == EvalMode::linear || kind == Interp::linear) {
+        // Round half up: floor(p0 + (p1 - p0) t / 32768 + 1/2).
+        for (int d = 0; d < dims; ++d) {
+            const std::int64_t span = std::int64_t{p1[static_cast<std::size_t>(d)]} - p0[static_cast<std::size_t>(d)];
+            out[d] = static_cast<std::int32_t>(p0[static_cast<std::size_t>(d)] +
+                                               ((span * param + (kParamOne / 2)) >> kParamShift));
+        }
+        return;
+    }
+    Value v[kMaxDims];
+    eval_precise(t.segments[i], param, v);
+    for (int d = 0; d < dims; ++d)
+        out[d] = (t.angle ? p0[static_cast<std::size_t>(d)] : 0) + std::int32_t{v[d]};
+}
+
+TrackValue sample(const Track& track, Frame frame, EvalMode mode) {
+    TrackValue v{};
+    sample(track, frame, mode, v.data());
+    return v;
+}
+
+void sample_velocity(const Track& track, Frame frame, EvalMode mode, std::int32_t* out) {
+    TrackValue a{}, b{};
+    const Frame next = frame < std::numeric_limits<Frame>::max() ? frame + 1 : frame;
+    sample(track, frame, mode, a.data());
+    sample(track, next, mode, b.data());
+    for (int d = 0; d < std::clamp(track.dims, 1, kMaxDims); ++d)
+        out[d] = b[static_cast<std::size_t>(d)] - a[static_cast<std::size_t>(d)];
+}
+
+double to_real(const Track& track, std::int32_t raw) {
+    if (track.angle) return static_cast<double>(raw) / kAngleTurn;
+    return std::ldexp(static_cast<double>(raw), -std::clamp(track.q, 0, 15));
+}
+
+bool same_definition(const Track& a, const Track& b) {
+    if (a.name != b.name || a.dims != b.dims || a.q != b.q || a.angle != b.angle ||
+        a.shortest != b.shortest || a.before != b.before || a.after != b.after ||
+        a.default_interp != b.default_interp || a.keys.size() != b.keys.size())
+        return false;
+    const auto dims = static_cast<std::size_t>(std::clamp(a.dims, 1, kMaxDims));
+    const auto same_prefix = [dims](const TrackValue& x, const TrackValue& y) {
+        return std::equal(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(dims), y.begin());
+    };
+    for (std::size_t i = 0; i < a.keys.size(); ++i) {
+        const Key &x = a.keys[i], &y = b.keys[i];
+        if (x.frame != y.frame || x.interp != y.interp || !same_prefix(x.value, y.value) ||
+            !(x.tcb == y.tcb))
+            return false;
+        if ((x.interp == Interp::hermite || x.interp == Interp::bezier) &&
+            (!same_prefix(x.tangent_out, y.tangent_out) || !same_prefix(x.tangent_in, y.tangent_in)))
+            return false;
+    }
+    return true;
+}
+
+const char* interp_name(Interp interp) {
+    const auto i = static_cast<int>(interp);
+    return i < kInterpCount ? kInterpNames[i] : "unknown";
+}
+
+bool interp_from_name(std::string_view name, Interp& out) {
+    for (int i = 0; i < kInterpCount; ++i)
+        if (name == kInterpNames[i]) {
+            out = static_cast<Interp>(i);
+            return true;
+        }
+    return false;
+}
+
+int TrackSet::find(std::string_view name) const {
+    for (std::size_t i = 0; i < tracks.size(); ++i)
+        if (tracks[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+void sample_all(const TrackSet& set, Frame frame, EvalMode mode, std::vector<TrackValue>& out) {
+    out.resize(set.tracks.size());
+    for (std::size_t i = 0; i < set.tracks.size(); ++i) {
+        out[i] = TrackValue{};
+        sample(set.tracks[i], frame, mode, out[i].data());
+    }
+}
+
+} // namespace knot

@@ -1,0 +1,152 @@
+// Keyframe tracks: one value (1..kMaxDims dimensions) over the demo's frames,
+// keys with a per-key interpolation, built once into fixed-point segments and
+// sampled at integer frames. rocket's track.c in spirit, with more key kinds.
+#pragma once
+
+#include "splines/fixed.hpp"
+#include "splines/segment.hpp"
+
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace knot {
+
+// How a key moves towards the next key.
+enum class Interp : std::uint8_t {
+    step,        // hold this key's value until the next key
+    linear,      // straight line
+    smooth,      // smoothstep: flat at both keys
+    hermite,     // explicit tangents (Key::tangent_out, Key::tangent_in)
+    bezier,      // explicit handles (offsets, see Key)
+    catmull_rom, // automatic tangents from the neighbours
+    tcb,         // Kochanek-Bartels tension/continuity/bias (3D Studio)
+    auto_clamped // automatic tangents that never overshoot
+};
+inline constexpr int kInterpCount = 8;
+
+// spline: every key's own interpolation. linear: every non-step segment is a
+// straight line through the same keys (step stays step: it has no line to
+// become). Both give identical values at key frames.
+enum class EvalMode : std::uint8_t { spline, linear };
+
+// Before the first key / after the last key.
+enum class Extrapolation : std::uint8_t { hold, loop };
+
+// Kochanek-Bartels parameters in Q12 (4096 = 1.0), each in -4096..4096.
+inline constexpr int kTcbShift = 12;
+inline constexpr std::int32_t kTcbOne = std::int32_t{1} << kTcbShift;
+struct Tcb {
+    std::int32_t tension = 0;
+    std::int32_t continuity = 0;
+    std::int32_t bias = 0;
+    friend bool operator==(const Tcb&, const Tcb&) = default;
+};
+
+// One value per dimension, raw (Q format of the track, or binary angle units).
+using TrackValue = std::array<std::int32_t, kMaxDims>;
+
+// Key frames are limited so that every tangent computation fits int64
+// (frame differences up to 2^26 times 2^36-sized numerators).
+inline constexpr Frame kFrameLimit = Frame{1} << 25;
+// Unwrapped angle keys: 16384 turns either way is more than any demo spins.
+inline constexpr std::int32_t kAngleLimit = std::int32_t{1} << 30;
+// Sanity caps for untrusted input (a track file is edited by hand).
+inline constexpr int kMaxKeysPerTrack = 65536;
+
+struct Key {
+    Frame frame = 0;
+    TrackValue value{};
+    Interp interp = Interp::linear; // towards the next key
+    // hermite: tangent_out is g0 leaving this key, tangent_in is g1 arriving at
+    // the next key, both in value units per whole segment (the article's rows).
+    // bezier: tangent_out is handle P1 minus this key's value, tangent_in is
+    // handle P2 minus the next key's value. Ignored for the other kinds.
+    TrackValue tangent_out{};
+    TrackValue tangent_in{};
+    // Used by tcb segments on both sides of this key (so a last key that only
+    // receives a tcb segment may carry them too).
+    Tcb tcb{};
+    // Where the key came from in a track file (0 when built in code); not part
+    // of the key's definition.
+    int line = 0;
+    int column = 0;
+};
+
+struct Track {
+    std::string name;
+    int dims = 1;
+    int q = 0;            // fractional bits of plain values, 0..15 (0 for angle tracks)
+    bool angle = false;   // binary angle units, 65536 per turn, unwrapped int32 keys
+    bool shortest = false; // angle only: each key becomes its equivalent nearest the previous
+    Extrapolation before = Extrapolation::hold;
+    Extrapolation after = Extrapolation::hold;
+    Interp default_interp = Interp::linear; // what keys in a file get when they name none
+    std::vector<Key> keys;
+
+    // Filled by build_track: the key values actually used (after "shortest"),
+    // and one segment per pair of neighbouring keys. Plain tracks keep their
+    // segments absolute (the int16 limit is the values' own); angle tracks keep
+    // them relative to their first key, so only a segment's span is 16-bit.
+    std::vector<TrackValue> resolved;
+    std::vector<Segment> segments;
+    bool built = false;
+};
+
+// One problem found while building a track: which key (-1: the whole track)
+// and, when the key came from a file, where.
+struct TrackIssue {
+    std::string message;
+    std::string expected;
+    int key = -1;
+    int line = 0;
+    int column = 0;
+};
+
+class TrackError : public std::runtime_error {
+  public:
+    TrackError(const std::string& track, const TrackIssue& issue);
+    TrackIssue issue;
+};
+
+// Validates the keys, computes automatic tangents and builds every segment.
+// Returns every problem found (empty: the track is built and can be sampled).
+std::vector<TrackIssue> try_build_track(Track& track);
+// The same, throwing TrackError for the first problem.
+void build_track(Track& track);
+
+// The value at a frame (dims values written to out), raw int32. Outside the
+// keys: hold or loop (a loop repeats frames first..last; the last key's frame
+// itself still gives the last key's value). An unbuilt or empty track gives 0.
+void sample(const Track& track, Frame frame, EvalMode mode, std::int32_t* out);
+TrackValue sample(const Track& track, Frame frame, EvalMode mode);
+
+// Velocity for plotting: the forward difference sample(f+1) - sample(f), raw
+// units per frame. It shows the linear path's jumps at keys as steps.
+void sample_velocity(const Track& track, Frame frame, EvalMode mode, std::int32_t* out);
+
+// raw / 2^q for plain tracks; turns (raw / 65536) for angle tracks.
+double to_real(const Track& track, std::int32_t raw);
+
+// The definition of two tracks (name, header, keys) is the same; built state
+// and file positions are ignored, and so are the fields a key's kind does not
+// use (tangents of a non-hermite/bezier key).
+bool same_definition(const Track& a, const Track& b);
+
+const char* interp_name(Interp interp); // "catmull-rom", "auto-clamped", ...
+// Returns false for an unknown name.
+bool interp_from_name(std::string_view name, Interp& out);
+
+struct TrackSet {
+    std::vector<Track> tracks;
+    // The index of the named track or -1. Effects resolve indices once.
+    int find(std::string_view name) const;
+};
+
+// Every track at one frame: out[i] is tracks[i]'s value (out is resized).
+void sample_all(const TrackSet& set, Frame frame, EvalMode mode, std::vector<TrackValue>& out);
+
+} // namespace knot

@@ -1,0 +1,540 @@
+// Track file parser and writer. One line at a time: a "track" header or a key.
+// Every problem becomes a Diagnostic with its line and column; a track with
+// any problem is left out of the set (and its later build errors are not
+// reported, since its keys are incomplete).
+#include "splines/track_file.hpp"
+
+#include "splines/decimal.hpp"
+
+#include <algorithm>
+
+namespace knot {
+
+namespace {
+
+constexpr DecimalScale kDegrees{8192, 45}; // 65536 binary angle units per 360 degrees
+constexpr DecimalScale kTcbScale{kTcbOne, 1};
+constexpr DecimalScale kSecondsToFrames{kFramesPerSecond, 1};
+constexpr const char* kInterpList =
+    "step, linear, smooth, hermite, bezier, catmull-rom, tcb or auto-clamped";
+
+DecimalScale value_scale(const Track& t) {
+    if (t.angle) return kDegrees;
+    return {std::int64_t{1} << std::clamp(t.q, 0, 15), 1};
+}
+
+std::string q_text(const Track& t) { return t.angle ? "angle" : "q=" + std::to_string(t.q); }
+
+struct Token {
+    std::string_view text;
+    int column = 0;
+};
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+bool looks_numeric(std::string_view s) {
+    return !s.empty() && ((s[0] >= '0' && s[0] <= '9') || s[0] == '+' || s[0] == '-' || s[0] == '.');
+}
+
+bool valid_name(std::string_view s) {
+    if (s.empty() || s.size() > 128) return false;
+    const auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
+    if (!letter(s[0]) && s[0] != '_') return false;
+    return std::all_of(s.begin(), s.end(), [&](char c) {
+        return letter(c) || (c >= '0' && c <= '9') || c == '_' || c == '.' || c == '-';
+    });
+}
+
+// Quote a token for a message, cut short so garbage cannot make huge messages.
+std::string quoted(std::string_view s) {
+    std::string out = "'";
+    for (char c : s.substr(0, 40)) out += (c >= 32 && c < 127) ? c : '?';
+    if (s.size() > 40) out += "...";
+    return out + "'";
+}
+
+class Parser {
+  public:
+    Parser(std::string_view text, const std::string& file, const std::vector<TrackSpec>* schema)
+        : text_(text), file_(file), schema_(schema) {}
+
+    ParsedTracks run() {
+        std::size_t pos = 0;
+        int line_no = 0;
+        while (pos < text_.size() && !stopped_) {
+            std::size_t end = text_.find('\n', pos);
+            if (end == std::string_view::npos) end = text_.size();
+            ++line_no;
+            line(text_.substr(pos, end - pos), line_no);
+            pos = end + 1;
+        }
+        last_line_ = std::max(line_no, 1);
+        finish_track();
+        if (schema_ != nullptr && !stopped_)
+            for (const TrackSpec& spec : *schema_)
+                if (std::find(seen_.begin(), seen_.end(), spec.name) == seen_.end())
+                    error(last_line_, 1, "missing track '" + spec.name + "'",
+                          "a 'track " + spec.name + " dims=" + std::to_string(spec.dims) +
+                              "' section");
+        return std::move(result_);
+    }
+
+  private:
+    void error(int line, int column, std::string message, std::string expected) {
+        if (stopped_) return;
+        if (static_cast<int>(result_.diagnostics.size()) + 1 >= kMaxDiagnostics) {
+            result_.diagnostics.push_back({file_, line, column, "too many errors, stopping here",
+                                           "at most " + std::to_string(kMaxDiagnostics) + " errors"});
+            stopped_ = true;
+            return;
+        }
+        result_.diagnostics.push_back(
+            {file_, line, column, std::move(message), std::move(expected)});
+        failed_ = true; // whichever track is open is now incomplete
+    }
+
+    void line(std::string_view text, int line_no) {
+        if (text.size() > kMaxLineLength) {
+            error(line_no, static_cast<int>(kMaxLineLength) + 1,
+                  "line is " + std::to_string(text.size()) + " characters long",
+                  "at most " + std::to_string(kMaxLineLength) + " characters a line");
+            return;
+        }
+        if (const std::size_t hash = text.find('#'); hash != std::string_view::npos)
+            text = text.substr(0, hash);
+        tokens_.clear();
+        for (std::size_t i = 0; i < text.size();) {
+            if (is_space(text[i])) {
+                ++i;
+                continue;
+            }
+            const std::size_t b = i;
+            while (i < text.size() && !is_space(text[i])) ++i;
+            tokens_.push_back({text.substr(b, i - b), static_cast<int>(b) + 1});
+        }
+        end_column_ = static_cast<int>(text.size()) + 1;
+        if (tokens_.empty()) return;
+        if (tokens_[0].text == "track")
+            header(line_no);
+        else
+            key(line_no);
+    }
+
+    // ---- headers -------------------------------------------------------
+
+    void finish_track() {
+        if (!open_) return;
+        open_ = false;
+        if (!failed_ && track_.keys.empty())
+            error(header_line_, 1, "track '" + track_.name + "' has no keys",
+                  "at least one key line after the header");
+        if (failed_) return;
+        for (const TrackIssue& is : try_build_track(track_)) {
+            const bool at_key = is.line > 0;
+            error(at_key ? is.line : header_line_, at_key ? is.column : 1, is.message, is.expected);
+        }
+        if (!failed_) result_.set.tracks.push_back(std::move(track_));
+    }
+
+    void header(int line_no) {
+        finish_track();
+        open_ = true;
+        failed_ = false;
+        keys_usable_ = true;
+        has_last_frame_ = false;
+        track_ = Track{};
+        header_line_ = line_no;
+        if (++track_count_ > kMaxTracks) {
+            error(line_no, 1, "too many tracks", "at most " + std::to_string(kMaxTracks) + " tracks");
+            stopped_ = true;
+            return;
+        }
+        if (tokens_.size() < 2) {
+            error(line_no, end_column_, "missing track name", "'track NAME' followed by attributes");
+            keys_usable_ = false;
+            return;
+        }
+        const Token& name = tokens_[1];
+        if (!valid_name(name.text)) {
+            error(line_no, name.column, "invalid track name " + quoted(name.text),
+                  "a name of letters, digits, '_', '.' or '-' starting with a letter");
+        } else if (const auto it = std::find(seen_.begin(), seen_.end(), name.text); it != seen_.end()) {
+            error(line_no, name.column,
+                  "duplicate track '" + std::string(name.text) + "', first defined on line " +
+                      std::to_string(seen_lines_[static_cast<std::size_t>(it - seen_.begin())]),
+                  "each track once");
+        } else {
+            seen_.emplace_back(name.text);
+            seen_lines_.push_back(line_no);
+        }
+        track_.name = std::string(name.text.substr(0, 128));
+        const TrackSpec* spec = nullptr;
+        if (schema_ != nullptr && valid_name(name.text)) {
+            for (const TrackSpec& s : *schema_)
+                if (s.name == name.text) spec = &s;
+            if (spec == nullptr) error(line_no, name.column, "unknown track '" + track_.name + "'",
+                                       "one of " + schema_names());
+        }
+        attributes(line_no, spec);
+    }
+
+    std::string schema_names() const {
+        std::string s;
+        const std::size_t n = schema_->size();
+        for (std::size_t i = 0; i < n && i < 12; ++i)
+            s += (i == 0 ? "" : i + 1 == n ? " or " : ", ") + (*schema_)[i].name;
+        if (n > 12) s += ", ...";
+        return n == 0 ? "no track (the schema is empty)" : s;
+    }
+
+    void attributes(int line_no, const TrackSpec* spec) {
+        std::vector<std::string_view> given;
+        int q_column = 0, dims_column = 0, shortest_column = 0;
+        for (std::size_t i = 2; i < tokens_.size(); ++i) {
+            const Token& tok = tokens_[i];
+            const std::size_t eq = tok.text.find('=');
+            const std::string_view attr = tok.text.substr(0, eq);
+            const std::string_view arg = eq == std::string_view::npos ? std::string_view{} : tok.text.substr(eq + 1);
+            if (std::find(given.begin(), given.end(), attr) != given.end()) {
+                error(line_no, tok.column, "duplicate attribute " + quoted(attr), "each attribute once");
+                continue;
+            }
+            given.push_back(attr);
+            const bool has_arg = eq != std::string_view::npos;
+            if (attr == "dims" && has_arg) {
+                dims_column = tok.column;
+                if (!small_int(arg, 1, kMaxDims, track_.dims)) {
+                    error(line_no, tok.column, "invalid dimension count " + quoted(arg),
+                          "dims=1 .. dims=" + std::to_string(kMaxDims));
+                    keys_usable_ = false;
+                }
+            } else if (attr == "q" && has_arg) {
+                if (small_int(arg, 0, 15, track_.q)) {
+                    q_column = tok.column;
+                } else {
+                    error(line_no, tok.column, "invalid Q format " + quoted(arg), "q=0 .. q=15");
+                    keys_usable_ = false;
+                }
+            } else if (attr == "angle" && !has_arg) {
+                track_.angle = true;
+            } else if (attr == "shortest" && !has_arg) {
+                track_.shortest = true;
+                shortest_column = tok.column;
+            } else if (attr == "interp" && has_arg) {
+                if (!interp_from_name(arg, track_.default_interp))
+                    error(line_no, tok.column, "unknown interpolation " + quoted(arg), kInterpList);
+            } else if ((attr == "before" || attr == "after") && has_arg) {
+                Extrapolation& e = attr == "before" ? track_.before : track_.after;
+                if (arg == "hold")
+                    e = Extrapolation::hold;
+                else if (arg == "loop")
+                    e = Extrapolation::loop;
+                else
+                    error(line_no, tok.column, "invalid extrapolation " + quoted(arg), "hold or loop");
+            } else {
+                error(line_no, tok.column, "unknown track attribute " + quoted(tok.text),
+                      "dims=N, q=N, angle, shortest, interp=KIND, before=hold|loop or after=hold|loop");
+            }
+        }
+        if (track_.angle && q_column != 0) {
+            error(line_no, q_column, "an angle track has no Q format", "either q=N or angle");
+            keys_usable_ = false;
+        }
+        if (track_.shortest && !track_.angle)
+            error(line_no, shortest_column, "shortest without angle", "shortest on angle tracks only");
+        if (spec != nullptr && spec->dims != track_.dims)
+            error(line_no, dims_column != 0 ? dims_column : tokens_[1].column,
+                  "track '" + track_.name + "' has dims=" + std::to_string(track_.dims),
+                  "dims=" + std::to_string(spec->dims) + " for this track");
+    }
+
+    static bool small_int(std::string_view s, int lo, int hi, int& out) {
+        if (s.empty() || s.size() > 3) return false;
+        int v = 0;
+        for (char c : s) {
+            if (c < '0' || c > '9') return false;
+            v = v * 10 + (c - '0');
+        }
+        if (v < lo || v > hi) return false;
+        out = v;
+        return true;
+    }
+
+    // ---- keys ------------------------------------------------------------
+
+    // A number in the track's value units into raw; reports and returns false
+    // on malformed input or a value outside [lo, hi] raw.
+    bool number(int line_no, const Token& tok, DecimalScale scale, std::int64_t lo, std::int64_t hi,
+                const std::string& what, std::int64_t& raw, const std::string& context = "range",
+                const std::string& unit = "") {
+        const DecimalResult r = parse_decimal(tok.text, scale);
+        if (r.status == DecimalStatus::malformed) {
+            error(line_no, tok.column, "malformed number " + quoted(tok.text),
+                  "a decimal number like -12.5");
+            return false;
+        }
+        if (r.status == DecimalStatus::too_long) {
+            error(line_no, tok.column, "number " + quoted(tok.text) + " has too many digits",
+                  "at most " + std::to_string(kMaxDecimalDigits) + " significant digits");
+            return false;
+        }
+        if (r.raw < lo || r.raw > hi) {
+            error(line_no, tok.column, what + " " + quoted(tok.text) + " out of " + context,
+                  format_decimal(lo, scale) + " .. " + format_decimal(hi, scale) + unit);
+            return false;
+        }
+        raw = r.raw;
+        return true;
+    }
+
+    bool frame(int line_no, const Token& tok, Frame& out) {
+        const std::string expected = "a frame number like 150 or seconds like 3.5s";
+        std::string_view s = tok.text;
+        const bool seconds = !s.empty() && s.back() == 's';
+        if (seconds) s.remove_suffix(1);
+        const DecimalResult r = parse_decimal(s, seconds ? kSecondsToFrames : DecimalScale{1, 1});
+        if (r.status != DecimalStatus::ok || (!seconds && s.find('.') != std::string_view::npos)) {
+            error(line_no, tok.column, "malformed time " + quoted(tok.text), expected);
+            return false;
+        }
+        if (!r.exact) {
+            error(line_no, tok.column, "time " + quoted(tok.text) + " is not a whole frame",
+                  "a multiple of 0.02s at 50 frames per second");
+            return false;
+        }
+        if (r.raw < -kFrameLimit || r.raw > kFrameLimit) {
+            error(line_no, tok.column, "key frame " + std::string(tok.text) + " out of range",
+                  "a frame within -" + std::to_string(kFrameLimit) + " .. " +
+                      std::to_string(kFrameLimit));
+            return false;
+        }
+        out = static_cast<Frame>(r.raw);
+        return true;
+    }
+
+    void key(int line_no) {
+        if (!open_) {
+            error(line_no, tokens_[0].column, "key outside a track", "a 'track NAME' header first");
+            return;
+        }
+        if (!keys_usable_) return; // the header's dims or Q format is unknown
+        if (static_cast<int>(track_.keys.size()) >= kMaxKeysPerTrack || total_keys_ >= kMaxTotalKeys) {
+            if (!too_many_reported_)
+                error(line_no, 1, "too many keys",
+                      "at most " + std::to_string(kMaxKeysPerTrack) + " keys a track and " +
+                          std::to_string(kMaxTotalKeys) + " in a file");
+            too_many_reported_ = true;
+            return;
+        }
+        const std::size_t errors_before = result_.diagnostics.size();
+        Key k;
+        k.line = line_no;
+        k.column = tokens_[0].column;
+        k.interp = track_.default_interp;
+        // Order is checked against the previous key line whose time was
+        // readable, even if that key had other errors.
+        if (frame(line_no, tokens_[0], k.frame)) {
+            if (has_last_frame_ && k.frame <= last_frame_)
+                error(line_no, tokens_[0].column,
+                      "key frame " + std::to_string(k.frame) + " is not after the previous key",
+                      "a frame greater than " + std::to_string(last_frame_));
+            else
+                last_frame_ = k.frame, has_last_frame_ = true;
+        }
+
+        const DecimalScale scale = value_scale(track_);
+        const std::int64_t lo = track_.angle ? -kAngleLimit : kValueMin;
+        const std::int64_t hi = track_.angle ? kAngleLimit : kValueMax;
+        const std::size_t dims = static_cast<std::size_t>(track_.dims);
+        std::size_t i = 1;
+        while (i < tokens_.size() && looks_numeric(tokens_[i].text)) ++i;
+        const std::size_t nvalues = i - 1;
+        for (std::size_t v = 0; v < nvalues && v < dims; ++v) {
+            std::int64_t raw = 0;
+            if (number(line_no, tokens_[1 + v], scale, lo, hi, track_.angle ? "angle" : "value", raw,
+                       range_context(), track_.angle ? " degrees" : ""))
+                k.value[v] = static_cast<std::int32_t>(raw);
+        }
+        if (nvalues != dims)
+            error(line_no, nvalues > dims ? tokens_[1 + dims].column : column_of(i),
+                  "key has " + std::to_string(nvalues) + (nvalues == 1 ? " value" : " values"),
+                  std::to_string(dims) + (dims == 1 ? " value" : " values") + ", one per dimension");
+
+        if (i < tokens_.size() && tokens_[i].text.find('=') == std::string_view::npos) {
+            if (!interp_from_name(tokens_[i].text, k.interp)) {
+                error(line_no, tokens_[i].column, "unknown interpolation " + quoted(tokens_[i].text),
+                      kInterpList);
+                i = tokens_.size();
+            } else {
+                ++i;
+                i = tangents(line_no, k, i);
+            }
+        }
+        tcb_params(line_no, k, i);
+        if (result_.diagnostics.size() == errors_before) {
+            track_.keys.push_back(k);
+            ++total_keys_;
+        }
+    }
+
+    // "the 16-bit range for q=8"; angle keys are 32-bit, so just "range".
+    std::string range_context() const {
+        return track_.angle ? "range" : "the 16-bit range for " + q_text(track_);
+    }
+
+    int column_of(std::size_t token) const {
+        return token < tokens_.size() ? tokens_[token].column : end_column_;
+    }
+
+    // hermite/bezier: nothing (flat: all zero) or 2 x dims numbers.
+    std::size_t tangents(int line_no, Key& k, std::size_t i) {
+        std::size_t j = i;
+        while (j < tokens_.size() && looks_numeric(tokens_[j].text)) ++j;
+        const std::size_t count = j - i;
+        if (count == 0) return j;
+        const std::size_t dims = static_cast<std::size_t>(track_.dims);
+        const bool hermite = k.interp == Interp::hermite, bezier = k.interp == Interp::bezier;
+        if (!hermite && !bezier) {
+            error(line_no, tokens_[i].column,
+                  "unexpected number " + quoted(tokens_[i].text) + " after '" + interp_name(k.interp) + "'",
+                  "numbers after hermite or bezier only");
+            return j;
+        }
+        if (count != 2 * dims) {
+            const std::string d = std::to_string(dims);
+            error(line_no, tokens_[i].column,
+                  std::string(interp_name(k.interp)) + " key has " + std::to_string(count) +
+                      (hermite ? " tangent" : " handle") + " numbers",
+                  "none or " + std::to_string(2 * dims) + ": " + d +
+                      (hermite ? " tangents leaving this key, then " + d + " arriving at the next"
+                               : " handle offsets from this key, then " + d + " from the next"));
+            return j;
+        }
+        for (std::size_t n = 0; n < count; ++n) {
+            std::int64_t raw = 0;
+            if (number(line_no, tokens_[i + n], value_scale(track_), kValueMin, kValueMax,
+                       hermite ? "tangent" : "handle offset", raw,
+                       track_.angle ? "the 16-bit range" : range_context(),
+                       track_.angle ? " degrees" : ""))
+                (n < dims ? k.tangent_out : k.tangent_in)[n % dims] = static_cast<std::int32_t>(raw);
+        }
+        return j;
+    }
+
+    void tcb_params(int line_no, Key& k, std::size_t i) {
+        bool given[3] = {false, false, false};
+        for (; i < tokens_.size(); ++i) {
+            const Token& tok = tokens_[i];
+            const std::size_t eq = tok.text.find('=');
+            const std::string_view name = tok.text.substr(0, eq);
+            const int which = name == "tension" ? 0 : name == "continuity" ? 1 : name == "bias" ? 2 : -1;
+            if (which < 0 || eq == std::string_view::npos) {
+                error(line_no, tok.column, "unexpected " + quoted(tok.text),
+                      "tension=X, continuity=X or bias=X after the values and interpolation");
+                continue;
+            }
+            if (given[which]) {
+                error(line_no, tok.column, "duplicate " + std::string(name), "each tcb parameter once");
+                continue;
+            }
+            given[which] = true;
+            const Token arg{tok.text.substr(eq + 1), tok.column + static_cast<int>(eq) + 1};
+            std::int64_t raw = 0;
+            if (number(line_no, arg, kTcbScale, -kTcbOne, kTcbOne, std::string(name), raw))
+                (which == 0 ? k.tcb.tension : which == 1 ? k.tcb.continuity : k.tcb.bias) =
+                    static_cast<std::int32_t>(raw);
+        }
+    }
+
+    std::string_view text_;
+    const std::string& file_;
+    const std::vector<TrackSpec>* schema_;
+    ParsedTracks result_;
+    std::vector<Token> tokens_;
+    int end_column_ = 1;
+    int last_line_ = 1;
+    bool stopped_ = false;
+
+    Track track_;
+    bool open_ = false;
+    bool failed_ = false;
+    bool keys_usable_ = true;
+    bool too_many_reported_ = false;
+    bool has_last_frame_ = false;
+    Frame last_frame_ = 0;
+    int header_line_ = 0;
+    int track_count_ = 0;
+    int total_keys_ = 0;
+    std::vector<std::string> seen_;
+    std::vector<int> seen_lines_;
+};
+
+bool any_nonzero(const TrackValue& v, int dims) {
+    return std::any_of(v.begin(), v.begin() + dims, [](std::int32_t x) { return x != 0; });
+}
+
+} // namespace
+
+std::string Diagnostic::text() const {
+    return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + message +
+           " (expected " + expected + ")";
+}
+
+ParsedTracks parse_track_file(std::string_view text, const std::string& filename,
+                              const std::vector<TrackSpec>* schema) {
+    return Parser(text, filename, schema).run();
+}
+
+std::string format_value(const Track& track, std::int64_t raw) {
+    return format_decimal(raw, value_scale(track));
+}
+
+std::string write_track_file(const TrackSet& set) {
+    // Built with appends only (GCC 12 warns falsely on "literal" + std::string).
+    std::string out = "# knot track file (format: docs/tracks.md)\n";
+    const auto word = [&out](std::string_view w) {
+        out += ' ';
+        out += w;
+    };
+    for (const Track& t : set.tracks) {
+        const int dims = std::clamp(t.dims, 1, kMaxDims);
+        const auto row = [&](const TrackValue& v) {
+            for (int d = 0; d < dims; ++d) word(format_value(t, v[static_cast<std::size_t>(d)]));
+        };
+        const auto param = [&](const char* name, std::int32_t v) {
+            if (v == 0) return;
+            word(name);
+            out += format_decimal(v, kTcbScale);
+        };
+        out += "\ntrack ";
+        out += t.name;
+        word("dims=" + std::to_string(dims));
+        word(q_text(t));
+        if (t.shortest) word("shortest");
+        word("interp=");
+        out += interp_name(t.default_interp);
+        if (t.before == Extrapolation::loop) word("before=loop");
+        if (t.after == Extrapolation::loop) word("after=loop");
+        out += '\n';
+        for (const Key& k : t.keys) {
+            out += "  ";
+            out += std::to_string(k.frame);
+            row(k.value);
+            const bool handles = k.interp == Interp::hermite || k.interp == Interp::bezier;
+            const bool tangents =
+                handles && (any_nonzero(k.tangent_out, dims) || any_nonzero(k.tangent_in, dims));
+            if (k.interp != t.default_interp || tangents) word(interp_name(k.interp));
+            if (tangents) {
+                row(k.tangent_out);
+                row(k.tangent_in);
+            }
+            param("tension=", k.tcb.tension);
+            param("continuity=", k.tcb.continuity);
+            param("bias=", k.tcb.bias);
+            out += '\n';
+        }
+    }
+    return out;
+}
+
+} // namespace knot
