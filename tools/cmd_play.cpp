@@ -1,0 +1,51 @@
+// `knot play`: the demo in an SDL2 window. The options live here so that
+// `knot play --help` works in builds without the player.
+#include "tools/commands.hpp"
+#include "tools/parse_args.hpp"
+#include "tools/player.hpp"
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+namespace knot::cli {
+
+namespace {
+
+int run_play(const PlayArgs& args) {
+#if defined(KNOT_HAVE_PLAYER)
+    return run_player(args);
+#else
+    (void)args;
+    std::fprintf(stderr, "knot: this knot was built without the SDL2 player (KNOT_BUILD_PLAYER=OFF); "
+                         "use `knot render` to write the frames to PNG\n");
+    return 1;
+#endif
+}
+
+} // namespace
+
+void add_play_command(CLI::App& app, Registry& registry) {
+    auto a = std::make_shared<PlayArgs>();
+    auto scale = std::make_shared<std::string>("3");
+    auto frames = std::make_shared<std::string>();
+    CLI::App* sub = app.add_subcommand("play", "Play the demo in a window (SDL2), 50 frames a second");
+    sub->footer("Keys: Space pause, Left/Right seek one second, comma/period step one frame, L linear/spline,\n"
+                "F Falcon look, S screenshot (knot_NNNNN.png in the current directory), R reload the track\n"
+                "file (also reloaded by itself when it changes on disk), H HUD, F11 fullscreen, Esc quit.\n"
+                "Without a display, use `knot render`.");
+    sub->add_option("--interp", a->interp, "spline or linear at the start (L toggles)")
+        ->check(CLI::IsMember({"spline", "linear"}))
+        ->default_str("spline");
+    sub->add_flag("--falcon", a->falcon, "start with the Falcon look (F toggles)");
+    sub->add_option("--scale", *scale, "integer window scale 1..16 (default 3)");
+    sub->add_option("--tracks", a->tracks, "a track file to play (watched and reloaded when it changes)");
+    sub->add_option("--frames", *frames, "quit after showing N frames (for smoke tests)");
+    registry.add(sub, [a, scale, frames] {
+        a->scale = static_cast<int>(parse_int(*scale, 1, 16, "--scale"));
+        if (!frames->empty()) a->frames = parse_int(*frames, 1, 1000000000, "--frames");
+        return run_play(*a);
+    });
+}
+
+} // namespace knot::cli

@@ -1,0 +1,204 @@
+// `knot tracks dump|check|sample`: the demo's tracks as text, validated, and
+// sampled at every frame for gnuplot, a spreadsheet or a script.
+#include "effects/demo.hpp"
+#include "engine/png.hpp"
+#include "splines/track.hpp"
+#include "tools/commands.hpp"
+#include "tools/parse_args.hpp"
+#include "tools/track_source.hpp"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace knot::cli {
+
+namespace {
+
+struct DumpArgs {
+    std::string out;
+};
+
+struct CheckArgs {
+    std::string file;
+};
+
+struct SampleArgs {
+    std::vector<std::string> names;
+    std::string from, to;
+    std::string interp = "spline";
+    std::string tracks;
+    bool csv = false;
+};
+
+int run_dump(const DumpArgs& a) {
+    const std::string_view text = default_tracks_text();
+    if (a.out.empty()) {
+        if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
+            throw std::runtime_error("cannot write the tracks to stdout");
+        return 0;
+    }
+    write_file_atomic(a.out, std::vector<std::uint8_t>(text.begin(), text.end()));
+    return 0;
+}
+
+int run_check(const CheckArgs& a) {
+    const LoadOutcome out = load_demo(a.file);
+    if (!out.loaded) {
+        for (const std::string& e : out.errors) std::fprintf(stderr, "%s\n", e.c_str());
+        const std::size_t n = out.errors.size();
+        std::fprintf(stderr, "%s: %zu error%s\n", a.file.c_str(), n, n == 1 ? "" : "s");
+        return 1;
+    }
+    const std::size_t tracks = out.loaded->tracks->tracks.size();
+    std::printf("%s: OK, %zu track%s, %d key%s\n", a.file.c_str(), tracks, tracks == 1 ? "" : "s", out.key_count,
+                out.key_count == 1 ? "" : "s");
+    return 0;
+}
+
+// The interpolation actually used leaving a key in this mode.
+const char* effective_interp(Interp interp, EvalMode mode) {
+    if (mode == EvalMode::linear && interp != Interp::step) return interp_name(Interp::linear);
+    return interp_name(interp);
+}
+
+std::string json_string(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        out += c;
+    }
+    return out + "\"";
+}
+
+std::string csv_field(const std::string& s) {
+    if (s.find_first_of(",\"") == std::string::npos) return s;
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"') out += '"';
+        out += c;
+    }
+    return out + "\"";
+}
+
+int run_sample(const SampleArgs& a) {
+    const Frame last = demo_frame_count() - 1;
+    const Frame from = a.from.empty() ? 0 : static_cast<Frame>(parse_int(a.from, 0, last, "--from"));
+    const Frame to = a.to.empty() ? last : static_cast<Frame>(parse_int(a.to, 0, last, "--to"));
+    if (from > to)
+        throw UsageError("bad range: --from " + std::to_string(from) + " is after --to " + std::to_string(to));
+    const EvalMode mode = a.interp == "linear" ? EvalMode::linear : EvalMode::spline;
+    // Names are checked against the demo before any file is read.
+    for (const std::string& n : a.names) {
+        bool known = false;
+        for (const TrackRequirement& r : demo_requirements()) known = known || r.name == n;
+        if (!known) throw UsageError("unknown track '" + n + "' (knot tracks sample lists every track when none is named)");
+    }
+    const LoadedDemo loaded = load_demo_or_fail(a.tracks);
+    const TrackSet& set = *loaded.tracks;
+    std::vector<const Track*> chosen;
+    if (a.names.empty())
+        for (const Track& t : set.tracks) chosen.push_back(&t);
+    for (const std::string& n : a.names) chosen.push_back(&set.tracks[static_cast<std::size_t>(set.find(n))]);
+
+    std::string out;
+    if (a.csv) {
+        out = "frame";
+        for (const Track* t : chosen)
+            for (int d = 0; d < t->dims; ++d)
+            {
+                out += ',';
+                out += csv_field(t->dims == 1 ? t->name : t->name + "[" + std::to_string(d) + "]");
+            }
+        out += "\n";
+        for (Frame f = from; f <= to; ++f) {
+            out += std::to_string(f);
+            for (const Track* t : chosen) {
+                const TrackValue v = sample(*t, f, mode);
+                for (int d = 0; d < t->dims; ++d) {
+                    out += ',';
+                    out += format_double(to_real(*t, v[static_cast<std::size_t>(d)]));
+                }
+            }
+            out += "\n";
+        }
+    } else {
+        out = "{\"fps\":" + std::to_string(kFramesPerSecond) + ",\"frames\":[" + std::to_string(from) + "," +
+              std::to_string(to) + "],\"interp\":\"" + (mode == EvalMode::linear ? "linear" : "spline") +
+              "\",\"tracks\":[";
+        for (std::size_t i = 0; i < chosen.size(); ++i) {
+            const Track& t = *chosen[i];
+            if (i) out += ',';
+            out += "{\"name\":" + json_string(t.name) +
+                   ",\"dims\":" + std::to_string(t.dims) + ",\"q\":" + std::to_string(t.q) +
+                   ",\"keys\":[";
+            for (std::size_t k = 0; k < t.keys.size(); ++k) {
+                if (k) out += ',';
+                out += std::to_string(t.keys[k].frame);
+            }
+            out += "],\"modes\":[";
+            for (std::size_t k = 0; k < t.keys.size(); ++k) {
+                if (k) out += ',';
+                out += '"';
+                out += effective_interp(t.keys[k].interp, mode);
+                out += '"';
+            }
+            std::string raw = "],\"raw\":[", values = "],\"values\":[";
+            for (Frame f = from; f <= to; ++f) {
+                const TrackValue v = sample(t, f, mode);
+                raw += f == from ? "[" : ",[";
+                values += f == from ? "[" : ",[";
+                for (int d = 0; d < t.dims; ++d) {
+                    const std::int32_t r = v[static_cast<std::size_t>(d)];
+                    if (d) {
+                        raw += ',';
+                        values += ',';
+                    }
+                    raw += std::to_string(r);
+                    values += format_double(to_real(t, r));
+                }
+                raw += "]";
+                values += "]";
+            }
+            out += raw + values + "]}";
+        }
+        out += "]}\n";
+    }
+    if (std::fwrite(out.data(), 1, out.size(), stdout) != out.size() || std::fflush(stdout) != 0)
+        throw std::runtime_error("cannot write the samples to stdout");
+    return 0;
+}
+
+} // namespace
+
+void add_tracks_command(CLI::App& app, Registry& registry) {
+    CLI::App* tracks = app.add_subcommand("tracks", "The demo's tracks: write them out, validate a file, sample them");
+    tracks->require_subcommand(1);
+
+    auto dump = std::make_shared<DumpArgs>();
+    CLI::App* d = tracks->add_subcommand("dump", "Write the built-in track file (to edit it and use it with --tracks)");
+    d->add_option("--out", dump->out, "write to FILE (atomically) instead of stdout");
+    registry.add(d, [dump] { return run_dump(*dump); });
+
+    auto check = std::make_shared<CheckArgs>();
+    CLI::App* c = tracks->add_subcommand(
+        "check", "Validate a track file against the demo: print every error (exit 1), or a one-line OK summary");
+    c->add_option("file", check->file, "the track file")->required();
+    registry.add(c, [check] { return run_check(*check); });
+
+    auto s = std::make_shared<SampleArgs>();
+    CLI::App* sm = tracks->add_subcommand("sample", "The value of tracks at every frame, as JSON (default) or CSV");
+    sm->footer("JSON: {\"fps\":50,\"frames\":[from,to],\"interp\":\"spline\",\"tracks\":[{\"name\",\"dims\",\"q\",\n"
+               "\"keys\" (key frames),\"modes\" (interpolation leaving each key, as used in this mode),\n"
+               "\"raw\" (int values, one array per frame),\"values\" (raw / 2^q; angle tracks in turns)}]}.\n"
+               "CSV: a header row (frame, then each track, NAME[d] per dimension), one row per frame, real units.");
+    sm->add_option("names", s->names, "tracks to sample (default: every track)");
+    sm->add_option("--from", s->from, "first frame (default 0)");
+    sm->add_option("--to", s->to, "last frame, inclusive (default: the demo's last frame)");
+    sm->add_option("--interp", s->interp, "spline or linear")->check(CLI::IsMember({"spline", "linear"}))->default_str("spline");
+    sm->add_flag("--csv", s->csv, "one row per frame instead of JSON");
+    sm->add_option("--tracks", s->tracks, "a track file to use instead of the built-in tracks");
+    registry.add(sm, [s] { return run_sample(*s); });
+}
+
+} // namespace knot::cli

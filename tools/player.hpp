@@ -1,0 +1,20 @@
+// The SDL2 player behind `knot play` (tools/player_sdl.cpp, the only file
+// that includes SDL; built with KNOT_BUILD_PLAYER).
+#pragma once
+
+#include <string>
+
+namespace knot::cli {
+
+struct PlayArgs {
+    std::string interp = "spline";
+    bool falcon = false;
+    int scale = 3;
+    std::string tracks;
+    long long frames = 0; // > 0: quit after showing this many frames (smoke tests)
+};
+
+// Returns the exit status; throws std::runtime_error when there is no display.
+int run_player(const PlayArgs& args);
+
+} // namespace knot::cli

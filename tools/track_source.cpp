@@ -1,0 +1,79 @@
+// Loading the demo's tracks.
+#include "tools/track_source.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace knot::cli {
+
+std::vector<TrackSpec> demo_schema() {
+    std::vector<TrackSpec> schema;
+    for (const TrackRequirement& r : demo_requirements()) schema.push_back({r.name, r.dims});
+    return schema;
+}
+
+LoadOutcome load_demo(const std::string& path) {
+    LoadOutcome out;
+    out.name = path.empty() ? std::string(kDefaultTracksName) : path;
+    std::string text;
+    if (path.empty()) {
+        text = std::string(default_tracks_text());
+    } else {
+        std::ifstream in(path, std::ios::binary);
+        if (!in) {
+            out.errors.push_back(path + ": error: cannot read the track file: " + std::strerror(errno));
+            return out;
+        }
+        std::ostringstream ss;
+        ss << in.rdbuf();
+        if (in.bad()) {
+            out.errors.push_back(path + ": error: cannot read the track file");
+            return out;
+        }
+        text = ss.str();
+    }
+    const std::vector<TrackSpec> schema = demo_schema();
+    ParsedTracks parsed = parse_track_file(text, out.name, &schema);
+    for (const Diagnostic& d : parsed.diagnostics) out.errors.push_back(d.text());
+    if (!out.errors.empty()) return out;
+
+    // The parser checks names and dimensions; the demo also checks units (angle or not).
+    for (const TrackRequirement& r : demo_requirements()) {
+        const int i = parsed.set.find(r.name);
+        if (i < 0) continue;
+        const Track& t = parsed.set.tracks[static_cast<std::size_t>(i)];
+        if (t.angle != r.angle) {
+            const int line = t.keys.empty() ? 1 : t.keys.front().line;
+            out.errors.push_back(out.name + ":" + std::to_string(line > 0 ? line : 1) + ":1: error: track '" +
+                                 r.name + "' is " + (t.angle ? "an angle track" : "not an angle track") +
+                                 " (expected " + (r.angle ? "'angle' in its header" : "a q=N track") + ")");
+        }
+    }
+    if (!out.errors.empty()) return out;
+
+    LoadedDemo loaded;
+    loaded.tracks = std::make_unique<TrackSet>(std::move(parsed.set));
+    try {
+        loaded.demo = make_demo(*loaded.tracks);
+    } catch (const std::exception& e) {
+        out.errors.push_back(out.name + ": error: " + e.what());
+        return out;
+    }
+    for (const Track& t : loaded.tracks->tracks) out.key_count += static_cast<int>(t.keys.size());
+    out.loaded = std::move(loaded);
+    return out;
+}
+
+LoadedDemo load_demo_or_fail(const std::string& path) {
+    LoadOutcome out = load_demo(path);
+    if (out.loaded) return std::move(*out.loaded);
+    for (const std::string& e : out.errors) std::fprintf(stderr, "%s\n", e.c_str());
+    const std::size_t n = out.errors.size();
+    throw TracksFailed(std::to_string(n) + (n == 1 ? " error" : " errors") + " in " + out.name +
+                       "; nothing was done");
+}
+
+} // namespace knot::cli

@@ -1,0 +1,47 @@
+// Where the demo's tracks come from: the built-in text, or a track file given
+// with --tracks. Shared by render, play, plot and tracks.
+#pragma once
+
+#include "effects/demo.hpp"
+#include "splines/track.hpp"
+#include "splines/track_file.hpp"
+
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace knot::cli {
+
+// The demo's requirements as the parser's schema (names and dimensions).
+std::vector<TrackSpec> demo_schema();
+
+// Tracks bound to the demo. The TrackSet lives on the heap so the demo's view
+// of it stays valid when a LoadedDemo is moved.
+struct LoadedDemo {
+    std::unique_ptr<TrackSet> tracks;
+    DemoPtr demo;
+};
+
+struct LoadOutcome {
+    std::optional<LoadedDemo> loaded; // set when there were no errors
+    std::vector<std::string> errors;  // one line each: FILE:LINE:COL: error: ... (expected ...)
+    std::string name;                 // the file name, or the built-in tracks' name
+    int key_count = 0;
+};
+
+// path empty: the built-in tracks. Never throws for a bad or unreadable file:
+// every problem is one line of errors.
+LoadOutcome load_demo(const std::string& path);
+
+// A track file with errors: every diagnostic is already printed on stderr.
+struct TracksFailed : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// load_demo, printing every error on stderr and throwing TracksFailed
+// ("N errors in FILE; nothing was done") when there is any.
+LoadedDemo load_demo_or_fail(const std::string& path);
+
+} // namespace knot::cli
