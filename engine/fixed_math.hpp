@@ -1,0 +1,219 @@
+// Fixed-point trigonometry and vectors for the engine: a Q14 sine table over
+// binary angles (65536 per turn), int32 vec3 and Q14 mat3, exact integer sqrt.
+// Nothing here uses libm, so every compiler computes the same bits.
+#pragma once
+
+#include "splines/fixed.hpp"
+
+#include <array>
+#include <cstdint>
+
+namespace knot {
+
+// Q14 is the format of unit quantities: sines, matrix entries, normals.
+inline constexpr int kUnitShift = 14;
+inline constexpr std::int32_t kUnit = 1 << kUnitShift;
+
+// Positions (mesh and world) are Q12 world units: 1/4096 of a unit is
+// 1/60 pixel for an object four units away, finer than the sub-pixel grid.
+inline constexpr int kPosShift = 12;
+inline constexpr std::int32_t kPosOne = 1 << kPosShift;
+
+inline constexpr int kSineBits = 12;
+inline constexpr int kSineEntries = 1 << kSineBits;  // one full turn
+inline constexpr int kSineFracBits = 16 - kSineBits; // angle bits interpolated between entries
+
+// floor(a / b) for b > 0; C++ division truncates toward zero instead.
+constexpr std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+    std::int64_t q = a / b;
+    if (a % b < 0) --q;
+    return q;
+}
+
+// (v + 2^(s-1)) >> s: round to nearest, halves upward, for s >= 1.
+constexpr std::int64_t round_shift(std::int64_t v, int s) {
+    return (v + (std::int64_t{1} << (s - 1))) >> s;
+}
+
+namespace detail {
+
+// sin(k * pi/2 / 1024) for k in [0, 1024] by a Taylor series in double.
+// Only + - * / are used, which IEEE 754 rounds exactly one way, and the
+// table is built at compile time: the same table on every compiler.
+constexpr double quarter_sine(int k) {
+    const double x = 1.5707963267948966 * k / 1024.0;
+    double term = x;
+    double sum = x;
+    for (int n = 1; n < 12; ++n) {
+        term = -term * x * x / double((2 * n) * (2 * n + 1));
+        sum += term;
+    }
+    return sum;
+}
+
+constexpr std::array<std::int16_t, kSineEntries> make_sine_table() {
+    std::array<std::int16_t, kSineEntries> t{};
+    constexpr int q = kSineEntries / 4;
+    for (int k = 0; k <= q; ++k) {
+        const double v = quarter_sine(k) * kUnit + 0.5;
+        const auto s = static_cast<std::int16_t>(static_cast<std::int64_t>(v));
+        // Quadrants are mirrored from one computed quarter, so sin(pi - a) == sin(a)
+        // and sin(-a) == -sin(a) hold exactly.
+        t[k] = s;
+        t[2 * q - k] = s;
+        if (k > 0) t[(4 * q - k) % kSineEntries] = static_cast<std::int16_t>(-s);
+        t[(2 * q + k) % kSineEntries] = static_cast<std::int16_t>(-s);
+    }
+    return t;
+}
+
+} // namespace detail
+
+inline constexpr std::array<std::int16_t, kSineEntries> kSineTable = detail::make_sine_table();
+static_assert(kSineTable[0] == 0);
+static_assert(kSineTable[kSineEntries / 4] == kUnit);
+static_assert(kSineTable[kSineEntries / 8] == 11585); // 16384 / sqrt(2) = 11585.24
+static_assert(kSineTable[kSineEntries / 2] == 0);
+static_assert(kSineTable[3 * kSineEntries / 4] == -kUnit);
+
+// Q14 sine of a binary angle, linearly interpolated between table entries.
+constexpr std::int32_t sin_q14(Angle a) {
+    const std::uint32_t u = static_cast<std::uint32_t>(a) & 0xFFFFu;
+    const std::uint32_t i = u >> kSineFracBits;
+    const std::int32_t f = static_cast<std::int32_t>(u & ((1u << kSineFracBits) - 1));
+    const std::int32_t s0 = kSineTable[i];
+    const std::int32_t s1 = kSineTable[(i + 1) & (kSineEntries - 1)];
+    return s0 + (((s1 - s0) * f + (1 << (kSineFracBits - 1))) >> kSineFracBits);
+}
+constexpr std::int32_t cos_q14(Angle a) {
+    return sin_q14(a + kAngleTurn / 4);
+}
+static_assert(sin_q14(kAngleTurn / 4) == kUnit);
+static_assert(cos_q14(0) == kUnit);
+static_assert(sin_q14(-kAngleTurn / 4) == -kUnit);
+
+struct Vec3 {
+    std::int32_t x = 0, y = 0, z = 0;
+    friend constexpr bool operator==(const Vec3&, const Vec3&) = default;
+};
+static_assert(sizeof(Vec3) == 12);
+
+constexpr Vec3 operator+(Vec3 a, Vec3 b) {
+    return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+constexpr Vec3 operator-(Vec3 a, Vec3 b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+constexpr Vec3 operator-(Vec3 a) {
+    return {-a.x, -a.y, -a.z};
+}
+
+constexpr std::int64_t dot64(Vec3 a, Vec3 b) {
+    return std::int64_t{a.x} * b.x + std::int64_t{a.y} * b.y + std::int64_t{a.z} * b.z;
+}
+
+// A 64-bit vector: cross products of Q12 positions need more than 32 bits.
+struct Vec3l {
+    std::int64_t x = 0, y = 0, z = 0;
+};
+
+constexpr Vec3l cross64(Vec3 a, Vec3 b) {
+    return {std::int64_t{a.y} * b.z - std::int64_t{a.z} * b.y,
+            std::int64_t{a.z} * b.x - std::int64_t{a.x} * b.z,
+            std::int64_t{a.x} * b.y - std::int64_t{a.y} * b.x};
+}
+
+// Row-major Q14 matrix; rotations have entries in [-16384, 16384].
+struct Mat3 {
+    std::array<std::array<std::int32_t, 3>, 3> m{};
+    friend constexpr bool operator==(const Mat3&, const Mat3&) = default;
+};
+
+constexpr Mat3 identity_mat3() {
+    Mat3 r;
+    r.m[0][0] = r.m[1][1] = r.m[2][2] = kUnit;
+    return r;
+}
+
+constexpr Mat3 operator*(const Mat3& a, const Mat3& b) {
+    Mat3 r;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            std::int64_t s = 0;
+            for (int k = 0; k < 3; ++k)
+                s += std::int64_t{a.m[i][k]} * b.m[k][j];
+            r.m[i][j] = static_cast<std::int32_t>(round_shift(s, kUnitShift));
+        }
+    return r;
+}
+
+constexpr Mat3 transpose(const Mat3& a) {
+    Mat3 r;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            r.m[i][j] = a.m[j][i];
+    return r;
+}
+
+// M v with M in Q14: the result keeps v's format.
+constexpr Vec3 operator*(const Mat3& a, Vec3 v) {
+    auto row = [&](int i) {
+        const std::int64_t s = std::int64_t{a.m[i][0]} * v.x + std::int64_t{a.m[i][1]} * v.y +
+                               std::int64_t{a.m[i][2]} * v.z;
+        return static_cast<std::int32_t>(round_shift(s, kUnitShift));
+    };
+    return {row(0), row(1), row(2)};
+}
+static_assert(identity_mat3() * Vec3{1, -2, 3} == Vec3{1, -2, 3});
+
+// floor(sqrt(v)), exact for every 64-bit unsigned v.
+constexpr std::uint64_t isqrt64(std::uint64_t v) {
+    std::uint64_t r = 0;
+    std::uint64_t bit = std::uint64_t{1} << 62;
+    while (bit > v)
+        bit >>= 2;
+    while (bit != 0) {
+        if (v >= r + bit) {
+            v -= r + bit;
+            r = (r >> 1) + bit;
+        } else {
+            r >>= 1;
+        }
+        bit >>= 2;
+    }
+    return r;
+}
+static_assert(isqrt64(0) == 0 && isqrt64(15) == 3 && isqrt64(16) == 4);
+static_assert(isqrt64(~std::uint64_t{0}) == 4294967295u);
+
+// The Q14 unit vector along v (any magnitude up to 2^62); zero stays zero.
+constexpr Vec3 normalize_q14(Vec3l v) {
+    auto mag = [](std::int64_t c) { return c < 0 ? -c : c; };
+    std::int64_t m = mag(v.x);
+    if (mag(v.y) > m) m = mag(v.y);
+    if (mag(v.z) > m) m = mag(v.z);
+    if (m == 0) return {};
+    // Bring the largest component into [2^29, 2^30]: the squares then fit in
+    // 64 bits and the length keeps 29 significant bits.
+    while (m > (std::int64_t{1} << 30)) {
+        v = {v.x >> 1, v.y >> 1, v.z >> 1};
+        m >>= 1;
+    }
+    while (m < (std::int64_t{1} << 29)) {
+        v = {v.x * 2, v.y * 2, v.z * 2};
+        m *= 2;
+    }
+    const auto len = static_cast<std::int64_t>(
+        isqrt64(static_cast<std::uint64_t>(v.x * v.x + v.y * v.y + v.z * v.z)));
+    auto unit = [&](std::int64_t c) {
+        return static_cast<std::int32_t>(floor_div(c * kUnit + len / 2, len));
+    };
+    return {unit(v.x), unit(v.y), unit(v.z)};
+}
+constexpr Vec3 normalize_q14(Vec3 v) {
+    return normalize_q14(Vec3l{v.x, v.y, v.z});
+}
+static_assert(normalize_q14(Vec3{0, -5, 0}) == Vec3{0, -kUnit, 0});
+static_assert(normalize_q14(Vec3{3, 4, 0}) == Vec3{9830, 13107, 0});
+
+} // namespace knot

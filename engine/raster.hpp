@@ -1,0 +1,71 @@
+// The triangle rasterizer: sub-pixel integer vertices, exact integer edge
+// functions with the top-left fill rule, per-row spans, flat or Gouraud
+// colour, with or without the depth buffer.
+#pragma once
+
+#include "engine/framebuffer.hpp"
+
+#include <cstdint>
+
+namespace knot {
+
+// Vertices are snapped to 1/16 pixel; pixel (i, j) has its centre at
+// (16 i + 8, 16 j + 8).
+inline constexpr int kSubpixelBits = 4;
+inline constexpr std::int32_t kSubpixel = 1 << kSubpixelBits;
+
+// Vertex depth is 1/z-like (larger nearer), at most kMaxDepth; the depth
+// buffer stores it with kDepthFracBits more bits, so a cleared 0 is farthest.
+inline constexpr std::int32_t kMaxDepth = 1 << 24;
+inline constexpr int kDepthFracBits = 6;
+
+// Vertices beyond this many sub-pixel units from the origin are refused:
+// callers clip to a guard band far inside it, and the setup's 64-bit
+// products stay exact.
+inline constexpr std::int32_t kMaxRasterCoord = 1 << 17;
+
+struct RasterVertex {
+    std::int32_t x = 0, y = 0; // sub-pixel screen position
+    std::int32_t depth = 0;    // 0..kMaxDepth, larger nearer
+    std::int32_t shade = 0;    // 0..255, Gouraud intensity indexing the ramp
+};
+
+enum class RasterFill : std::uint8_t {
+    flat,    // every pixel is RasterStyle::flat_color
+    gouraud, // interpolated shade looks up RasterStyle::ramp
+    count,   // adds 1 to the colour word: counts how often a pixel is written
+};
+
+struct RasterStyle {
+    RasterFill fill = RasterFill::flat;
+    bool depth_test = true; // false: painter's mode, depth neither read nor written
+    bool cull_back = true;  // false: both windings are drawn
+    Pixel flat_color = 0;
+    const Pixel* ramp = nullptr; // 256 entries, for RasterFill::gouraud
+};
+
+// A rectangle of pixels with a row stride, so tests can surround it with
+// guard pixels; depth may be null when depth_test is false.
+struct RasterTarget {
+    Pixel* color = nullptr;
+    std::int32_t* depth = nullptr;
+    int width = kScreenW;
+    int height = kScreenH;
+    int stride = kScreenW;
+};
+
+RasterTarget raster_target(Framebuffer& fb, int height = kScreenH);
+
+// Twice the signed screen area; positive for front faces, which run
+// clockwise on the screen (y down).
+constexpr std::int64_t signed_area2(const RasterVertex& a, const RasterVertex& b,
+                                    const RasterVertex& c) {
+    return std::int64_t{b.x - a.x} * (c.y - a.y) - std::int64_t{b.y - a.y} * (c.x - a.x);
+}
+
+// Draws one triangle; returns false when nothing could be drawn (culled,
+// degenerate or refused), true otherwise even if no pixel centre was covered.
+bool raster_triangle(const RasterTarget& target, const RasterStyle& style, const RasterVertex& a,
+                     const RasterVertex& b, const RasterVertex& c);
+
+} // namespace knot

@@ -1,0 +1,133 @@
+// draw_mesh: the per-frame pipeline. Vertices are transformed, lit and
+// projected once each; triangles wholly inside the guard band go straight to
+// the rasterizer, the rest are clipped in camera space first.
+#include "engine/render.hpp"
+
+#include "engine/clip.hpp"
+#include "engine/raster.hpp"
+
+#include <algorithm>
+#include <vector>
+
+namespace knot {
+
+namespace {
+
+struct PainterTriangle {
+    std::int64_t key = 0; // summed depth: smaller is farther, drawn first
+    RasterVertex v[3];
+    Pixel color = 0;
+};
+
+// Per-thread buffers reused from frame to frame, so drawing allocates nothing
+// once warm and parallel renders need no locks.
+struct Scratch {
+    std::vector<Vec3> camera;
+    std::vector<RasterVertex> screen;
+    std::vector<std::uint8_t> codes;
+    std::vector<PainterTriangle> painter;
+};
+thread_local Scratch scratch;
+
+RasterVertex to_raster(const View& view, const ClipVertex& c) {
+    const ScreenPoint s = project(view, c.p);
+    return {s.x, s.y, s.depth, c.shade};
+}
+
+} // namespace
+
+void draw_mesh(Framebuffer& fb, const View& view, const Mesh& mesh, const ObjectTransform& object,
+               const Light& light, const Style& style) {
+    const ModelView mv = make_model_view(view, object);
+    // Lighting happens in object space: one matrix product per frame instead
+    // of one per normal.
+    const Vec3 to_light =
+        transpose(rotation_xyz(object.rx, object.ry, object.rz)) * light.direction;
+    const ColorRamp ramp = make_ramp(style.color, style.fade);
+    const bool gouraud = style.shading == Shading::gouraud;
+    const bool painter = style.visibility == Visibility::painter;
+
+    const std::size_t n = std::min(mesh.positions.size(), mesh.normals.size());
+    Scratch& s = scratch;
+    s.camera.resize(n);
+    s.screen.resize(n);
+    s.codes.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3 c = apply(mv, mesh.positions[i]);
+        s.camera[i] = c;
+        const std::uint8_t code = outcode(view, c);
+        s.codes[i] = code;
+        RasterVertex& r = s.screen[i];
+        if (code == 0) {
+            const ScreenPoint p = project(view, c);
+            r.x = p.x;
+            r.y = p.y;
+            r.depth = p.depth;
+        }
+        r.shade =
+            gouraud ? light_intensity(mesh.normals[i], to_light, light.ambient, light.diffuse) : 0;
+    }
+
+    RasterTarget target = raster_target(fb, view.viewport.height);
+    target.width = std::clamp(view.viewport.width, 0, kScreenW);
+    RasterStyle rs;
+    rs.fill = gouraud ? RasterFill::gouraud : RasterFill::flat;
+    rs.depth_test = !painter;
+    rs.cull_back = style.cull_back;
+    rs.ramp = ramp.data();
+    s.painter.clear();
+
+    auto emit = [&](const RasterVertex& a, const RasterVertex& b, const RasterVertex& c,
+                    Pixel color) {
+        if (painter) {
+            const std::int64_t area = signed_area2(a, b, c);
+            if (area == 0 || (area < 0 && style.cull_back)) return;
+            s.painter.push_back({std::int64_t{a.depth} + b.depth + c.depth, {a, b, c}, color});
+        } else {
+            rs.flat_color = color;
+            raster_triangle(target, rs, a, b, c);
+        }
+    };
+
+    const bool face_normals = mesh.face_normals.size() == mesh.triangles.size();
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+        const Triangle tri = mesh.triangles[t];
+        if (tri.a >= n || tri.b >= n || tri.c >= n) continue;
+        Pixel color = 0;
+        if (!gouraud) {
+            const Vec3 fn = face_normals ? mesh.face_normals[t] : mesh.normals[tri.a];
+            color = ramp[static_cast<std::size_t>(
+                light_intensity(fn, to_light, light.ambient, light.diffuse))];
+        }
+        const std::uint8_t ca = s.codes[tri.a], cb = s.codes[tri.b], cc = s.codes[tri.c];
+        if ((ca | cb | cc) == 0) {
+            emit(s.screen[tri.a], s.screen[tri.b], s.screen[tri.c], color);
+            continue;
+        }
+        if (ca & cb & cc) continue; // wholly outside one plane
+        const ClipPolygon poly = clip_triangle(view, {s.camera[tri.a], s.screen[tri.a].shade},
+                                               {s.camera[tri.b], s.screen[tri.b].shade},
+                                               {s.camera[tri.c], s.screen[tri.c].shade},
+                                               static_cast<std::uint8_t>(ca | cb | cc));
+        if (poly.count < 3) continue;
+        const RasterVertex first = to_raster(view, poly.v[0]);
+        RasterVertex prev = to_raster(view, poly.v[1]);
+        for (int k = 2; k < poly.count; ++k) {
+            const RasterVertex next = to_raster(view, poly.v[static_cast<std::size_t>(k)]);
+            emit(first, prev, next, color);
+            prev = next;
+        }
+    }
+
+    if (painter) {
+        std::stable_sort(
+            s.painter.begin(), s.painter.end(),
+            [](const PainterTriangle& a, const PainterTriangle& b) { return a.key < b.key; });
+        for (const PainterTriangle& p : s.painter) {
+            rs.flat_color = p.color;
+            raster_triangle(target, rs, p.v[0], p.v[1], p.v[2]);
+        }
+    }
+}
+
+} // namespace knot
