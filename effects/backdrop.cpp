@@ -1,0 +1,105 @@
+// The 2D layers behind the 3D objects, and the fade/flash pass over a frame.
+#include "effects/backdrop.hpp"
+
+#include "engine/fixed_math.hpp"
+
+#include <algorithm>
+
+namespace knot::fx {
+
+namespace {
+
+int channel(Pixel p, int shift) { return static_cast<int>((p >> shift) & 255u); }
+
+} // namespace
+
+Pixel mix(Pixel a, Pixel b, std::int32_t w) {
+    const std::int32_t t = std::clamp(w, 0, 256);
+    auto ch = [&](int shift) {
+        const int x = channel(a, shift), y = channel(b, shift);
+        return x + (((y - x) * t + 128) >> 8);
+    };
+    return rgb(ch(16), ch(8), ch(0));
+}
+
+void fill_gradient(Framebuffer& fb, int rows, const GradientStop* stops, std::size_t count) {
+    rows = std::clamp(rows, 0, kScreenH);
+    if (count == 0 || rows == 0) return;
+    std::size_t k = 0;
+    for (int y = 0; y < rows; ++y) {
+        // Position of the row centre in 1/256 of the height, times 2*rows.
+        const std::int64_t pos = (std::int64_t{2} * y + 1) * 256; // /(2*rows)
+        while (k + 1 < count && pos >= std::int64_t{stops[k + 1].at} * 2 * rows) ++k;
+        Pixel c = stops[k].color;
+        if (k + 1 < count) {
+            const std::int64_t a = std::int64_t{stops[k].at} * 2 * rows;
+            const std::int64_t b = std::int64_t{stops[k + 1].at} * 2 * rows;
+            if (b > a) c = mix(stops[k].color, stops[k + 1].color,
+                               static_cast<std::int32_t>((pos - a) * 256 / (b - a)));
+        }
+        std::fill(fb.color.begin() + y * kScreenW, fb.color.begin() + (y + 1) * kScreenW, c);
+    }
+}
+
+void draw_starfield(Framebuffer& fb, const View& view, const Starfield& field, std::int32_t travel) {
+    const int rows = std::clamp(view.viewport.height, 0, kScreenH);
+    const std::int64_t depth = std::max(field.depth, 4096);
+    for (int i = 0; i < field.count; ++i) {
+        const std::uint32_t h0 = hash32(field.seed * 0x9E3779B9u + static_cast<std::uint32_t>(i));
+        const std::uint32_t h1 = hash32(h0), h2 = hash32(h1);
+        // x in +-24 units, y in +-15, z along the field.
+        const auto x = static_cast<std::int32_t>((h0 % (48u * 4096u))) - 24 * 4096;
+        const auto y = static_cast<std::int32_t>((h1 % (30u * 4096u))) - 15 * 4096;
+        const std::int64_t z0 = h2 % static_cast<std::uint32_t>(depth);
+        std::int64_t z = (z0 - travel) % depth;
+        if (z < 0) z += depth;
+        z += 4096; // never nearer than one unit
+        const ScreenPoint p = project(view, Vec3{x, y, static_cast<std::int32_t>(z)});
+        const int px = p.x >> 4, py = p.y >> 4;
+        if (px < 0 || py < 0 || px >= kScreenW || py >= rows) continue;
+        // Nearer is brighter; the nearest quarter is drawn two pixels wide.
+        const auto w = static_cast<std::int32_t>(256 - (z - 4096) * 224 / depth);
+        const Pixel c = mix(0, field.tint, w);
+        Pixel& dst = fb.color[static_cast<std::size_t>(py * kScreenW + px)];
+        dst = std::max(dst, c);
+        if (z - 4096 < depth / 4 && px + 1 < kScreenW)
+            fb.color[static_cast<std::size_t>(py * kScreenW + px + 1)] = c;
+    }
+}
+
+void draw_plasma(Framebuffer& fb, int rows, Angle p1, Angle p2, const Palette& palette) {
+    rows = std::clamp(rows, 0, kScreenH);
+    // Wave numbers in binary angle units per pixel; the y waves are scaled
+    // to the rows in use so the half-height frame shows the same picture.
+    std::array<std::int32_t, kScreenW> wx{};
+    std::array<std::int32_t, kScreenW + kScreenH> wd{};
+    for (int x = 0; x < kScreenW; ++x) wx[static_cast<std::size_t>(x)] = sin_q14(p1 + x * 310);
+    for (int d = 0; d < kScreenW + kScreenH; ++d)
+        wd[static_cast<std::size_t>(d)] = sin_q14(p1 - p2 + d * 190);
+    for (int y = 0; y < rows; ++y) {
+        const int ys = y * kScreenH / std::max(rows, 1);
+        const std::int32_t wy = sin_q14(p2 + ys * 420);
+        Pixel* row = fb.color.data() + y * kScreenW;
+        for (int x = 0; x < kScreenW; ++x) {
+            const std::int32_t v = wx[static_cast<std::size_t>(x)] + wy +
+                                   wd[static_cast<std::size_t>(x + ys)]; // -49152 .. 49152
+            row[x] = palette[static_cast<std::size_t>((v + 49152) * 255 / 98304)];
+        }
+    }
+}
+
+void apply_fade(Framebuffer& fb, int rows, std::int32_t fade) {
+    rows = std::clamp(rows, 0, kScreenH);
+    const std::int32_t f = std::clamp(fade, 0, 512);
+    if (f == 256) return;
+    std::array<std::uint8_t, 256> lut{};
+    for (int c = 0; c < 256; ++c)
+        lut[static_cast<std::size_t>(c)] = static_cast<std::uint8_t>(
+            f <= 256 ? (c * f + 128) >> 8 : c + (((255 - c) * (f - 256) + 128) >> 8));
+    for (int i = 0; i < rows * kScreenW; ++i) {
+        const Pixel p = fb.color[static_cast<std::size_t>(i)];
+        fb.color[static_cast<std::size_t>(i)] = rgb(lut[(p >> 16) & 255u], lut[(p >> 8) & 255u], lut[p & 255u]);
+    }
+}
+
+} // namespace knot::fx

@@ -1,0 +1,77 @@
+// What the scenes share: tracks bound once by name, one frame's samples in
+// engine units, the target a scene draws into, and the scene interface.
+// Internal to effects/ (the tools see only demo.hpp).
+#pragma once
+
+#include "effects/demo.hpp"
+#include "engine/light.hpp"
+#include "engine/transform.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <string_view>
+
+namespace knot::fx {
+
+// Resolves track names against a validated TrackSet (make_demo checked every
+// requirement first, so a failed lookup here is a scene asking for a track
+// that demo_requirements() does not list).
+class Binder {
+  public:
+    explicit Binder(const TrackSet& tracks) : tracks_(tracks) {}
+    int operator()(std::string_view name) const;
+
+  private:
+    const TrackSet& tracks_;
+};
+
+// One frame's view of the tracks, converted to the engine's units.
+class Sampler {
+  public:
+    Sampler(const TrackSet& tracks, Frame frame, EvalMode mode)
+        : tracks_(tracks), frame_(frame), mode_(mode) {}
+
+    Frame frame() const { return frame_; }
+    TrackValue raw(int track) const;
+    std::int32_t scalar(int track) const { return raw(track)[0]; }
+    // A Q8 position track as a Q12 vector.
+    Vec3 position(int track) const;
+    // A 3D angle track as the rotation of an object.
+    void rotation(int track, ObjectTransform& object) const;
+
+  private:
+    const TrackSet& tracks_;
+    Frame frame_;
+    EvalMode mode_;
+};
+
+// The tracks every scene's camera is made of.
+struct CameraTracks {
+    int pos = -1, target = -1, zoom = -1, roll = -1; // roll -1: no roll track
+    void bind(const Binder& bind, std::string_view scene);
+    Camera camera(const Sampler& s) const;
+};
+
+// Where a scene draws: the framebuffer and the rows in use (100 in the
+// Falcon's line-doubled mode, 200 otherwise), plus the demo-wide light.
+struct Canvas {
+    Framebuffer& fb;
+    Viewport viewport;
+    Light light;
+    int rows() const { return viewport.height; }
+};
+
+class Scene {
+  public:
+    virtual ~Scene() = default;
+    // Draws the whole frame (background first) into canvas.rows() rows.
+    virtual void render(const Sampler& s, Canvas& canvas) const = 0;
+};
+
+std::unique_ptr<Scene> make_title_scene(const Binder& bind);
+std::unique_ptr<Scene> make_torus_scene(const Binder& bind);
+std::unique_ptr<Scene> make_sphere_flight_scene(const Binder& bind);
+std::unique_ptr<Scene> make_morph_scene(const Binder& bind);
+std::unique_ptr<Scene> make_finale_scene(const Binder& bind);
+
+} // namespace knot::fx

@@ -1,0 +1,75 @@
+// Scene 4: one mesh morphing cube -> sphere -> lumpy ball (the same topology,
+// weight 0..2 from a track), turning in front of a dim plasma.
+#include "effects/backdrop.hpp"
+#include "effects/scene.hpp"
+#include "effects/shapes.hpp"
+#include "engine/render.hpp"
+
+#include <algorithm>
+
+namespace knot::fx {
+
+namespace {
+
+constexpr std::int32_t kHalf = 4710;    // Q12 half edge of the cube (1.15)
+constexpr std::int32_t kRadius = 6144;  // Q12 radius of the ball (1.5)
+constexpr std::int32_t kLumps = 2048;   // Q12 height of the lumps (0.5)
+constexpr int kGrid = 10;               // quads per cube face side
+
+Palette make_palette() {
+    constexpr Gradient<5> stops = {{{0, rgb(6, 8, 26)},
+                                    {70, rgb(14, 52, 84)},
+                                    {128, rgb(8, 12, 34)},
+                                    {190, rgb(64, 18, 74)},
+                                    {256, rgb(6, 8, 26)}}};
+    Palette p{};
+    std::size_t k = 0;
+    for (int i = 0; i < 256; ++i) {
+        while (k + 2 < stops.size() && i >= stops[k + 1].at) ++k;
+        const std::int32_t w = (i - stops[k].at) * 256 / (stops[k + 1].at - stops[k].at);
+        p[static_cast<std::size_t>(i)] = mix(stops[k].color, stops[k + 1].color, w);
+    }
+    return p;
+}
+
+class MorphScene final : public Scene {
+  public:
+    explicit MorphScene(const Binder& bind)
+        : cube_(make_cube(kHalf, kGrid)), ball_(spherify(cube_, kRadius)),
+          lumpy_(make_lumpy(ball_, kRadius, kLumps)), palette_(make_palette()) {
+        camera_.bind(bind, "morph");
+        weight_ = bind("morph.weight");
+        rot_ = bind("morph.rot");
+        plasma_ = bind("morph.plasma");
+    }
+
+    void render(const Sampler& s, Canvas& canvas) const override {
+        const TrackValue phase = s.raw(plasma_);
+        draw_plasma(canvas.fb, canvas.rows(), phase[0], phase[1], palette_);
+        const View view = make_view(camera_.camera(s), canvas.viewport);
+        // 0..1: cube to ball; 1..2: ball to lumps (Q12).
+        const std::int32_t w = std::clamp(s.scalar(weight_), 0, 2 * kMorphOne);
+        Mesh shape;
+        if (w <= kMorphOne)
+            morph(cube_, ball_, w, shape);
+        else
+            morph(ball_, lumpy_, w - kMorphOne, shape);
+        ObjectTransform object;
+        s.rotation(rot_, object);
+        Style style;
+        style.color = rgb(255, 226, 196);
+        draw_mesh(canvas.fb, view, shape, object, canvas.light, style);
+    }
+
+  private:
+    CameraTracks camera_;
+    int weight_ = -1, rot_ = -1, plasma_ = -1;
+    Mesh cube_, ball_, lumpy_;
+    Palette palette_;
+};
+
+} // namespace
+
+std::unique_ptr<Scene> make_morph_scene(const Binder& bind) { return std::make_unique<MorphScene>(bind); }
+
+} // namespace knot::fx

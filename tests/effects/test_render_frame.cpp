@@ -1,0 +1,150 @@
+// render_frame: identical linear and spline frames on key frames, visibly
+// different ones between keys, deterministic in any order and on any thread,
+// and never blank.
+#include "demo_fixture.hpp"
+#include "engine/falcon.hpp"
+
+#include <doctest/doctest.h>
+
+#include <thread>
+
+using namespace knot;
+using test::differing_pixels;
+using test::distinct_colors;
+using test::render;
+
+TEST_CASE("frame 0 and every scene's first frame are the same in linear and spline mode") {
+    std::vector<Frame> frames{0};
+    for (const SceneInfo& s : demo_scenes()) frames.push_back(s.first);
+    for (Frame f : frames) {
+        CAPTURE(f);
+        for (bool falcon : {false, true}) {
+            CAPTURE(falcon);
+            const auto lin = render(f, EvalMode::linear, falcon);
+            const auto spl = render(f, EvalMode::spline, falcon);
+            CHECK(differing_pixels(*lin, *spl) == 0);
+        }
+    }
+}
+
+TEST_CASE("a frame in the middle of every scene differs visibly between linear and spline") {
+    for (const SceneInfo& s : demo_scenes()) {
+        CAPTURE(s.name);
+        // 75 frames in: inside the first segment of every track of the scene.
+        const Frame f = s.first + 75;
+        const auto lin = render(f, EvalMode::linear);
+        const auto spl = render(f, EvalMode::spline);
+        CHECK(differing_pixels(*lin, *spl) > 400);
+    }
+}
+
+TEST_CASE("render_frame is deterministic, in any order") {
+    const std::vector<Frame> frames = {2510, 120, 3400, 775, 1600, 2510, 0};
+    std::vector<std::unique_ptr<Framebuffer>> first;
+    for (Frame f : frames) first.push_back(render(f, EvalMode::spline));
+    // Again in reverse order, and the same frame twice in a row.
+    for (std::size_t i = frames.size(); i-- > 0;) {
+        CAPTURE(frames[i]);
+        const auto again = render(frames[i], EvalMode::spline);
+        CHECK(differing_pixels(*again, *first[i]) == 0);
+        CHECK(differing_pixels(*render(frames[i], EvalMode::spline), *again) == 0);
+    }
+    CHECK(differing_pixels(*first[0], *first[5]) == 0);
+}
+
+TEST_CASE("render_frame gives the same bits on two threads at once") {
+    const std::vector<Frame> frames = {300, 1000, 1800, 2600, 3100};
+    std::vector<std::unique_ptr<Framebuffer>> serial;
+    for (Frame f : frames) serial.push_back(render(f, EvalMode::spline));
+    std::vector<std::unique_ptr<Framebuffer>> a(frames.size()), b(frames.size());
+    std::thread ta([&] {
+        for (std::size_t i = 0; i < frames.size(); ++i) a[i] = render(frames[i], EvalMode::spline);
+    });
+    std::thread tb([&] {
+        for (std::size_t i = frames.size(); i-- > 0;) b[i] = render(frames[i], EvalMode::spline);
+    });
+    ta.join();
+    tb.join();
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        CAPTURE(frames[i]);
+        CHECK(differing_pixels(*a[i], *serial[i]) == 0);
+        CHECK(differing_pixels(*b[i], *serial[i]) == 0);
+    }
+}
+
+TEST_CASE("frames are not blank") {
+    for (const SceneInfo& s : demo_scenes()) {
+        CAPTURE(s.name);
+        const Frame f = (s.first + s.last) / 2;
+        CHECK(distinct_colors(*render(f, EvalMode::spline)) > 100);
+        CHECK(distinct_colors(*render(f, EvalMode::linear)) > 100);
+    }
+}
+
+TEST_CASE("the fades: black at the start and end, white in the flash cuts") {
+    // Exact where the fade track sits on 0 (black) or 2 (white) at a key.
+    for (Frame f : {0, 699, 700, 2199, 2200, 3449}) {
+        CAPTURE(f);
+        const auto fb = render(f, EvalMode::spline);
+        CHECK(distinct_colors(*fb) == 1);
+        CHECK(fb->color[0] == rgb(0, 0, 0));
+    }
+    for (Frame f : {1449, 1450, 2899, 2900}) {
+        CAPTURE(f);
+        const auto fb = render(f, EvalMode::linear);
+        CHECK(distinct_colors(*fb) == 1);
+        CHECK(fb->color[12345] == rgb(255, 255, 255));
+    }
+}
+
+TEST_CASE("the Falcon look: RGB565 colours, every line doubled") {
+    const auto fb = render(1000, EvalMode::spline, true);
+    bool quantized = true, doubled = true;
+    for (int y = 0; y < kScreenH; ++y)
+        for (int x = 0; x < kScreenW; ++x) {
+            const Pixel p = fb->color[static_cast<std::size_t>(y * kScreenW + x)];
+            quantized = quantized && falcon_quantize(p) == p;
+            if (y % 2 == 1)
+                doubled = doubled && p == fb->color[static_cast<std::size_t>((y - 1) * kScreenW + x)];
+        }
+    CHECK(quantized);
+    CHECK(doubled);
+    CHECK(distinct_colors(*fb) > 50);
+    CHECK(differing_pixels(*fb, *render(1000, EvalMode::spline)) > 10000);
+}
+
+TEST_CASE("render_compare: linear left, spline right, labelled") {
+    auto cmp = std::make_unique<Framebuffer>();
+    constexpr int kTop = 50, kRows = 100, kHalf = kScreenW / 2;
+    auto halves_differ = [&](Frame f) {
+        render_compare(test::default_demo(), f, false, *cmp);
+        int n = 0;
+        for (int y = kTop; y < kTop + kRows; ++y)
+            for (int x = 0; x < kHalf; ++x)
+                n += cmp->color[static_cast<std::size_t>(y * kScreenW + x)] !=
+                     cmp->color[static_cast<std::size_t>(y * kScreenW + x + kHalf)];
+        return n;
+    };
+    CHECK(halves_differ(700) == 0); // a key frame: the same picture twice
+    CHECK(halves_differ(775) > 500);
+    // The left picture is the linear frame halved: its pixel (x, y) is the
+    // rounded mean of the 2x2 block at (2x, 2y).
+    render_compare(test::default_demo(), 775, false, *cmp);
+    const auto lin = render(775, EvalMode::linear);
+    const auto at = [&](int x, int y) { return lin->color[static_cast<std::size_t>(y * kScreenW + x)]; };
+    const Pixel q[4] = {at(200, 120), at(201, 120), at(200, 121), at(201, 121)};
+    int g = 2;
+    for (Pixel p : q) g += static_cast<int>((p >> 8) & 255u);
+    CHECK(((cmp->color[static_cast<std::size_t>((kTop + 60) * kScreenW + 100)] >> 8) & 255u) ==
+          static_cast<Pixel>(g >> 2));
+    // Labels above the pictures, on black.
+    int label_left = 0, label_right = 0;
+    for (int y = kTop - 14; y < kTop - 6; ++y)
+        for (int x = 0; x < kHalf; ++x) {
+            label_left += cmp->color[static_cast<std::size_t>(y * kScreenW + x)] != 0;
+            label_right += cmp->color[static_cast<std::size_t>(y * kScreenW + x + kHalf)] != 0;
+        }
+    CHECK(label_left > 40);
+    CHECK(label_right > 40);
+    CHECK(cmp->color[5 * kScreenW + 5] == rgb(0, 0, 0));
+}
