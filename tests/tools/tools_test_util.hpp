@@ -1,0 +1,82 @@
+// Shared helpers of the demo command tests: fresh output directories, file
+// checks and edits of the dumped track file.
+#pragma once
+
+#include "tests/support/files.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace knot::test {
+
+// A fresh (empty) directory under the tests' output directory.
+inline std::string fresh_dir(const std::string& name) {
+    const std::string dir = std::string(KNOT_TEST_OUTPUT_DIR) + "/" + name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+inline void write_text(const std::string& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+}
+
+inline bool exists(const std::string& path) { return std::filesystem::exists(path); }
+
+inline int line_count(const std::string& s) {
+    int n = 0;
+    for (char c : s) n += c == '\n';
+    return n;
+}
+
+inline std::vector<std::string> split_lines(const std::string& text) {
+    std::vector<std::string> lines;
+    std::size_t start = 0;
+    while (start < text.size()) {
+        std::size_t nl = text.find('\n', start);
+        if (nl == std::string::npos) nl = text.size();
+        lines.push_back(text.substr(start, nl - start));
+        start = nl + 1;
+    }
+    return lines;
+}
+
+inline std::string join_lines(const std::vector<std::string>& lines) {
+    std::string out;
+    for (const auto& l : lines) {
+        out += l;
+        out += '\n';
+    }
+    return out;
+}
+
+// 0-based index of the first line starting with prefix, or -1.
+inline int find_line(const std::vector<std::string>& lines, const std::string& prefix) {
+    for (std::size_t i = 0; i < lines.size(); ++i)
+        if (lines[i].rfind(prefix, 0) == 0) return static_cast<int>(i);
+    return -1;
+}
+
+// The whitespace-separated words of a line.
+inline std::vector<std::string> words(const std::string& line) {
+    std::vector<std::string> out;
+    std::size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+        const std::size_t s = i;
+        while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
+        if (i > s) out.push_back(line.substr(s, i - s));
+    }
+    return out;
+}
+
+// The built-in tracks, as `knot tracks dump` writes them.
+inline std::string dumped_tracks() {
+    static const std::string text = run_knot("tracks dump", "dump_for_tests").out;
+    return text;
+}
+
+} // namespace knot::test
