@@ -118,12 +118,14 @@ void render_frame(const Demo& demo, Frame frame, const RenderOptions& options, F
     fx::Canvas canvas{fb, Viewport{kScreenW, options.falcon ? kHalfHeight : kScreenH}, Light{}};
     // The light: yaw about y, then pitch up; (0, 0) points back at a camera on -z.
     const TrackValue light = s.raw(demo.light);
-    const std::int32_t cp = cos_q14(light[1]);
-    canvas.light.direction = normalize_q14(Vec3{static_cast<std::int32_t>(round_shift(std::int64_t{cp} * sin_q14(light[0]), kUnitShift)),
-                                                sin_q14(light[1]),
-                                                static_cast<std::int32_t>(round_shift(-std::int64_t{cp} * cos_q14(light[0]), kUnitShift))});
-    canvas.light.ambient = 36;
-    canvas.light.diffuse = 219;
+    const std::int64_t cp = cos_q14(light[1]);
+    const auto horizontal = [cp](std::int32_t s) {
+        return static_cast<std::int32_t>(round_shift(cp * s, kUnitShift));
+    };
+    canvas.light.direction = normalize_q14(
+        Vec3{horizontal(sin_q14(light[0])), sin_q14(light[1]), horizontal(-cos_q14(light[0]))});
+    canvas.light.ambient = 46;
+    canvas.light.diffuse = 209;
 
     clear(fb, 0);
     demo.scenes[static_cast<std::size_t>(scene_at(frame))]->render(s, canvas);

@@ -12,9 +12,9 @@ namespace knot::fx {
 
 namespace {
 
-constexpr std::int32_t kPixel = 1229;     // Q12 size of one font pixel: a letter is ~2.1 units wide
+constexpr std::int32_t kPixel = 1100;     // Q12 size of one font pixel: a letter is ~1.9 units wide
 constexpr std::int32_t kDepth = 3277;     // Q12: 0.8 units deep
-constexpr std::int32_t kSpacing = 11059;  // Q12: 2.7 units from letter to letter
+constexpr std::int32_t kSpacing = 9830;   // Q12: 2.4 units from letter to letter
 constexpr std::array<char, 4> kWord = {'K', 'N', 'O', 'T'};
 constexpr std::array<Pixel, 4> kColors = {rgb(255, 214, 120), rgb(255, 176, 96), rgb(250, 136, 112),
                                           rgb(228, 112, 160)};
