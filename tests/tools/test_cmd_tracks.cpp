@@ -1,0 +1,335 @@
+// `knot tracks dump|check|sample`, `knot plot` and `knot play`, and how every
+// command that reads --tracks treats a malformed track file.
+#if defined(KNOT_HAVE_DEMO)
+
+#include "effects/demo.hpp"
+#include "splines/track.hpp"
+#include "splines/track_file.hpp"
+#include "tests/support/files.hpp"
+#include "tests/support/mini_json.hpp"
+#include "tests/tools/image.hpp"
+#include "tests/tools/tools_test_util.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+using namespace knot::test;
+
+namespace {
+
+const knot::TrackSet& builtin_tracks() {
+    static const knot::ParsedTracks parsed = knot::parse_track_file(knot::default_tracks_text(), "builtin");
+    REQUIRE(parsed.ok());
+    return parsed.set;
+}
+
+const knot::Track& builtin(const std::string& name) {
+    const int i = builtin_tracks().find(name);
+    REQUIRE(i >= 0);
+    return builtin_tracks().tracks[static_cast<std::size_t>(i)];
+}
+
+} // namespace
+
+TEST_CASE("tracks dump: the built-in text, on stdout or atomically to a file") {
+    const auto r = run_knot("tracks dump", "tracks_dump");
+    CHECK(r.status == 0);
+    CHECK(r.out == std::string(knot::default_tracks_text()));
+    const std::string dir = fresh_dir("tracks_dump");
+    CHECK(run_knot("tracks dump --out '" + dir + "/d.tracks'", "tracks_dump_file").status == 0);
+    CHECK(read_file(dir + "/d.tracks") == r.out);
+    const auto bad = run_knot("tracks dump --out /proc/knot.tracks", "tracks_dump_bad");
+    CHECK(bad.status == 1);
+    CHECK(line_count(bad.err) == 1);
+    CHECK(bad.err.rfind("knot: ", 0) == 0);
+}
+
+TEST_CASE("tracks check: a good file gives one OK line with the counts") {
+    const std::string dir = fresh_dir("tracks_check");
+    write_text(dir + "/ok.tracks", dumped_tracks());
+    const auto r = run_knot("tracks check '" + dir + "/ok.tracks'", "tracks_check_ok");
+    CHECK(r.status == 0);
+    std::size_t keys = 0;
+    for (const auto& t : builtin_tracks().tracks) keys += t.keys.size();
+    CHECK(r.out == dir + "/ok.tracks: OK, " + std::to_string(builtin_tracks().tracks.size()) + " tracks, " +
+                       std::to_string(keys) + " keys\n");
+    CHECK(r.err == "");
+}
+
+TEST_CASE("malformed track files: every command prints the error and changes nothing") {
+    const std::vector<std::string> lines = split_lines(dumped_tracks());
+    const int h = find_line(lines, "track fade ");
+    REQUIRE(h >= 0);
+    const std::string k0 = words(lines[static_cast<std::size_t>(h) + 1]).at(0); // the first key's frame
+    const std::string l0 = std::to_string(h + 1), l1 = std::to_string(h + 2), l2 = std::to_string(h + 3);
+    const std::string c1 = std::to_string(4 + k0.size()); // column of the 1st word after "  FRAME "
+    const std::string c2 = std::to_string(6 + k0.size()); // column of the 2nd word, one-letter 1st
+
+    struct Case {
+        const char* what;
+        int line;         // 0-based line replaced
+        std::string text; // its new text
+        std::string err;  // the first line of stderr after "FILE:"
+        bool prefix_only; // the message goes on (a list of names)
+    };
+    const std::string header = lines[static_cast<std::size_t>(h)];
+    std::string renamed = header, bad_interp = header;
+    renamed.replace(0, 10, "track fadee");
+    bad_interp.replace(bad_interp.find("interp=") + 7, std::string::npos, "wobbly");
+    const std::string interp_list = "step, linear, smooth, hermite, bezier, catmull-rom, tcb or auto-clamped";
+    const Case cases[] = {
+        {"unknown track", h, renamed, l0 + ":7: error: unknown track 'fadee' (expected one of fade, ", true},
+        {"non-increasing key", h + 2, "  " + k0 + " 1",
+         l2 + ":3: error: key frame " + k0 + " is not after the previous key (expected a frame greater than " + k0 + ")",
+         false},
+        {"value out of range", h + 1, "  " + k0 + " 200",
+         l1 + ":" + c1 + ": error: value '200' out of the 16-bit range for q=8 (expected -128 .. 127.996)", false},
+        {"wrong dimension count", h + 1, "  " + k0 + " 0 0",
+         l1 + ":" + c2 + ": error: key has 2 values (expected 1 value, one per dimension)", false},
+        {"unknown interpolation in a header", h, bad_interp,
+         l0 + ":" + std::to_string(bad_interp.find("interp=") + 1) + ": error: unknown interpolation 'wobbly' (expected " +
+             interp_list + ")",
+         false},
+        {"unknown interpolation in a key", h + 1, "  " + k0 + " 0 bogus",
+         l1 + ":" + c2 + ": error: unknown interpolation 'bogus' (expected " + interp_list + ")",
+         false},
+        {"overshooting segment", h + 1, "  " + k0 + " 120 hermite 127 -127",
+         l1 + ":3: error: segment to the next key overshoots the 16-bit range in dimension 1: reaches 128.965 "
+              "(expected a curve within -128 .. 127.996; move the keys closer or use gentler tangents)",
+         false},
+    };
+    const std::string dir = fresh_dir("tracks_bad");
+    for (const auto& bc : cases) {
+        const std::string what = bc.what;
+        CAPTURE(what);
+        std::vector<std::string> edited = lines;
+        edited[static_cast<std::size_t>(bc.line)] = bc.text;
+        const std::string file = dir + "/bad.tracks";
+        write_text(file, join_lines(edited));
+        const std::string expected = file + ":" + bc.err;
+
+        const auto check = run_knot("tracks check '" + file + "'", "tracks_bad_check");
+        CHECK(check.status == 1);
+        CHECK(check.out == "");
+        const std::string first = check.err.substr(0, check.err.find('\n'));
+        if (bc.prefix_only) CHECK(first.rfind(expected, 0) == 0);
+        else CHECK(first == expected);
+
+        // The same first line from every command that takes --tracks, exit 1, nothing written.
+        const std::string out_dir = dir + "/frames";
+        const std::string plot = dir + "/plot.png";
+        const std::string runs[] = {
+            "render --out '" + out_dir + "' --from 0 --to 0 --tracks '" + file + "'",
+            "tracks sample fade --to 3 --tracks '" + file + "'",
+            "plot fade --out '" + plot + "' --tracks '" + file + "'",
+            "play --frames 1 --tracks '" + file + "'",
+        };
+        for (const auto& args : runs) {
+            CAPTURE(args);
+            const auto r = run_knot(args, "tracks_bad_cmd");
+            CHECK(r.status == 1);
+            CHECK(r.out == "");
+            CHECK(r.err.substr(0, r.err.find('\n')) == first);
+            CHECK(r.err.find("knot: ") != std::string::npos);
+        }
+        CHECK(!exists(out_dir));
+        CHECK(!exists(plot));
+    }
+
+    const auto missing = run_knot("tracks check '" + dir + "/none.tracks'", "tracks_missing");
+    CHECK(missing.status == 1);
+    CHECK(missing.err == dir + "/none.tracks: error: cannot read the track file: No such file or directory\n" + dir +
+                             "/none.tracks: 1 error\n");
+}
+
+TEST_CASE("tracks sample: JSON values are the tracks' own evaluation") {
+    const auto r = run_knot("tracks sample fade light.dir --from 10 --to 400", "tracks_sample");
+    REQUIRE(r.status == 0);
+    CHECK(r.err == "");
+    const Json j = parse_json(r.out);
+    CHECK(j["fps"].as_int() == 50);
+    CHECK(j["frames"].size() == 2);
+    CHECK(j["frames"][0].as_int() == 10);
+    CHECK(j["frames"][1].as_int() == 400);
+    CHECK(j["interp"].str == "spline");
+    REQUIRE(j["tracks"].size() == 2);
+    const char* names[] = {"fade", "light.dir"};
+    for (std::size_t ti = 0; ti < 2; ++ti) {
+        const Json& jt = j["tracks"][ti];
+        const knot::Track& t = builtin(names[ti]);
+        CHECK(jt["name"].str == names[ti]);
+        CHECK(jt["dims"].as_int() == t.dims);
+        CHECK(jt["q"].as_int() == t.q);
+        REQUIRE(jt["keys"].size() == t.keys.size());
+        REQUIRE(jt["modes"].size() == t.keys.size());
+        for (std::size_t k = 0; k < t.keys.size(); ++k) {
+            CHECK(jt["keys"][k].as_int() == t.keys[k].frame);
+            CHECK(jt["modes"][k].str == knot::interp_name(t.keys[k].interp));
+        }
+        REQUIRE(jt["raw"].size() == 391);
+        REQUIRE(jt["values"].size() == 391);
+        std::size_t wrong = 0;
+        for (knot::Frame f = 10; f <= 400; ++f) {
+            const knot::TrackValue v = knot::sample(t, f, knot::EvalMode::spline);
+            const Json& raw = jt["raw"][static_cast<std::size_t>(f - 10)];
+            const Json& val = jt["values"][static_cast<std::size_t>(f - 10)];
+            if (raw.size() != static_cast<std::size_t>(t.dims) || val.size() != raw.size()) ++wrong;
+            for (int d = 0; d < t.dims && d < static_cast<int>(raw.size()); ++d) {
+                wrong += raw[static_cast<std::size_t>(d)].as_int() != v[static_cast<std::size_t>(d)];
+                wrong += val[static_cast<std::size_t>(d)].num != knot::to_real(t, v[static_cast<std::size_t>(d)]);
+            }
+        }
+        CHECK(wrong == 0);
+    }
+}
+
+TEST_CASE("tracks sample: linear and spline agree at every key frame of every track") {
+    const auto s = run_knot("tracks sample", "tracks_sample_spline");
+    const auto l = run_knot("tracks sample --interp linear", "tracks_sample_linear");
+    REQUIRE(s.status == 0);
+    REQUIRE(l.status == 0);
+    const Json js = parse_json(s.out), jl = parse_json(l.out);
+    CHECK(jl["interp"].str == "linear");
+    REQUIRE(js["tracks"].size() == builtin_tracks().tracks.size());
+    REQUIRE(jl["tracks"].size() == js["tracks"].size());
+    std::size_t keys = 0, differ_at_keys = 0, differ_between = 0, linear_modes_wrong = 0;
+    for (std::size_t i = 0; i < js["tracks"].size(); ++i) {
+        const Json& a = js["tracks"][i];
+        const Json& b = jl["tracks"][i];
+        for (std::size_t k = 0; k < a["keys"].size(); ++k) {
+            const std::size_t f = static_cast<std::size_t>(a["keys"][k].as_int());
+            ++keys;
+            for (std::size_t d = 0; d < a["raw"][f].size(); ++d)
+                differ_at_keys += a["raw"][f][d].as_int() != b["raw"][f][d].as_int();
+            const std::string& m = b["modes"][k].str;
+            linear_modes_wrong += m != "linear" && m != "step";
+        }
+        for (std::size_t f = 0; f < a["raw"].size(); ++f)
+            for (std::size_t d = 0; d < a["raw"][f].size(); ++d)
+                differ_between += a["raw"][f][d].as_int() != b["raw"][f][d].as_int();
+    }
+    CHECK(keys > 0);
+    CHECK(differ_at_keys == 0);
+    CHECK(linear_modes_wrong == 0);
+    CHECK(differ_between > 0);
+}
+
+TEST_CASE("tracks sample --csv: a header row, then one row per frame") {
+    const auto r = run_knot("tracks sample fade light.dir --from 5 --to 9 --csv --interp linear", "tracks_csv");
+    REQUIRE(r.status == 0);
+    const auto rows = split_lines(r.out);
+    REQUIRE(rows.size() == 6);
+    CHECK(rows[0] == "frame,fade,light.dir[0],light.dir[1]");
+    const knot::Track& fade = builtin("fade");
+    const knot::Track& light = builtin("light.dir");
+    for (int f = 5; f <= 9; ++f) {
+        const auto lv = knot::sample(light, f, knot::EvalMode::linear);
+        std::vector<std::string> got;
+        std::string cell;
+        for (char ch : rows[static_cast<std::size_t>(f - 4)] + ",") {
+            if (ch == ',') {
+                got.push_back(cell);
+                cell.clear();
+            } else cell += ch;
+        }
+        REQUIRE(got.size() == 4);
+        CHECK(std::stoi(got[0]) == f);
+        CHECK(std::strtod(got[1].c_str(), nullptr) ==
+              knot::to_real(fade, knot::sample(fade, f, knot::EvalMode::linear)[0]));
+        CHECK(std::strtod(got[2].c_str(), nullptr) == knot::to_real(light, lv[0]));
+        CHECK(std::strtod(got[3].c_str(), nullptr) == knot::to_real(light, lv[1]));
+    }
+}
+
+TEST_CASE("tracks sample: an unknown track name or a bad range exits 2 with one line") {
+    const auto r = run_knot("tracks sample fade no.such.track", "tracks_sample_unknown");
+    CHECK(r.status == 2);
+    CHECK(r.out == "");
+    CHECK(r.err == "knot: unknown track 'no.such.track' (knot tracks sample lists every track when none is named) "
+                   "(see knot --help)\n");
+    for (const char* args : {"tracks sample --from 9 --to 3", "tracks sample --interp cubic", "tracks sample --bogus",
+                             "tracks", "tracks check"}) {
+        CAPTURE(args);
+        const auto b = run_knot(args, "tracks_sample_bad");
+        CHECK(b.status == 2);
+        CHECK(line_count(b.err) == 1);
+        CHECK(b.err.rfind("knot: ", 0) == 0);
+    }
+}
+
+TEST_CASE("plot: a PNG of 960x540 per dimension, and one-line errors") {
+    const std::string dir = fresh_dir("plot");
+    const auto r = run_knot("plot fade --out '" + dir + "/fade.png' --from 0 --to 400", "plot_fade");
+    REQUIRE(r.status == 0);
+    CHECK(png_size(read_file(dir + "/fade.png")) == Size{960, 540});
+    const Image img = load_png(dir + "/fade.png");
+    CHECK(img.w == 960);
+    CHECK(distinct_colours(img) >= 8);
+    // Both paths are drawn in their own colours.
+    std::size_t linear = 0, spline = 0;
+    for (auto p : img.px) {
+        linear += p == 0xff8c28u;
+        spline += p == 0x3cc8ffu;
+    }
+    CHECK(linear > 100);
+    CHECK(spline > 100);
+
+    REQUIRE(run_knot("plot fade light.dir --out '" + dir + "/two.png'", "plot_two").status == 0);
+    CHECK(png_size(read_file(dir + "/two.png")) == Size{960, 3 * 540});
+
+    const auto unknown = run_knot("plot nope --out '" + dir + "/x.png'", "plot_unknown");
+    CHECK(unknown.status == 2);
+    CHECK(unknown.err == "knot: unknown track 'nope' (knot tracks sample lists the tracks) (see knot --help)\n");
+    const auto none = run_knot("plot --out '" + dir + "/x.png'", "plot_none");
+    CHECK(none.status == 2);
+    CHECK(line_count(none.err) == 1);
+    const auto unwritable = run_knot("plot fade --out /proc/knot.png", "plot_unwritable");
+    CHECK(unwritable.status == 1);
+    CHECK(line_count(unwritable.err) == 1);
+    CHECK(!exists(dir + "/x.png"));
+}
+
+TEST_CASE("play: a few frames under SDL's dummy video driver, or a clear refusal without the player") {
+    ::setenv("SDL_VIDEODRIVER", "dummy", 1);
+    const auto r = run_knot("play --frames 5", "play_dummy");
+#if defined(KNOT_TOOLS_HAVE_PLAYER)
+    CHECK(r.status == 0);
+    CHECK(r.err == "");
+    const auto bad = run_knot("play --scale 0", "play_bad_scale");
+    CHECK(bad.status == 2);
+    CHECK(bad.err == "knot: bad --scale '0': expected a whole number 1..16 (see knot --help)\n");
+    ::setenv("SDL_VIDEODRIVER", "no-such-driver", 1);
+    const auto nodisplay = run_knot("play --frames 5", "play_nodisplay");
+    CHECK(nodisplay.status == 1);
+    CHECK(line_count(nodisplay.err) == 1);
+    CHECK(nodisplay.err.find("knot render") != std::string::npos);
+#else
+    CHECK(r.status == 1);
+    CHECK(r.err.find("knot render") != std::string::npos);
+#endif
+    ::unsetenv("SDL_VIDEODRIVER");
+}
+
+TEST_CASE("knot --help and every command's --help describe the commands") {
+    const auto top = run_knot("--help", "help_top");
+    CHECK(top.status == 0);
+    for (const char* cmd : {"play", "render", "plot", "tracks", "spline", "bench"})
+        CHECK(top.out.find(std::string("  ") + cmd + " ") != std::string::npos);
+    struct Case {
+        const char* cmd;
+        const char* flag;
+    };
+    for (const Case& c : {Case{"render", "--y4m"}, Case{"render", "--compare"}, Case{"play", "--scale"},
+                          Case{"play", "F11"}, Case{"plot", "--from"}, Case{"tracks sample", "--csv"},
+                          Case{"tracks dump", "--out"}, Case{"tracks check", "file"}}) {
+        CAPTURE(c.cmd);
+        const auto h = run_knot(std::string(c.cmd) + " --help", "help_cmd");
+        CHECK(h.status == 0);
+        CHECK(h.out.find(c.flag) != std::string::npos);
+    }
+}
+
+#endif // KNOT_HAVE_DEMO
