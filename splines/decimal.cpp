@@ -9,11 +9,14 @@ namespace {
 
 std::int64_t pow10(int k) {
     std::int64_t p = 1;
-    for (int i = 0; i < k; ++i) p *= 10;
+    for (int i = 0; i < k; ++i)
+        p *= 10;
     return p;
 }
 
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_digit(char c) {
+    return c >= '0' && c <= '9';
+}
 
 } // namespace
 
@@ -23,23 +26,28 @@ DecimalResult parse_decimal(std::string_view text, DecimalScale scale) {
     bool negative = false;
     if (i < text.size() && (text[i] == '+' || text[i] == '-')) negative = text[i++] == '-';
     const std::size_t int_begin = i;
-    while (i < text.size() && is_digit(text[i])) ++i;
+    while (i < text.size() && is_digit(text[i]))
+        ++i;
     std::string_view int_part = text.substr(int_begin, i - int_begin);
     std::string_view frac_part;
     if (i < text.size() && text[i] == '.') {
         const std::size_t frac_begin = ++i;
-        while (i < text.size() && is_digit(text[i])) ++i;
+        while (i < text.size() && is_digit(text[i]))
+            ++i;
         frac_part = text.substr(frac_begin, i - frac_begin);
     }
     if (i != text.size() || (int_part.empty() && frac_part.empty())) return result;
     // Leading zeros of the integer part and trailing zeros of the fraction
     // carry no information; what is left must fit the digit budget.
-    while (!int_part.empty() && int_part.front() == '0') int_part.remove_prefix(1);
-    while (!frac_part.empty() && frac_part.back() == '0') frac_part.remove_suffix(1);
+    while (!int_part.empty() && int_part.front() == '0')
+        int_part.remove_prefix(1);
+    while (!frac_part.empty() && frac_part.back() == '0')
+        frac_part.remove_suffix(1);
     std::size_t significant = int_part.size() + frac_part.size();
     if (int_part.empty()) {
         std::size_t z = 0;
-        while (z < frac_part.size() && frac_part[z] == '0') ++z;
+        while (z < frac_part.size() && frac_part[z] == '0')
+            ++z;
         significant -= z;
     }
     if (significant > kMaxDecimalDigits || frac_part.size() > kMaxDecimalDigits) {
@@ -47,8 +55,10 @@ DecimalResult parse_decimal(std::string_view text, DecimalScale scale) {
         return result;
     }
     std::int64_t mantissa = 0;
-    for (char c : int_part) mantissa = mantissa * 10 + (c - '0');
-    for (char c : frac_part) mantissa = mantissa * 10 + (c - '0');
+    for (char c : int_part)
+        mantissa = mantissa * 10 + (c - '0');
+    for (char c : frac_part)
+        mantissa = mantissa * 10 + (c - '0');
     // mantissa < 10^14 and num <= 2^15: the product stays below 2^62.
     const std::int64_t numerator = mantissa * scale.num;
     const std::int64_t denominator = scale.den * pow10(static_cast<int>(frac_part.size()));

@@ -86,7 +86,8 @@ KeyTangents auto_clamped_tangents(const TangentInput& in) {
     clamp_to(3 * ma, in.prev_length); // in  <= 3 * previous chord
     // Rounding is monotone and 3*chord is an integer, so the rounded tangents
     // stay within the box.
-    return {sign * div_round(num * in.prev_length, den), sign * div_round(num * in.next_length, den)};
+    return {sign * div_round(num * in.prev_length, den),
+            sign * div_round(num * in.next_length, den)};
 }
 
 } // namespace knot

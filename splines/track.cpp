@@ -16,7 +16,9 @@ namespace {
 constexpr const char* kInterpNames[kInterpCount] = {
     "step", "linear", "smooth", "hermite", "bezier", "catmull-rom", "tcb", "auto-clamped"};
 
-bool fits_int16(std::int64_t v) { return v >= kValueMin && v <= kValueMax; }
+bool fits_int16(std::int64_t v) {
+    return v >= kValueMin && v <= kValueMax;
+}
 
 bool automatic(Interp i) {
     return i == Interp::catmull_rom || i == Interp::tcb || i == Interp::auto_clamped;
@@ -33,7 +35,9 @@ std::string range_text(const Track& t, std::int64_t lo, std::int64_t hi) {
     return format_decimal(lo, {8192, 45}) + " .. " + format_decimal(hi, {8192, 45}) + " degrees";
 }
 
-std::string int16_range_text(const Track& t) { return range_text(t, kValueMin, kValueMax); }
+std::string int16_range_text(const Track& t) {
+    return range_text(t, kValueMin, kValueMax);
+}
 
 class Builder {
   public:
@@ -45,7 +49,8 @@ class Builder {
         t_.segments.clear();
         if (!check_header() || !check_keys() || !resolve() || !check_spans()) return issues_;
         cyclic_ = closed_loop();
-        for (int i = 0; i + 1 < n_; ++i) build_segment(i);
+        for (int i = 0; i + 1 < n_; ++i)
+            build_segment(i);
         if (issues_.empty())
             t_.built = true;
         else
@@ -56,8 +61,9 @@ class Builder {
   private:
     void issue(int key, std::string message, std::string expected) {
         TrackIssue is{std::move(message), std::move(expected), key, 0, 0};
-        if (key >= 0 && key < n_) is.line = t_.keys[static_cast<std::size_t>(key)].line,
-                                  is.column = t_.keys[static_cast<std::size_t>(key)].column;
+        if (key >= 0 && key < n_)
+            is.line = t_.keys[static_cast<std::size_t>(key)].line,
+            is.column = t_.keys[static_cast<std::size_t>(key)].column;
         issues_.push_back(std::move(is));
     }
 
@@ -73,8 +79,7 @@ class Builder {
                   "1 .. " + std::to_string(kMaxDims));
         if (t_.q < 0 || t_.q > 15)
             issue(-1, "Q format " + std::to_string(t_.q) + " is not supported", "q=0 .. q=15");
-        if (t_.angle && t_.q != 0)
-            issue(-1, "an angle track has no Q format", "q=0 with angle");
+        if (t_.angle && t_.q != 0) issue(-1, "an angle track has no Q format", "q=0 with angle");
         if (t_.shortest && !t_.angle)
             issue(-1, "shortest applies to angle tracks only", "angle together with shortest");
         if (t_.keys.empty()) issue(-1, "track has no keys", "at least one key");
@@ -99,18 +104,20 @@ class Builder {
             for (int d = 0; d < t_.dims && d < kMaxDims; ++d) {
                 const std::int64_t v = k.value[static_cast<std::size_t>(d)];
                 if (t_.angle ? (v < -kAngleLimit || v > kAngleLimit) : !fits_int16(v))
-                    issue(i, "value " + real_text(t_, v) + " out of range in dimension " +
-                                 std::to_string(d + 1),
+                    issue(i,
+                          "value " + real_text(t_, v) + " out of range in dimension " +
+                              std::to_string(d + 1),
                           t_.angle ? range_text(t_, -kAngleLimit, kAngleLimit)
                                    : int16_range_text(t_));
                 if (k.interp == Interp::hermite || k.interp == Interp::bezier)
                     for (const TrackValue* g : {&k.tangent_out, &k.tangent_in})
                         if (!fits_int16((*g)[static_cast<std::size_t>(d)]))
-                            issue(i,
-                                  std::string(k.interp == Interp::hermite ? "tangent " : "handle ") +
-                                      real_text(t_, (*g)[static_cast<std::size_t>(d)]) +
-                                      " out of the 16-bit range",
-                                  int16_range_text(t_));
+                            issue(
+                                i,
+                                std::string(k.interp == Interp::hermite ? "tangent " : "handle ") +
+                                    real_text(t_, (*g)[static_cast<std::size_t>(d)]) +
+                                    " out of the 16-bit range",
+                                int16_range_text(t_));
             }
             for (std::int32_t p : {k.tcb.tension, k.tcb.continuity, k.tcb.bias})
                 if (p < -kTcbOne || p > kTcbOne)
@@ -129,13 +136,14 @@ class Builder {
                 std::int64_t v = key(i).value[static_cast<std::size_t>(d)];
                 if (t_.shortest && i > 0) {
                     const std::int64_t prev = r(i - 1, d);
-                    const std::int64_t delta = ((v - prev) % kAngleTurn + kAngleTurn + kAngleTurn / 2) %
-                                                   kAngleTurn -
-                                               kAngleTurn / 2;
+                    const std::int64_t delta =
+                        ((v - prev) % kAngleTurn + kAngleTurn + kAngleTurn / 2) % kAngleTurn -
+                        kAngleTurn / 2;
                     v = prev + delta;
                     if (v < -kAngleLimit || v > kAngleLimit) {
                         issue(i, "shortest path takes the angle to " + real_text(t_, v),
-                              "unwrapped angles within " + range_text(t_, -kAngleLimit, kAngleLimit));
+                              "unwrapped angles within " +
+                                  range_text(t_, -kAngleLimit, kAngleLimit));
                         return false;
                     }
                 }
@@ -176,7 +184,8 @@ class Builder {
     TangentInput neighbours(int i, int d) const {
         TangentInput in;
         if (i > 0) {
-            in.has_prev = true, in.prev_delta = r(i, d) - r(i - 1, d), in.prev_length = length(i - 1);
+            in.has_prev = true, in.prev_delta = r(i, d) - r(i - 1, d),
+            in.prev_length = length(i - 1);
         } else if (cyclic_) {
             in.has_prev = true, in.prev_delta = r(n_ - 1, d) - r(n_ - 2, d),
             in.prev_length = length(n_ - 2);
@@ -192,9 +201,12 @@ class Builder {
     KeyTangents automatic_tangents(Interp kind, int i, int d) const {
         const TangentInput in = neighbours(i, d);
         switch (kind) {
-        case Interp::tcb: return tcb_tangents(in, key(i).tcb);
-        case Interp::auto_clamped: return auto_clamped_tangents(in);
-        default: return catmull_rom_tangents(in);
+        case Interp::tcb:
+            return tcb_tangents(in, key(i).tcb);
+        case Interp::auto_clamped:
+            return auto_clamped_tangents(in);
+        default:
+            return catmull_rom_tangents(in);
         }
     }
 
@@ -207,7 +219,8 @@ class Builder {
             return;
         }
         Controls rows{};
-        const SegmentKind kind = k.interp == Interp::bezier ? SegmentKind::bezier : SegmentKind::hermite;
+        const SegmentKind kind =
+            k.interp == Interp::bezier ? SegmentKind::bezier : SegmentKind::hermite;
         for (int d = 0; d < t_.dims; ++d) {
             const auto du = static_cast<std::size_t>(d);
             const std::int64_t p0 = t_.angle ? 0 : r(i, d);
@@ -244,8 +257,8 @@ class Builder {
         } catch (const SegmentRangeError& e) {
             issue(i,
                   std::string("segment to the next key overshoots the 16-bit range in dimension ") +
-                      std::to_string(e.dim + 1) + ": " + (t_.angle ? "its span reaches " : "reaches ") +
-                      real_text(t_, e.worst),
+                      std::to_string(e.dim + 1) + ": " +
+                      (t_.angle ? "its span reaches " : "reaches ") + real_text(t_, e.worst),
                   "a curve within " + int16_range_text(t_) +
                       "; move the keys closer or use gentler tangents");
         }
@@ -270,7 +283,9 @@ std::string error_text(const std::string& track, const TrackIssue& is) {
 TrackError::TrackError(const std::string& track, const TrackIssue& is)
     : std::runtime_error(error_text(track, is)), issue(is) {}
 
-std::vector<TrackIssue> try_build_track(Track& track) { return Builder(track).run(); }
+std::vector<TrackIssue> try_build_track(Track& track) {
+    return Builder(track).run();
+}
 
 void build_track(Track& track) {
     const std::vector<TrackIssue> issues = try_build_track(track);
@@ -287,7 +302,8 @@ void sample(const Track& t, Frame frame, EvalMode mode, std::int32_t* out) {
     const std::int64_t first = t.keys.front().frame, last = t.keys.back().frame;
     std::int64_t f = frame;
     const std::int64_t period = last - first;
-    if ((f < first && t.before == Extrapolation::loop) || (f > last && t.after == Extrapolation::loop)) {
+    if ((f < first && t.before == Extrapolation::loop) ||
+        (f > last && t.after == Extrapolation::loop)) {
         if (period > 0) f = first + ((f - first) % period + period) % period;
     }
     f = std::clamp(f, first, last); // hold
@@ -307,7 +323,8 @@ void sample(const Track& t, Frame frame, EvalMode mode, std::int32_t* out) {
     if (mode == EvalMode::linear || kind == Interp::linear) {
         // Round half up: floor(p0 + (p1 - p0) t / 32768 + 1/2).
         for (int d = 0; d < dims; ++d) {
-            const std::int64_t span = std::int64_t{p1[static_cast<std::size_t>(d)]} - p0[static_cast<std::size_t>(d)];
+            const std::int64_t span =
+                std::int64_t{p1[static_cast<std::size_t>(d)]} - p0[static_cast<std::size_t>(d)];
             out[d] = static_cast<std::int32_t>(p0[static_cast<std::size_t>(d)] +
                                                ((span * param + (kParamOne / 2)) >> kParamShift));
         }
@@ -354,7 +371,8 @@ bool same_definition(const Track& a, const Track& b) {
             !(x.tcb == y.tcb))
             return false;
         if ((x.interp == Interp::hermite || x.interp == Interp::bezier) &&
-            (!same_prefix(x.tangent_out, y.tangent_out) || !same_prefix(x.tangent_in, y.tangent_in)))
+            (!same_prefix(x.tangent_out, y.tangent_out) ||
+             !same_prefix(x.tangent_in, y.tangent_in)))
             return false;
     }
     return true;

@@ -79,8 +79,8 @@ struct Key {
 struct Track {
     std::string name;
     int dims = 1;
-    int q = 0;            // fractional bits of plain values, 0..15 (0 for angle tracks)
-    bool angle = false;   // binary angle units, 65536 per turn, unwrapped int32 keys
+    int q = 0;             // fractional bits of plain values, 0..15 (0 for angle tracks)
+    bool angle = false;    // binary angle units, 65536 per turn, unwrapped int32 keys
     bool shortest = false; // angle only: each key becomes its equivalent nearest the previous
     Extrapolation before = Extrapolation::hold;
     Extrapolation after = Extrapolation::hold;

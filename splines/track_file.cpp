@@ -23,17 +23,22 @@ DecimalScale value_scale(const Track& t) {
     return {std::int64_t{1} << std::clamp(t.q, 0, 15), 1};
 }
 
-std::string q_text(const Track& t) { return t.angle ? "angle" : "q=" + std::to_string(t.q); }
+std::string q_text(const Track& t) {
+    return t.angle ? "angle" : "q=" + std::to_string(t.q);
+}
 
 struct Token {
     std::string_view text;
     int column = 0;
 };
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+bool is_space(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
 
 bool looks_numeric(std::string_view s) {
-    return !s.empty() && ((s[0] >= '0' && s[0] <= '9') || s[0] == '+' || s[0] == '-' || s[0] == '.');
+    return !s.empty() &&
+           ((s[0] >= '0' && s[0] <= '9') || s[0] == '+' || s[0] == '-' || s[0] == '.');
 }
 
 bool valid_name(std::string_view s) {
@@ -48,7 +53,8 @@ bool valid_name(std::string_view s) {
 // Quote a token for a message, cut short so garbage cannot make huge messages.
 std::string quoted(std::string_view s) {
     std::string out = "'";
-    for (char c : s.substr(0, 40)) out += (c >= 32 && c < 127) ? c : '?';
+    for (char c : s.substr(0, 40))
+        out += (c >= 32 && c < 127) ? c : '?';
     if (s.size() > 40) out += "...";
     return out + "'";
 }
@@ -83,8 +89,9 @@ class Parser {
     void error(int line, int column, std::string message, std::string expected) {
         if (stopped_) return;
         if (static_cast<int>(result_.diagnostics.size()) + 1 >= kMaxDiagnostics) {
-            result_.diagnostics.push_back({file_, line, column, "too many errors, stopping here",
-                                           "at most " + std::to_string(kMaxDiagnostics) + " errors"});
+            result_.diagnostics.push_back(
+                {file_, line, column, "too many errors, stopping here",
+                 "at most " + std::to_string(kMaxDiagnostics) + " errors"});
             stopped_ = true;
             return;
         }
@@ -109,7 +116,8 @@ class Parser {
                 continue;
             }
             const std::size_t b = i;
-            while (i < text.size() && !is_space(text[i])) ++i;
+            while (i < text.size() && !is_space(text[i]))
+                ++i;
             tokens_.push_back({text.substr(b, i - b), static_cast<int>(b) + 1});
         }
         end_column_ = static_cast<int>(text.size()) + 1;
@@ -145,12 +153,14 @@ class Parser {
         track_ = Track{};
         header_line_ = line_no;
         if (++track_count_ > kMaxTracks) {
-            error(line_no, 1, "too many tracks", "at most " + std::to_string(kMaxTracks) + " tracks");
+            error(line_no, 1, "too many tracks",
+                  "at most " + std::to_string(kMaxTracks) + " tracks");
             stopped_ = true;
             return;
         }
         if (tokens_.size() < 2) {
-            error(line_no, end_column_, "missing track name", "'track NAME' followed by attributes");
+            error(line_no, end_column_, "missing track name",
+                  "'track NAME' followed by attributes");
             keys_usable_ = false;
             return;
         }
@@ -158,7 +168,8 @@ class Parser {
         if (!valid_name(name.text)) {
             error(line_no, name.column, "invalid track name " + quoted(name.text),
                   "a name of letters, digits, '_', '.' or '-' starting with a letter");
-        } else if (const auto it = std::find(seen_.begin(), seen_.end(), name.text); it != seen_.end()) {
+        } else if (const auto it = std::find(seen_.begin(), seen_.end(), name.text);
+                   it != seen_.end()) {
             error(line_no, name.column,
                   "duplicate track '" + std::string(name.text) + "', first defined on line " +
                       std::to_string(seen_lines_[static_cast<std::size_t>(it - seen_.begin())]),
@@ -172,8 +183,9 @@ class Parser {
         if (schema_ != nullptr && valid_name(name.text)) {
             for (const TrackSpec& s : *schema_)
                 if (s.name == name.text) spec = &s;
-            if (spec == nullptr) error(line_no, name.column, "unknown track '" + track_.name + "'",
-                                       "one of " + schema_names());
+            if (spec == nullptr)
+                error(line_no, name.column, "unknown track '" + track_.name + "'",
+                      "one of " + schema_names());
         }
         attributes(line_no, spec);
     }
@@ -194,9 +206,11 @@ class Parser {
             const Token& tok = tokens_[i];
             const std::size_t eq = tok.text.find('=');
             const std::string_view attr = tok.text.substr(0, eq);
-            const std::string_view arg = eq == std::string_view::npos ? std::string_view{} : tok.text.substr(eq + 1);
+            const std::string_view arg =
+                eq == std::string_view::npos ? std::string_view{} : tok.text.substr(eq + 1);
             if (std::find(given.begin(), given.end(), attr) != given.end()) {
-                error(line_no, tok.column, "duplicate attribute " + quoted(attr), "each attribute once");
+                error(line_no, tok.column, "duplicate attribute " + quoted(attr),
+                      "each attribute once");
                 continue;
             }
             given.push_back(attr);
@@ -230,10 +244,12 @@ class Parser {
                 else if (arg == "loop")
                     e = Extrapolation::loop;
                 else
-                    error(line_no, tok.column, "invalid extrapolation " + quoted(arg), "hold or loop");
+                    error(line_no, tok.column, "invalid extrapolation " + quoted(arg),
+                          "hold or loop");
             } else {
                 error(line_no, tok.column, "unknown track attribute " + quoted(tok.text),
-                      "dims=N, q=N, angle, shortest, interp=KIND, before=hold|loop or after=hold|loop");
+                      "dims=N, q=N, angle, shortest, interp=KIND, before=hold|loop or "
+                      "after=hold|loop");
             }
         }
         if (track_.angle && q_column != 0) {
@@ -241,7 +257,8 @@ class Parser {
             keys_usable_ = false;
         }
         if (track_.shortest && !track_.angle)
-            error(line_no, shortest_column, "shortest without angle", "shortest on angle tracks only");
+            error(line_no, shortest_column, "shortest without angle",
+                  "shortest on angle tracks only");
         if (spec != nullptr && spec->dims != track_.dims)
             error(line_no, dims_column != 0 ? dims_column : tokens_[1].column,
                   "track '" + track_.name + "' has dims=" + std::to_string(track_.dims),
@@ -318,7 +335,8 @@ class Parser {
             return;
         }
         if (!keys_usable_) return; // the header's dims or Q format is unknown
-        if (static_cast<int>(track_.keys.size()) >= kMaxKeysPerTrack || total_keys_ >= kMaxTotalKeys) {
+        if (static_cast<int>(track_.keys.size()) >= kMaxKeysPerTrack ||
+            total_keys_ >= kMaxTotalKeys) {
             if (!too_many_reported_)
                 error(line_no, 1, "too many keys",
                       "at most " + std::to_string(kMaxKeysPerTrack) + " keys a track and " +
@@ -347,23 +365,25 @@ class Parser {
         const std::int64_t hi = track_.angle ? kAngleLimit : kValueMax;
         const std::size_t dims = static_cast<std::size_t>(track_.dims);
         std::size_t i = 1;
-        while (i < tokens_.size() && looks_numeric(tokens_[i].text)) ++i;
+        while (i < tokens_.size() && looks_numeric(tokens_[i].text))
+            ++i;
         const std::size_t nvalues = i - 1;
         for (std::size_t v = 0; v < nvalues && v < dims; ++v) {
             std::int64_t raw = 0;
-            if (number(line_no, tokens_[1 + v], scale, lo, hi, track_.angle ? "angle" : "value", raw,
-                       range_context(), track_.angle ? " degrees" : ""))
+            if (number(line_no, tokens_[1 + v], scale, lo, hi, track_.angle ? "angle" : "value",
+                       raw, range_context(), track_.angle ? " degrees" : ""))
                 k.value[v] = static_cast<std::int32_t>(raw);
         }
         if (nvalues != dims)
             error(line_no, nvalues > dims ? tokens_[1 + dims].column : column_of(i),
                   "key has " + std::to_string(nvalues) + (nvalues == 1 ? " value" : " values"),
-                  std::to_string(dims) + (dims == 1 ? " value" : " values") + ", one per dimension");
+                  std::to_string(dims) + (dims == 1 ? " value" : " values") +
+                      ", one per dimension");
 
         if (i < tokens_.size() && tokens_[i].text.find('=') == std::string_view::npos) {
             if (!interp_from_name(tokens_[i].text, k.interp)) {
-                error(line_no, tokens_[i].column, "unknown interpolation " + quoted(tokens_[i].text),
-                      kInterpList);
+                error(line_no, tokens_[i].column,
+                      "unknown interpolation " + quoted(tokens_[i].text), kInterpList);
                 i = tokens_.size();
             } else {
                 ++i;
@@ -389,14 +409,16 @@ class Parser {
     // hermite/bezier: nothing (flat: all zero) or 2 x dims numbers.
     std::size_t tangents(int line_no, Key& k, std::size_t i) {
         std::size_t j = i;
-        while (j < tokens_.size() && looks_numeric(tokens_[j].text)) ++j;
+        while (j < tokens_.size() && looks_numeric(tokens_[j].text))
+            ++j;
         const std::size_t count = j - i;
         if (count == 0) return j;
         const std::size_t dims = static_cast<std::size_t>(track_.dims);
         const bool hermite = k.interp == Interp::hermite, bezier = k.interp == Interp::bezier;
         if (!hermite && !bezier) {
             error(line_no, tokens_[i].column,
-                  "unexpected number " + quoted(tokens_[i].text) + " after '" + interp_name(k.interp) + "'",
+                  "unexpected number " + quoted(tokens_[i].text) + " after '" +
+                      interp_name(k.interp) + "'",
                   "numbers after hermite or bezier only");
             return j;
         }
@@ -416,7 +438,8 @@ class Parser {
                        hermite ? "tangent" : "handle offset", raw,
                        track_.angle ? "the 16-bit range" : range_context(),
                        track_.angle ? " degrees" : ""))
-                (n < dims ? k.tangent_out : k.tangent_in)[n % dims] = static_cast<std::int32_t>(raw);
+                (n < dims ? k.tangent_out : k.tangent_in)[n % dims] =
+                    static_cast<std::int32_t>(raw);
         }
         return j;
     }
@@ -427,22 +450,27 @@ class Parser {
             const Token& tok = tokens_[i];
             const std::size_t eq = tok.text.find('=');
             const std::string_view name = tok.text.substr(0, eq);
-            const int which = name == "tension" ? 0 : name == "continuity" ? 1 : name == "bias" ? 2 : -1;
+            const int which = name == "tension"      ? 0
+                              : name == "continuity" ? 1
+                              : name == "bias"       ? 2
+                                                     : -1;
             if (which < 0 || eq == std::string_view::npos) {
                 error(line_no, tok.column, "unexpected " + quoted(tok.text),
                       "tension=X, continuity=X or bias=X after the values and interpolation");
                 continue;
             }
             if (given[which]) {
-                error(line_no, tok.column, "duplicate " + std::string(name), "each tcb parameter once");
+                error(line_no, tok.column, "duplicate " + std::string(name),
+                      "each tcb parameter once");
                 continue;
             }
             given[which] = true;
             const Token arg{tok.text.substr(eq + 1), tok.column + static_cast<int>(eq) + 1};
             std::int64_t raw = 0;
             if (number(line_no, arg, kTcbScale, -kTcbOne, kTcbOne, std::string(name), raw))
-                (which == 0 ? k.tcb.tension : which == 1 ? k.tcb.continuity : k.tcb.bias) =
-                    static_cast<std::int32_t>(raw);
+                (which == 0   ? k.tcb.tension
+                 : which == 1 ? k.tcb.continuity
+                              : k.tcb.bias) = static_cast<std::int32_t>(raw);
         }
     }
 
@@ -476,8 +504,8 @@ bool any_nonzero(const TrackValue& v, int dims) {
 } // namespace
 
 std::string Diagnostic::text() const {
-    return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + message +
-           " (expected " + expected + ")";
+    return file + ":" + std::to_string(line) + ":" + std::to_string(column) +
+           ": error: " + message + " (expected " + expected + ")";
 }
 
 ParsedTracks parse_track_file(std::string_view text, const std::string& filename,
@@ -499,7 +527,8 @@ std::string write_track_file(const TrackSet& set) {
     for (const Track& t : set.tracks) {
         const int dims = std::clamp(t.dims, 1, kMaxDims);
         const auto row = [&](const TrackValue& v) {
-            for (int d = 0; d < dims; ++d) word(format_value(t, v[static_cast<std::size_t>(d)]));
+            for (int d = 0; d < dims; ++d)
+                word(format_value(t, v[static_cast<std::size_t>(d)]));
         };
         const auto param = [&](const char* name, std::int32_t v) {
             if (v == 0) return;

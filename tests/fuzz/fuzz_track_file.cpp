@@ -21,7 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             for (knot::EvalMode m : {knot::EvalMode::spline, knot::EvalMode::linear})
                 knot::sample(t, f, m, v.data());
     }
-    const knot::ParsedTracks again = knot::parse_track_file(knot::write_track_file(parsed.set), "w");
+    const knot::ParsedTracks again =
+        knot::parse_track_file(knot::write_track_file(parsed.set), "w");
     if (!again.ok() || again.set.tracks.size() != parsed.set.tracks.size()) std::abort();
     for (std::size_t i = 0; i < again.set.tracks.size(); ++i)
         if (!knot::same_definition(again.set.tracks[i], parsed.set.tracks[i])) std::abort();

@@ -75,11 +75,11 @@ TEST_CASE("hold and loop outside the keys") {
     CHECK(at(t, 30) == 200);
     t.before = t.after = Extrapolation::loop;
     build_track(t);
-    CHECK(at(t, 25) == 150); // 25 -> 15
-    CHECK(at(t, 5) == 150);  // 5 -> 15
-    CHECK(at(t, 20) == 200); // the last key itself
-    CHECK(at(t, 30) == 100); // 30 -> 10
-    CHECK(at(t, -1) == 190); // -1 -> 19
+    CHECK(at(t, 25) == 150);         // 25 -> 15
+    CHECK(at(t, 5) == 150);          // 5 -> 15
+    CHECK(at(t, 20) == 200);         // the last key itself
+    CHECK(at(t, 30) == 100);         // 30 -> 10
+    CHECK(at(t, -1) == 190);         // -1 -> 19
     CHECK(at(t, 2147483647) == 170); // 10 + (2147483637 mod 10) = 17
 }
 
@@ -107,7 +107,8 @@ TEST_CASE("catmull-rom tangents on uneven spacing give one velocity at a key") {
 TEST_CASE("tcb with T=C=B=0 is catmull-rom, tension scales the tangent") {
     Track cr = track1({{0, 0}, {10, 1000}, {40, 3000}, {50, 2000}}, Interp::catmull_rom, true);
     Track tcb = cr;
-    for (Key& k : tcb.keys) k.interp = Interp::tcb;
+    for (Key& k : tcb.keys)
+        k.interp = Interp::tcb;
     build_track(cr);
     build_track(tcb);
     for (std::size_t i = 0; i < cr.segments.size(); ++i)
@@ -170,7 +171,8 @@ TEST_CASE("linear mode turns splines into lines through the same keys") {
     build_track(t);
     CHECK(at(t, 5, EvalMode::linear) == 500);
     CHECK(at(t, 5) != 500);
-    for (Frame f : {0, 10, 40, 50}) CHECK(at(t, f) == at(t, f, EvalMode::linear));
+    for (Frame f : {0, 10, 40, 50})
+        CHECK(at(t, f) == at(t, f, EvalMode::linear));
 }
 
 TEST_CASE("angle tracks: many turns through relative segments") {
@@ -248,7 +250,8 @@ TEST_CASE("build checks keys") {
                                       "(expected a frame greater than 0)");
     Track e;
     e.name = std::string("empty");
-    CHECK_THROWS_WITH(build_track(e), "track 'empty': track has no keys (expected at least one key)");
+    CHECK_THROWS_WITH(build_track(e),
+                      "track 'empty': track has no keys (expected at least one key)");
     Track big = track1({{0, 40000}});
     CHECK_THROWS_WITH(build_track(big), "track 't' key 0: value 40000 out of range in dimension 1 "
                                         "(expected -32768 .. 32767)");
@@ -302,7 +305,8 @@ TEST_CASE("a track set finds tracks by name and samples them all") {
     set.tracks.push_back(track1({{0, 1}}));
     set.tracks.push_back(track1({{0, 2}}));
     set.tracks[1].name = std::string("b");
-    for (Track& t : set.tracks) build_track(t);
+    for (Track& t : set.tracks)
+        build_track(t);
     CHECK(set.find("t") == 0);
     CHECK(set.find("b") == 1);
     CHECK(set.find("c") == -1);

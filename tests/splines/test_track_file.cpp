@@ -15,7 +15,8 @@ using namespace knot;
 
 namespace {
 
-std::vector<std::string> errors(std::string_view text, const std::vector<TrackSpec>* schema = nullptr) {
+std::vector<std::string> errors(std::string_view text,
+                                const std::vector<TrackSpec>* schema = nullptr) {
     std::vector<std::string> out;
     for (const Diagnostic& d : parse_track_file(text, "demo.tracks", schema).diagnostics)
         out.push_back(d.text());
@@ -56,10 +57,10 @@ TEST_CASE("decimals convert to raw exactly, rounding halves away from zero") {
     CHECK(parse_decimal("2.5", q0).raw == 3);
     CHECK(parse_decimal("-2.5", q0).raw == -3);
     CHECK(parse_decimal("2.4999999999", q0).raw == 2);
-    CHECK(parse_decimal("0.001953125", q8).raw == 1);  // exactly half a step
-    CHECK(parse_decimal("0.0019531", q8).raw == 0);    // just below
+    CHECK(parse_decimal("0.001953125", q8).raw == 1); // exactly half a step
+    CHECK(parse_decimal("0.0019531", q8).raw == 0);   // just below
     CHECK(parse_decimal("90", deg).raw == 16384);
-    CHECK(parse_decimal("1", deg).raw == 182);          // 182.04
+    CHECK(parse_decimal("1", deg).raw == 182); // 182.04
     CHECK(parse_decimal("+.5", q8).raw == 128);
     CHECK(parse_decimal("7.", q0).raw == 7);
     CHECK(parse_decimal("000000000000000000012.50000000000000000", q8).raw == 3200);
@@ -83,7 +84,8 @@ TEST_CASE("decimals format as the shortest text that parses back") {
     CHECK(format_decimal(-7, {1, 1}) == "-7");
     CHECK(format_decimal(0, {4096, 1}) == "0");
     // Every raw value of some formats survives the trip.
-    for (const DecimalScale s : {DecimalScale{32768, 1}, DecimalScale{256, 1}, DecimalScale{8192, 45}})
+    for (const DecimalScale s :
+         {DecimalScale{32768, 1}, DecimalScale{256, 1}, DecimalScale{8192, 45}})
         for (std::int64_t raw = -70000; raw <= 70000; raw += 7)
             CHECK(parse_decimal(format_decimal(raw, s), s).raw == raw);
 }
@@ -110,7 +112,7 @@ TEST_CASE("the example file parses into exact raw keys") {
     const Track& spin = r.set.tracks[2];
     CHECK(spin.angle);
     CHECK(spin.shortest);
-    CHECK(spin.keys[3].value[0] == 27307);     // 150 degrees as written
+    CHECK(spin.keys[3].value[0] == 27307);       // 150 degrees as written
     CHECK(spin.resolved[3][0] == 27307 + 65536); // 510 degrees used
     CHECK(spin.keys[4].interp == Interp::hermite);
     CHECK(spin.keys[4].tangent_out[1] == 3641); // 20 degrees
@@ -206,7 +208,8 @@ TEST_CASE("the error table: every malformed line reported with its position") {
     };
     const auto joined = [](const std::vector<std::string>& lines) {
         std::string s;
-        for (const std::string& l : lines) s += l + "\n";
+        for (const std::string& l : lines)
+            s += l + "\n";
         return s;
     };
     for (const Case& c : cases) {
@@ -280,7 +283,8 @@ TEST_CASE("every kind, angles, loops, tangents and tcb survive write then parse"
 
     const std::string text = write_track_file(set);
     const ParsedTracks back = parse_track_file(text, "written.tracks");
-    for (const Diagnostic& d : back.diagnostics) CAPTURE(d.text());
+    for (const Diagnostic& d : back.diagnostics)
+        CAPTURE(d.text());
     REQUIRE(back.ok());
     REQUIRE(back.set.tracks.size() == set.tracks.size());
     for (std::size_t i = 0; i < set.tracks.size(); ++i) {
@@ -291,7 +295,8 @@ TEST_CASE("every kind, angles, loops, tangents and tcb survive write then parse"
 }
 
 TEST_CASE("the canonical text of a small set") {
-    Track t = knot::test::track1({{0, 512, Interp::catmull_rom}, {75, 640, Interp::hermite}, {100, 0}});
+    Track t =
+        knot::test::track1({{0, 512, Interp::catmull_rom}, {75, 640, Interp::hermite}, {100, 0}});
     t.name = std::string("zoom");
     t.q = 8;
     t.default_interp = Interp::catmull_rom;
@@ -316,12 +321,14 @@ TEST_CASE("garbage never crashes and the error count is capped") {
         const int len = rng.range(0, 400);
         for (int i = 0; i < len; ++i)
             text += n % 2 ? static_cast<char>(rng.range(0, 255))
-                          : alphabet[static_cast<std::size_t>(rng.range(0, static_cast<int>(alphabet.size()) - 1))];
+                          : alphabet[static_cast<std::size_t>(
+                                rng.range(0, static_cast<int>(alphabet.size()) - 1))];
         const ParsedTracks r = parse_track_file(text, "fuzz");
         CHECK(r.diagnostics.size() <= static_cast<std::size_t>(kMaxDiagnostics));
     }
     std::string many;
-    for (int i = 0; i < 500; ++i) many += "bad line\n";
+    for (int i = 0; i < 500; ++i)
+        many += "bad line\n";
     const ParsedTracks r = parse_track_file(many, "many");
     REQUIRE(r.diagnostics.size() == static_cast<std::size_t>(kMaxDiagnostics));
     CHECK(r.diagnostics.back().text() ==

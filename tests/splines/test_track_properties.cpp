@@ -16,7 +16,8 @@ using knot::test::Rng;
 
 namespace {
 
-Track random_track(Rng& rng, int nkeys, std::int32_t lo, std::int32_t hi, Interp kind, int dims = 1) {
+Track random_track(Rng& rng, int nkeys, std::int32_t lo, std::int32_t hi, Interp kind,
+                   int dims = 1) {
     Track t;
     t.name = std::string("r");
     t.dims = dims;
@@ -25,7 +26,8 @@ Track random_track(Rng& rng, int nkeys, std::int32_t lo, std::int32_t hi, Interp
         Key k;
         k.frame = f;
         f += rng.range(1, 60); // uneven spacing
-        for (int d = 0; d < dims; ++d) k.value[static_cast<std::size_t>(d)] = rng.range(lo, hi);
+        for (int d = 0; d < dims; ++d)
+            k.value[static_cast<std::size_t>(d)] = rng.range(lo, hi);
         k.interp = kind;
         t.keys.push_back(k);
     }
@@ -33,7 +35,9 @@ Track random_track(Rng& rng, int nkeys, std::int32_t lo, std::int32_t hi, Interp
 }
 
 // g0 and g1 (tangents at tau 0 and 1) of a Hermite segment's basis.
-std::int64_t start_tangent(const Segment& s, int d) { return s.basis[2][static_cast<std::size_t>(d)]; }
+std::int64_t start_tangent(const Segment& s, int d) {
+    return s.basis[2][static_cast<std::size_t>(d)];
+}
 std::int64_t end_tangent(const Segment& s, int d) {
     const auto du = static_cast<std::size_t>(d);
     return 3 * std::int64_t{s.basis[0][du]} + 2 * std::int64_t{s.basis[1][du]} + s.basis[2][du];
@@ -72,7 +76,8 @@ TEST_CASE("tcb with continuity 0 is C1 in frame time for any tension and bias") 
     int built = 0;
     for (int n = 0; n < 200; ++n) {
         Track t = random_track(rng, 3 + n % 12, -8000, 8000, Interp::tcb, 1 + n % 3);
-        for (Key& k : t.keys) k.tcb = Tcb{rng.range(-4096, 4096), 0, rng.range(-4096, 4096)};
+        for (Key& k : t.keys)
+            k.tcb = Tcb{rng.range(-4096, 4096), 0, rng.range(-4096, 4096)};
         if (!try_build_track(t).empty()) continue;
         ++built;
         check_c1(t);
@@ -134,18 +139,21 @@ TEST_CASE("the binary search finds the same segment as a linear scan") {
     Rng rng(5);
     for (int n = 0; n < 50; ++n) {
         Track t = random_track(rng, 1 + n % 20, -5000, 5000, Interp::smooth);
-        for (Key& k : t.keys) k.interp = static_cast<Interp>(rng.range(0, 2)); // step/linear/smooth
+        for (Key& k : t.keys)
+            k.interp = static_cast<Interp>(rng.range(0, 2)); // step/linear/smooth
         build_track(t);
         const Frame first = t.keys.front().frame, last = t.keys.back().frame;
         for (Frame f = first - 5; f <= last + 5; ++f) {
             // Reference: scan for the last key at or before f (hold outside).
             const Frame g = std::clamp(f, first, last);
             std::size_t i = 0;
-            while (i + 1 < t.keys.size() && t.keys[i + 1].frame <= g) ++i;
+            while (i + 1 < t.keys.size() && t.keys[i + 1].frame <= g)
+                ++i;
             std::int32_t expected = t.keys[i].value[0];
             if (i + 1 < t.keys.size() && t.keys[i].interp != Interp::step) {
                 const std::int64_t span = t.keys[i + 1].frame - t.keys[i].frame;
-                const auto param = static_cast<Param>((std::int64_t{g - t.keys[i].frame} << 15) / span);
+                const auto param =
+                    static_cast<Param>((std::int64_t{g - t.keys[i].frame} << 15) / span);
                 if (t.keys[i].interp == Interp::linear) {
                     const std::int64_t dv = t.keys[i + 1].value[0] - t.keys[i].value[0];
                     expected += static_cast<std::int32_t>((dv * param + 16384) >> 15);

@@ -30,7 +30,8 @@ struct K {
 };
 
 // A built 1-D plain track (q=0) from (frame, value, interp) keys.
-inline Track track1(std::initializer_list<K> keys, Interp all = Interp::linear, bool use_all = false) {
+inline Track track1(std::initializer_list<K> keys, Interp all = Interp::linear,
+                    bool use_all = false) {
     Track t;
     t.name = std::string("t");
     for (const K& k : keys) {
