@@ -40,16 +40,21 @@ constexpr i64 edge_bias(i64 dx, i64 dy) {
 
 // floor(n(j) / d) for n(j) = n0 + j * dn, stepped one row at a time exactly.
 struct Bound {
-    i64 q = 0, r = 0, qs = 0, rs = 0, d = 1;
-    void step() {
-        q += qs;
-        r += rs;
-        if (r >= d) {
-            ++q;
-            r -= d;
-        }
-    }
+    i64 q, r, qs, rs, d;
 };
+
+// Branch-free: whether the remainder carries is data, not a pattern the
+// branch predictor can learn.
+inline void step(Bound& b) {
+    b.q += b.qs;
+    b.r += b.rs;
+    const i64 carry = b.r >= b.d;
+    b.q += carry;
+    b.r -= b.d & -carry;
+}
+
+// A right bound that never binds, for triangles with a horizontal edge.
+constexpr Bound kNoRightBound{i64{1} << 40, 0, 0, 0, 1};
 
 Bound make_bound(i64 n0, i64 dn, i64 d) {
     Bound b;
@@ -76,28 +81,36 @@ Plane make_plane(i64 v0, i64 v1, i64 v2, i64 d1x, i64 d1y, i64 d2x, i64 d2y, i64
     return p;
 }
 
+// Every triangle has one or two left edges (going up) and one or two right
+// edges; with a horizontal edge, one of each plus kNoRightBound.
 struct Setup {
-    i64 x0 = 0, y0 = 0;
-    int j_lo = 0, j_hi = -1;
+    i64 x0, y0;
+    int j_lo, j_hi;
     Bound left[2], right[2];
-    int n_left = 0, n_right = 0;
+    int n_left, n_right;
     Plane depth, shade;
 };
 
-template <RasterFill Fill, bool Depth>
-void fill_rows(const RasterTarget& t, const RasterStyle& style, Setup& s) {
+template <bool TwoLeft, RasterFill Fill, bool Depth>
+void fill_rows(const RasterTarget& t, const RasterStyle& style, const Setup& s) {
     const i64 x_max = t.width - 1;
     const Pixel flat = style.flat_color;
     const Pixel* ramp = style.ramp;
+    // Locals, not the Setup's arrays, so the bounds live in registers.
+    Bound l0 = s.left[0], l1 = s.left[TwoLeft ? 1 : 0];
+    Bound r0 = s.right[0], r1 = TwoLeft ? s.right[0] : s.right[1];
     for (int j = s.j_lo; j <= s.j_hi; ++j) {
-        i64 lo = s.left[0].q;
-        if (s.n_left == 2) lo = std::max(lo, s.left[1].q);
-        i64 hi = s.right[0].q;
-        if (s.n_right == 2) hi = std::min(hi, s.right[1].q);
-        for (int e = 0; e < s.n_left; ++e)
-            s.left[e].step();
-        for (int e = 0; e < s.n_right; ++e)
-            s.right[e].step();
+        i64 lo = l0.q;
+        i64 hi = r0.q;
+        if constexpr (TwoLeft) {
+            lo = std::max(lo, l1.q);
+            step(l1);
+        } else {
+            hi = std::min(hi, r1.q);
+            step(r1);
+        }
+        step(l0);
+        step(r0);
         lo = std::max<i64>(lo, 0);
         hi = std::min(hi, x_max);
         if (lo > hi) continue;
@@ -141,9 +154,22 @@ void fill_rows(const RasterTarget& t, const RasterStyle& style, Setup& s) {
     }
 }
 
+template <RasterFill Fill>
+void dispatch(bool two_left, bool depth, const RasterTarget& t, const RasterStyle& style,
+              const Setup& s) {
+    if (two_left) {
+        depth ? fill_rows<true, Fill, true>(t, style, s)
+              : fill_rows<true, Fill, false>(t, style, s);
+    } else {
+        depth ? fill_rows<false, Fill, true>(t, style, s)
+              : fill_rows<false, Fill, false>(t, style, s);
+    }
+}
+
 bool in_range(const RasterVertex& v) {
-    return v.x >= -kMaxRasterCoord && v.x <= kMaxRasterCoord && v.y >= -kMaxRasterCoord &&
-           v.y <= kMaxRasterCoord;
+    constexpr auto span = 2 * static_cast<std::uint32_t>(kMaxRasterCoord);
+    return static_cast<std::uint32_t>(v.x) + static_cast<std::uint32_t>(kMaxRasterCoord) <= span &&
+           static_cast<std::uint32_t>(v.y) + static_cast<std::uint32_t>(kMaxRasterCoord) <= span;
 }
 
 } // namespace
@@ -151,21 +177,21 @@ bool in_range(const RasterVertex& v) {
 bool raster_triangle(const RasterTarget& t, const RasterStyle& style, const RasterVertex& a,
                      const RasterVertex& b_in, const RasterVertex& c_in) {
     if (!in_range(a) || !in_range(b_in) || !in_range(c_in)) return false;
+    i64 det = signed_area2(a, b_in, c_in);
+    if (det == 0 || (det < 0 && style.cull_back)) return false;
     if (t.width <= 0 || t.height <= 0) return false;
     if (style.fill == RasterFill::gouraud && style.ramp == nullptr) return false;
     if (style.depth_test && t.depth == nullptr) return false;
-    i64 det = signed_area2(a, b_in, c_in);
-    if (det == 0) return false;
     const RasterVertex* v1 = &b_in;
     const RasterVertex* v2 = &c_in;
     if (det < 0) {
-        if (style.cull_back) return false;
         std::swap(v1, v2);
         det = -det;
     }
     const RasterVertex* v[3] = {&a, v1, v2};
 
     Setup s;
+    s.n_left = s.n_right = 0;
     s.x0 = a.x;
     s.y0 = a.y;
     const i64 y_min = std::min({i64{a.y}, i64{v1->y}, i64{v2->y}});
@@ -225,18 +251,17 @@ bool raster_triangle(const RasterTarget& t, const RasterStyle& style, const Rast
         s.shade = make_plane(sh(a), sh(*v1), sh(*v2), d1x, d1y, d2x, d2y, det);
     }
 
+    if (s.n_right == 1 && s.n_left == 1) s.right[s.n_right++] = kNoRightBound;
+    const bool two_left = s.n_left == 2;
     switch (style.fill) {
     case RasterFill::flat:
-        style.depth_test ? fill_rows<RasterFill::flat, true>(t, style, s)
-                         : fill_rows<RasterFill::flat, false>(t, style, s);
+        dispatch<RasterFill::flat>(two_left, style.depth_test, t, style, s);
         break;
     case RasterFill::gouraud:
-        style.depth_test ? fill_rows<RasterFill::gouraud, true>(t, style, s)
-                         : fill_rows<RasterFill::gouraud, false>(t, style, s);
+        dispatch<RasterFill::gouraud>(two_left, style.depth_test, t, style, s);
         break;
     case RasterFill::count:
-        style.depth_test ? fill_rows<RasterFill::count, true>(t, style, s)
-                         : fill_rows<RasterFill::count, false>(t, style, s);
+        dispatch<RasterFill::count>(two_left, style.depth_test, t, style, s);
         break;
     }
     return true;

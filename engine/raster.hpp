@@ -57,10 +57,11 @@ struct RasterTarget {
 RasterTarget raster_target(Framebuffer& fb, int height = kScreenH);
 
 // Twice the signed screen area; positive for front faces, which run
-// clockwise on the screen (y down).
+// clockwise on the screen (y down). Exact for |coordinates| <= 2^30.
 constexpr std::int64_t signed_area2(const RasterVertex& a, const RasterVertex& b,
                                     const RasterVertex& c) {
-    return std::int64_t{b.x - a.x} * (c.y - a.y) - std::int64_t{b.y - a.y} * (c.x - a.x);
+    return (std::int64_t{b.x} - a.x) * (std::int64_t{c.y} - a.y) -
+           (std::int64_t{b.y} - a.y) * (std::int64_t{c.x} - a.x);
 }
 
 // Draws one triangle; returns false when nothing could be drawn (culled,

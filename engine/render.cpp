@@ -101,7 +101,12 @@ void draw_mesh(Framebuffer& fb, const View& view, const Mesh& mesh, const Object
         }
         const std::uint8_t ca = s.codes[tri.a], cb = s.codes[tri.b], cc = s.codes[tri.c];
         if ((ca | cb | cc) == 0) {
-            emit(s.screen[tri.a], s.screen[tri.b], s.screen[tri.c], color);
+            const RasterVertex& va = s.screen[tri.a];
+            const RasterVertex& vb = s.screen[tri.b];
+            const RasterVertex& vc = s.screen[tri.c];
+            // Culling here spares half of a closed mesh the call.
+            if (style.cull_back && signed_area2(va, vb, vc) <= 0) continue;
+            emit(va, vb, vc, color);
             continue;
         }
         if (ca & cb & cc) continue; // wholly outside one plane
