@@ -26,6 +26,11 @@ endif()
 # which are included as system headers).
 add_library(knot_warnings INTERFACE)
 target_compile_options(knot_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 at -O3 reports impossible overlaps inside std::string's own
+  # operator+ (GCC bug 105651); the warning is wrong there, not our code.
+  target_compile_options(knot_warnings INTERFACE -Wno-restrict)
+endif()
 
 find_package(glm CONFIG REQUIRED)
 find_package(doctest CONFIG REQUIRED)

@@ -1,8 +1,5 @@
 # effects: the demo's scenes, its running order and its default tracks.
 file(GLOB KNOT_EFFECTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT KNOT_EFFECTS_SOURCES OR NOT TARGET knot_engine)
-  return()
-endif()
 
 # The default tracks are compiled in: demo.tracks becomes a raw string literal
 # in a generated .cpp. Editing demo.tracks re-runs the configure step (it is a

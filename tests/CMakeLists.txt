@@ -18,24 +18,14 @@ function(knot_module_tests module)
 endfunction()
 
 knot_module_tests(splines knot_splines)
-if(TARGET knot_engine)
-  knot_module_tests(engine knot_engine)
-endif()
-if(TARGET knot_effects)
-  knot_module_tests(effects knot_effects knot_engine)
-  # Golden frames: the demo rendered headless, compared bit for bit.
-  knot_module_tests(golden knot_effects knot_engine)
-  if(TARGET knot_tests_golden)
-    target_compile_definitions(knot_tests_golden PRIVATE
-      KNOT_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
-      KNOT_GOLDEN_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden_failures")
-  endif()
-endif()
-if(TARGET knot_tools_core)
-  knot_module_tests(tools knot_splines knot_tools_core)
-else()
-  knot_module_tests(tools knot_splines)
-endif()
+knot_module_tests(engine knot_engine)
+knot_module_tests(effects knot_effects knot_engine)
+knot_module_tests(tools knot_splines knot_tools_core)
+# Golden frames: the demo rendered headless, compared bit for bit.
+knot_module_tests(golden knot_effects knot_engine)
+target_compile_definitions(knot_tests_golden PRIVATE
+  KNOT_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  KNOT_GOLDEN_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden_failures")
 
 # libFuzzer target for the track-file parser and track building (clang only):
 # the splines sources are compiled into it so they carry the fuzzer's coverage.

@@ -48,5 +48,36 @@ struct SplineFigures {
 };
 
 SplineFigures bench_splines(double seconds);
+// Sampling every track of the demo for one frame (binary searches included).
+double bench_trackset(double seconds);
+
+struct TorusFigures {
+    double fps = 0;
+    double ms_per_frame = 0;
+};
+TorusFigures bench_torus(double seconds);
+
+struct SceneFigures {
+    std::string name;
+    double avg_ms = 0;
+    double worst_ms = 0;
+};
+// Every `stride`-th frame of every scene.
+std::vector<SceneFigures> bench_scenes(int stride);
+
+struct PngFigures {
+    double ms_per_frame = 0;
+    double bytes_per_frame = 0;
+};
+PngFigures bench_png(int frames);
+
+struct RenderRun {
+    int frames = 0;
+    double seconds = 0;
+    double fps = 0;
+    double peak_rss_mb = 0;
+};
+// `knot render --jobs J --to LAST` in a child process, into a temporary folder.
+RenderRun bench_render_run(int jobs, int last_frame);
 
 } // namespace knot::bench

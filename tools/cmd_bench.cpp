@@ -4,6 +4,9 @@
 #include "tools/commands.hpp"
 #include "tools/parse_args.hpp"
 
+#include "effects/demo.hpp"
+
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <thread>
@@ -17,25 +20,63 @@ struct BenchArgs {
     bool quick = false;
 };
 
+std::string num(double v) { return format_double(v); }
+
 int run_bench(const BenchArgs& args) {
     const double slice = args.quick ? 0.05 : 0.5;
-    const unsigned cores = std::thread::hardware_concurrency();
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const bench::SplineFigures sp = bench::bench_splines(slice);
+    const double trackset = bench::bench_trackset(slice);
+    const bench::TorusFigures torus = bench::bench_torus(args.quick ? 0.2 : 2.0);
+    const std::vector<bench::SceneFigures> scenes = bench::bench_scenes(args.quick ? 25 : 1);
+    const bench::PngFigures png = bench::bench_png(args.quick ? 8 : 64);
+    const int last = args.quick ? 99 : demo_frame_count() - 1;
+    const bench::RenderRun one = bench::bench_render_run(1, last);
+    const bench::RenderRun many = bench::bench_render_run(cores, last);
+    const double peak = std::max(one.peak_rss_mb, many.peak_rss_mb);
+
     if (args.json) {
-        std::printf("{\"cores\":%u,\"spline\":{\"precise_evals_per_s\":%s,\"truncating_evals_per_s\":%s,"
-                    "\"float_evals_per_s\":%s,\"precise_vs_float\":%s}}\n",
-                    cores, format_double(sp.precise_evals_per_s).c_str(),
-                    format_double(sp.truncating_evals_per_s).c_str(),
-                    format_double(sp.float_evals_per_s).c_str(),
-                    format_double(sp.precise_vs_float).c_str());
+        std::string s = "{\"cores\":" + std::to_string(cores);
+        s += ",\"spline\":{\"precise_evals_per_s\":" + num(sp.precise_evals_per_s) +
+             ",\"truncating_evals_per_s\":" + num(sp.truncating_evals_per_s) +
+             ",\"float_evals_per_s\":" + num(sp.float_evals_per_s) +
+             ",\"precise_vs_float\":" + num(sp.precise_vs_float) +
+             ",\"trackset_samples_per_s\":" + num(trackset) + "}";
+        s += ",\"torus\":{\"fps\":" + num(torus.fps) + ",\"ms_per_frame\":" + num(torus.ms_per_frame) + "}";
+        s += ",\"scenes\":[";
+        for (std::size_t i = 0; i < scenes.size(); ++i)
+            s += std::string(i ? "," : "") + "{\"name\":\"" + scenes[i].name + "\",\"avg_ms\":" +
+                 num(scenes[i].avg_ms) + ",\"worst_ms\":" + num(scenes[i].worst_ms) + "}";
+        s += "]";
+        s += ",\"png\":{\"ms_per_frame\":" + num(png.ms_per_frame) +
+             ",\"bytes_per_frame\":" + num(png.bytes_per_frame) + "}";
+        s += ",\"render\":{\"frames\":" + std::to_string(one.frames) + ",\"fps_jobs1\":" + num(one.fps) +
+             ",\"fps_jobsN\":" + num(many.fps) + ",\"jobs\":" + std::to_string(cores) +
+             ",\"speedup\":" + num(many.fps / one.fps) + ",\"seconds_jobsN\":" + num(many.seconds) + "}";
+        s += ",\"peak_rss_mb\":" + num(peak) + "}";
+        std::printf("%s\n", s.c_str());
         return 0;
     }
-    std::printf("knot bench (%u cores)%s\n\n", cores, args.quick ? ", quick" : "");
-    std::printf("spline evaluation (3D Hermite segments)\n");
+    std::printf("knot bench (%d cores)%s\n\n", cores, args.quick ? ", quick: short runs" : "");
+    std::printf("spline evaluation (3D Hermite segments)          goal\n");
     std::printf("  precise fixed point     %12.0f evals/s\n", sp.precise_evals_per_s);
     std::printf("  truncating fixed point  %12.0f evals/s\n", sp.truncating_evals_per_s);
     std::printf("  GLM float hermite       %12.0f evals/s\n", sp.float_evals_per_s);
-    std::printf("  precise / float         %12.2fx  (goal >= 1.0)\n", sp.precise_vs_float);
+    std::printf("  precise / float         %12.2fx        >= 1.0\n", sp.precise_vs_float);
+    std::printf("  whole track set, 1 frame %11.0f /s\n\n", trackset);
+    std::printf("rasterizer: 96x24 torus, 4608 Gouraud triangles, z-buffered, 1 thread\n");
+    std::printf("  %12.0f frames/s  %8.3f ms/frame      >= 2200 fps (3x llvmpipe's ~730)\n\n",
+                torus.fps, torus.ms_per_frame);
+    std::printf("demo scenes%s        avg ms   worst ms\n", args.quick ? " (every 25th frame)" : "");
+    for (const auto& sc : scenes)
+        std::printf("  %-22s %8.3f   %8.3f\n", sc.name.c_str(), sc.avg_ms, sc.worst_ms);
+    std::printf("\nPNG encoding\n  %8.3f ms/frame   %8.0f bytes/frame     <= 1.5 ms\n\n",
+                png.ms_per_frame, png.bytes_per_frame);
+    std::printf("render to PNG (%d frames, knot render)\n", one.frames);
+    std::printf("  --jobs 1   %8.1f frames/s\n", one.fps);
+    std::printf("  --jobs %-3d %8.1f frames/s  (%.2fs)  speed-up %.2fx   >= 1.8x, whole demo < 10 s\n",
+                cores, many.fps, many.seconds, many.fps / one.fps);
+    std::printf("  peak memory %6.1f MB                          < 64 MB\n", peak);
     return 0;
 }
 
@@ -43,7 +84,7 @@ int run_bench(const BenchArgs& args) {
 
 void add_bench_command(CLI::App& app, Registry& registry) {
     auto args = std::make_shared<BenchArgs>();
-    CLI::App* sub = app.add_subcommand("bench", "Measure spline, rasterizer, PNG and render speed");
+    CLI::App* sub = app.add_subcommand("bench", "Measure spline, rasterizer, scene, PNG and render speed");
     sub->add_flag("--json", args->json, "print one JSON object with every figure");
     sub->add_flag("--quick", args->quick, "finish in a few seconds (for smoke tests)");
     registry.add(sub, [args] { return run_bench(*args); });

@@ -4,12 +4,10 @@
 namespace knot::cli {
 
 void register_commands(CLI::App& app, Registry& registry) {
-#if defined(KNOT_HAVE_DEMO)
     add_play_command(app, registry);
     add_render_command(app, registry);
     add_plot_command(app, registry);
     add_tracks_command(app, registry);
-#endif
     add_spline_command(app, registry);
     add_bench_command(app, registry);
 }

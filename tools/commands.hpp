@@ -32,7 +32,6 @@ class Registry {
 void register_commands(CLI::App& app, Registry& registry);
 
 void add_spline_command(CLI::App& app, Registry& registry);
-// The demo commands (built once effects/ provides the demo: KNOT_HAVE_DEMO).
 void add_play_command(CLI::App& app, Registry& registry);
 void add_render_command(CLI::App& app, Registry& registry);
 void add_plot_command(CLI::App& app, Registry& registry);

@@ -1,6 +1,5 @@
 // `knot render`: frames on disk, linear against spline, --compare, --tracks,
 // y4m output and every argument error. A handful of frames per run.
-#if defined(KNOT_HAVE_DEMO)
 
 #include "effects/demo.hpp"
 #include "tests/support/files.hpp"
@@ -246,4 +245,3 @@ TEST_CASE("render: an output that cannot be written exits 1 with one line") {
     CHECK(read_file(dir + "/plain") == "a regular file\n");
 }
 
-#endif // KNOT_HAVE_DEMO

@@ -1,6 +1,5 @@
 // `knot tracks dump|check|sample`, `knot plot` and `knot play`, and how every
 // command that reads --tracks treats a malformed track file.
-#if defined(KNOT_HAVE_DEMO)
 
 #include "effects/demo.hpp"
 #include "splines/track.hpp"
@@ -332,4 +331,3 @@ TEST_CASE("knot --help and every command's --help describe the commands") {
     }
 }
 
-#endif // KNOT_HAVE_DEMO

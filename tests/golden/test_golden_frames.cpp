@@ -1,0 +1,74 @@
+// The demo's golden frames: two or more per scene in spline and linear mode,
+// a transition, the Falcon look and a --compare frame, each compared bit for
+// bit with tests/golden/<name>.png. KNOT_UPDATE_GOLDENS=1 rewrites them.
+#include "tests/golden/golden.hpp"
+
+#include "effects/demo.hpp"
+#include "splines/track_file.hpp"
+
+#include <doctest/doctest.h>
+
+#include <memory>
+
+namespace {
+
+struct Case {
+    std::string name;
+    knot::Frame frame;
+    knot::RenderOptions options;
+    bool compare = false;
+};
+
+std::vector<Case> cases() {
+    std::vector<Case> out;
+    const auto& scenes = knot::demo_scenes();
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+        const auto& s = scenes[i];
+        const std::string base = "s" + std::to_string(i) + "_";
+        const knot::Frame mid = s.first + (s.last - s.first) * 3 / 8; // between keys
+        const knot::Frame late = s.first + (s.last - s.first) * 3 / 4;
+        out.push_back({base + "first_" + std::to_string(s.first), s.first, {}});
+        for (auto mode : {knot::EvalMode::spline, knot::EvalMode::linear}) {
+            const std::string m = mode == knot::EvalMode::spline ? "_spline" : "_linear";
+            out.push_back({base + "mid_" + std::to_string(mid) + m, mid, {mode, false}});
+            out.push_back({base + "late_" + std::to_string(late) + m, late, {mode, false}});
+        }
+        if (i + 1 < scenes.size()) // the last frames of a scene fade into the next
+            out.push_back({base + "transition_" + std::to_string(s.last - 5), s.last - 5, {}});
+    }
+    const knot::Frame f = scenes[1].first + (scenes[1].last - scenes[1].first) / 2;
+    out.push_back({"falcon_" + std::to_string(f), f, {knot::EvalMode::spline, true}});
+    out.push_back({"compare_" + std::to_string(f), f, {}, true});
+    return out;
+}
+
+knot::golden::Image to_image(const knot::Framebuffer& fb) {
+    return {knot::kScreenW, knot::kScreenH, std::vector<std::uint32_t>(fb.color.begin(), fb.color.end())};
+}
+
+} // namespace
+
+TEST_CASE("golden frames of the demo match bit for bit") {
+    const auto parsed = knot::parse_track_file(knot::default_tracks_text(), knot::kDefaultTracksName);
+    REQUIRE(parsed.ok());
+    const auto demo = knot::make_demo(parsed.set);
+    const auto list = cases();
+    REQUIRE(list.size() >= 2 * knot::demo_scenes().size() + 2);
+    auto fb = std::make_unique<knot::Framebuffer>();
+    int failed = 0;
+    for (const auto& c : list) {
+        if (c.compare)
+            knot::render_compare(*demo, c.frame, false, *fb);
+        else
+            knot::render_frame(*demo, c.frame, c.options, *fb);
+        const auto outcome =
+            knot::golden::check(KNOT_GOLDEN_DIR, KNOT_GOLDEN_FAILURES_DIR, c.name, to_image(*fb));
+        if (!outcome.ok) {
+            ++failed;
+            FAIL_CHECK(outcome.message);
+        } else if (outcome.updated) {
+            MESSAGE(outcome.message);
+        }
+    }
+    CHECK(failed == 0);
+}
