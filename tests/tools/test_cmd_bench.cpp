@@ -1,0 +1,53 @@
+// `knot bench --quick --json`: every figure of the report is present and
+// positive. Its speed is the bench's business, not a test's.
+#include "effects/demo.hpp"
+#include "tests/support/files.hpp"
+#include "tests/support/mini_json.hpp"
+
+#include <doctest/doctest.h>
+
+#include <string>
+
+using knot::test::Json;
+
+namespace {
+
+void check_positive(const Json& obj, const std::string& key) {
+    CAPTURE(key);
+    REQUIRE(obj.has(key));
+    REQUIRE(obj[key].type == Json::Type::number);
+    CHECK(obj[key].num > 0);
+}
+
+} // namespace
+
+TEST_CASE("knot bench --quick --json reports every figure, each positive") {
+    const auto r = knot::test::run_knot("bench --quick --json", "bench_quick");
+    REQUIRE(r.status == 0);
+    CHECK(r.err.empty());
+    const Json j = knot::test::parse_json(r.out);
+    check_positive(j, "cores");
+    for (const char* k : {"precise_evals_per_s", "truncating_evals_per_s", "float_evals_per_s",
+                          "precise_vs_float", "trackset_samples_per_s"})
+        check_positive(j["spline"], k);
+    for (const char* k : {"fps", "ms_per_frame"}) check_positive(j["torus"], k);
+    for (const char* k : {"ms_per_frame", "bytes_per_frame"}) check_positive(j["png"], k);
+    for (const char* k : {"fps_jobs1", "fps_jobsN", "jobs", "speedup", "frames", "seconds_jobsN"})
+        check_positive(j["render"], k);
+    check_positive(j, "peak_rss_mb");
+    CHECK(j["render"]["jobs"].num == j["cores"].num);
+    const auto& scenes = j["scenes"];
+    REQUIRE(scenes.size() == knot::demo_scenes().size());
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+        CHECK(scenes[i]["name"].str == knot::demo_scenes()[i].name);
+        check_positive(scenes[i], "avg_ms");
+        check_positive(scenes[i], "worst_ms");
+        CHECK(scenes[i]["worst_ms"].num >= scenes[i]["avg_ms"].num);
+    }
+}
+
+TEST_CASE("knot bench rejects unknown flags with exit status 2") {
+    const auto r = knot::test::run_knot("bench --fast", "bench_badflag");
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+}
