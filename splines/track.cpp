@@ -292,13 +292,17 @@ void build_track(Track& track) {
     if (!issues.empty()) throw TrackError(track.name, issues.front());
 }
 
-void sample(const Track& t, Frame frame, EvalMode mode, std::int32_t* out) {
-    const int dims = std::clamp(t.dims, 1, kMaxDims);
-    if (!t.built || t.keys.empty() || t.resolved.size() != t.keys.size()) {
-        std::fill(out, out + dims, 0);
-        return;
-    }
-    const std::size_t n = t.keys.size();
+namespace {
+
+// Where a frame falls: the segment's first key and the frame within the keys
+// (after hold or loop). `outside` is true when hold clamped the frame.
+struct Location {
+    std::size_t key = 0;
+    std::int64_t frame = 0;
+    bool outside = false;
+};
+
+Location locate(const Track& t, Frame frame) {
     const std::int64_t first = t.keys.front().frame, last = t.keys.back().frame;
     std::int64_t f = frame;
     const std::int64_t period = last - first;
@@ -306,11 +310,30 @@ void sample(const Track& t, Frame frame, EvalMode mode, std::int32_t* out) {
         (f > last && t.after == Extrapolation::loop)) {
         if (period > 0) f = first + ((f - first) % period + period) % period;
     }
+    const bool outside = f < first || f > last;
     f = std::clamp(f, first, last); // hold
-    // The last key whose frame is <= f.
+    // The last key whose frame is <= f: a binary search.
     const auto it = std::upper_bound(t.keys.begin(), t.keys.end(), f,
                                      [](std::int64_t v, const Key& k) { return v < k.frame; });
-    const auto i = static_cast<std::size_t>(it - t.keys.begin()) - 1;
+    return {static_cast<std::size_t>(it - t.keys.begin()) - 1, f, outside};
+}
+
+bool sampleable(const Track& t) {
+    return t.built && !t.keys.empty() && t.resolved.size() == t.keys.size();
+}
+
+} // namespace
+
+void sample(const Track& t, Frame frame, EvalMode mode, std::int32_t* out) {
+    const int dims = std::clamp(t.dims, 1, kMaxDims);
+    if (!sampleable(t)) {
+        std::fill(out, out + dims, 0);
+        return;
+    }
+    const std::size_t n = t.keys.size();
+    const Location at = locate(t, frame);
+    const std::size_t i = at.key;
+    const std::int64_t f = at.frame;
     const TrackValue& p0 = t.resolved[i];
     const Interp kind = t.keys[i].interp;
     if (i + 1 == n || kind == Interp::step || f == t.keys[i].frame) {
@@ -349,6 +372,27 @@ void sample_velocity(const Track& track, Frame frame, EvalMode mode, std::int32_
     sample(track, next, mode, b.data());
     for (int d = 0; d < std::clamp(track.dims, 1, kMaxDims); ++d)
         out[d] = b[static_cast<std::size_t>(d)] - a[static_cast<std::size_t>(d)];
+}
+
+void sample_derivative(const Track& t, Frame frame, EvalMode mode, double* out) {
+    const int dims = std::clamp(t.dims, 1, kMaxDims);
+    std::fill(out, out + dims, 0.0);
+    if (!sampleable(t)) return;
+    const Location at = locate(t, frame);
+    const std::size_t i = at.key;
+    const Interp kind = t.keys[i].interp;
+    if (at.outside || i + 1 == t.keys.size() || kind == Interp::step) return;
+    const auto length = static_cast<double>(t.keys[i + 1].frame - t.keys[i].frame);
+    const double tau = static_cast<double>(at.frame - t.keys[i].frame) / length;
+    for (int d = 0; d < dims; ++d) {
+        const auto du = static_cast<std::size_t>(d);
+        if (mode == EvalMode::linear || kind == Interp::linear) {
+            out[d] = (static_cast<double>(t.resolved[i + 1][du]) - t.resolved[i][du]) / length;
+        } else {
+            const auto& b = t.segments[i].basis;
+            out[d] = ((3.0 * b[0][du] * tau + 2.0 * b[1][du]) * tau + b[2][du]) / length;
+        }
+    }
 }
 
 double to_real(const Track& track, std::int32_t raw) {

@@ -128,6 +128,12 @@ TrackValue sample(const Track& track, Frame frame, EvalMode mode);
 // units per frame. It shows the linear path's jumps at keys as steps.
 void sample_velocity(const Track& track, Frame frame, EvalMode mode, std::int32_t* out);
 
+// The exact first derivative of the curve (raw units per frame, as a double:
+// it is drawn, never rendered), leaving `frame` towards the next key; 0 while
+// holding. Unlike sample_velocity it has no rounding steps, so the linear
+// path's jumps at keys are the only discontinuities a plot of it shows.
+void sample_derivative(const Track& track, Frame frame, EvalMode mode, double* out);
+
 // raw / 2^q for plain tracks; turns (raw / 65536) for angle tracks.
 double to_real(const Track& track, std::int32_t raw);
 

@@ -162,14 +162,15 @@ void legend(Canvas& c, int x, int y) {
 
 void draw_pair(Canvas& c, int top, const Track& t, int dim, Frame from, Frame to) {
     Series val, vel;
-    std::int32_t buf[kMaxDims];
+    double buf[kMaxDims];
+    const double unit = to_real(t, 1); // real units per raw unit
     for (Frame f = from; f <= to; ++f) {
         val.linear.push_back(to_real(t, sample(t, f, EvalMode::linear)[static_cast<std::size_t>(dim)]));
         val.spline.push_back(to_real(t, sample(t, f, EvalMode::spline)[static_cast<std::size_t>(dim)]));
-        sample_velocity(t, f, EvalMode::linear, buf);
-        vel.linear.push_back(to_real(t, buf[dim]));
-        sample_velocity(t, f, EvalMode::spline, buf);
-        vel.spline.push_back(to_real(t, buf[dim]));
+        sample_derivative(t, f, EvalMode::linear, buf);
+        vel.linear.push_back(buf[dim] * unit);
+        sample_derivative(t, f, EvalMode::spline, buf);
+        vel.spline.push_back(buf[dim] * unit);
     }
     std::vector<Frame> keys;
     std::vector<double> key_values;
