@@ -17,6 +17,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -30,11 +31,28 @@ struct SdlDeleter {
     void operator()(SDL_Texture* t) const { SDL_DestroyTexture(t); }
 };
 
+const char* const kNoDisplay = "no display to open a window on (DISPLAY and WAYLAND_DISPLAY are "
+                               "unset); `knot render` writes the frames to PNG instead";
+
 struct SdlSession {
     SdlSession() {
+        // No X11 or Wayland display and no driver asked for: say so before SDL
+        // probes (its Wayland probe prints noise of its own). A console user
+        // can still ask for a driver, e.g. SDL_VIDEODRIVER=kmsdrm.
+        const bool asked = std::getenv("SDL_VIDEODRIVER") != nullptr;
+        if (!asked && std::getenv("DISPLAY") == nullptr && std::getenv("WAYLAND_DISPLAY") == nullptr)
+            throw std::runtime_error(kNoDisplay);
         if (SDL_Init(SDL_INIT_VIDEO) != 0)
             throw std::runtime_error(std::string("cannot open a window (") + SDL_GetError() +
                                      "); without a display, `knot render` writes the frames to PNG");
+        // With no display SDL quietly falls back to its offscreen driver and
+        // would "play" into nothing; only a user who asks for such a driver
+        // (SDL_VIDEODRIVER=dummy, as the smoke test does) gets one.
+        const std::string driver = SDL_GetCurrentVideoDriver() ? SDL_GetCurrentVideoDriver() : "";
+        if ((driver == "offscreen" || driver == "dummy") && !asked) {
+            SDL_Quit();
+            throw std::runtime_error(kNoDisplay);
+        }
     }
     ~SdlSession() { SDL_Quit(); }
     SdlSession(const SdlSession&) = delete;

@@ -23,11 +23,13 @@ struct RunResult {
     std::string err; // stderr
 };
 
-// Runs `knot ARGS` through the shell (ARGS already quoted), capturing both streams.
-inline RunResult run_knot(const std::string& args, const std::string& tag = "run") {
+// Runs `PREFIX knot ARGS` through the shell (ARGS already quoted), capturing
+// both streams; PREFIX is e.g. "env -u DISPLAY".
+inline RunResult run_knot_env(const std::string& prefix, const std::string& args,
+                              const std::string& tag) {
     const std::string base = std::string(KNOT_TEST_OUTPUT_DIR) + "/" + tag;
     std::system(("mkdir -p '" + std::string(KNOT_TEST_OUTPUT_DIR) + "'").c_str());
-    const std::string cmd = std::string("'") + KNOT_BINARY + "' " + args + " >'" + base +
+    const std::string cmd = prefix + " '" + KNOT_BINARY + "' " + args + " >'" + base +
                             ".out' 2>'" + base + ".err' </dev/null";
     const int raw = std::system(cmd.c_str());
     RunResult r;
@@ -35,6 +37,11 @@ inline RunResult run_knot(const std::string& args, const std::string& tag = "run
     r.out = read_file(base + ".out");
     r.err = read_file(base + ".err");
     return r;
+}
+
+// Runs `knot ARGS` through the shell (ARGS already quoted), capturing both streams.
+inline RunResult run_knot(const std::string& args, const std::string& tag = "run") {
+    return run_knot_env("", args, tag);
 }
 
 } // namespace knot::test

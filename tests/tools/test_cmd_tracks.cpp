@@ -305,6 +305,14 @@ TEST_CASE("play: a few frames under SDL's dummy video driver, or a clear refusal
     CHECK(nodisplay.status == 1);
     CHECK(line_count(nodisplay.err) == 1);
     CHECK(nodisplay.err.find("knot render") != std::string::npos);
+    // No display at all and no driver asked for: SDL would fall back to its
+    // offscreen driver; knot must refuse instead of playing into nothing.
+    ::unsetenv("SDL_VIDEODRIVER");
+    const auto headless = run_knot_env("env -u DISPLAY -u WAYLAND_DISPLAY", "play --frames 5",
+                                       "play_headless");
+    CHECK(headless.status == 1);
+    CHECK(headless.err == "knot: no display to open a window on (DISPLAY and WAYLAND_DISPLAY are "
+                          "unset); `knot render` writes the frames to PNG instead\n");
 #else
     CHECK(r.status == 1);
     CHECK(r.err.find("knot render") != std::string::npos);
