@@ -72,3 +72,24 @@ TEST_CASE("golden frames of the demo match bit for bit") {
     }
     CHECK(failed == 0);
 }
+
+TEST_CASE("one pixel changed in a rendered frame is exactly one difference from its golden") {
+    const auto parsed = knot::parse_track_file(knot::default_tracks_text(), knot::kDefaultTracksName);
+    REQUIRE(parsed.ok());
+    const auto demo = knot::make_demo(parsed.set);
+    const auto& s = knot::demo_scenes()[1];
+    const knot::Frame mid = s.first + (s.last - s.first) * 3 / 8;
+    auto fb = std::make_unique<knot::Framebuffer>();
+    knot::render_frame(*demo, mid, {}, *fb);
+    knot::golden::Image golden;
+    std::string why;
+    REQUIRE(knot::golden::load_png(std::string(KNOT_GOLDEN_DIR) + "/s1_mid_" + std::to_string(mid) +
+                                       "_spline.png",
+                                   golden, why));
+    auto actual = to_image(*fb);
+    REQUIRE(knot::golden::compare(golden, actual).pixels == 0);
+    actual.px[160 + 100 * knot::kScreenW] ^= 0x010000u; // red channel off by one
+    const auto d = knot::golden::compare(golden, actual);
+    CHECK(d.pixels == 1);
+    CHECK(d.max_channel == 1);
+}
