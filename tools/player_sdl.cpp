@@ -13,6 +13,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -222,7 +223,24 @@ class Player {
                                         : std::string("?")));
         lines.push_back(std::string(mode_ == EvalMode::spline ? "spline" : "linear") + (falcon_ ? " falcon" : ""));
         const TrackSet& set = *loaded_.tracks;
+        // The demo-wide HUD tracks, and those of the scene on screen: its
+        // camera first, then the rest of its main tracks.
+        const std::string current = scene >= 0 && scene < static_cast<int>(scenes.size())
+                                        ? scenes[static_cast<std::size_t>(scene)].name
+                                        : std::string();
+        auto scene_of = [&](const std::string& name) -> std::string {
+            for (const SceneInfo& sc : scenes)
+                if (name.rfind(sc.name + ".", 0) == 0) return sc.name;
+            return {};
+        };
+        std::vector<std::string> names = {current + ".camera.zoom", current + ".camera.pos"};
         for (const std::string& name : demo_hud_tracks()) {
+            const std::string owner = scene_of(name);
+            if ((owner.empty() || owner == current) &&
+                std::find(names.begin(), names.end(), name) == names.end())
+                names.push_back(name);
+        }
+        for (const std::string& name : names) {
             const int i = set.find(name);
             if (i < 0) continue;
             const Track& t = set.tracks[static_cast<std::size_t>(i)];
