@@ -1,8 +1,5 @@
 # engine: framebuffer, rasterizer, meshes, transforms, PNG output. Never SDL.
 file(GLOB KNOT_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT KNOT_ENGINE_SOURCES)
-  return()
-endif()
 add_library(knot_engine STATIC ${KNOT_ENGINE_SOURCES})
 target_include_directories(knot_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(knot_engine SYSTEM PRIVATE ${STB_INCLUDE_DIR})

@@ -6,6 +6,7 @@
 #include "engine/png.hpp"
 #include "tools/commands.hpp"
 #include "tools/frame_pipeline.hpp"
+#include "tools/interrupt.hpp"
 #include "tools/parse_args.hpp"
 #include "tools/progress.hpp"
 #include "tools/track_source.hpp"
@@ -54,7 +55,8 @@ void make_output_dir(const std::string& dir) {
     std::filesystem::create_directories(dir, ec);
     if (ec) throw std::runtime_error("cannot write " + dir + ": " + ec.message());
     if (!std::filesystem::is_directory(dir, ec))
-        throw std::runtime_error("cannot write " + dir + ": " + std::make_error_code(std::errc::not_a_directory).message());
+        throw std::runtime_error("cannot write " + dir + ": " +
+                                 std::make_error_code(std::errc::not_a_directory).message());
     if (::access(dir.c_str(), W_OK | X_OK) != 0)
         throw std::runtime_error("cannot write " + dir + ": " + std::strerror(errno));
 }
@@ -62,12 +64,15 @@ void make_output_dir(const std::string& dir) {
 int run_render(const RenderArgs& a) {
     const Frame count = demo_frame_count();
     const Frame last = count - 1;
-    const Frame from = a.from.empty() ? 0 : static_cast<Frame>(parse_int(a.from, 0, last, "--from"));
+    const Frame from =
+        a.from.empty() ? 0 : static_cast<Frame>(parse_int(a.from, 0, last, "--from"));
     const Frame to = a.to.empty() ? last : static_cast<Frame>(parse_int(a.to, 0, last, "--to"));
     if (from > to)
-        throw UsageError("bad range: --from " + std::to_string(from) + " is after --to " + std::to_string(to));
+        throw UsageError("bad range: --from " + std::to_string(from) + " is after --to " +
+                         std::to_string(to));
     const Frame step = static_cast<Frame>(parse_int(a.step, 1, count, "--step"));
-    const int jobs = a.jobs.empty() ? default_jobs() : static_cast<int>(parse_int(a.jobs, 1, 256, "--jobs"));
+    const int jobs =
+        a.jobs.empty() ? default_jobs() : static_cast<int>(parse_int(a.jobs, 1, 256, "--jobs"));
     const bool to_stdout = a.y4m == "-";
     if (to_stdout && ::isatty(STDOUT_FILENO) == 1)
         throw UsageError("--y4m -: stdout is a terminal; redirect it to a file or a pipe");
@@ -79,43 +84,61 @@ int run_render(const RenderArgs& a) {
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
     if (write_pngs) make_output_dir(a.out);
     std::unique_ptr<Y4mWriter> video;
-    if (!a.y4m.empty()) video = std::make_unique<Y4mWriter>(a.y4m, kScreenW, kScreenH, kFramesPerSecond, chroma);
+    if (!a.y4m.empty())
+        video = std::make_unique<Y4mWriter>(a.y4m, kScreenW, kScreenH, kFramesPerSecond, chroma);
 
     const std::int64_t frames = (to - from) / step + 1;
-    const RenderOptions options{a.interp == "linear" ? EvalMode::linear : EvalMode::spline, a.falcon};
+    const RenderOptions options{a.interp == "linear" ? EvalMode::linear : EvalMode::spline,
+                                a.falcon};
     std::vector<std::unique_ptr<Framebuffer>> buffers;
-    for (int i = 0; i < jobs; ++i) buffers.push_back(std::make_unique<Framebuffer>());
+    for (int i = 0; i < jobs; ++i)
+        buffers.push_back(std::make_unique<Framebuffer>());
     const Demo& demo = *loaded.demo;
     const std::string dir = a.out;
 
     Progress progress(frames, stderr_is_terminal());
-    run_ordered(
-        jobs, frames, 2 * jobs + 2,
-        [&](int worker, std::int64_t index) {
-            const Frame f = static_cast<Frame>(from + index * step);
-            Framebuffer& fb = *buffers[static_cast<std::size_t>(worker)];
-            if (a.compare) render_compare(demo, f, a.falcon, fb);
-            else render_frame(demo, f, options, fb);
-            if (write_pngs)
-                write_file_atomic(dir + "/" + frame_name(f), encode_png(fb.color.data(), kScreenW, kScreenH, kScreenW));
-            std::vector<std::uint8_t> yuv;
-            if (video) append_y4m_frame(fb.color.data(), kScreenW, kScreenH, kScreenW, chroma, yuv);
-            return yuv;
-        },
-        [&](std::int64_t index, std::vector<std::uint8_t>& yuv) {
-            if (video) video->write(yuv);
-            progress.update(index + 1);
-        });
+    InterruptGuard interrupt;
+    try {
+        run_ordered(
+            jobs, frames, 2 * jobs + 2,
+            [&](int worker, std::int64_t index) {
+                interrupt.check(); // a frame already started is finished and written whole
+                const Frame f = static_cast<Frame>(from + index * step);
+                Framebuffer& fb = *buffers[static_cast<std::size_t>(worker)];
+                if (a.compare)
+                    render_compare(demo, f, a.falcon, fb);
+                else
+                    render_frame(demo, f, options, fb);
+                if (write_pngs)
+                    write_file_atomic(dir + "/" + frame_name(f),
+                                      encode_png(fb.color.data(), kScreenW, kScreenH, kScreenW));
+                std::vector<std::uint8_t> yuv;
+                if (video)
+                    append_y4m_frame(fb.color.data(), kScreenW, kScreenH, kScreenW, chroma, yuv);
+                return yuv;
+            },
+            [&](std::int64_t index, std::vector<std::uint8_t>& yuv) {
+                if (video) video->write(yuv);
+                progress.update(index + 1);
+            });
+    } catch (const Interrupted& stop) {
+        progress.finish();
+        video.reset(); // an unfinished video is removed, never left half-written
+        std::fprintf(stderr, "knot render: interrupted (signal %d); the frames written are whole\n",
+                     stop.signal);
+        return 128 + stop.signal;
+    }
     if (video) video->commit();
     progress.finish();
     if (!to_stdout) {
         const Frame end = static_cast<Frame>(from + (frames - 1) * step);
         if (write_pngs)
-            std::printf("knot render: %lld frame%s in %s (%s .. %s)\n", static_cast<long long>(frames),
-                        frames == 1 ? "" : "s", dir.c_str(), frame_name(from).c_str(), frame_name(end).c_str());
+            std::printf("knot render: %lld frame%s in %s (%s .. %s)\n",
+                        static_cast<long long>(frames), frames == 1 ? "" : "s", dir.c_str(),
+                        frame_name(from).c_str(), frame_name(end).c_str());
         if (video)
-            std::printf("knot render: %lld frame%s of video in %s\n", static_cast<long long>(frames),
-                        frames == 1 ? "" : "s", a.y4m.c_str());
+            std::printf("knot render: %lld frame%s of video in %s\n",
+                        static_cast<long long>(frames), frames == 1 ? "" : "s", a.y4m.c_str());
     }
     return 0;
 }
@@ -124,27 +147,34 @@ int run_render(const RenderArgs& a) {
 
 void add_render_command(CLI::App& app, Registry& registry) {
     auto a = std::make_shared<RenderArgs>();
-    CLI::App* sub = app.add_subcommand("render", "Render the demo headless to PNG frames and/or a YUV4MPEG2 video");
-    sub->footer("Writes DIR/frame_NNNNN.png (five digits: the frame number). Each file is written whole or\n"
+    CLI::App* sub = app.add_subcommand(
+        "render", "Render the demo headless to PNG frames and/or a YUV4MPEG2 video");
+    sub->footer("Writes DIR/frame_NNNNN.png (five digits: the frame number). Each file is written "
+                "whole or\n"
                 "not at all. Without --from/--to the whole demo (frames 0.." +
                 std::to_string(demo_frame_count() - 1) + ", 50 per second) is rendered.");
-    a->out_option = sub->add_option("--out", a->out, "directory for the PNG frames (created if missing)")
-                        ->default_str("out/frames");
+    a->out_option =
+        sub->add_option("--out", a->out, "directory for the PNG frames (created if missing)")
+            ->default_str("out/frames");
     sub->add_option("--from", a->from, "first frame (default 0)");
     sub->add_option("--to", a->to, "last frame, inclusive (default: the demo's last frame)");
     sub->add_option("--step", a->step, "render every S-th frame (default 1)");
     sub->add_option("--interp", a->interp, "spline (each key's own interpolation) or linear")
         ->check(CLI::IsMember({"spline", "linear"}))
         ->default_str("spline");
-    sub->add_flag("--compare", a->compare, "linear on the left half, spline on the right half, labelled");
+    sub->add_flag("--compare", a->compare,
+                  "linear on the left half, spline on the right half, labelled");
     sub->add_flag("--falcon", a->falcon, "the Falcon look: RGB565, line-doubled half height");
-    sub->add_option("--jobs", a->jobs, "threads rendering and encoding frames, 1..256 (default: the cores, " +
-                                           std::to_string(default_jobs()) + " here)");
-    sub->add_option("--tracks", a->tracks, "a track file to use instead of the built-in tracks (see knot tracks dump)");
+    sub->add_option("--jobs", a->jobs,
+                    "threads rendering and encoding frames, 1..256 (default: the cores, " +
+                        std::to_string(default_jobs()) + " here)");
+    sub->add_option("--tracks", a->tracks,
+                    "a track file to use instead of the built-in tracks (see knot tracks dump)");
     sub->add_option("--y4m", a->y4m,
                     "also write a YUV4MPEG2 video to FILE (atomically), or to stdout for '-'; "
                     "with --y4m and no --out no PNG frames are written");
-    sub->add_option("--y4m-chroma", a->chroma, "chroma of the video: 444 (C444, default) or 420jpeg")
+    sub->add_option("--y4m-chroma", a->chroma,
+                    "chroma of the video: 444 (C444, default) or 420jpeg")
         ->check(CLI::IsMember({"444", "420jpeg"}))
         ->default_str("444");
     registry.add(sub, [a] { return run_render(*a); });

@@ -1,0 +1,44 @@
+// `knot render` killed midway: it exits 128 + signal, and every file in the
+// output folder is a whole frame_NNNNN.png (no truncated PNG, no temporary
+// file, no half-written video).
+#include "tests/support/files.hpp"
+#include "tests/tools/image.hpp"
+#include "tests/tools/tools_test_util.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+using namespace knot::test;
+
+TEST_CASE("render interrupted by SIGTERM leaves only whole frames and no video") {
+    const std::string dir = fresh_dir("interrupt");
+    const std::string status = dir + "/../interrupt.status";
+    // The whole demo on one job takes seconds; the signal comes after 1 s.
+    const std::string cmd = "sh -c '\"" + std::string(KNOT_BINARY) + "\" render --jobs 1 --out \"" + dir +
+                            "\" --y4m \"" + dir + ".y4m\" >/dev/null 2>\"" + dir + ".err\" & p=$!; "
+                            "sleep 1; kill -TERM $p; wait $p; echo $? >\"" + status + "\"'";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    CHECK(read_file(status) == "143\n");
+    CHECK(read_file(dir + ".err") ==
+          "knot render: interrupted (signal 15); the frames written are whole\n");
+    CHECK_FALSE(std::filesystem::exists(dir + ".y4m"));
+    auto is_frame_name = [](const std::string& n) {
+        if (n.size() != 15 || n.rfind("frame_", 0) != 0 || n.substr(11) != ".png") return false;
+        for (std::size_t i = 6; i < 11; ++i)
+            if (n[i] < '0' || n[i] > '9') return false;
+        return true;
+    };
+    int frames = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        const std::string name = entry.path().filename().string();
+        CAPTURE(name);
+        CHECK(is_frame_name(name));
+        const Image img = load_png(entry.path().string());
+        CHECK(img.w == 320);
+        CHECK(img.h == 200);
+        ++frames;
+    }
+    CHECK(frames < 3450); // it really was stopped midway
+}

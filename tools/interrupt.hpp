@@ -1,0 +1,42 @@
+// Ctrl-C and kill during a long command: instead of dying mid-write, the
+// command is told, finishes the files it is writing (each atomically), cleans
+// up and exits 128 + signal. No truncated PNG, no temporary file left behind.
+#pragma once
+
+#include <atomic>
+#include <csignal>
+#include <stdexcept>
+#include <thread>
+
+namespace knot::cli {
+
+struct Interrupted : std::runtime_error {
+    explicit Interrupted(int sig) : std::runtime_error("interrupted"), signal(sig) {}
+    int signal;
+};
+
+// While alive, SIGINT, SIGTERM and SIGHUP are blocked in this thread and in
+// every thread it starts afterwards, and a watcher thread records them.
+class InterruptGuard {
+  public:
+    InterruptGuard();
+    ~InterruptGuard();
+    InterruptGuard(const InterruptGuard&) = delete;
+    InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+    // 0, or the signal that arrived.
+    int signal() const { return signal_.load(); }
+    // Throws Interrupted once a signal has arrived: call it between work items.
+    void check() const {
+        if (const int s = signal_.load()) throw Interrupted(s);
+    }
+
+  private:
+    sigset_t set_{};
+    sigset_t old_{};
+    std::atomic<int> signal_{0};
+    std::atomic<bool> stop_{false};
+    std::thread watcher_;
+};
+
+} // namespace knot::cli
