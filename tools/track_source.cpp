@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <sys/stat.h>
 #include <sstream>
 
 namespace knot::cli {
@@ -15,6 +16,40 @@ std::vector<TrackSpec> demo_schema() {
     return schema;
 }
 
+bool read_track_text(const std::string& path, std::string& text, std::string& why) {
+    // A track file is a regular file of text: no folders, no endless devices.
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) {
+        why = std::strerror(errno);
+        return false;
+    }
+    if (S_ISDIR(st.st_mode)) {
+        why = "it is a folder";
+        return false;
+    }
+    if (!S_ISREG(st.st_mode)) {
+        why = "it is not a regular file";
+        return false;
+    }
+    if (st.st_size > kMaxTrackFileBytes) {
+        why = "it is larger than " + std::to_string(kMaxTrackFileBytes >> 20) + " MiB";
+        return false;
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        why = std::strerror(errno);
+        return false;
+    }
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    if (in.bad()) {
+        why = "read error";
+        return false;
+    }
+    text = ss.str();
+    return true;
+}
+
 LoadOutcome load_demo(const std::string& path) {
     LoadOutcome out;
     out.name = path.empty() ? std::string(kDefaultTracksName) : path;
@@ -22,18 +57,11 @@ LoadOutcome load_demo(const std::string& path) {
     if (path.empty()) {
         text = std::string(default_tracks_text());
     } else {
-        std::ifstream in(path, std::ios::binary);
-        if (!in) {
-            out.errors.push_back(path + ": error: cannot read the track file: " + std::strerror(errno));
+        std::string why;
+        if (!read_track_text(path, text, why)) {
+            out.errors.push_back(path + ": error: cannot read the track file: " + why);
             return out;
         }
-        std::ostringstream ss;
-        ss << in.rdbuf();
-        if (in.bad()) {
-            out.errors.push_back(path + ": error: cannot read the track file");
-            return out;
-        }
-        text = ss.str();
     }
     const std::vector<TrackSpec> schema = demo_schema();
     ParsedTracks parsed = parse_track_file(text, out.name, &schema);

@@ -35,6 +35,11 @@ struct LoadOutcome {
 // every problem is one line of errors.
 LoadOutcome load_demo(const std::string& path);
 
+// The text of a track file; false with a reason for a folder, a device, a
+// file over kMaxTrackFileBytes or a read error.
+inline constexpr long long kMaxTrackFileBytes = 16LL << 20;
+bool read_track_text(const std::string& path, std::string& text, std::string& why);
+
 // A track file with errors: every diagnostic is already printed on stderr.
 struct TracksFailed : std::runtime_error {
     using std::runtime_error::runtime_error;

@@ -142,6 +142,15 @@ TEST_CASE("malformed track files: every command prints the error and changes not
     CHECK(missing.status == 1);
     CHECK(missing.err == dir + "/none.tracks: error: cannot read the track file: No such file or directory\n" + dir +
                              "/none.tracks: 1 error\n");
+    // A folder, an endless device: refused at once, never read.
+    const auto folder = run_knot("tracks check '" + dir + "'", "tracks_folder");
+    CHECK(folder.status == 1);
+    CHECK(folder.err == dir + ": error: cannot read the track file: it is a folder\n" + dir + ": 1 error\n");
+    const auto device = run_knot("render --tracks /dev/zero --to 0 --out '" + dir + "/dev'", "tracks_device");
+    CHECK(device.status == 1);
+    CHECK(device.err == "/dev/zero: error: cannot read the track file: it is not a regular file\n"
+                        "knot: 1 error in /dev/zero; nothing was done\n");
+    CHECK(!exists(dir + "/dev"));
 }
 
 TEST_CASE("tracks sample: JSON values are the tracks' own evaluation") {
