@@ -103,7 +103,7 @@ int run_spline(const SplineArgs& args) {
             ts_ += (d ? " " : "") + std::to_string(tr[d]);
             es += (d ? " " : "") + format_double(eval_exact(seg, d, t));
         }
-        if (t == kParamOne) ts_ = "- (t = 1.0 needs 16 bits)";
+        if (t == kParamOne) ts_ = "- (only t <= 32767)";
         std::printf("%7d %-10s %-24s %-24s %s\n", t, format_double(t / 32768.0).c_str(), ps.c_str(),
                     ts_.c_str(), es.c_str());
     }

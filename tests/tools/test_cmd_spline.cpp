@@ -108,3 +108,18 @@ TEST_CASE("knot spline: an overshooting segment exits 1 naming dimension 1") {
     CHECK(r.err == "knot spline: segment leaves the int16 range in dimension 1: reaches 36111, "
                    "3344 above the maximum 32767\n");
 }
+
+TEST_CASE("knot spline: the text table of the article's example") {
+    const auto r = run_knot("spline hermite 0,0 50,100 10,20 15,25 --t 0.5 --t 1.0", "spline_text");
+    REQUIRE(r.status == 0);
+    CHECK(r.err.empty());
+    CHECK(r.out == "hermite segment, 2 dimensions\n"
+                   "basis matrix (computed once):\n"
+                   "  a       -75     -155\n"
+                   "  b       115      235\n"
+                   "  c        10       20\n"
+                   "  d         0        0\n"
+                   "      t tau        precise                  truncating               exact\n"
+                   "  16384 0.5        24 49                    24 49                    24.375 49.375\n"
+                   "  32768 1          50 100                   - (only t <= 32767)      50 100\n");
+}
