@@ -1,5 +1,6 @@
 // Scene 3: a flight along a curved camera path inside a checkered sphere
-// (its inside faces lit by a headlight), past golden rings that spin.
+// (its inside faces lit by a headlight), past golden rings that spin, with
+// the far walls sinking into a dark blue haze.
 #include "effects/scene.hpp"
 #include "effects/shapes.hpp"
 #include "engine/render.hpp"
@@ -14,6 +15,10 @@ constexpr int kSegments = 32, kRings = 16;
 constexpr std::int32_t kRadius = 20 * 4096; // Q12
 constexpr std::array<Pixel, 2> kWallColors = {rgb(80, 160, 255), rgb(24, 44, 130)};
 constexpr Pixel kRingColor = rgb(255, 206, 90);
+// The walls are 6 to 34 units from the camera along its path: those within
+// 12 stay crisp, the far side of the sphere is mostly haze. The rings share
+// the fog, so a far ring sinks into the haze with the wall behind it.
+constexpr Fog kHaze{12 * 4096, 40 * 4096, rgb(6, 10, 44)};
 // Where the rings float (Q12); constants, like the sphere itself.
 constexpr std::array<Vec3, 6> kRingSpots = {{{7 * 4096, 1 * 4096, -9 * 4096},
                                              {10 * 4096, -2 * 4096, 3 * 4096},
@@ -43,6 +48,7 @@ class FlightScene final : public Scene {
         for (std::size_t k = 0; k < walls_.size(); ++k) {
             Style style;
             style.color = kWallColors[k];
+            style.fog = kHaze;
             draw_mesh(canvas.fb, view, walls_[k], ObjectTransform{}, head, style);
         }
         const Angle spin = s.scalar(rings_rot_);
@@ -54,6 +60,7 @@ class FlightScene final : public Scene {
             ring.ry = (i % 2 == 0 ? spin : -spin) / 2 + phase;
             Style style;
             style.color = kRingColor;
+            style.fog = kHaze;
             draw_mesh(canvas.fb, view, ring_, ring, canvas.light, style);
         }
     }

@@ -19,6 +19,10 @@ constexpr std::int32_t kFloorY = -7 * 1024;  // Q12: 1.75 units below the torus
 constexpr int kFloorCells = 16;              // per side
 constexpr std::int32_t kCell = 5 * 4096;     // Q12
 constexpr std::array<Pixel, 2> kFloorColors = {rgb(70, 40, 120), rgb(24, 12, 48)};
+// The floor's far edge is about 45 units from the camera: from 8 units out
+// the checker fades toward the horizon's glow and has melted into it by 42,
+// so the floor has no hard edge against the sky.
+constexpr Fog kFloorFog{8 * 4096, 42 * 4096, kGlow};
 
 // A floor of kFloorCells^2 squares facing up, split by checker parity.
 std::array<Mesh, 2> make_floor() {
@@ -41,8 +45,10 @@ std::array<Mesh, 2> make_floor() {
 }
 
 // The horizon's row follows the camera: project a point far away, level
-// with the eye, straight ahead.
-Gradient<5> sky(const View& view, const Camera& camera) {
+// with the eye, straight ahead. The glow holds for a while below it: the
+// strip of sky between the horizon and the floor's far edge, which the fog
+// turns to the glow colour, then reads as one band with the edge.
+Gradient<6> sky(const View& view, const Camera& camera) {
     const Vec3 ahead = camera.target - camera.position;
     const Vec3 level = normalize_q14(Vec3{ahead.x, 0, ahead.z});
     std::int32_t at = 128;
@@ -54,7 +60,12 @@ Gradient<5> sky(const View& view, const Camera& camera) {
                 std::int64_t{p.y} * 256 / (std::int64_t{view.viewport.height} * kSubpixel), 24, 232));
         }
     }
-    return {{{0, kZenith}, {at - 24, kSkyLow}, {at, kGlow}, {at + 4, kBelow}, {256, kBelow}}};
+    return {{{0, kZenith},
+             {at - 24, kSkyLow},
+             {at, kGlow},
+             {at + 16, kGlow},
+             {std::min(at + 40, 255), kBelow},
+             {256, kBelow}}};
 }
 
 class TorusScene final : public Scene {
@@ -74,6 +85,7 @@ class TorusScene final : public Scene {
             Style style;
             style.color = kFloorColors[k];
             style.shading = Shading::flat;
+            style.fog = kFloorFog;
             draw_mesh(canvas.fb, view, floor_[k], ObjectTransform{}, canvas.light, style);
         }
         ObjectTransform object;

@@ -1,5 +1,6 @@
-// One directional light plus ambient: the Gouraud intensity of a normal, and
-// the colour ramp that maps an intensity 0..255 to a pixel.
+// One directional light plus ambient: the Gouraud intensity of a normal, the
+// colour ramp that maps an intensity 0..255 to a pixel, and the Q8 mix of two
+// colours that depth cueing blends with.
 #pragma once
 
 #include "engine/fixed_math.hpp"
@@ -46,5 +47,31 @@ constexpr ColorRamp make_ramp(Pixel color, std::int32_t fade = 256) {
 static_assert(make_ramp(rgb(255, 128, 2))[255] == rgb(255, 128, 2));
 static_assert(make_ramp(rgb(255, 128, 2))[0] == 0);
 static_assert(make_ramp(rgb(255, 255, 255), 128)[255] == rgb(128, 128, 128));
+
+// color * fade / 256 per channel, rounded: the same as make_ramp(color, fade)[255].
+constexpr Pixel fade_color(Pixel color, std::int32_t fade) {
+    const std::int64_t f = std::clamp(fade, 0, 256);
+    auto ch = [&](int shift) {
+        return static_cast<int>((((color >> shift) & 255) * f + 128) >> 8);
+    };
+    return rgb(ch(16), ch(8), ch(0));
+}
+static_assert(fade_color(rgb(255, 128, 2), 256) == rgb(255, 128, 2));
+static_assert(fade_color(rgb(255, 255, 3), 128) == make_ramp(rgb(255, 255, 3), 128)[255]);
+
+// (a * (256 - w) + b * w + 128) >> 8 per channel (the mix rounded to nearest,
+// halves up); w is 0..256, so w = 0 is a and w = 256 is b exactly. The rasterizer calls this per
+// pixel, so red and blue share one multiply: each 16-bit lane holds at most
+// 255 * 256 + 128 and cannot carry into the next.
+constexpr Pixel mix_q8(Pixel a, Pixel b, std::uint32_t w) {
+    const std::uint32_t v = 256 - w;
+    const std::uint32_t rb = (((a & 0xFF00FFu) * v + (b & 0xFF00FFu) * w + 0x800080u) >> 8) & 0xFF00FFu;
+    const std::uint32_t g = (((a & 0xFF00u) * v + (b & 0xFF00u) * w + 0x8000u) >> 8) & 0xFF00u;
+    return rb | g;
+}
+static_assert(mix_q8(rgb(255, 1, 2), rgb(3, 4, 255), 0) == rgb(255, 1, 2));
+static_assert(mix_q8(rgb(255, 1, 2), rgb(3, 4, 255), 256) == rgb(3, 4, 255));
+static_assert(mix_q8(rgb(0, 255, 10), rgb(255, 0, 20), 128) == rgb(128, 128, 15));
+static_assert(mix_q8(rgb(255, 255, 255), rgb(255, 255, 255), 77) == rgb(255, 255, 255));
 
 } // namespace knot

@@ -5,6 +5,7 @@
 #include "engine/raster.hpp"
 
 #include "engine/fixed_math.hpp"
+#include "engine/light.hpp"
 
 #include <algorithm>
 
@@ -20,8 +21,9 @@ using i64 = std::int64_t;
 constexpr i64 kS = kSubpixel;
 constexpr i64 kHalf = kS / 2;
 
-// Interpolants carry fraction bits: depth kDepthFracBits, shade 16 with a
-// half-level offset so rounding in the gradients never crosses a level.
+// Interpolants carry fraction bits: depth kDepthFracBits, shade and fog 16
+// with a half-level offset so rounding in the gradients never crosses a level
+// (a pixel inside the triangle keeps a level between its vertices' levels).
 constexpr int kShadeFrac = 16;
 constexpr i64 kShadeHalf = i64{1} << (kShadeFrac - 1);
 constexpr i64 kDepthLimit = i64{kMaxDepth} << kDepthFracBits;
@@ -88,14 +90,15 @@ struct Setup {
     int j_lo, j_hi;
     Bound left[2], right[2];
     int n_left, n_right;
-    Plane depth, shade;
+    Plane depth, shade, fog;
 };
 
-template <bool TwoLeft, RasterFill Fill, bool Depth>
+template <bool TwoLeft, RasterFill Fill, bool Depth, bool Fog>
 void fill_rows(const RasterTarget& t, const RasterStyle& style, const Setup& s) {
     const i64 x_max = t.width - 1;
     const Pixel flat = style.flat_color;
     const Pixel* ramp = style.ramp;
+    const Pixel fog_color = style.fog_color;
     // Locals, not the Setup's arrays, so the bounds live in registers.
     Bound l0 = s.left[0], l1 = s.left[TwoLeft ? 1 : 0];
     Bound r0 = s.right[0], r1 = TwoLeft ? s.right[0] : s.right[1];
@@ -130,10 +133,21 @@ void fill_rows(const RasterTarget& t, const RasterStyle& style, const Setup& s) 
             c = s.shade.v0 + ((s.shade.gx * ox + s.shade.gy * oy) >> kSubpixelBits);
             gc = s.shade.gx;
         }
+        i64 f = 0, gf = 0;
+        if constexpr (Fog) {
+            f = s.fog.v0 + ((s.fog.gx * ox + s.fog.gy * oy) >> kSubpixelBits);
+            gf = s.fog.gx;
+        }
         const int x_end = static_cast<int>(hi);
         for (int x = static_cast<int>(lo); x <= x_end; ++x) {
             Pixel colour = flat;
             if constexpr (Fill == RasterFill::gouraud) colour = ramp[(c >> kShadeFrac) & 255];
+            if constexpr (Fog) {
+                // The clamp only guards mix_q8's lanes; levels stay in 0..256.
+                const auto w = static_cast<std::uint32_t>(std::clamp<i64>(f >> kShadeFrac, 0, 256));
+                colour = mix_q8(colour, fog_color, w);
+                f += gf;
+            }
             if constexpr (Depth) {
                 if (z > drow[x]) {
                     drow[x] = static_cast<std::int32_t>(z);
@@ -154,16 +168,24 @@ void fill_rows(const RasterTarget& t, const RasterStyle& style, const Setup& s) 
     }
 }
 
-template <RasterFill Fill>
+template <RasterFill Fill, bool Fog = false>
 void dispatch(bool two_left, bool depth, const RasterTarget& t, const RasterStyle& style,
               const Setup& s) {
     if (two_left) {
-        depth ? fill_rows<true, Fill, true>(t, style, s)
-              : fill_rows<true, Fill, false>(t, style, s);
+        depth ? fill_rows<true, Fill, true, Fog>(t, style, s)
+              : fill_rows<true, Fill, false, Fog>(t, style, s);
     } else {
-        depth ? fill_rows<false, Fill, true>(t, style, s)
-              : fill_rows<false, Fill, false>(t, style, s);
+        depth ? fill_rows<false, Fill, true, Fog>(t, style, s)
+              : fill_rows<false, Fill, false, Fog>(t, style, s);
     }
+}
+
+// Out of line: inlined into raster_triangle beside the unfogged loops, the
+// fogged ones cost the fog-free torus bench a few percent (register pressure).
+template <RasterFill Fill>
+[[gnu::noinline]] void dispatch_fog(bool two_left, bool depth, const RasterTarget& t,
+                                    const RasterStyle& style, const Setup& s) {
+    dispatch<Fill, true>(two_left, depth, t, style, s);
 }
 
 bool in_range(const RasterVertex& v) {
@@ -250,15 +272,24 @@ bool raster_triangle(const RasterTarget& t, const RasterStyle& style, const Rast
         };
         s.shade = make_plane(sh(a), sh(*v1), sh(*v2), d1x, d1y, d2x, d2y, det);
     }
+    const bool fog = style.fog && style.fill != RasterFill::count;
+    if (fog) {
+        auto fw = [](const RasterVertex& p) {
+            return (i64{std::clamp(p.fog, 0, 256)} << kShadeFrac) + kShadeHalf;
+        };
+        s.fog = make_plane(fw(a), fw(*v1), fw(*v2), d1x, d1y, d2x, d2y, det);
+    }
 
     if (s.n_right == 1 && s.n_left == 1) s.right[s.n_right++] = kNoRightBound;
     const bool two_left = s.n_left == 2;
     switch (style.fill) {
     case RasterFill::flat:
-        dispatch<RasterFill::flat>(two_left, style.depth_test, t, style, s);
+        fog ? dispatch_fog<RasterFill::flat>(two_left, style.depth_test, t, style, s)
+            : dispatch<RasterFill::flat>(two_left, style.depth_test, t, style, s);
         break;
     case RasterFill::gouraud:
-        dispatch<RasterFill::gouraud>(two_left, style.depth_test, t, style, s);
+        fog ? dispatch_fog<RasterFill::gouraud>(two_left, style.depth_test, t, style, s)
+            : dispatch<RasterFill::gouraud>(two_left, style.depth_test, t, style, s);
         break;
     case RasterFill::count:
         dispatch<RasterFill::count>(two_left, style.depth_test, t, style, s);

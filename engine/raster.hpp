@@ -1,6 +1,7 @@
 // The triangle rasterizer: sub-pixel integer vertices, exact integer edge
 // functions with the top-left fill rule, per-row spans, flat or Gouraud
-// colour, with or without the depth buffer.
+// colour, optionally mixed toward a fog colour, with or without the depth
+// buffer.
 #pragma once
 
 #include "engine/framebuffer.hpp"
@@ -28,6 +29,7 @@ struct RasterVertex {
     std::int32_t x = 0, y = 0; // sub-pixel screen position
     std::int32_t depth = 0;    // 0..kMaxDepth, larger nearer
     std::int32_t shade = 0;    // 0..255, Gouraud intensity indexing the ramp
+    std::int32_t fog = 0;      // 0..256, Q8 weight of RasterStyle::fog_color (when fog is on)
 };
 
 enum class RasterFill : std::uint8_t {
@@ -42,6 +44,11 @@ struct RasterStyle {
     bool cull_back = true;  // false: both windings are drawn
     Pixel flat_color = 0;
     const Pixel* ramp = nullptr; // 256 entries, for RasterFill::gouraud
+    // Depth cueing: the flat or ramp colour is mixed toward fog_color by the
+    // vertices' fog weights, interpolated like the shade (mix_q8 in light.hpp).
+    // Its own instantiation of the span loop, so triangles without fog pay nothing.
+    bool fog = false; // ignored by RasterFill::count
+    Pixel fog_color = 0;
 };
 
 // A rectangle of pixels with a row stride, so tests can surround it with

@@ -29,9 +29,11 @@ struct Scratch {
 };
 thread_local Scratch scratch;
 
-RasterVertex to_raster(const View& view, const ClipVertex& c) {
+// A clipped corner's fog weight comes from its own depth, exactly as a
+// vertex's does, rather than being interpolated along the cut edge.
+RasterVertex to_raster(const View& view, const ClipVertex& c, const std::optional<Fog>& fog) {
     const ScreenPoint s = project(view, c.p);
-    return {s.x, s.y, s.depth, c.shade};
+    return {s.x, s.y, s.depth, c.shade, fog ? fog_weight(*fog, c.p.z) : 0};
 }
 
 } // namespace
@@ -66,7 +68,11 @@ void draw_mesh(Framebuffer& fb, const View& view, const Mesh& mesh, const Object
         }
         r.shade =
             gouraud ? light_intensity(mesh.normals[i], to_light, light.ambient, light.diffuse) : 0;
+        r.fog = 0;
     }
+    if (style.fog)
+        for (std::size_t i = 0; i < n; ++i)
+            s.screen[i].fog = fog_weight(*style.fog, s.camera[i].z);
 
     RasterTarget target = raster_target(fb, view.viewport.height);
     target.width = std::clamp(view.viewport.width, 0, kScreenW);
@@ -75,6 +81,10 @@ void draw_mesh(Framebuffer& fb, const View& view, const Mesh& mesh, const Object
     rs.depth_test = !painter;
     rs.cull_back = style.cull_back;
     rs.ramp = ramp.data();
+    if (style.fog) {
+        rs.fog = true;
+        rs.fog_color = fade_color(style.fog->color, style.fade);
+    }
     s.painter.clear();
 
     auto emit = [&](const RasterVertex& a, const RasterVertex& b, const RasterVertex& c,
@@ -115,10 +125,11 @@ void draw_mesh(Framebuffer& fb, const View& view, const Mesh& mesh, const Object
                                                {s.camera[tri.c], s.screen[tri.c].shade},
                                                static_cast<std::uint8_t>(ca | cb | cc));
         if (poly.count < 3) continue;
-        const RasterVertex first = to_raster(view, poly.v[0]);
-        RasterVertex prev = to_raster(view, poly.v[1]);
+        const RasterVertex first = to_raster(view, poly.v[0], style.fog);
+        RasterVertex prev = to_raster(view, poly.v[1], style.fog);
         for (int k = 2; k < poly.count; ++k) {
-            const RasterVertex next = to_raster(view, poly.v[static_cast<std::size_t>(k)]);
+            const RasterVertex next =
+                to_raster(view, poly.v[static_cast<std::size_t>(k)], style.fog);
             emit(first, prev, next, color);
             prev = next;
         }
