@@ -74,7 +74,8 @@ void eval_truncating(const Segment& s, Param t, std::int32_t* out) {
 double eval_exact(const Segment& s, int dim, Param t) {
     // The precise evaluator's integer Horner, with its last product split into
     // a whole part and a fraction so nothing overflows; only their final sum is
-    // rounded, to a double (exact for every value the tests and the CLI print).
+    // rounded, to the nearest double (exact when the value needs at most 53
+    // significant bits, as the article's 24.375 does).
     const std::int64_t tt = t;
     const std::int64_t acc1 = std::int64_t{s.basis[0][dim]} * tt + std::int64_t{s.basis[1][dim]} * 32768;
     const std::int64_t acc2 = acc1 * tt + std::int64_t{s.basis[2][dim]} * (std::int64_t{1} << 30);
