@@ -1,6 +1,8 @@
 // 2D primitives, clipped pixel-exactly to the 320x200 framebuffer.
 #include "engine/draw2d.hpp"
 
+#include "engine/line_walk.hpp"
+
 #include "engine/font8x8.hpp"
 
 #include <algorithm>
@@ -25,7 +27,7 @@ void fill_rect(Framebuffer& fb, int x, int y, int w, int h, Pixel color) {
 
 namespace {
 
-void plot(Framebuffer& fb, long x, long y, Pixel color) {
+void plot(Framebuffer& fb, long long x, long long y, Pixel color) {
     if (x >= 0 && x < kScreenW && y >= 0 && y < kScreenH)
         fb.color[static_cast<std::size_t>(y * kScreenW + x)] = color;
 }
@@ -33,23 +35,7 @@ void plot(Framebuffer& fb, long x, long y, Pixel color) {
 } // namespace
 
 void draw_line(Framebuffer& fb, int x0, int y0, int x1, int y1, Pixel color) {
-    long x = x0, y = y0;
-    const long dx = std::labs(long{x1} - x0), dy = -std::labs(long{y1} - y0);
-    const long sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
-    long err = dx + dy;
-    for (;;) {
-        plot(fb, x, y, color);
-        if (x == x1 && y == y1) break;
-        const long e2 = 2 * err;
-        if (e2 >= dy) {
-            err += dy;
-            x += sx;
-        }
-        if (e2 <= dx) {
-            err += dx;
-            y += sy;
-        }
-    }
+    walk_line(x0, y0, x1, y1, [&](long long x, long long y) { plot(fb, x, y, color); });
 }
 
 int text_width(std::string_view text, int scale) {

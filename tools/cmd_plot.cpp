@@ -208,10 +208,8 @@ void draw_pair(Canvas& c, int top, const Track& t, int dim, Frame from, Frame to
 
 int run_plot(const PlotArgs& a) {
     const Frame last = demo_frame_count() - 1;
-    const Frame from = a.from.empty() ? 0 : static_cast<Frame>(parse_int(a.from, 0, last, "--from"));
-    const Frame to = a.to.empty() ? last : static_cast<Frame>(parse_int(a.to, 0, last, "--to"));
-    if (from > to)
-        throw UsageError("bad range: --from " + std::to_string(from) + " is after --to " + std::to_string(to));
+    const FrameRange range = parse_frame_range(a.from, a.to, last);
+    const Frame from = range.from, to = range.to;
     int pairs = 0;
     for (const std::string& n : a.names) {
         const TrackRequirement* req = nullptr;

@@ -64,12 +64,8 @@ void make_output_dir(const std::string& dir) {
 int run_render(const RenderArgs& a) {
     const Frame count = demo_frame_count();
     const Frame last = count - 1;
-    const Frame from =
-        a.from.empty() ? 0 : static_cast<Frame>(parse_int(a.from, 0, last, "--from"));
-    const Frame to = a.to.empty() ? last : static_cast<Frame>(parse_int(a.to, 0, last, "--to"));
-    if (from > to)
-        throw UsageError("bad range: --from " + std::to_string(from) + " is after --to " +
-                         std::to_string(to));
+    const FrameRange range = parse_frame_range(a.from, a.to, last);
+    const Frame from = range.from, to = range.to;
     const Frame step = static_cast<Frame>(parse_int(a.step, 1, count, "--step"));
     const int jobs =
         a.jobs.empty() ? default_jobs() : static_cast<int>(parse_int(a.jobs, 1, 256, "--jobs"));

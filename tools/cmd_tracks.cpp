@@ -83,10 +83,8 @@ std::string csv_field(const std::string& s) {
 
 int run_sample(const SampleArgs& a) {
     const Frame last = demo_frame_count() - 1;
-    const Frame from = a.from.empty() ? 0 : static_cast<Frame>(parse_int(a.from, 0, last, "--from"));
-    const Frame to = a.to.empty() ? last : static_cast<Frame>(parse_int(a.to, 0, last, "--to"));
-    if (from > to)
-        throw UsageError("bad range: --from " + std::to_string(from) + " is after --to " + std::to_string(to));
+    const FrameRange range = parse_frame_range(a.from, a.to, last);
+    const Frame from = range.from, to = range.to;
     const EvalMode mode = a.interp == "linear" ? EvalMode::linear : EvalMode::spline;
     // Names are checked against the demo before any file is read.
     for (const std::string& n : a.names) {

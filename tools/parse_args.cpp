@@ -73,6 +73,16 @@ long long parse_int(const std::string& text, long long lo, long long hi, const s
     return v;
 }
 
+FrameRange parse_frame_range(const std::string& from, const std::string& to, Frame last) {
+    FrameRange r{0, last};
+    if (!from.empty()) r.from = static_cast<Frame>(parse_int(from, 0, last, "--from"));
+    if (!to.empty()) r.to = static_cast<Frame>(parse_int(to, 0, last, "--to"));
+    if (r.from > r.to)
+        throw UsageError("bad range: --from " + std::to_string(r.from) + " is after --to " +
+                         std::to_string(r.to));
+    return r;
+}
+
 std::string format_double(double v) {
     char buf[64];
     auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v);

@@ -19,6 +19,14 @@ Param parse_param(const std::string& text);
 // A whole decimal number in [lo, hi], for flags CLI11 reads as strings.
 long long parse_int(const std::string& text, long long lo, long long hi, const std::string& what);
 
+// --from/--to as the demo commands take them: each optional (default: the
+// whole of 0..last), both inclusive, from <= to.
+struct FrameRange {
+    Frame from = 0;
+    Frame to = 0;
+};
+FrameRange parse_frame_range(const std::string& from, const std::string& to, Frame last);
+
 // Shortest round-trip form of a double ("24.375", "50").
 std::string format_double(double v);
 

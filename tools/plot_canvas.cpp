@@ -1,6 +1,8 @@
 // The plot canvas.
 #include "tools/plot_canvas.hpp"
 
+#include "engine/line_walk.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <stb_easy_font.h>
@@ -32,23 +34,9 @@ void Canvas::rect_outline(int x, int y, int w, int h, Pixel c) {
 }
 
 void Canvas::line(int x0, int y0, int x1, int y1, Pixel c) {
-    // Bresenham, every octant; both end points drawn.
-    const int dx = std::abs(x1 - x0), sx = x0 < x1 ? 1 : -1;
-    const int dy = -std::abs(y1 - y0), sy = y0 < y1 ? 1 : -1;
-    int err = dx + dy;
-    while (true) {
-        set(x0, y0, c);
-        if (x0 == x1 && y0 == y1) return;
-        const int e2 = 2 * err;
-        if (e2 >= dy) {
-            err += dy;
-            x0 += sx;
-        }
-        if (e2 <= dx) {
-            err += dx;
-            y0 += sy;
-        }
-    }
+    walk_line(x0, y0, x1, y1, [&](long long x, long long y) {
+        set(static_cast<int>(x), static_cast<int>(y), c);
+    });
 }
 
 namespace {
