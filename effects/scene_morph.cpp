@@ -49,7 +49,9 @@ class MorphScene final : public Scene {
         const View view = make_view(camera_.camera(s), canvas.viewport);
         // 0..1: cube to ball; 1..2: ball to lumps (Q12).
         const std::int32_t w = std::clamp(s.scalar(weight_), 0, 2 * kMorphOne);
-        Mesh shape;
+        // One blended mesh per render thread, reused from frame to frame, so a
+        // frame allocates nothing once warm (render_frame runs on many threads).
+        thread_local Mesh shape;
         if (w <= kMorphOne)
             morph(cube_, ball_, w, shape);
         else
