@@ -16,49 +16,89 @@ namespace knot {
 
 namespace {
 
-// The running order: name, first and last frame (50 per second, 69 s in all).
-const std::vector<SceneInfo> kScenes = {
-    {"title", 0, 699}, {"torus", 700, 1449}, {"flight", 1450, 2199}, {"morph", 2200, 2899}, {"finale", 2900, 3449}};
+constexpr Unit A = Unit::angle, W = Unit::world, F = Unit::factor;
+constexpr bool HUD = true; // the player's HUD shows this track
 
-// Every track the demo reads, in the order of demo.tracks.
-const std::vector<TrackRequirement> kRequirements = {
-    {"fade", 1, false},
-    {"light.dir", 2, true},
-    {"title.camera.pos", 3, false},
-    {"title.camera.target", 3, false},
-    {"title.camera.zoom", 1, false},
-    {"title.letters.pos", 3, false},
-    {"title.letters.rot", 3, true},
-    {"title.letters.spread", 1, false},
-    {"title.letters.twist", 1, true},
-    {"title.stars.travel", 1, false},
-    {"torus.camera.pos", 3, false},
-    {"torus.camera.target", 3, false},
-    {"torus.camera.zoom", 1, false},
-    {"torus.pos", 3, false},
-    {"torus.rot", 3, true},
-    {"flight.camera.pos", 3, false},
-    {"flight.camera.target", 3, false},
-    {"flight.camera.roll", 1, true},
-    {"flight.camera.zoom", 1, false},
-    {"flight.rings.rot", 1, true},
-    {"morph.weight", 1, false},
-    {"morph.rot", 3, true},
-    {"morph.camera.pos", 3, false},
-    {"morph.camera.target", 3, false},
-    {"morph.camera.zoom", 1, false},
-    {"morph.plasma", 2, true},
-    {"finale.camera.pos", 3, false},
-    {"finale.camera.target", 3, false},
-    {"finale.camera.zoom", 1, false},
-    {"finale.knot.rot", 3, true},
-    {"finale.stars.travel", 1, false},
-    {"finale.scroll", 1, false},
-};
+// The running order, 50 frames a second: one entry per scene with its length
+// and every track it reads (dims and unit). Each scene's frames follow from
+// the lengths before it; demo.tracks keys each scene's tracks on those frames
+// (a test checks that every scene's tracks start on its first frame and end on
+// its last, so a change of length here shows up there).
+const std::vector<fx::SceneEntry>& table() {
+    static const std::vector<fx::SceneEntry> entries = {
+    {"title",
+     700,
+     fx::make_title_scene,
+     {{"camera.pos", 3, W},
+      {"camera.target", 3, W},
+      {"camera.zoom", 1, F},
+      {"letters.pos", 3, W},
+      {"letters.rot", 3, A, HUD},
+      {"letters.spread", 1, F},
+      {"letters.twist", 1, A},
+      {"stars.travel", 1, W}}},
+    {"torus",
+     750,
+     fx::make_torus_scene,
+     {{"camera.pos", 3, W}, {"camera.target", 3, W}, {"camera.zoom", 1, F, HUD}, {"pos", 3, W}, {"rot", 3, A, HUD}}},
+    {"flight",
+     750,
+     fx::make_sphere_flight_scene,
+     {{"camera.pos", 3, W, HUD},
+      {"camera.target", 3, W},
+      {"camera.roll", 1, A},
+      {"camera.zoom", 1, F},
+      {"rings.rot", 1, A}}},
+    {"morph",
+     700,
+     fx::make_morph_scene,
+     {{"weight", 1, Unit::fraction, HUD},
+      {"rot", 3, A},
+      {"camera.pos", 3, W},
+      {"camera.target", 3, W},
+      {"camera.zoom", 1, F},
+      {"plasma", 2, A}}},
+    {"finale",
+     550,
+     fx::make_finale_scene,
+     {{"camera.pos", 3, W},
+      {"camera.target", 3, W},
+      {"camera.zoom", 1, F},
+      {"knot.rot", 3, A, HUD},
+      {"stars.travel", 1, W},
+      {"scroll", 1, Unit::pixels}}},
+    };
+    return entries;
+}
 
-const std::vector<std::string> kHudTracks = {"fade",          "light.dir",         "title.letters.rot",
-                                             "torus.camera.zoom", "torus.rot",     "flight.camera.pos",
-                                             "morph.weight",  "finale.knot.rot"};
+// The tracks every scene shares, read by render_frame itself.
+const std::vector<fx::TrackNeed> kDemoWideTracks = {{"fade", 1, F, HUD}, {"light.dir", 2, A, HUD}};
+
+std::vector<SceneInfo> make_scene_infos() {
+    std::vector<SceneInfo> out;
+    Frame first = 0;
+    for (const fx::SceneEntry& e : table()) {
+        out.push_back({std::string(e.name), first, first + e.length - 1});
+        first += e.length;
+    }
+    return out;
+}
+
+std::vector<TrackRequirement> make_requirements() {
+    std::vector<TrackRequirement> out;
+    const auto add = [&](std::string name, const fx::TrackNeed& t, std::string_view scene) {
+        out.push_back({std::move(name), t.dims, t.unit, t.unit == Unit::angle, std::string(scene), t.hud});
+    };
+    for (const fx::TrackNeed& t : kDemoWideTracks) add(std::string(t.name), t, "");
+    for (const fx::SceneEntry& e : table())
+        for (const fx::TrackNeed& t : e.tracks) add(std::string(e.name) + "." + std::string(t.name), t, e.name);
+    return out;
+}
+
+const std::vector<SceneInfo>& scenes() {
+    static const std::vector<SceneInfo> infos = make_scene_infos();
+    return infos;
+}
 
 std::string describe(const TrackRequirement& r) {
     return "dims=" + std::to_string(r.dims) + (r.angle ? " angle" : "");
@@ -75,21 +115,54 @@ struct Demo {
 
 void DemoDeleter::operator()(Demo* demo) const { delete demo; }
 
-const std::vector<TrackRequirement>& demo_requirements() { return kRequirements; }
-const std::vector<SceneInfo>& demo_scenes() { return kScenes; }
-Frame demo_frame_count() { return kScenes.back().last + 1; }
-const std::vector<std::string>& demo_hud_tracks() { return kHudTracks; }
+namespace fx {
+const std::vector<SceneEntry>& scene_table() { return table(); }
+} // namespace fx
+
+const char* unit_name(Unit unit) {
+    switch (unit) {
+    case Unit::angle: return "degrees";
+    case Unit::world: return "world units";
+    case Unit::factor: return "factor";
+    case Unit::fraction: return "fraction";
+    case Unit::pixels: return "pixels";
+    }
+    return "?";
+}
+
+const std::vector<TrackRequirement>& demo_requirements() {
+    static const std::vector<TrackRequirement> requirements = make_requirements();
+    return requirements;
+}
+
+std::vector<TrackSpec> demo_schema() {
+    std::vector<TrackSpec> schema;
+    for (const TrackRequirement& r : demo_requirements()) schema.push_back({r.name, r.dims, r.angle});
+    return schema;
+}
+const std::vector<SceneInfo>& demo_scenes() { return scenes(); }
+Frame demo_frame_count() { return scenes().back().last + 1; }
+const std::vector<std::string>& demo_hud_tracks() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> out;
+        for (const TrackRequirement& r : demo_requirements())
+            if (r.hud) out.push_back(r.name);
+        return out;
+    }();
+    return names;
+}
 
 int scene_at(Frame frame) {
-    const auto it = std::upper_bound(kScenes.begin(), kScenes.end(), frame,
+    const std::vector<SceneInfo>& all = scenes();
+    const auto it = std::upper_bound(all.begin(), all.end(), frame,
                                      [](Frame f, const SceneInfo& s) { return f < s.first; });
-    return std::max(0, static_cast<int>(it - kScenes.begin()) - 1);
+    return std::max(0, static_cast<int>(it - all.begin()) - 1);
 }
 
 DemoPtr make_demo(const TrackSet& tracks) {
     DemoPtr demo(new Demo);
     demo->tracks = tracks;
-    for (const TrackRequirement& r : kRequirements) {
+    for (const TrackRequirement& r : demo_requirements()) {
         const int index = demo->tracks.find(r.name);
         if (index < 0)
             throw std::runtime_error("the demo needs track '" + r.name + "' (" + describe(r) +
@@ -100,14 +173,9 @@ DemoPtr make_demo(const TrackSet& tracks) {
                                      (t.angle ? " angle" : "") + ", the demo needs " + describe(r));
         if (!t.built) build_track(t); // throws TrackError naming the track
     }
-    const fx::Binder bind(demo->tracks);
-    demo->fade = bind("fade");
-    demo->light = bind("light.dir");
-    demo->scenes.push_back(fx::make_title_scene(bind));
-    demo->scenes.push_back(fx::make_torus_scene(bind));
-    demo->scenes.push_back(fx::make_sphere_flight_scene(bind));
-    demo->scenes.push_back(fx::make_morph_scene(bind));
-    demo->scenes.push_back(fx::make_finale_scene(bind));
+    demo->fade = demo->tracks.find("fade");
+    demo->light = demo->tracks.find("light.dir");
+    for (const fx::SceneEntry& e : table()) demo->scenes.push_back(e.make(fx::Binder(demo->tracks, e)));
     return demo;
 }
 

@@ -5,7 +5,9 @@
 #include "engine/framebuffer.hpp"
 #include "splines/fixed.hpp"
 #include "splines/track.hpp"
+#include "splines/track_file.hpp"
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -18,19 +20,37 @@ struct RenderOptions {
     bool falcon = false; // RGB565 + line-doubled half height, as the Falcon showed it
 };
 
+// A scene of the running order. Its frames follow from the order and the
+// lengths in the scene table (effects/demo.cpp): first is the sum of the
+// lengths before it.
 struct SceneInfo {
     std::string name;
     Frame first = 0; // inclusive
     Frame last = 0;  // inclusive
 };
 
-// A track the demo needs: its name, dimension count and unit. A track file
-// must provide exactly these (the parser reports unknown, missing and
-// mismatched tracks against this list).
+// What a scene reads a track's values as. The file's q is free (its values
+// are real units); the scenes convert to the engine format of the unit.
+enum class Unit : std::uint8_t {
+    angle,    // degrees in the file, binary angle units in the engine (an angle track)
+    world,    // world units (positions, distances), Q12 in the engine
+    factor,   // a plain multiplier (zoom, brightness, spacing), Q8 in the engine
+    fraction, // a blend weight (morph), Q12 in the engine
+    pixels,   // screen pixels, whole pixels in the engine
+};
+const char* unit_name(Unit unit); // "degrees", "world units", ...
+
+// A track the demo needs: its full name, dimension count, unit and the scene
+// that reads it (empty for the demo-wide tracks). A track file must provide
+// exactly these; the parser (demo_schema) and make_demo check against this
+// one list, which is built from the scene table.
 struct TrackRequirement {
     std::string name;
     int dims = 1;
-    bool angle = false;
+    Unit unit = Unit::world;
+    bool angle = false; // unit == Unit::angle: the track's header says 'angle'
+    std::string scene;
+    bool hud = false; // listed by demo_hud_tracks()
 };
 
 // The demo's default tracks, as track-file text compiled into the binary.
@@ -39,6 +59,8 @@ std::string_view default_tracks_text();
 inline constexpr const char* kDefaultTracksName = "<built-in demo.tracks>";
 
 const std::vector<TrackRequirement>& demo_requirements();
+// The requirements as the track-file parser's schema (names, dims, angle).
+std::vector<TrackSpec> demo_schema();
 const std::vector<SceneInfo>& demo_scenes();
 Frame demo_frame_count(); // frames 0 .. demo_frame_count() - 1
 int scene_at(Frame frame); // index into demo_scenes()
@@ -61,7 +83,8 @@ void render_frame(const Demo& demo, Frame frame, const RenderOptions& options, F
 // Linear on the left half, spline on the right half, each labelled.
 void render_compare(const Demo& demo, Frame frame, bool falcon, Framebuffer& fb);
 
-// The names of the tracks a HUD shows (camera zoom, position, object rotation...).
+// The names of the tracks a HUD shows (camera zoom, position, object rotation...),
+// marked in the scene table.
 const std::vector<std::string>& demo_hud_tracks();
 
 } // namespace knot

@@ -9,10 +9,13 @@
 namespace knot::fx {
 
 int Binder::operator()(std::string_view name) const {
-    const int index = tracks_.find(name);
-    if (index < 0)
-        throw std::logic_error("effects: a scene uses track '" + std::string(name) +
-                               "', which demo_requirements() does not list");
+    const bool listed = std::any_of(scene_.tracks.begin(), scene_.tracks.end(),
+                                    [&](const TrackNeed& t) { return t.name == name; });
+    const std::string full = std::string(scene_.name) + "." + std::string(name);
+    const int index = tracks_.find(full);
+    if (!listed || index < 0)
+        throw std::logic_error("effects: scene '" + std::string(scene_.name) + "' uses track '" + full +
+                               "', which its entry in the scene table does not list");
     return index;
 }
 
@@ -33,11 +36,10 @@ void Sampler::rotation(int track, ObjectTransform& object) const {
     object.rz = v[2];
 }
 
-void CameraTracks::bind(const Binder& b, std::string_view scene) {
-    const std::string s(scene);
-    pos = b(s + ".camera.pos");
-    target = b(s + ".camera.target");
-    zoom = b(s + ".camera.zoom");
+void CameraTracks::bind(const Binder& b) {
+    pos = b("camera.pos");
+    target = b("camera.target");
+    zoom = b("camera.zoom");
 }
 
 Camera CameraTracks::camera(const Sampler& s) const {

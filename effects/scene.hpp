@@ -10,19 +10,45 @@
 #include <cstdint>
 #include <memory>
 #include <string_view>
+#include <vector>
 
 namespace knot::fx {
 
-// Resolves track names against a validated TrackSet (make_demo checked every
-// requirement first, so a failed lookup here is a scene asking for a track
-// that demo_requirements() does not list).
+// A track a scene reads, named relative to the scene ("camera.pos" in the
+// title scene is the track title.camera.pos).
+struct TrackNeed {
+    std::string_view name;
+    int dims = 1;
+    Unit unit = Unit::world;
+    bool hud = false; // the player's HUD shows it
+};
+
+class Scene;
+class Binder;
+
+// One scene of the running order: everything the demo knows about it. The
+// scene table (effects/demo.cpp) lists them in order; a new scene is one
+// entry there (and its file).
+struct SceneEntry {
+    std::string_view name;
+    Frame length = 0; // frames; the first frame follows from the entries before
+    std::unique_ptr<Scene> (*make)(const Binder&);
+    std::vector<TrackNeed> tracks;
+};
+const std::vector<SceneEntry>& scene_table();
+
+// Resolves a scene's track names against a validated TrackSet (make_demo
+// checked every requirement first). A name the scene's entry does not list
+// is a programming error: std::logic_error, which every test constructing
+// the demo would show.
 class Binder {
   public:
-    explicit Binder(const TrackSet& tracks) : tracks_(tracks) {}
+    Binder(const TrackSet& tracks, const SceneEntry& scene) : tracks_(tracks), scene_(scene) {}
     int operator()(std::string_view name) const;
 
   private:
     const TrackSet& tracks_;
+    const SceneEntry& scene_;
 };
 
 // One frame's view of the tracks, converted to the engine's units.
@@ -48,7 +74,7 @@ class Sampler {
 // The tracks every scene's camera is made of.
 struct CameraTracks {
     int pos = -1, target = -1, zoom = -1, roll = -1; // roll -1: no roll track
-    void bind(const Binder& bind, std::string_view scene);
+    void bind(const Binder& bind); // the scene's camera.pos, camera.target, camera.zoom
     Camera camera(const Sampler& s) const;
 };
 

@@ -20,10 +20,10 @@ constexpr std::string_view kScroller =
 class FinaleScene final : public Scene {
   public:
     explicit FinaleScene(const Binder& bind) : knot_(make_trefoil(2355, 1290, 120, 10)) {
-        camera_.bind(bind, "finale");
-        rot_ = bind("finale.knot.rot");
-        travel_ = bind("finale.stars.travel");
-        scroll_ = bind("finale.scroll");
+        camera_.bind(bind);
+        rot_ = bind("knot.rot");
+        travel_ = bind("stars.travel");
+        scroll_ = bind("scroll");
         stars_.seed = 5;
         stars_.count = 420;
     }

@@ -37,10 +37,10 @@ class MorphScene final : public Scene {
     explicit MorphScene(const Binder& bind)
         : cube_(make_cube(kHalf, kGrid)), ball_(spherify(cube_, kRadius)),
           lumpy_(make_lumpy(ball_, kRadius, kLumps)), palette_(make_palette()) {
-        camera_.bind(bind, "morph");
-        weight_ = bind("morph.weight");
-        rot_ = bind("morph.rot");
-        plasma_ = bind("morph.plasma");
+        camera_.bind(bind);
+        weight_ = bind("weight");
+        rot_ = bind("rot");
+        plasma_ = bind("plasma");
     }
 
     void render(const Sampler& s, Canvas& canvas) const override {

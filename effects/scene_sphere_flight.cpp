@@ -32,9 +32,9 @@ class FlightScene final : public Scene {
     explicit FlightScene(const Binder& bind)
         : walls_(checker_split(make_sphere(kRadius, kSegments, kRings, Faces::inside), kSegments, kRings)),
           ring_(make_torus(7 * 1024, 900, 24, 8)) {
-        camera_.bind(bind, "flight");
-        camera_.roll = bind("flight.camera.roll");
-        rings_rot_ = bind("flight.rings.rot");
+        camera_.bind(bind);
+        camera_.roll = bind("camera.roll");
+        rings_rot_ = bind("rings.rot");
     }
 
     void render(const Sampler& s, Canvas& canvas) const override {

@@ -23,12 +23,12 @@ constexpr Gradient<3> kSky = {{{0, rgb(0, 0, 6)}, {160, rgb(8, 6, 28)}, {256, rg
 class TitleScene final : public Scene {
   public:
     explicit TitleScene(const Binder& bind) {
-        camera_.bind(bind, "title");
-        pos_ = bind("title.letters.pos");
-        rot_ = bind("title.letters.rot");
-        spread_ = bind("title.letters.spread");
-        twist_ = bind("title.letters.twist");
-        travel_ = bind("title.stars.travel");
+        camera_.bind(bind);
+        pos_ = bind("letters.pos");
+        rot_ = bind("letters.rot");
+        spread_ = bind("letters.spread");
+        twist_ = bind("letters.twist");
+        travel_ = bind("stars.travel");
         for (std::size_t i = 0; i < kWord.size(); ++i)
             letters_[i] = make_text_mesh(std::string_view(&kWord[i], 1), kPixel, kDepth);
         stars_.seed = 11;

@@ -72,9 +72,9 @@ class TorusScene final : public Scene {
   public:
     explicit TorusScene(const Binder& bind)
         : torus_(make_torus(4096, 1638, 48, 20)), floor_(make_floor()) {
-        camera_.bind(bind, "torus");
-        pos_ = bind("torus.pos");
-        rot_ = bind("torus.rot");
+        camera_.bind(bind);
+        pos_ = bind("pos");
+        rot_ = bind("rot");
     }
 
     void render(const Sampler& s, Canvas& canvas) const override {

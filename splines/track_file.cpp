@@ -81,7 +81,7 @@ class Parser {
                 if (std::find(seen_.begin(), seen_.end(), spec.name) == seen_.end())
                     error(last_line_, 1, "missing track '" + spec.name + "'",
                           "a 'track " + spec.name + " dims=" + std::to_string(spec.dims) +
-                              "' section");
+                              (spec.angle ? " angle" : "") + "' section");
         return std::move(result_);
     }
 
@@ -263,6 +263,10 @@ class Parser {
             error(line_no, dims_column != 0 ? dims_column : tokens_[1].column,
                   "track '" + track_.name + "' has dims=" + std::to_string(track_.dims),
                   "dims=" + std::to_string(spec->dims) + " for this track");
+        if (spec != nullptr && spec->angle != track_.angle)
+            error(line_no, tokens_[1].column,
+                  "track '" + track_.name + "' is " + (track_.angle ? "an angle track" : "not an angle track"),
+                  spec->angle ? "'angle' in its header" : "a q=N track");
     }
 
     static bool small_int(std::string_view s, int lo, int hi, int& out) {

@@ -19,10 +19,12 @@ inline constexpr int kMaxTracks = 1024;
 inline constexpr int kMaxTotalKeys = 1 << 20;
 inline constexpr int kMaxDiagnostics = 100;
 
-// A track the caller (the demo) requires, with its dimension count.
+// A track the caller (the demo) requires: its dimension count and whether
+// it is an angle track (its q, for a plain track, is the file's choice).
 struct TrackSpec {
     std::string name;
     int dims = 1;
+    bool angle = false;
 };
 
 struct Diagnostic {
@@ -43,8 +45,8 @@ struct ParsedTracks {
     bool ok() const { return diagnostics.empty(); }
 };
 
-// With a schema, every track in the file must be one of it (with its dims)
-// and every track of it must be in the file. Without one, any track goes.
+// With a schema, every track in the file must be one of it (with its dims
+// and angle flag) and every track of it must be in the file. Without one, any track goes.
 ParsedTracks parse_track_file(std::string_view text, const std::string& filename,
                               const std::vector<TrackSpec>* schema = nullptr);
 

@@ -10,12 +10,6 @@
 
 namespace knot::cli {
 
-std::vector<TrackSpec> demo_schema() {
-    std::vector<TrackSpec> schema;
-    for (const TrackRequirement& r : demo_requirements()) schema.push_back({r.name, r.dims});
-    return schema;
-}
-
 bool read_track_text(const std::string& path, std::string& text, std::string& why) {
     // A track file is a regular file of text: no folders, no endless devices.
     struct stat st {};
@@ -66,20 +60,6 @@ LoadOutcome load_demo(const std::string& path) {
     const std::vector<TrackSpec> schema = demo_schema();
     ParsedTracks parsed = parse_track_file(text, out.name, &schema);
     for (const Diagnostic& d : parsed.diagnostics) out.errors.push_back(d.text());
-    if (!out.errors.empty()) return out;
-
-    // The parser checks names and dimensions; the demo also checks units (angle or not).
-    for (const TrackRequirement& r : demo_requirements()) {
-        const int i = parsed.set.find(r.name);
-        if (i < 0) continue;
-        const Track& t = parsed.set.tracks[static_cast<std::size_t>(i)];
-        if (t.angle != r.angle) {
-            const int line = t.keys.empty() ? 1 : t.keys.front().line;
-            out.errors.push_back(out.name + ":" + std::to_string(line > 0 ? line : 1) + ":1: error: track '" +
-                                 r.name + "' is " + (t.angle ? "an angle track" : "not an angle track") +
-                                 " (expected " + (r.angle ? "'angle' in its header" : "a q=N track") + ")");
-        }
-    }
     if (!out.errors.empty()) return out;
 
     LoadedDemo loaded;

@@ -14,9 +14,6 @@
 
 namespace knot::cli {
 
-// The demo's requirements as the parser's schema (names and dimensions).
-std::vector<TrackSpec> demo_schema();
-
 // Tracks bound to the demo. The TrackSet lives on the heap so the demo's view
 // of it stays valid when a LoadedDemo is moved.
 struct LoadedDemo {

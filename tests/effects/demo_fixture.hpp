@@ -12,12 +12,6 @@
 
 namespace knot::test {
 
-inline std::vector<TrackSpec> demo_schema() {
-    std::vector<TrackSpec> schema;
-    for (const TrackRequirement& r : demo_requirements()) schema.push_back({r.name, r.dims});
-    return schema;
-}
-
 inline const TrackSet& default_tracks() {
     static const TrackSet set = [] {
         const std::vector<TrackSpec> schema = demo_schema();

@@ -1,18 +1,20 @@
 // The default tracks: they parse cleanly, match the demo's requirements, are
 // the text of effects/demo.tracks, and put a key on every scene's first frame.
 #include "demo_fixture.hpp"
+#include "effects/scene.hpp"
 #include "tests/support/files.hpp"
 
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 
 using namespace knot;
 using knot::test::default_tracks;
 
 TEST_CASE("the default tracks parse with no diagnostics against the demo's requirements") {
-    const std::vector<TrackSpec> schema = test::demo_schema();
+    const std::vector<TrackSpec> schema = demo_schema();
     const ParsedTracks parsed = parse_track_file(default_tracks_text(), kDefaultTracksName, &schema);
     CHECK(parsed.diagnostics.empty());
     CHECK(parsed.set.tracks.size() == demo_requirements().size());
@@ -32,24 +34,65 @@ TEST_CASE("the compiled-in tracks are exactly effects/demo.tracks") {
     CHECK(default_tracks_text() == file);
 }
 
-TEST_CASE("the demo lasts over a minute in at least four scenes that tile the timeline") {
-    CHECK(demo_frame_count() >= 3000);
-    CHECK(demo_frame_count() == 3450);
+TEST_CASE("the scenes tile the timeline in the order and lengths of the scene table") {
+    const std::vector<fx::SceneEntry>& table = fx::scene_table();
     const std::vector<SceneInfo>& scenes = demo_scenes();
+    REQUIRE(scenes.size() == table.size());
     REQUIRE(scenes.size() >= 4);
-    CHECK(scenes.size() == 5);
-    CHECK(scenes.front().first == 0);
-    CHECK(scenes.back().last == demo_frame_count() - 1);
+    Frame first = 0;
     for (std::size_t i = 0; i < scenes.size(); ++i) {
         CAPTURE(scenes[i].name);
-        CHECK(scenes[i].last >= scenes[i].first);
-        if (i > 0) CHECK(scenes[i].first == scenes[i - 1].last + 1);
+        CHECK(scenes[i].name == table[i].name);
+        CHECK(scenes[i].first == first);
+        CHECK(scenes[i].last == first + table[i].length - 1);
         CHECK(scene_at(scenes[i].first) == static_cast<int>(i));
         CHECK(scene_at(scenes[i].last) == static_cast<int>(i));
+        first += table[i].length;
     }
+    CHECK(demo_frame_count() == first);
+    CHECK(demo_frame_count() >= 60 * kFramesPerSecond); // over a minute
     CHECK(scene_at(-5) == 0);
     CHECK(scene_at(demo_frame_count() + 100) == static_cast<int>(scenes.size()) - 1);
-    CHECK(scenes[1].name == "torus");
+}
+
+TEST_CASE("the requirements are the demo-wide tracks, then every scene's tracks named after it") {
+    const std::vector<TrackRequirement>& req = demo_requirements();
+    std::size_t i = 0;
+    for (const char* name : {"fade", "light.dir"}) {
+        REQUIRE(i < req.size());
+        CHECK(req[i].name == name);
+        CHECK(req[i].scene.empty());
+        ++i;
+    }
+    for (const fx::SceneEntry& e : fx::scene_table())
+        for (const fx::TrackNeed& t : e.tracks) {
+            REQUIRE(i < req.size());
+            CHECK(req[i].name == std::string(e.name) + "." + std::string(t.name));
+            CHECK(req[i].scene == e.name);
+            CHECK(req[i].dims == t.dims);
+            CHECK(req[i].unit == t.unit);
+            CHECK(req[i].angle == (t.unit == Unit::angle));
+            ++i;
+        }
+    CHECK(i == req.size());
+    // The schema says the same, names, dims and angle flags.
+    const std::vector<TrackSpec> schema = demo_schema();
+    REQUIRE(schema.size() == req.size());
+    for (std::size_t k = 0; k < req.size(); ++k) {
+        CAPTURE(req[k].name);
+        CHECK(schema[k].name == req[k].name);
+        CHECK(schema[k].dims == req[k].dims);
+        CHECK(schema[k].angle == req[k].angle);
+    }
+}
+
+TEST_CASE("a scene binds only the tracks its table entry lists") {
+    const fx::SceneEntry entry{"title", 10, nullptr, {{"camera.pos", 3, Unit::world}}};
+    const fx::Binder bind(default_tracks(), entry);
+    CHECK(bind("camera.pos") == default_tracks().find("title.camera.pos"));
+    CHECK_THROWS_AS(bind("camera.zoom"), std::logic_error); // in the file, not in the entry
+    const fx::SceneEntry ghost{"ghost", 10, nullptr, {{"camera.pos", 3, Unit::world}}};
+    CHECK_THROWS_AS(fx::Binder(default_tracks(), ghost)("camera.pos"), std::logic_error);
 }
 
 TEST_CASE("at frame 0 and every scene's first frame each track is on a key or held") {

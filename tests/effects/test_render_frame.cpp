@@ -81,20 +81,19 @@ TEST_CASE("frames are not blank") {
     }
 }
 
-TEST_CASE("the fades: black at the start and end, white in the flash cuts") {
-    // Exact where the fade track sits on 0 (black) or 2 (white) at a key.
-    for (Frame f : {0, 699, 700, 2199, 2200, 3449}) {
-        CAPTURE(f);
-        const auto fb = render(f, EvalMode::spline);
-        CHECK(distinct_colors(*fb) == 1);
-        CHECK(fb->color[0] == rgb(0, 0, 0));
-    }
-    for (Frame f : {1449, 1450, 2899, 2900}) {
-        CAPTURE(f);
-        const auto fb = render(f, EvalMode::linear);
-        CHECK(distinct_colors(*fb) == 1);
-        CHECK(fb->color[12345] == rgb(255, 255, 255));
-    }
+TEST_CASE("the fades: every scene starts and ends flat black or white, the demo black") {
+    // The fade track sits on 0 (black) or 2 (white) at every scene's first
+    // and last frame, whatever the scene table's lengths are.
+    for (const SceneInfo& s : demo_scenes())
+        for (Frame f : {s.first, s.last})
+            for (EvalMode mode : {EvalMode::spline, EvalMode::linear}) {
+                CAPTURE(f);
+                const auto fb = render(f, mode);
+                CHECK(distinct_colors(*fb) == 1);
+                CHECK((fb->color[12345] == rgb(0, 0, 0) || fb->color[12345] == rgb(255, 255, 255)));
+            }
+    CHECK(render(0, EvalMode::spline)->color[0] == rgb(0, 0, 0));
+    CHECK(render(demo_frame_count() - 1, EvalMode::spline)->color[0] == rgb(0, 0, 0));
 }
 
 TEST_CASE("the Falcon look: RGB565 colours, every line doubled") {

@@ -115,9 +115,10 @@ TEST_CASE("Binder and Sampler: names resolved once, Q8 positions become Q12") {
     pos.keys = {k0, k1};
     build_track(pos);
     set.tracks.push_back(pos);
-    const Binder bind(set);
-    CHECK(bind("a.camera.pos") == 0);
-    CHECK_THROWS_AS(bind("a.camera.zoom"), std::logic_error);
+    const SceneEntry entry{"a", 10, nullptr, {{"camera.pos", 3, Unit::world}}};
+    const Binder bind(set, entry);
+    CHECK(bind("camera.pos") == 0);
+    CHECK_THROWS_AS(bind("camera.zoom"), std::logic_error);
     const Sampler s(set, 5, EvalMode::linear);
     CHECK(s.position(0) == Vec3{384 * 16, -256 * 16, 128 * 16});
     CHECK(Sampler(set, 0, EvalMode::spline).position(0) == Vec3{4096, -8192, 2048});

@@ -239,6 +239,18 @@ TEST_CASE("a schema names the tracks a demo needs and their dimensions") {
           "demo.tracks:1:7: error: track 'camera.pos' has dims=1 (expected dims=3 for this track)");
 }
 
+TEST_CASE("a schema names the tracks that must be angle tracks, and no others") {
+    const std::vector<TrackSpec> schema = {{"spin", 1, true}, {"zoom", 1, false}};
+    CHECK(errors("track spin angle\n 0 90\ntrack zoom q=4\n 0 1\n", &schema).empty());
+    CHECK(errors("track spin q=8\n 0 1\ntrack zoom angle\n 0 1\n", &schema) ==
+          std::vector<std::string>{
+              "demo.tracks:1:7: error: track 'spin' is not an angle track (expected 'angle' in its header)",
+              "demo.tracks:3:7: error: track 'zoom' is an angle track (expected a q=N track)"});
+    CHECK(errors("track zoom\n 0 1\n", &schema) ==
+          std::vector<std::string>{
+              "demo.tracks:2:1: error: missing track 'spin' (expected a 'track spin dims=1 angle' section)"});
+}
+
 TEST_CASE("every kind, angles, loops, tangents and tcb survive write then parse") {
     const ParsedTracks first = parse_track_file(kExample, "demo.tracks");
     REQUIRE(first.ok());
