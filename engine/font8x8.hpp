@@ -8,9 +8,8 @@ namespace knot {
 
 inline constexpr int kGlyphSize = 8;
 
-// Eight rows, top first; bit 7 is the leftmost pixel. Lower case is drawn as
-// upper case, as in the demo fonts of the time; characters outside printable
-// ASCII draw as '?'.
+// Eight rows, top first; bit 7 is the leftmost pixel. Printable ASCII has a
+// glyph each, lower case included; anything else draws as '?'.
 using Glyph = std::array<std::uint8_t, kGlyphSize>;
 Glyph glyph(char c);
 

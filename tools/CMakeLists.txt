@@ -3,26 +3,27 @@ add_library(knot_reference INTERFACE)
 target_include_directories(knot_reference INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(knot_reference INTERFACE glm::glm)
 
-# The pieces of the command that need no demo (unit-tested on their own):
-# the y4m writer, the progress bar, the ordered job queue and the plot canvas.
-set(KNOT_TOOLS_CORE_SOURCES y4m.cpp progress.cpp frame_pipeline.cpp plot_canvas.cpp)
+# The pieces of the command that need no SDL and no command line (unit-tested
+# on their own): the y4m writer, the progress bar, the ordered job queue, the
+# plot canvas, loading the tracks and the player's state.
+set(KNOT_TOOLS_CORE_SOURCES y4m.cpp progress.cpp frame_pipeline.cpp plot_canvas.cpp track_source.cpp
+    player_state.cpp)
 list(TRANSFORM KNOT_TOOLS_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 add_library(knot_tools_core STATIC ${KNOT_TOOLS_CORE_SOURCES})
 target_include_directories(knot_tools_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(knot_tools_core SYSTEM PUBLIC ${STB_INCLUDE_DIR})
-target_link_libraries(knot_tools_core PUBLIC knot_splines Threads::Threads PRIVATE knot_warnings)
+target_link_libraries(knot_tools_core PUBLIC knot_effects knot_engine knot_splines Threads::Threads
+                      PRIVATE knot_warnings)
 
 file(GLOB KNOT_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM KNOT_TOOL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/player_sdl.cpp ${KNOT_TOOLS_CORE_SOURCES})
 add_executable(knot ${KNOT_TOOL_SOURCES})
 target_link_libraries(knot PRIVATE knot_tools_core knot_effects knot_engine knot_splines knot_reference
                       CLI11::CLI11 Threads::Threads knot_warnings)
-# The tests of the demo commands link the demo to compare against it.
-target_link_libraries(knot_tools_core INTERFACE knot_effects knot_engine)
 if(KNOT_BUILD_PLAYER)
   target_sources(knot PRIVATE player_sdl.cpp)
   target_link_libraries(knot PRIVATE SDL2::SDL2)
   target_compile_definitions(knot PRIVATE KNOT_HAVE_PLAYER=1)
-  target_compile_definitions(knot_tools_core INTERFACE KNOT_TOOLS_HAVE_PLAYER=1)
 endif()
+target_compile_definitions(knot PRIVATE KNOT_VERSION="${PROJECT_VERSION}")
 set_target_properties(knot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

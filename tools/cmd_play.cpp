@@ -31,8 +31,8 @@ void add_play_command(CLI::App& app, Registry& registry) {
     auto frames = std::make_shared<std::string>();
     CLI::App* sub = app.add_subcommand("play", "Play the demo in a window (SDL2), 50 frames a second");
     sub->footer("Keys: Space pause, Left/Right seek one second, comma/period step one frame, L linear/spline,\n"
-                "F Falcon look, S screenshot (knot_NNNNN.png in the current directory), R reload the track\n"
-                "file (also reloaded by itself when it changes on disk), H HUD, F11 fullscreen, Esc quit.\n"
+                "F Falcon look, S screenshot (out/screenshots/knot_NNNNN.png, or under --shots), R reload the\n"
+                "track file (also reloaded by itself when it changes on disk), H HUD, F11 fullscreen, Esc quit.\n"
                 "Without a display, use `knot render`.");
     sub->add_option("--interp", a->interp, "spline or linear at the start (L toggles)")
         ->check(CLI::IsMember({"spline", "linear"}))
@@ -40,6 +40,7 @@ void add_play_command(CLI::App& app, Registry& registry) {
     sub->add_flag("--falcon", a->falcon, "start with the Falcon look (F toggles)");
     sub->add_option("--scale", *scale, "integer window scale 1..16 (default 3)");
     sub->add_option("--tracks", a->tracks, "a track file to play (watched and reloaded when it changes)");
+    sub->add_option("--shots", a->shots, "folder for S's screenshots (default out/screenshots, created on the first S)");
     sub->add_option("--frames", *frames, "quit after showing N frames (for smoke tests)");
     registry.add(sub, [a, scale, frames] {
         a->scale = static_cast<int>(parse_int(*scale, 1, 16, "--scale"));

@@ -5,13 +5,50 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
+
+namespace {
+
+#if defined(KNOT_HAVE_PLAYER)
+constexpr const char* kVersion = "knot " KNOT_VERSION " (with the SDL2 player)";
+#else
+constexpr const char* kVersion = "knot " KNOT_VERSION " (without the SDL2 player)";
+#endif
+
+// "knot tracks check": the deepest subcommand the command line chose, for the
+// hint after a usage error.
+std::string chosen_command(const CLI::App& app) {
+    std::string name = "knot";
+    const CLI::App* at = &app;
+    for (;;) {
+        const CLI::App* next = nullptr;
+        for (const CLI::App* sub : at->get_subcommands())
+            if (sub->parsed()) next = sub;
+        if (next == nullptr) return name;
+        name += " " + next->get_name();
+        at = next;
+    }
+}
+
+int usage_error(const CLI::App& app, const char* what) {
+    std::fprintf(stderr, "knot: %s (see %s --help)\n", what, chosen_command(app).c_str());
+    return 2;
+}
+
+} // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"knot: a 320x200 fixed-point demo engine driven by spline tracks"};
+    CLI::App app{"knot: a 320x200 fixed-point demo engine driven by spline tracks", "knot"};
     app.require_subcommand(1);
     app.set_help_all_flag("--help-all", "Show help for every command");
+    app.set_version_flag("--version", kVersion);
     knot::cli::Registry registry;
     knot::cli::register_commands(app, registry);
+    if (argc <= 1) {
+        // A bare `knot`: what it is and what it can do, not just "a subcommand is required".
+        std::printf("%s\n\n%s", kVersion, app.help().c_str());
+        return std::fflush(stdout) == 0 && !std::ferror(stdout) ? 0 : 1;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -22,14 +59,12 @@ int main(int argc, char** argv) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         // One line, one convention for every bad flag: exit status 2.
-        std::fprintf(stderr, "knot: %s (see knot --help)\n", e.what());
-        return 2;
+        return usage_error(app, e.what());
     }
     try {
         return registry.run();
     } catch (const knot::cli::UsageError& e) {
-        std::fprintf(stderr, "knot: %s (see knot --help)\n", e.what());
-        return 2;
+        return usage_error(app, e.what());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "knot: %s\n", e.what());
         return 1;

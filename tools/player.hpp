@@ -11,6 +11,7 @@ struct PlayArgs {
     bool falcon = false;
     int scale = 3;
     std::string tracks;
+    std::string shots; // where S saves screenshots; empty: out/screenshots
     long long frames = 0; // > 0: quit after showing this many frames (smoke tests)
 };
 

@@ -57,10 +57,14 @@ TEST_CASE("text draws glyph pixels and measures lines") {
     CHECK(count(*fb, 5) == 11);
     CHECK(fb->color[1] == 0);
     CHECK(fb->color[2] == 5); // the I's top bar covers cell columns 2..4
-    CHECK(draw_text(*fb, 100, 100, "Ii", 6, 2) == 32);
+    CHECK(draw_text(*fb, 100, 100, "II", 6, 2) == 32);
     CHECK(count(*fb, 6) == 2 * 11 * 4);
     CHECK(text_width("AB\nC") == 16);
-    CHECK(glyph('a') == glyph('A'));
+    // Lower case has letters of its own (paths on the player's screen read as typed):
+    // rows of 'a' and 'x' as drawn in the font's art (bit 6 is the cell's column 1).
+    CHECK(glyph('a') != glyph('A'));
+    CHECK(glyph('a') == Glyph{0x00, 0x00, 0x38, 0x04, 0x3c, 0x44, 0x3c, 0x00});
+    CHECK(glyph('x') == Glyph{0x00, 0x00, 0x44, 0x28, 0x10, 0x28, 0x44, 0x00});
     CHECK(glyph('\x01') == glyph('?'));
     draw_text(*fb, -4, 196, "W", 7); // partly off screen: clipped, not wrapped
     CHECK(count(*fb, 7) == 4);       // the right stroke of W's rows 0..3

@@ -199,17 +199,17 @@ TEST_CASE("render: bad arguments exit 2 with one line") {
         std::string args, err;
     };
     const Case cases[] = {
-        {"--from 10 --to 5", "knot: bad range: --from 10 is after --to 5 (see knot --help)\n"},
-        {"--to " + past, "knot: bad --to '" + past + "': expected a whole number 0.." + last + " (see knot --help)\n"},
-        {"--from -1", "knot: bad --from '-1': expected a whole number 0.." + last + " (see knot --help)\n"},
-        {"--from x", "knot: bad --from 'x': expected a whole number 0.." + last + " (see knot --help)\n"},
+        {"--from 10 --to 5", "knot: bad range: --from 10 is after --to 5 (see knot render --help)\n"},
+        {"--to " + past, "knot: bad --to '" + past + "': expected a whole number 0.." + last + " (see knot render --help)\n"},
+        {"--from -1", "knot: bad --from '-1': expected a whole number 0.." + last + " (see knot render --help)\n"},
+        {"--from x", "knot: bad --from 'x': expected a whole number 0.." + last + " (see knot render --help)\n"},
         {"--step 0", "knot: bad --step '0': expected a whole number 1.." + std::to_string(knot::demo_frame_count()) +
-                         " (see knot --help)\n"},
-        {"--jobs 0", "knot: bad --jobs '0': expected a whole number 1..256 (see knot --help)\n"},
-        {"--jobs 257", "knot: bad --jobs '257': expected a whole number 1..256 (see knot --help)\n"},
+                         " (see knot render --help)\n"},
+        {"--jobs 0", "knot: bad --jobs '0': expected a whole number 1..256 (see knot render --help)\n"},
+        {"--jobs 257", "knot: bad --jobs '257': expected a whole number 1..256 (see knot render --help)\n"},
         {"--interp cubic", ""},
         {"--y4m-chroma 422", ""},
-        {"--bogus", "knot: The following argument was not expected: --bogus (see knot --help)\n"},
+        {"--bogus", "knot: The following argument was not expected: --bogus (see knot render --help)\n"},
     };
     const std::string dir = fresh_dir("render_bad");
     for (const auto& c : cases) {

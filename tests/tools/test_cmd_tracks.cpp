@@ -257,7 +257,7 @@ TEST_CASE("tracks sample: an unknown track name or a bad range exits 2 with one 
     CHECK(r.status == 2);
     CHECK(r.out == "");
     CHECK(r.err == "knot: unknown track 'no.such.track' (knot tracks sample lists every track when none is named) "
-                   "(see knot --help)\n");
+                   "(see knot tracks sample --help)\n");
     for (const char* args : {"tracks sample --from 9 --to 3", "tracks sample --interp cubic", "tracks sample --bogus",
                              "tracks", "tracks check"}) {
         CAPTURE(args);
@@ -290,7 +290,7 @@ TEST_CASE("plot: a PNG of 960x540 per dimension, and one-line errors") {
 
     const auto unknown = run_knot("plot nope --out '" + dir + "/x.png'", "plot_unknown");
     CHECK(unknown.status == 2);
-    CHECK(unknown.err == "knot: unknown track 'nope' (knot tracks sample lists the tracks) (see knot --help)\n");
+    CHECK(unknown.err == "knot: unknown track 'nope' (knot tracks sample lists the tracks) (see knot plot --help)\n");
     const auto none = run_knot("plot --out '" + dir + "/x.png'", "plot_none");
     CHECK(none.status == 2);
     CHECK(line_count(none.err) == 1);
@@ -303,12 +303,14 @@ TEST_CASE("plot: a PNG of 960x540 per dimension, and one-line errors") {
 TEST_CASE("play: a few frames under SDL's dummy video driver, or a clear refusal without the player") {
     ::setenv("SDL_VIDEODRIVER", "dummy", 1);
     const auto r = run_knot("play --frames 5", "play_dummy");
-#if defined(KNOT_TOOLS_HAVE_PLAYER)
+    // The binary says whether it has the player; the tests need no macro of their own.
+    const bool has_player = run_knot("--version", "version").out.find("with the SDL2 player") != std::string::npos;
+    if (has_player) {
     CHECK(r.status == 0);
     CHECK(r.err == "");
     const auto bad = run_knot("play --scale 0", "play_bad_scale");
     CHECK(bad.status == 2);
-    CHECK(bad.err == "knot: bad --scale '0': expected a whole number 1..16 (see knot --help)\n");
+    CHECK(bad.err == "knot: bad --scale '0': expected a whole number 1..16 (see knot play --help)\n");
     ::setenv("SDL_VIDEODRIVER", "no-such-driver", 1);
     const auto nodisplay = run_knot("play --frames 5", "play_nodisplay");
     CHECK(nodisplay.status == 1);
@@ -322,10 +324,10 @@ TEST_CASE("play: a few frames under SDL's dummy video driver, or a clear refusal
     CHECK(headless.status == 1);
     CHECK(headless.err == "knot: no display to open a window on (DISPLAY and WAYLAND_DISPLAY are "
                           "unset); `knot render` writes the frames to PNG instead\n");
-#else
+    } else {
     CHECK(r.status == 1);
     CHECK(r.err.find("knot render") != std::string::npos);
-#endif
+    }
     ::unsetenv("SDL_VIDEODRIVER");
 }
 
@@ -348,3 +350,18 @@ TEST_CASE("knot --help and every command's --help describe the commands") {
     }
 }
 
+
+TEST_CASE("bare knot prints its version and the commands; --version the version; errors name the subcommand") {
+    const auto bare = run_knot("", "bare");
+    CHECK(bare.status == 0);
+    CHECK(bare.out.rfind("knot 0.1.0 (with", 0) == 0);
+    CHECK(bare.out.find("Usage: knot [OPTIONS] SUBCOMMAND") != std::string::npos);
+    CHECK(bare.out.find("render") != std::string::npos);
+    const auto version = run_knot("--version", "version");
+    CHECK(version.status == 0);
+    CHECK(line_count(version.out) == 1);
+    CHECK(version.out.rfind("knot 0.1.0 (with", 0) == 0);
+    const auto nested = run_knot("tracks check x --bogus", "nested_hint");
+    CHECK(nested.status == 2);
+    CHECK(nested.err == "knot: The following argument was not expected: --bogus (see knot tracks check --help)\n");
+}
