@@ -26,47 +26,51 @@ constexpr bool HUD = true; // the player's HUD shows this track
 // its last, so a change of length here shows up there).
 const std::vector<fx::SceneEntry>& table() {
     static const std::vector<fx::SceneEntry> entries = {
-    {"title",
-     700,
-     fx::make_title_scene,
-     {{"camera.pos", 3, W},
-      {"camera.target", 3, W},
-      {"camera.zoom", 1, F},
-      {"letters.pos", 3, W},
-      {"letters.rot", 3, A, HUD},
-      {"letters.spread", 1, F},
-      {"letters.twist", 1, A},
-      {"stars.travel", 1, W}}},
-    {"torus",
-     750,
-     fx::make_torus_scene,
-     {{"camera.pos", 3, W}, {"camera.target", 3, W}, {"camera.zoom", 1, F, HUD}, {"pos", 3, W}, {"rot", 3, A, HUD}}},
-    {"flight",
-     750,
-     fx::make_sphere_flight_scene,
-     {{"camera.pos", 3, W, HUD},
-      {"camera.target", 3, W},
-      {"camera.roll", 1, A},
-      {"camera.zoom", 1, F},
-      {"rings.rot", 1, A}}},
-    {"morph",
-     700,
-     fx::make_morph_scene,
-     {{"weight", 1, Unit::fraction, HUD},
-      {"rot", 3, A},
-      {"camera.pos", 3, W},
-      {"camera.target", 3, W},
-      {"camera.zoom", 1, F},
-      {"plasma", 2, A}}},
-    {"finale",
-     550,
-     fx::make_finale_scene,
-     {{"camera.pos", 3, W},
-      {"camera.target", 3, W},
-      {"camera.zoom", 1, F},
-      {"knot.rot", 3, A, HUD},
-      {"stars.travel", 1, W},
-      {"scroll", 1, Unit::pixels}}},
+        {"title",
+         700,
+         fx::make_title_scene,
+         {{"camera.pos", 3, W},
+          {"camera.target", 3, W},
+          {"camera.zoom", 1, F},
+          {"letters.pos", 3, W},
+          {"letters.rot", 3, A, HUD},
+          {"letters.spread", 1, F},
+          {"letters.twist", 1, A},
+          {"stars.travel", 1, W}}},
+        {"torus",
+         750,
+         fx::make_torus_scene,
+         {{"camera.pos", 3, W},
+          {"camera.target", 3, W},
+          {"camera.zoom", 1, F, HUD},
+          {"pos", 3, W},
+          {"rot", 3, A, HUD}}},
+        {"flight",
+         750,
+         fx::make_sphere_flight_scene,
+         {{"camera.pos", 3, W, HUD},
+          {"camera.target", 3, W},
+          {"camera.roll", 1, A},
+          {"camera.zoom", 1, F},
+          {"rings.rot", 1, A}}},
+        {"morph",
+         700,
+         fx::make_morph_scene,
+         {{"weight", 1, Unit::fraction, HUD},
+          {"rot", 3, A},
+          {"camera.pos", 3, W},
+          {"camera.target", 3, W},
+          {"camera.zoom", 1, F},
+          {"plasma", 2, A}}},
+        {"finale",
+         550,
+         fx::make_finale_scene,
+         {{"camera.pos", 3, W},
+          {"camera.target", 3, W},
+          {"camera.zoom", 1, F},
+          {"knot.rot", 3, A, HUD},
+          {"stars.travel", 1, W},
+          {"scroll", 1, Unit::pixels}}},
     };
     return entries;
 }
@@ -87,11 +91,14 @@ std::vector<SceneInfo> make_scene_infos() {
 std::vector<TrackRequirement> make_requirements() {
     std::vector<TrackRequirement> out;
     const auto add = [&](std::string name, const fx::TrackNeed& t, std::string_view scene) {
-        out.push_back({std::move(name), t.dims, t.unit, t.unit == Unit::angle, std::string(scene), t.hud});
+        out.push_back(
+            {std::move(name), t.dims, t.unit, t.unit == Unit::angle, std::string(scene), t.hud});
     };
-    for (const fx::TrackNeed& t : kDemoWideTracks) add(std::string(t.name), t, "");
+    for (const fx::TrackNeed& t : kDemoWideTracks)
+        add(std::string(t.name), t, "");
     for (const fx::SceneEntry& e : table())
-        for (const fx::TrackNeed& t : e.tracks) add(std::string(e.name) + "." + std::string(t.name), t, e.name);
+        for (const fx::TrackNeed& t : e.tracks)
+            add(std::string(e.name) + "." + std::string(t.name), t, e.name);
     return out;
 }
 
@@ -116,16 +123,23 @@ struct Demo {
 void DemoDeleter::operator()(Demo* demo) const { delete demo; }
 
 namespace fx {
-const std::vector<SceneEntry>& scene_table() { return table(); }
+const std::vector<SceneEntry>& scene_table() {
+    return table();
+}
 } // namespace fx
 
 const char* unit_name(Unit unit) {
     switch (unit) {
-    case Unit::angle: return "degrees";
-    case Unit::world: return "world units";
-    case Unit::factor: return "factor";
-    case Unit::fraction: return "fraction";
-    case Unit::pixels: return "pixels";
+    case Unit::angle:
+        return "degrees";
+    case Unit::world:
+        return "world units";
+    case Unit::factor:
+        return "factor";
+    case Unit::fraction:
+        return "fraction";
+    case Unit::pixels:
+        return "pixels";
     }
     return "?";
 }
@@ -137,11 +151,16 @@ const std::vector<TrackRequirement>& demo_requirements() {
 
 std::vector<TrackSpec> demo_schema() {
     std::vector<TrackSpec> schema;
-    for (const TrackRequirement& r : demo_requirements()) schema.push_back({r.name, r.dims, r.angle});
+    for (const TrackRequirement& r : demo_requirements())
+        schema.push_back({r.name, r.dims, r.angle});
     return schema;
 }
-const std::vector<SceneInfo>& demo_scenes() { return scenes(); }
-Frame demo_frame_count() { return scenes().back().last + 1; }
+const std::vector<SceneInfo>& demo_scenes() {
+    return scenes();
+}
+Frame demo_frame_count() {
+    return scenes().back().last + 1;
+}
 const std::vector<std::string>& demo_hud_tracks() {
     static const std::vector<std::string> names = [] {
         std::vector<std::string> out;
@@ -175,7 +194,8 @@ DemoPtr make_demo(const TrackSet& tracks) {
     }
     demo->fade = demo->tracks.find("fade");
     demo->light = demo->tracks.find("light.dir");
-    for (const fx::SceneEntry& e : table()) demo->scenes.push_back(e.make(fx::Binder(demo->tracks, e)));
+    for (const fx::SceneEntry& e : table())
+        demo->scenes.push_back(e.make(fx::Binder(demo->tracks, e)));
     return demo;
 }
 

@@ -14,8 +14,8 @@ int Binder::operator()(std::string_view name) const {
     const std::string full = std::string(scene_.name) + "." + std::string(name);
     const int index = tracks_.find(full);
     if (!listed || index < 0)
-        throw std::logic_error("effects: scene '" + std::string(scene_.name) + "' uses track '" + full +
-                               "', which its entry in the scene table does not list");
+        throw std::logic_error("effects: scene '" + std::string(scene_.name) + "' uses track '" +
+                               full + "', which its entry in the scene table does not list");
     return index;
 }
 

@@ -265,7 +265,8 @@ class Parser {
                   "dims=" + std::to_string(spec->dims) + " for this track");
         if (spec != nullptr && spec->angle != track_.angle)
             error(line_no, tokens_[1].column,
-                  "track '" + track_.name + "' is " + (track_.angle ? "an angle track" : "not an angle track"),
+                  "track '" + track_.name + "' is " +
+                      (track_.angle ? "an angle track" : "not an angle track"),
                   spec->angle ? "'angle' in its header" : "a q=N track");
     }
 
