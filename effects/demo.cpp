@@ -115,8 +115,7 @@ std::string describe(const TrackRequirement& r) {
 
 struct Demo {
     TrackSet tracks;
-    int fade = -1;
-    int light = -1;
+    fx::TrackRef fade, light;
     std::vector<std::unique_ptr<fx::Scene>> scenes; // in running order
 };
 
@@ -192,8 +191,9 @@ DemoPtr make_demo(const TrackSet& tracks) {
                                      (t.angle ? " angle" : "") + ", the demo needs " + describe(r));
         if (!t.built) build_track(t); // throws TrackError naming the track
     }
-    demo->fade = demo->tracks.find("fade");
-    demo->light = demo->tracks.find("light.dir");
+    const fx::Binder bind(demo->tracks, "", kDemoWideTracks);
+    demo->fade = bind("fade");
+    demo->light = bind("light.dir");
     for (const fx::SceneEntry& e : table())
         demo->scenes.push_back(e.make(fx::Binder(demo->tracks, e)));
     return demo;
@@ -205,7 +205,7 @@ void render_frame(const Demo& demo, Frame frame, const RenderOptions& options, F
     const fx::Sampler s(demo.tracks, frame, options.mode);
     fx::Canvas canvas{fb, Viewport{kScreenW, options.falcon ? kHalfHeight : kScreenH}, Light{}};
     // The light: yaw about y, then pitch up; (0, 0) points back at a camera on -z.
-    const TrackValue light = s.raw(demo.light);
+    const TrackValue light = s.value(demo.light);
     const std::int64_t cp = cos_q14(light[1]);
     const auto horizontal = [cp](std::int32_t s) {
         return static_cast<std::int32_t>(round_shift(cp * s, kUnitShift));

@@ -1,5 +1,5 @@
 // Track binding and sampling for the scenes: names resolved once, values
-// converted from track units (Q8 positions, binary angles) to the engine's.
+// converted from each track's own q to the engine format of its unit.
 #include "effects/scene.hpp"
 
 #include <algorithm>
@@ -8,29 +8,50 @@
 
 namespace knot::fx {
 
-int Binder::operator()(std::string_view name) const {
-    const bool listed = std::any_of(scene_.tracks.begin(), scene_.tracks.end(),
-                                    [&](const TrackNeed& t) { return t.name == name; });
-    const std::string full = std::string(scene_.name) + "." + std::string(name);
+int engine_q(Unit unit) {
+    switch (unit) {
+    case Unit::angle:
+        return 0;
+    case Unit::world:
+        return kPosShift;
+    case Unit::factor:
+        return kFactorShift;
+    case Unit::fraction:
+        return kPosShift;
+    case Unit::pixels:
+        return 0;
+    }
+    return 0;
+}
+
+TrackRef Binder::operator()(std::string_view name) const {
+    const auto need = std::find_if(needs_.begin(), needs_.end(),
+                                   [&](const TrackNeed& t) { return t.name == name; });
+    const std::string full =
+        prefix_.empty() ? std::string(name) : std::string(prefix_) + "." + std::string(name);
     const int index = tracks_.find(full);
-    if (!listed || index < 0)
-        throw std::logic_error("effects: scene '" + std::string(scene_.name) + "' uses track '" +
-                               full + "', which its entry in the scene table does not list");
-    return index;
+    if (need == needs_.end() || index < 0)
+        throw std::logic_error("effects: scene '" + std::string(prefix_) + "' uses track '" + full +
+                               "', which its entry in the scene table does not list");
+    const Track& t = tracks_.tracks[static_cast<std::size_t>(index)];
+    return {index, t.angle ? 0 : t.q, engine_q(need->unit)};
 }
 
-TrackValue Sampler::raw(int track) const {
-    return sample(tracks_.tracks[static_cast<std::size_t>(track)], frame_, mode_);
+TrackValue Sampler::value(TrackRef track) const {
+    TrackValue v = sample(tracks_.tracks[static_cast<std::size_t>(track.index)], frame_, mode_);
+    if (track.q != track.engine_q)
+        for (std::int32_t& x : v)
+            x = requantize(x, track.q, track.engine_q);
+    return v;
 }
 
-Vec3 Sampler::position(int track) const {
-    const TrackValue v = raw(track);
-    // Q8 -> Q12: exact (a multiplication by 16).
-    return {v[0] * 16, v[1] * 16, v[2] * 16};
+Vec3 Sampler::position(TrackRef track) const {
+    const TrackValue v = value(track);
+    return {v[0], v[1], v[2]};
 }
 
-void Sampler::rotation(int track, ObjectTransform& object) const {
-    const TrackValue v = raw(track);
+void Sampler::rotation(TrackRef track, ObjectTransform& object) const {
+    const TrackValue v = value(track);
     object.rx = v[0];
     object.ry = v[1];
     object.rz = v[2];
@@ -47,7 +68,7 @@ Camera CameraTracks::camera(const Sampler& s) const {
     c.position = s.position(pos);
     c.target = s.position(target);
     c.zoom = std::max(s.scalar(zoom), 64); // a zoom of 0.25 at least: nothing degenerate
-    c.roll = roll >= 0 ? s.scalar(roll) : 0;
+    c.roll = roll.index >= 0 ? s.scalar(roll) : 0;
     return c;
 }
 

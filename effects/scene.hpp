@@ -37,33 +37,53 @@ struct SceneEntry {
 };
 const std::vector<SceneEntry>& scene_table();
 
+// The engine format a unit is read in: fractional bits (0 for angles, which
+// are binary angle units whatever the file says).
+int engine_q(Unit unit);
+
+// A bound track: where it is, and the formats to convert between. A file's
+// q is free, so every value a scene reads goes from the track's own q to the
+// engine format of the unit its scene entry names.
+struct TrackRef {
+    int index = -1;
+    int q = 0;        // the track's own fractional bits (0 for angle tracks)
+    int engine_q = 0; // what the scene reads: engine_q(unit)
+};
+
 // Resolves a scene's track names against a validated TrackSet (make_demo
 // checked every requirement first). A name the scene's entry does not list
 // is a programming error: std::logic_error, which every test constructing
-// the demo would show.
+// the demo would show. The demo-wide tracks are bound with an empty prefix.
 class Binder {
   public:
-    Binder(const TrackSet& tracks, const SceneEntry& scene) : tracks_(tracks), scene_(scene) {}
-    int operator()(std::string_view name) const;
+    Binder(const TrackSet& tracks, std::string_view prefix, const std::vector<TrackNeed>& needs)
+        : tracks_(tracks), prefix_(prefix), needs_(needs) {}
+    Binder(const TrackSet& tracks, const SceneEntry& scene)
+        : Binder(tracks, scene.name, scene.tracks) {}
+    TrackRef operator()(std::string_view name) const;
 
   private:
     const TrackSet& tracks_;
-    const SceneEntry& scene_;
+    std::string_view prefix_;
+    const std::vector<TrackNeed>& needs_;
 };
 
-// One frame's view of the tracks, converted to the engine's units.
+// One frame's view of the tracks, each value converted from its track's q
+// to the engine format of its unit (rounded to nearest, halves up, where the
+// engine format is coarser).
 class Sampler {
   public:
     Sampler(const TrackSet& tracks, Frame frame, EvalMode mode)
         : tracks_(tracks), frame_(frame), mode_(mode) {}
 
     Frame frame() const { return frame_; }
-    TrackValue raw(int track) const;
-    std::int32_t scalar(int track) const { return raw(track)[0]; }
-    // A Q8 position track as a Q12 vector.
-    Vec3 position(int track) const;
+    // Every dimension in the engine format.
+    TrackValue value(TrackRef track) const;
+    std::int32_t scalar(TrackRef track) const { return value(track)[0]; }
+    // A 3D world track as a Q12 vector.
+    Vec3 position(TrackRef track) const;
     // A 3D angle track as the rotation of an object.
-    void rotation(int track, ObjectTransform& object) const;
+    void rotation(TrackRef track, ObjectTransform& object) const;
 
   private:
     const TrackSet& tracks_;
@@ -73,7 +93,7 @@ class Sampler {
 
 // The tracks every scene's camera is made of.
 struct CameraTracks {
-    int pos = -1, target = -1, zoom = -1, roll = -1; // roll -1: no roll track
+    TrackRef pos, target, zoom, roll; // roll.index -1: no roll track
     void bind(const Binder& bind); // the scene's camera.pos, camera.target, camera.zoom
     Camera camera(const Sampler& s) const;
 };

@@ -31,7 +31,7 @@ class FinaleScene final : public Scene {
     void render(const Sampler& s, Canvas& canvas) const override {
         fill_gradient(canvas.fb, canvas.rows(), kSky);
         const View view = make_view(camera_.camera(s), canvas.viewport);
-        draw_starfield(canvas.fb, view, stars_, s.scalar(travel_) * 256); // Q4 -> Q12
+        draw_starfield(canvas.fb, view, stars_, s.scalar(travel_));
         ObjectTransform object;
         s.rotation(rot_, object);
         Style style;
@@ -42,13 +42,13 @@ class FinaleScene final : public Scene {
         // Falcon screen 8 (line doubling makes it 16 again, as on the Falcon).
         const int scale = canvas.rows() == kScreenH ? 2 : 1;
         const int y = canvas.rows() - canvas.rows() * 26 / kScreenH - 8 * scale;
-        const int x = kScreenW - s.scalar(scroll_) / 4; // Q2 pixels
+        const int x = kScreenW - s.scalar(scroll_);
         draw_text(canvas.fb, x, y, kScroller, rgb(255, 236, 150), scale);
     }
 
   private:
     CameraTracks camera_;
-    int rot_ = -1, travel_ = -1, scroll_ = -1;
+    TrackRef rot_, travel_, scroll_;
     Mesh knot_;
     Starfield stars_;
 };

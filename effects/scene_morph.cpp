@@ -44,7 +44,7 @@ class MorphScene final : public Scene {
     }
 
     void render(const Sampler& s, Canvas& canvas) const override {
-        const TrackValue phase = s.raw(plasma_);
+        const TrackValue phase = s.value(plasma_);
         draw_plasma(canvas.fb, canvas.rows(), phase[0], phase[1], palette_);
         const View view = make_view(camera_.camera(s), canvas.viewport);
         // 0..1: cube to ball; 1..2: ball to lumps (Q12).
@@ -65,7 +65,7 @@ class MorphScene final : public Scene {
 
   private:
     CameraTracks camera_;
-    int weight_ = -1, rot_ = -1, plasma_ = -1;
+    TrackRef weight_, rot_, plasma_;
     Mesh cube_, ball_, lumpy_;
     Palette palette_;
 };

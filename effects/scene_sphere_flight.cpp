@@ -67,7 +67,7 @@ class FlightScene final : public Scene {
 
   private:
     CameraTracks camera_;
-    int rings_rot_ = -1;
+    TrackRef rings_rot_;
     std::array<Mesh, 2> walls_;
     Mesh ring_;
 };

@@ -37,7 +37,7 @@ class TitleScene final : public Scene {
     void render(const Sampler& s, Canvas& canvas) const override {
         fill_gradient(canvas.fb, canvas.rows(), kSky);
         const View view = make_view(camera_.camera(s), canvas.viewport);
-        draw_starfield(canvas.fb, view, stars_, s.scalar(travel_) * 256); // Q4 -> Q12
+        draw_starfield(canvas.fb, view, stars_, s.scalar(travel_));
 
         ObjectTransform word;
         s.rotation(rot_, word);
@@ -60,7 +60,7 @@ class TitleScene final : public Scene {
 
   private:
     CameraTracks camera_;
-    int pos_ = -1, rot_ = -1, spread_ = -1, twist_ = -1, travel_ = -1;
+    TrackRef pos_, rot_, spread_, twist_, travel_;
     std::array<Mesh, 4> letters_;
     Starfield stars_;
 };

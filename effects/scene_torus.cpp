@@ -98,7 +98,7 @@ class TorusScene final : public Scene {
 
   private:
     CameraTracks camera_;
-    int pos_ = -1, rot_ = -1;
+    TrackRef pos_, rot_;
     Mesh torus_;
     std::array<Mesh, 2> floor_;
 };

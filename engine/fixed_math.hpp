@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 
 namespace knot {
 
@@ -18,6 +19,11 @@ inline constexpr std::int32_t kUnit = 1 << kUnitShift;
 // 1/60 pixel for an object four units away, finer than the sub-pixel grid.
 inline constexpr int kPosShift = 12;
 inline constexpr std::int32_t kPosOne = 1 << kPosShift;
+
+// Plain factors (camera zoom, object scale, brightness, spacing) are Q8:
+// 256 is 1.0.
+inline constexpr int kFactorShift = 8;
+inline constexpr std::int32_t kFactorOne = 1 << kFactorShift;
 
 inline constexpr int kSineBits = 12;
 inline constexpr int kSineEntries = 1 << kSineBits;  // one full turn
@@ -34,6 +40,25 @@ constexpr std::int64_t floor_div(std::int64_t a, std::int64_t b) {
 constexpr std::int64_t round_shift(std::int64_t v, int s) {
     return (v + (std::int64_t{1} << (s - 1))) >> s;
 }
+
+// A value with `from` fractional bits in `to` fractional bits (0..30 each):
+// exact when `to` is finer, rounded to nearest (halves up) when coarser;
+// clamped to int32 (a plain track's int16 values never get there).
+constexpr std::int32_t requantize(std::int32_t v, int from, int to) {
+    std::int64_t r = v;
+    if (to > from) r *= std::int64_t{1} << (to - from);
+    if (to < from) r = round_shift(r, from - to);
+    if (r > std::numeric_limits<std::int32_t>::max())
+        return std::numeric_limits<std::int32_t>::max();
+    if (r < std::numeric_limits<std::int32_t>::min())
+        return std::numeric_limits<std::int32_t>::min();
+    return static_cast<std::int32_t>(r);
+}
+static_assert(requantize(3, 4, 12) == 768);   // 3/16 is 768/4096
+static_assert(requantize(-384, 8, 4) == -24); // -1.5
+static_assert(requantize(-392, 8, 4) == -24); // -1.53125 rounds to -1.5
+static_assert(requantize(-376, 8, 4) == -23); // -1.46875: halves go up
+static_assert(requantize(7, 2, 0) == 2 && requantize(6, 2, 0) == 2 && requantize(5, 2, 0) == 1);
 
 namespace detail {
 

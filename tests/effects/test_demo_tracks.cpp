@@ -89,7 +89,7 @@ TEST_CASE("the requirements are the demo-wide tracks, then every scene's tracks 
 TEST_CASE("a scene binds only the tracks its table entry lists") {
     const fx::SceneEntry entry{"title", 10, nullptr, {{"camera.pos", 3, Unit::world}}};
     const fx::Binder bind(default_tracks(), entry);
-    CHECK(bind("camera.pos") == default_tracks().find("title.camera.pos"));
+    CHECK(bind("camera.pos").index == default_tracks().find("title.camera.pos"));
     CHECK_THROWS_AS(bind("camera.zoom"), std::logic_error); // in the file, not in the entry
     const fx::SceneEntry ghost{"ghost", 10, nullptr, {{"camera.pos", 3, Unit::world}}};
     CHECK_THROWS_AS(fx::Binder(default_tracks(), ghost)("camera.pos"), std::logic_error);

@@ -101,25 +101,40 @@ TEST_CASE("checker_split shares the sphere's triangles out by cell parity") {
     CHECK_THROWS_AS(checker_split(sphere, 8, 5), std::invalid_argument);
 }
 
-TEST_CASE("Binder and Sampler: names resolved once, Q8 positions become Q12") {
+TEST_CASE("Binder and Sampler: names resolved once, each track converted by its own q") {
     TrackSet set;
-    Track pos;
-    pos.name = "a.camera.pos";
-    pos.dims = 3;
-    pos.q = 8;
-    Key k0, k1;
-    k0.frame = 0;
-    k0.value = {256, -512, 128};
-    k1.frame = 10;
-    k1.value = {512, 0, 128};
-    pos.keys = {k0, k1};
-    build_track(pos);
-    set.tracks.push_back(pos);
-    const SceneEntry entry{"a", 10, nullptr, {{"camera.pos", 3, Unit::world}}};
+    for (int q : {8, 4, 13}) {
+        // The same motion in real units: (1, -2, 0.5) -> (2, 0, 0.5) over 10 frames.
+        Track pos;
+        pos.name = "a.pos" + std::to_string(q);
+        pos.dims = 3;
+        pos.q = q;
+        const std::int32_t one = 1 << q;
+        Key k0, k1;
+        k0.frame = 0;
+        k0.value = {one, -2 * one, one / 2};
+        k1.frame = 10;
+        k1.value = {2 * one, 0, one / 2};
+        pos.keys = {k0, k1};
+        build_track(pos);
+        set.tracks.push_back(pos);
+    }
+    const SceneEntry entry{
+        "a",
+        10,
+        nullptr,
+        {{"pos8", 3, Unit::world}, {"pos4", 3, Unit::world}, {"pos13", 3, Unit::factor}}};
     const Binder bind(set, entry);
-    CHECK(bind("camera.pos") == 0);
+    CHECK(bind("pos8").index == 0);
+    CHECK(bind("pos8").q == 8);
+    CHECK(bind("pos8").engine_q == 12);
+    CHECK(bind("pos13").engine_q == 8);
     CHECK_THROWS_AS(bind("camera.zoom"), std::logic_error);
-    const Sampler s(set, 5, EvalMode::linear);
-    CHECK(s.position(0) == Vec3{384 * 16, -256 * 16, 128 * 16});
-    CHECK(Sampler(set, 0, EvalMode::spline).position(0) == Vec3{4096, -8192, 2048});
+    const Sampler mid(set, 5, EvalMode::linear);
+    // 1.5, -1, 0.5 in Q12, whatever the file's q.
+    CHECK(mid.position(bind("pos8")) == Vec3{6144, -4096, 2048});
+    CHECK(mid.position(bind("pos4")) == Vec3{6144, -4096, 2048});
+    // Q13 to Q8: 1.5 * 256 = 384 (exact), -1 -> -256, 0.5 -> 128.
+    CHECK(mid.position(bind("pos13")) == Vec3{384, -256, 128});
+    CHECK(Sampler(set, 0, EvalMode::spline).position(bind("pos4")) == Vec3{4096, -8192, 2048});
 }
