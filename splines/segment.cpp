@@ -27,13 +27,45 @@ SegmentRangeError::SegmentRangeError(int dim_, std::int64_t worst_, std::int64_t
       excess(excess_) {}
 
 const char* kind_name(SegmentKind kind) {
-    return kind == SegmentKind::hermite ? "hermite" : "bezier";
+    switch (kind) {
+    case SegmentKind::hermite: return "hermite";
+    case SegmentKind::bezier: return "bezier";
+    case SegmentKind::basis: return "basis";
+    }
+    return "unknown";
 }
 
-Segment compute_basis(SegmentKind kind, int dims, const Controls& rows) {
+namespace {
+
+void check_dims(int dims) {
     if (dims < 1 || dims > kMaxDims)
         throw std::invalid_argument("a segment has 1 to " + std::to_string(kMaxDims) +
                                     " dimensions, not " + std::to_string(dims));
+}
+
+// |a| + |b| + |c| < 2^18 in every dimension (see Segment::small).
+bool small_basis(const Segment& s) {
+    for (int d = 0; d < s.dims; ++d) {
+        const std::int64_t bound = std::abs(std::int64_t{s.basis[0][d]}) +
+                                   std::abs(std::int64_t{s.basis[1][d]}) +
+                                   std::abs(std::int64_t{s.basis[2][d]});
+        if (bound >= (std::int64_t{1} << 18)) return false;
+    }
+    return true;
+}
+
+Segment range_checked(Segment s) {
+    const RangeViolation v = find_range_violation(s, kValueMin, kValueMax);
+    if (v.dim >= 0) throw SegmentRangeError(v.dim, v.worst, v.excess);
+    return s;
+}
+
+} // namespace
+
+Segment compute_basis(SegmentKind kind, int dims, const Controls& rows) {
+    check_dims(dims);
+    if (kind != SegmentKind::hermite && kind != SegmentKind::bezier)
+        throw std::invalid_argument("only hermite and bezier segments are made from rows");
     const auto& m = kind == SegmentKind::hermite ? kHermite : kBezier;
     Segment s;
     s.kind = kind;
@@ -44,13 +76,7 @@ Segment compute_basis(SegmentKind kind, int dims, const Controls& rows) {
             for (int k = 0; k < 4; ++k) sum += m[r][k] * Coeff{rows[k][d]};
             s.basis[r][d] = sum;
         }
-    s.small = true;
-    for (int d = 0; d < dims; ++d) {
-        const std::int64_t bound = std::abs(std::int64_t{s.basis[0][d]}) +
-                                   std::abs(std::int64_t{s.basis[1][d]}) +
-                                   std::abs(std::int64_t{s.basis[2][d]});
-        s.small = s.small && bound < (std::int64_t{1} << 18);
-    }
+    s.small = small_basis(s);
     return s;
 }
 
@@ -133,10 +159,36 @@ RangeViolation find_range_violation(const Segment& s, std::int64_t lo, std::int6
 }
 
 Segment make_segment(SegmentKind kind, int dims, const Controls& rows) {
-    Segment s = compute_basis(kind, dims, rows);
-    const RangeViolation v = find_range_violation(s, kValueMin, kValueMax);
-    if (v.dim >= 0) throw SegmentRangeError(v.dim, v.worst, v.excess);
-    return s;
+    return range_checked(compute_basis(kind, dims, rows));
+}
+
+Segment make_basis_segment(int dims, const Basis& basis) {
+    check_dims(dims);
+    constexpr std::int64_t kLimit = std::int64_t{1} << 19;
+    for (int r = 0; r < 3; ++r)
+        for (int d = 0; d < dims; ++d)
+            if (std::abs(std::int64_t{basis[r][d]}) >= kLimit)
+                throw std::invalid_argument("a basis coefficient must be below 2^19 in magnitude");
+    for (int d = 0; d < dims; ++d)
+        if (basis[3][d] < kValueMin || basis[3][d] > kValueMax)
+            throw std::invalid_argument("a basis's d (the start value) must fit int16");
+    Segment s;
+    s.kind = SegmentKind::basis;
+    s.dims = dims;
+    for (int r = 0; r < 4; ++r)
+        for (int d = 0; d < dims; ++d) s.basis[r][d] = basis[r][d];
+    s.small = small_basis(s);
+    return range_checked(s);
+}
+
+Segment make_ramp_segment(int dims, const Row& p0, const Row& p1) {
+    check_dims(dims);
+    Basis basis{};
+    for (int d = 0; d < dims; ++d) {
+        basis[1][d] = Coeff{p1[d]} - Coeff{p0[d]};
+        basis[3][d] = p0[d];
+    }
+    return make_basis_segment(dims, basis);
 }
 
 } // namespace knot

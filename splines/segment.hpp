@@ -10,7 +10,9 @@
 
 namespace knot {
 
-enum class SegmentKind { hermite, bezier };
+// hermite and bezier segments come from four rows; a basis segment is given
+// its basis directly (a kind whose rows would not fit int16, such as ramp).
+enum class SegmentKind { hermite, bezier, basis };
 
 // One row of control values: a point, a gradient or a handle, one per dimension.
 using Row = std::array<Value, kMaxDims>;
@@ -18,10 +20,11 @@ using Row = std::array<Value, kMaxDims>;
 using Controls = std::array<Row, 4>;
 
 // The basis matrix [a b c d] (rows) of v(tau) = a tau^3 + b tau^2 + c tau + d.
+using Basis = std::array<std::array<Coeff, kMaxDims>, 4>;
 struct Segment {
     SegmentKind kind = SegmentKind::hermite;
     int dims = 1;
-    std::array<std::array<Coeff, kMaxDims>, 4> basis{};
+    Basis basis{};
     // |a| + |b| + |c| < 2^18 in every dimension: evaluation needs no 66-bit step.
     bool small = false;
 };
@@ -37,10 +40,20 @@ class SegmentRangeError : public std::runtime_error {
 };
 
 // Basis only, no range check (the `knot spline` command prints it either way).
+// kind is hermite or bezier (std::invalid_argument otherwise).
 Segment compute_basis(SegmentKind kind, int dims, const Controls& rows);
 
 // Basis plus the range check: throws SegmentRangeError.
 Segment make_segment(SegmentKind kind, int dims, const Controls& rows);
+
+// A SegmentKind::basis segment from its basis, with the range check (throws
+// SegmentRangeError). Each |a|, |b|, |c| must be below 2^19 and |d| within
+// int16 (std::invalid_argument otherwise): the evaluators rely on it.
+Segment make_basis_segment(int dims, const Basis& basis);
+
+// Rocket's ramp p0 + (p1 - p0) tau^2 as a basis segment (a=0, b=p1-p0, c=0,
+// d=p0): as Hermite rows its g1 = 2 (p1 - p0) could leave int16.
+Segment make_ramp_segment(int dims, const Row& p0, const Row& p1);
 
 // The rounded value of dimension `dim` at t (0..32768), without the int16
 // clamp: used by the range check and by callers that offset the result.

@@ -13,15 +13,8 @@ namespace knot {
 
 namespace {
 
-constexpr const char* kInterpNames[kInterpCount] = {
-    "step", "linear", "smooth", "hermite", "bezier", "catmull-rom", "tcb", "auto-clamped"};
-
 bool fits_int16(std::int64_t v) {
     return v >= kValueMin && v <= kValueMax;
-}
-
-bool automatic(Interp i) {
-    return i == Interp::catmull_rom || i == Interp::tcb || i == Interp::auto_clamped;
 }
 
 // Raw values in a track's own units, for messages.
@@ -109,12 +102,14 @@ class Builder {
                               std::to_string(d + 1),
                           t_.angle ? range_text(t_, -kAngleLimit, kAngleLimit)
                                    : int16_range_text(t_));
-                if (k.interp == Interp::hermite || k.interp == Interp::bezier)
+                const KeyNumbers numbers = interp_info(k.interp).numbers;
+                if (numbers != KeyNumbers::none)
                     for (const TrackValue* g : {&k.tangent_out, &k.tangent_in})
                         if (!fits_int16((*g)[static_cast<std::size_t>(d)]))
                             issue(
                                 i,
-                                std::string(k.interp == Interp::hermite ? "tangent " : "handle ") +
+                                std::string(numbers == KeyNumbers::tangents ? "tangent "
+                                                                            : "handle ") +
                                     real_text(t_, (*g)[static_cast<std::size_t>(d)]) +
                                     " out of the 16-bit range",
                                 int16_range_text(t_));
@@ -198,44 +193,89 @@ class Builder {
         return in;
     }
 
-    KeyTangents automatic_tangents(Interp kind, int i, int d) const {
+    KeyTangents automatic_tangents(TangentRule rule, int i, int d) const {
         const TangentInput in = neighbours(i, d);
-        switch (kind) {
-        case Interp::tcb:
+        switch (rule) {
+        case TangentRule::tcb:
             return tcb_tangents(in, key(i).tcb);
-        case Interp::auto_clamped:
+        case TangentRule::auto_clamped:
             return auto_clamped_tangents(in);
         default:
             return catmull_rom_tangents(in);
         }
     }
 
+    // The segment leaving key i, as its kind's row in the table says.
     void build_segment(int i) {
         const Key& k = key(i);
+        const InterpInfo& info = interp_info(k.interp);
         Segment seg;
         seg.dims = t_.dims;
-        if (k.interp == Interp::step || k.interp == Interp::linear) {
-            t_.segments.push_back(seg); // evaluated by the linear formula, no basis needed
-            return;
+        try {
+            switch (info.shape) {
+            case SegmentShape::hold:
+            case SegmentShape::line:
+                break; // evaluated directly from the keys, no basis needed
+            case SegmentShape::ramp:
+                seg = ramp_segment(i);
+                break;
+            case SegmentShape::hermite:
+            case SegmentShape::bezier: {
+                Controls rows{};
+                if (controls(i, info, rows)) // else reported there
+                    seg = make_segment(info.shape == SegmentShape::bezier ? SegmentKind::bezier
+                                                                          : SegmentKind::hermite,
+                                       t_.dims, rows);
+                break;
+            }
+            }
+        } catch (const SegmentRangeError& e) {
+            issue(i,
+                  std::string("segment to the next key overshoots the 16-bit range in dimension ") +
+                      std::to_string(e.dim + 1) + ": " +
+                      (t_.angle ? "its span reaches " : "reaches ") + real_text(t_, e.worst),
+                  "a curve within " + int16_range_text(t_) +
+                      "; move the keys closer or use gentler tangents");
         }
-        Controls rows{};
-        const SegmentKind kind =
-            k.interp == Interp::bezier ? SegmentKind::bezier : SegmentKind::hermite;
+        t_.segments.push_back(seg);
+    }
+
+    // Segment values: absolute for plain tracks, relative to key i for angles.
+    std::int64_t seg_p0(int i, int d) const { return t_.angle ? 0 : r(i, d); }
+    std::int64_t seg_p1(int i, int d) const {
+        return t_.angle ? r(i + 1, d) - r(i, d) : r(i + 1, d);
+    }
+
+    // Both ends fit int16 (plain values; angle spans, checked before).
+    Segment ramp_segment(int i) const {
+        Row p0{}, p1{};
         for (int d = 0; d < t_.dims; ++d) {
             const auto du = static_cast<std::size_t>(d);
-            const std::int64_t p0 = t_.angle ? 0 : r(i, d);
-            const std::int64_t p1 = t_.angle ? r(i + 1, d) - r(i, d) : r(i + 1, d);
+            p0[du] = static_cast<Value>(seg_p0(i, d));
+            p1[du] = static_cast<Value>(seg_p1(i, d));
+        }
+        return make_ramp_segment(t_.dims, p0, p1);
+    }
+
+    // Hermite rows p0 p1 g0 g1 or Bezier rows P0..P3; false (reported) when
+    // one does not fit int16.
+    bool controls(int i, const InterpInfo& info, Controls& rows) {
+        const Key& k = key(i);
+        const bool bezier = info.shape == SegmentShape::bezier;
+        for (int d = 0; d < t_.dims; ++d) {
+            const auto du = static_cast<std::size_t>(d);
+            const std::int64_t p0 = seg_p0(i, d), p1 = seg_p1(i, d);
             std::int64_t g0 = 0, g1 = 0;
             const char* what = "tangent";
-            if (k.interp == Interp::hermite || k.interp == Interp::bezier) {
+            if (info.tangents == TangentRule::given) {
                 g0 = k.tangent_out[du], g1 = k.tangent_in[du];
-            } else if (automatic(k.interp)) {
-                g0 = automatic_tangents(k.interp, i, d).out;
-                g1 = automatic_tangents(k.interp, i + 1, d).in;
+            } else if (automatic(info.tangents)) {
+                g0 = automatic_tangents(info.tangents, i, d).out;
+                g1 = automatic_tangents(info.tangents, i + 1, d).in;
                 what = "automatic tangent";
             }
             std::int64_t rows64[4] = {p0, p1, g0, g1};
-            if (kind == SegmentKind::bezier) {
+            if (bezier) {
                 rows64[1] = p0 + g0, rows64[2] = p1 + g1, rows64[3] = p1;
                 what = t_.angle ? "handle (relative to the segment start)" : "handle";
             }
@@ -246,23 +286,12 @@ class Builder {
                               " out of the 16-bit range in dimension " + std::to_string(d + 1),
                           "a value within " + int16_range_text(t_) +
                               "; move the keys closer or use gentler tangents");
-                    t_.segments.push_back(seg);
-                    return;
+                    return false;
                 }
                 rows[static_cast<std::size_t>(row)][du] = static_cast<Value>(rows64[row]);
             }
         }
-        try {
-            seg = make_segment(kind, t_.dims, rows);
-        } catch (const SegmentRangeError& e) {
-            issue(i,
-                  std::string("segment to the next key overshoots the 16-bit range in dimension ") +
-                      std::to_string(e.dim + 1) + ": " +
-                      (t_.angle ? "its span reaches " : "reaches ") + real_text(t_, e.worst),
-                  "a curve within " + int16_range_text(t_) +
-                      "; move the keys closer or use gentler tangents");
-        }
-        t_.segments.push_back(seg);
+        return true;
     }
 
     Track& t_;
@@ -335,15 +364,15 @@ void sample(const Track& t, Frame frame, EvalMode mode, std::int32_t* out) {
     const std::size_t i = at.key;
     const std::int64_t f = at.frame;
     const TrackValue& p0 = t.resolved[i];
-    const Interp kind = t.keys[i].interp;
-    if (i + 1 == n || kind == Interp::step || f == t.keys[i].frame) {
+    const SegmentShape shape = interp_info(t.keys[i].interp).shape;
+    if (i + 1 == n || shape == SegmentShape::hold || f == t.keys[i].frame) {
         std::copy(p0.begin(), p0.begin() + dims, out);
         return;
     }
     const TrackValue& p1 = t.resolved[i + 1];
     const std::int64_t f0 = t.keys[i].frame;
     const auto param = static_cast<Param>(((f - f0) << kParamShift) / (t.keys[i + 1].frame - f0));
-    if (mode == EvalMode::linear || kind == Interp::linear) {
+    if (mode == EvalMode::linear || shape == SegmentShape::line) {
         // Round half up: floor(p0 + (p1 - p0) t / 32768 + 1/2).
         for (int d = 0; d < dims; ++d) {
             const std::int64_t span =
@@ -380,13 +409,13 @@ void sample_derivative(const Track& t, Frame frame, EvalMode mode, double* out) 
     if (!sampleable(t)) return;
     const Location at = locate(t, frame);
     const std::size_t i = at.key;
-    const Interp kind = t.keys[i].interp;
-    if (at.outside || i + 1 == t.keys.size() || kind == Interp::step) return;
+    const SegmentShape shape = interp_info(t.keys[i].interp).shape;
+    if (at.outside || i + 1 == t.keys.size() || shape == SegmentShape::hold) return;
     const auto length = static_cast<double>(t.keys[i + 1].frame - t.keys[i].frame);
     const double tau = static_cast<double>(at.frame - t.keys[i].frame) / length;
     for (int d = 0; d < dims; ++d) {
         const auto du = static_cast<std::size_t>(d);
-        if (mode == EvalMode::linear || kind == Interp::linear) {
+        if (mode == EvalMode::linear || shape == SegmentShape::line) {
             out[d] = (static_cast<double>(t.resolved[i + 1][du]) - t.resolved[i][du]) / length;
         } else {
             const auto& b = t.segments[i].basis;
@@ -414,26 +443,12 @@ bool same_definition(const Track& a, const Track& b) {
         if (x.frame != y.frame || x.interp != y.interp || !same_prefix(x.value, y.value) ||
             !(x.tcb == y.tcb))
             return false;
-        if ((x.interp == Interp::hermite || x.interp == Interp::bezier) &&
+        if (interp_info(x.interp).numbers != KeyNumbers::none &&
             (!same_prefix(x.tangent_out, y.tangent_out) ||
              !same_prefix(x.tangent_in, y.tangent_in)))
             return false;
     }
     return true;
-}
-
-const char* interp_name(Interp interp) {
-    const auto i = static_cast<int>(interp);
-    return i < kInterpCount ? kInterpNames[i] : "unknown";
-}
-
-bool interp_from_name(std::string_view name, Interp& out) {
-    for (int i = 0; i < kInterpCount; ++i)
-        if (name == kInterpNames[i]) {
-            out = static_cast<Interp>(i);
-            return true;
-        }
-    return false;
 }
 
 int TrackSet::find(std::string_view name) const {

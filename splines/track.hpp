@@ -4,6 +4,7 @@
 #pragma once
 
 #include "splines/fixed.hpp"
+#include "splines/interp.hpp"
 #include "splines/segment.hpp"
 
 #include <array>
@@ -15,22 +16,11 @@
 
 namespace knot {
 
-// How a key moves towards the next key.
-enum class Interp : std::uint8_t {
-    step,        // hold this key's value until the next key
-    linear,      // straight line
-    smooth,      // smoothstep: flat at both keys
-    hermite,     // explicit tangents (Key::tangent_out, Key::tangent_in)
-    bezier,      // explicit handles (offsets, see Key)
-    catmull_rom, // automatic tangents from the neighbours
-    tcb,         // Kochanek-Bartels tension/continuity/bias (3D Studio)
-    auto_clamped // automatic tangents that never overshoot
-};
-inline constexpr int kInterpCount = 8;
+// Interp, the kinds of keys, and their table: splines/interp.hpp.
 
-// spline: every key's own interpolation. linear: every non-step segment is a
-// straight line through the same keys (step stays step: it has no line to
-// become). Both give identical values at key frames.
+// spline: every key's own interpolation. linear: every segment that is not
+// a hold (step) is a straight line through the same keys (step stays step: it
+// has no line to become). Both give identical values at key frames.
 enum class EvalMode : std::uint8_t { spline, linear };
 
 // Before the first key / after the last key.
@@ -61,10 +51,11 @@ struct Key {
     Frame frame = 0;
     TrackValue value{};
     Interp interp = Interp::linear; // towards the next key
-    // hermite: tangent_out is g0 leaving this key, tangent_in is g1 arriving at
-    // the next key, both in value units per whole segment (the article's rows).
-    // bezier: tangent_out is handle P1 minus this key's value, tangent_in is
-    // handle P2 minus the next key's value. Ignored for the other kinds.
+    // KeyNumbers::tangents (hermite): tangent_out is g0 leaving this key,
+    // tangent_in is g1 arriving at the next key, both in value units per whole
+    // segment (the article's rows). KeyNumbers::handles (bezier): tangent_out
+    // is handle P1 minus this key's value, tangent_in is handle P2 minus the
+    // next key's value. Ignored for kinds that take no numbers.
     TrackValue tangent_out{};
     TrackValue tangent_in{};
     // Used by tcb segments on both sides of this key (so a last key that only
@@ -141,10 +132,6 @@ double to_real(const Track& track, std::int32_t raw);
 // and file positions are ignored, and so are the fields a key's kind does not
 // use (tangents of a non-hermite/bezier key).
 bool same_definition(const Track& a, const Track& b);
-
-const char* interp_name(Interp interp); // "catmull-rom", "auto-clamped", ...
-// Returns false for an unknown name.
-bool interp_from_name(std::string_view name, Interp& out);
 
 struct TrackSet {
     std::vector<Track> tracks;

@@ -15,8 +15,6 @@ namespace {
 constexpr DecimalScale kDegrees{8192, 45}; // 65536 binary angle units per 360 degrees
 constexpr DecimalScale kTcbScale{kTcbOne, 1};
 constexpr DecimalScale kSecondsToFrames{kFramesPerSecond, 1};
-constexpr const char* kInterpList =
-    "step, linear, smooth, hermite, bezier, catmull-rom, tcb or auto-clamped";
 
 DecimalScale value_scale(const Track& t) {
     if (t.angle) return kDegrees;
@@ -236,7 +234,8 @@ class Parser {
                 shortest_column = tok.column;
             } else if (attr == "interp" && has_arg) {
                 if (!interp_from_name(arg, track_.default_interp))
-                    error(line_no, tok.column, "unknown interpolation " + quoted(arg), kInterpList);
+                    error(line_no, tok.column, "unknown interpolation " + quoted(arg),
+                          interp_name_list());
             } else if ((attr == "before" || attr == "after") && has_arg) {
                 Extrapolation& e = attr == "before" ? track_.before : track_.after;
                 if (arg == "hold")
@@ -388,7 +387,7 @@ class Parser {
         if (i < tokens_.size() && tokens_[i].text.find('=') == std::string_view::npos) {
             if (!interp_from_name(tokens_[i].text, k.interp)) {
                 error(line_no, tokens_[i].column,
-                      "unknown interpolation " + quoted(tokens_[i].text), kInterpList);
+                      "unknown interpolation " + quoted(tokens_[i].text), interp_name_list());
                 i = tokens_.size();
             } else {
                 ++i;
@@ -411,7 +410,8 @@ class Parser {
         return token < tokens_.size() ? tokens_[token].column : end_column_;
     }
 
-    // hermite/bezier: nothing (flat: all zero) or 2 x dims numbers.
+    // Kinds that take numbers (tangents or handles): nothing (all zero) or
+    // 2 x dims numbers.
     std::size_t tangents(int line_no, Key& k, std::size_t i) {
         std::size_t j = i;
         while (j < tokens_.size() && looks_numeric(tokens_[j].text))
@@ -419,12 +419,13 @@ class Parser {
         const std::size_t count = j - i;
         if (count == 0) return j;
         const std::size_t dims = static_cast<std::size_t>(track_.dims);
-        const bool hermite = k.interp == Interp::hermite, bezier = k.interp == Interp::bezier;
-        if (!hermite && !bezier) {
+        const KeyNumbers numbers = interp_info(k.interp).numbers;
+        const bool hermite = numbers == KeyNumbers::tangents;
+        if (numbers == KeyNumbers::none) {
             error(line_no, tokens_[i].column,
                   "unexpected number " + quoted(tokens_[i].text) + " after '" +
                       interp_name(k.interp) + "'",
-                  "numbers after hermite or bezier only");
+                  "numbers after " + interp_numbers_list() + " only");
             return j;
         }
         if (count != 2 * dims) {
@@ -554,9 +555,9 @@ std::string write_track_file(const TrackSet& set) {
             out += "  ";
             out += std::to_string(k.frame);
             row(k.value);
-            const bool handles = k.interp == Interp::hermite || k.interp == Interp::bezier;
+            const bool numbers = interp_info(k.interp).numbers != KeyNumbers::none;
             const bool tangents =
-                handles && (any_nonzero(k.tangent_out, dims) || any_nonzero(k.tangent_in, dims));
+                numbers && (any_nonzero(k.tangent_out, dims) || any_nonzero(k.tangent_in, dims));
             if (k.interp != t.default_interp || tangents) word(interp_name(k.interp));
             if (tangents) {
                 row(k.tangent_out);

@@ -1,5 +1,6 @@
 // `knot spline`: the article's walkthrough from the shell. Builds one Hermite
-// or Bezier segment from four rows, prints its basis and samples it.
+// or Bezier segment from four rows (or a ramp from two), prints its basis and
+// samples it.
 #include "splines/segment.hpp"
 #include "tools/commands.hpp"
 #include "tools/parse_args.hpp"
@@ -19,7 +20,20 @@ struct SplineArgs {
     bool json = false;
 };
 
-const char* kUsage = "usage: knot spline hermite|bezier ROW ROW ROW ROW [--t T]... [--json]";
+const char* kUsage =
+    "usage: knot spline hermite|bezier ROW ROW ROW ROW [--t T]... [--json], or ramp ROW ROW";
+
+// The segments this command builds, one row each.
+struct SplineKind {
+    const char* name;
+    int rows;
+    Segment (*make)(int dims, const Controls& rows); // throws SegmentRangeError
+};
+constexpr SplineKind kSplineKinds[] = {
+    {"hermite", 4, [](int d, const Controls& c) { return make_segment(SegmentKind::hermite, d, c); }},
+    {"bezier", 4, [](int d, const Controls& c) { return make_segment(SegmentKind::bezier, d, c); }},
+    {"ramp", 2, [](int d, const Controls& c) { return make_ramp_segment(d, c[0], c[1]); }},
+};
 
 std::string join(const std::vector<std::string>& v) {
     std::string out;
@@ -28,14 +42,21 @@ std::string join(const std::vector<std::string>& v) {
 }
 
 int run_spline(const SplineArgs& args) {
-    if (args.kind != "hermite" && args.kind != "bezier")
-        throw UsageError("unknown segment kind '" + args.kind + "': expected hermite or bezier; " +
-                         kUsage);
-    if (args.rows.size() != 4)
-        throw UsageError("expected 4 rows, got " + std::to_string(args.rows.size()) + "; " + kUsage);
+    const SplineKind* kind = nullptr;
+    for (const SplineKind& k : kSplineKinds)
+        if (args.kind == k.name) kind = &k;
+    if (kind == nullptr) {
+        std::string names;
+        for (const SplineKind& k : kSplineKinds) names += std::string(names.empty() ? "" : ", ") + k.name;
+        throw UsageError("unknown segment kind '" + args.kind + "': expected one of " + names + "; " + kUsage);
+    }
+    const int nrows = kind->rows;
+    if (static_cast<int>(args.rows.size()) != nrows)
+        throw UsageError("expected " + std::to_string(nrows) + " rows for " + kind->name + ", got " +
+                         std::to_string(args.rows.size()) + "; " + kUsage);
     Controls controls{};
     int dims = 0;
-    for (int r = 0; r < 4; ++r) {
+    for (int r = 0; r < nrows; ++r) {
         const std::vector<int> row = parse_row(args.rows[static_cast<std::size_t>(r)]);
         if (r == 0) dims = static_cast<int>(row.size());
         if (static_cast<int>(row.size()) != dims)
@@ -47,10 +68,9 @@ int run_spline(const SplineArgs& args) {
     for (const auto& t : args.ts) ts.push_back(parse_param(t));
     if (ts.empty()) ts = {0, 8192, 16384, 24576, kParamOne};
 
-    const SegmentKind kind = args.kind == "hermite" ? SegmentKind::hermite : SegmentKind::bezier;
     Segment seg;
     try {
-        seg = make_segment(kind, dims, controls);
+        seg = kind->make(dims, controls);
     } catch (const SegmentRangeError& e) {
         std::fprintf(stderr, "knot spline: %s\n", e.what());
         return 1;
@@ -78,12 +98,12 @@ int run_spline(const SplineArgs& args) {
                               "],\"truncating\":" + (t < kParamOne ? "[" + join(tv) + "]" : "null") +
                               ",\"exact\":[" + join(ev) + "]}");
         }
-        std::printf("{\"kind\":\"%s\",\"basis\":[%s],\"samples\":[%s]}\n", kind_name(kind),
+        std::printf("{\"kind\":\"%s\",\"basis\":[%s],\"samples\":[%s]}\n", kind->name,
                     join(basis).c_str(), join(samples).c_str());
         return 0;
     }
 
-    std::printf("%s segment, %d dimension%s\n", kind_name(kind), dims, dims == 1 ? "" : "s");
+    std::printf("%s segment, %d dimension%s\n", kind->name, dims, dims == 1 ? "" : "s");
     std::printf("basis matrix (computed once):\n");
     const char* names = "abcd";
     for (int r = 0; r < 4; ++r) {
@@ -115,12 +135,14 @@ int run_spline(const SplineArgs& args) {
 void add_spline_command(CLI::App& app, Registry& registry) {
     auto args = std::make_shared<SplineArgs>();
     CLI::App* sub = app.add_subcommand(
-        "spline", "Build one Hermite or Bezier segment, print its basis and evaluate it");
-    sub->add_option("kind", args->kind, "hermite (rows p0 p1 g0 g1) or bezier (rows P0 P1 P2 P3)")
+        "spline", "Build one Hermite, Bezier or ramp segment, print its basis and evaluate it");
+    sub->add_option("kind", args->kind,
+                    "hermite (rows p0 p1 g0 g1), bezier (rows P0 P1 P2 P3) or ramp (rows p0 p1)")
         ->required();
-    sub->add_option("rows", args->rows, "four rows of comma-separated int16 values, one per dimension")
+    sub->add_option("rows", args->rows,
+                    "four rows (two for ramp) of comma-separated int16 values, one per dimension")
         ->required()
-        ->expected(4);
+        ->expected(2, 4);
     sub->add_option("--t", args->ts,
                     "a parameter: 0..32768 (32768 = 1.0), a hex word like 0x4000, or 0.5; repeatable")
         ->allow_extra_args(false);

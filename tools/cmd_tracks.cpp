@@ -58,7 +58,8 @@ int run_check(const CheckArgs& a) {
 
 // The interpolation actually used leaving a key in this mode.
 const char* effective_interp(Interp interp, EvalMode mode) {
-    if (mode == EvalMode::linear && interp != Interp::step) return interp_name(Interp::linear);
+    if (mode == EvalMode::linear && interp_info(interp).shape != SegmentShape::hold)
+        return interp_name(Interp::linear);
     return interp_name(interp);
 }
 

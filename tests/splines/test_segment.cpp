@@ -163,3 +163,28 @@ TEST_CASE("dimension counts outside 1..kMaxDims are rejected") {
     CHECK_THROWS_AS(knot::compute_basis(SegmentKind::hermite, knot::kMaxDims + 1, c),
                     std::invalid_argument);
 }
+
+TEST_CASE("a basis segment: given directly, range checked, evaluated like the others") {
+    knot::Basis b{};
+    b[1][0] = 40000; // 40000 tau^2: reaches 40000 at tau = 1
+    CHECK_THROWS_AS(knot::make_basis_segment(1, b), knot::SegmentRangeError);
+    b[1][0] = 1 << 19;
+    CHECK_THROWS_AS(knot::make_basis_segment(1, b), std::invalid_argument);
+    b[1][0] = 0;
+    b[3][0] = 40000;
+    CHECK_THROWS_AS(knot::make_basis_segment(1, b), std::invalid_argument);
+    CHECK_THROWS_AS(knot::make_basis_segment(0, b), std::invalid_argument);
+    knot::Row p0{}, p1{};
+    p0[0] = -32768, p1[0] = 32767;
+    const Segment s = knot::make_ramp_segment(1, p0, p1);
+    CHECK(s.kind == SegmentKind::basis);
+    CHECK(s.basis[1][0] == 65535);
+    CHECK(s.basis[3][0] == -32768);
+    knot::Value v[knot::kMaxDims];
+    knot::eval_precise(s, 16384, v);
+    CHECK(v[0] == -16384); // -32768 + 65535 / 4 = -16384.25
+    knot::eval_precise(s, 32768, v);
+    CHECK(v[0] == 32767);
+    CHECK(std::string(knot::kind_name(SegmentKind::basis)) == "basis");
+    CHECK_THROWS_AS(knot::compute_basis(SegmentKind::basis, 1, Controls{}), std::invalid_argument);
+}

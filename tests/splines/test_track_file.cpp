@@ -145,10 +145,10 @@ TEST_CASE("the error table: every malformed line reported with its position") {
           ".. 127.996)"}},
         {"track a\n\t0\t1\tcubic\n",
          {"demo.tracks:2:6: error: unknown interpolation 'cubic' (expected step, linear, smooth, "
-          "hermite, bezier, catmull-rom, tcb or auto-clamped)"}},
+          "hermite, bezier, catmull-rom, tcb, auto-clamped or ramp)"}},
         {"track a interp=fast\n 0 1\n",
          {"demo.tracks:1:9: error: unknown interpolation 'fast' (expected step, linear, smooth, "
-          "hermite, bezier, catmull-rom, tcb or auto-clamped)"}},
+          "hermite, bezier, catmull-rom, tcb, auto-clamped or ramp)"}},
         {"track a\n 0 1x\n 1 1.2.3\n x 1\n 1.5 1\n 0.01s 1\n 2 123456789012345\n",
          {"demo.tracks:2:4: error: malformed number '1x' (expected a decimal number like -12.5)",
           "demo.tracks:3:4: error: malformed number '1.2.3' (expected a decimal number like -12.5)",

@@ -76,13 +76,32 @@ TEST_CASE("knot spline: without --t it samples five points, 0 to 1.0") {
     CHECK(j["samples"][4]["precise"][0].as_int() == 30);
 }
 
+TEST_CASE("knot spline ramp: two rows, p0 + (p1 - p0) tau^2 from its basis") {
+    // As Hermite rows this would need g1 = 2 * 60000, far outside int16.
+    const auto r = run_knot("spline ramp -30000 30000 --t 8192 --t 16384 --t 1 --json", "spline_ramp");
+    REQUIRE(r.status == 0);
+    const auto j = parse_json(r.out);
+    CHECK(j["kind"].str == "ramp");
+    CHECK(row_text(j["basis"][0]) == "0");
+    CHECK(row_text(j["basis"][1]) == "60000");
+    CHECK(row_text(j["basis"][2]) == "0");
+    CHECK(row_text(j["basis"][3]) == "-30000");
+    REQUIRE(j["samples"].size() == 3);
+    CHECK(j["samples"][0]["precise"][0].as_int() == -26250); // -30000 + 60000 / 16
+    CHECK(j["samples"][1]["precise"][0].as_int() == -15000); // -30000 + 60000 / 4
+    // 60000 / 2^30 = 0.0000559: rounds to the start value.
+    CHECK(j["samples"][2]["precise"][0].as_int() == -30000);
+}
+
 TEST_CASE("knot spline: malformed arguments exit 2 with one line on stderr") {
     struct Case {
         const char* args;
         const char* needle;
     };
     const Case cases[] = {
-        {"spline hermite 0,0 50,100 10,20", "knot: rows: At least 4 required but received 3"},
+        {"spline hermite 0,0 50,100 10,20", "knot: expected 4 rows for hermite, got 3"},
+        {"spline ramp 0 1 2", "knot: expected 2 rows for ramp, got 3"},
+        {"spline ramp 0", "knot: rows: At least 2 required but received 1"},
         {"spline hermit 0,0 50,100 10,20 15,25", "knot: unknown segment kind 'hermit'"},
         {"spline hermite 0,0 50,x 10,20 15,25", "knot: bad row '50,x': 'x' is not a whole number"},
         {"spline hermite 0,0 50,40000 10,20 15,25",

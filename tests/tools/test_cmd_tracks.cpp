@@ -78,7 +78,7 @@ TEST_CASE("malformed track files: every command prints the error and changes not
     std::string renamed = header, bad_interp = header;
     renamed.replace(0, 10, "track fadee");
     bad_interp.replace(bad_interp.find("interp=") + 7, std::string::npos, "wobbly");
-    const std::string interp_list = "step, linear, smooth, hermite, bezier, catmull-rom, tcb or auto-clamped";
+    const std::string interp_list = "step, linear, smooth, hermite, bezier, catmull-rom, tcb, auto-clamped or ramp";
     const Case cases[] = {
         {"unknown track", h, renamed, l0 + ":7: error: unknown track 'fadee' (expected one of fade, ", true},
         {"non-increasing key", h + 2, "  " + k0 + " 1",
