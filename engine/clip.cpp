@@ -30,7 +30,8 @@ ClipVertex cut(const View& view, const ClipVertex& a, const ClipVertex& b, std::
     const std::int64_t t = cut_fraction(da, db);
     ClipVertex r;
     r.p = {lerp(a.p.x, b.p.x, t), lerp(a.p.y, b.p.y, t), lerp(a.p.z, b.p.z, t)};
-    r.shade = lerp(a.shade, b.shade, t);
+    for (std::size_t k = 0; k < r.value.size(); ++k)
+        r.value[k] = lerp(a.value[k], b.value[k], t);
     // Rounding must not leave the new corner behind the near plane.
     if (plane == 0) r.p.z = std::max(r.p.z, view.near_plane);
     return r;

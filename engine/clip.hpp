@@ -9,9 +9,16 @@
 
 namespace knot {
 
+// The values a cut interpolates along with the position, all alike: those
+// linear in camera space (depth and fog are recomputed from the new corner).
+enum ClipValue : int {
+    clip_shade, // Gouraud intensity
+    kClipValues
+};
+
 struct ClipVertex {
-    Vec3 p;                 // camera space, Q12
-    std::int32_t shade = 0; // Gouraud intensity, interpolated along with p
+    Vec3 p; // camera space, Q12
+    std::array<std::int32_t, kClipValues> value{};
 };
 
 // A convex polygon: a triangle cut by up to five planes has at most 8 corners.

@@ -1,13 +1,15 @@
 // The triangle rasterizer. Coverage is the exact set of pixel centres that
 // pass three integer edge tests; per row, each edge's bound is stepped by an
 // integer DDA (quotient and remainder), so a row costs a few adds and the
-// span loop only interpolates and writes.
+// span loop only interpolates and writes. Interpolated values are planes in
+// one array, and a span loop is instantiated per set of planes it uses.
 #include "engine/raster.hpp"
 
 #include "engine/fixed_math.hpp"
 #include "engine/light.hpp"
 
 #include <algorithm>
+#include <utility>
 
 namespace knot {
 
@@ -21,23 +23,31 @@ using i64 = std::int64_t;
 constexpr i64 kS = kSubpixel;
 constexpr i64 kHalf = kS / 2;
 
-// Interpolants carry fraction bits: depth kDepthFracBits, shade and fog 16
-// with a half-level offset so rounding in the gradients never crosses a level
-// (a pixel inside the triangle keeps a level between its vertices' levels).
-constexpr int kShadeFrac = 16;
-constexpr i64 kShadeHalf = i64{1} << (kShadeFrac - 1);
-constexpr i64 kDepthLimit = i64{kMaxDepth} << kDepthFracBits;
-// Steeper than this per pixel cannot happen between two pixels of one
-// triangle; clamping keeps slivers' products inside 64 bits.
-constexpr i64 kMaxGradient = i64{1} << 40;
+// ---- Edges and the fill convention --------------------------------------
 
-// The fill convention, applied here and nowhere else. Edge a->b of a
-// front-facing (clockwise on screen) triangle has the interior on its
-// right; a pixel centre exactly on the edge is inside only for a left edge
-// (going up) or a top edge (horizontal, going right). Adding the bias to the
-// edge function turns "E > 0, or E == 0 on a top-left edge" into "E >= 0".
-constexpr i64 edge_bias(i64 dx, i64 dy) {
+// Edge p->q of a front-facing (clockwise on screen) triangle has the interior
+// on its right: E(i, j) = dx (16 j + 8 - py) - dy (16 i + 8 - px) >= 0. A
+// centre exactly on the edge (E == 0) is inside only for a left edge (going
+// up) or a top edge (horizontal, going right).
+struct Edge {
+    i64 dx, dy;
+    i64 c; // E(0, 0) plus the fill-rule bias: inside iff c + 16 dx j - 16 dy i >= 0
+};
+
+// The fill convention, applied here and nowhere else: subtracting 1 from the
+// constant of every edge that is neither left nor top turns "E > 0, or
+// E == 0 on a top-left edge" into "E >= 0", for every edge alike (horizontal
+// ones included: their constant bounds the rows instead of the columns).
+constexpr i64 fill_rule_bias(i64 dx, i64 dy) {
     return (dy < 0 || (dy == 0 && dx > 0)) ? 0 : -1;
+}
+
+Edge make_edge(const RasterVertex& p, const RasterVertex& q) {
+    Edge e;
+    e.dx = i64{q.x} - p.x;
+    e.dy = i64{q.y} - p.y;
+    e.c = e.dx * (kHalf - p.y) - e.dy * (kHalf - p.x) + fill_rule_bias(e.dx, e.dy);
+    return e;
 }
 
 // floor(n(j) / d) for n(j) = n0 + j * dn, stepped one row at a time exactly.
@@ -68,20 +78,72 @@ Bound make_bound(i64 n0, i64 dn, i64 d) {
     return b;
 }
 
+// ---- Planes ---------------------------------------------------------------
+
 // value(i, j) = v0 + (gx * (16 i + 8 - x0) + gy * (16 j + 8 - y0)) / 16, with
 // gx, gy per pixel: a plane through the three vertex values.
 struct Plane {
     i64 v0 = 0, gx = 0, gy = 0;
 };
 
-Plane make_plane(i64 v0, i64 v1, i64 v2, i64 d1x, i64 d1y, i64 d2x, i64 d2y, i64 det) {
-    const i64 a1 = v1 - v0, a2 = v2 - v0;
+// How a vertex value becomes a plane value: clamped to [lo, hi], given
+// `frac` fraction bits and an offset. Where span_hi > 0 a span's first value
+// is clamped to [0, span_hi] (depth: rounding must not leave the buffer's
+// range). Shade and fog carry a half-level offset so rounding in the
+// gradients never crosses a level (a pixel inside the triangle keeps a level
+// between its vertices' levels), and need no clamp.
+struct PlaneFormat {
+    std::int32_t lo, hi;
+    int frac;
+    i64 offset, span_hi;
+};
+
+constexpr int kLevelFrac = 16;
+constexpr i64 kLevelHalf = i64{1} << (kLevelFrac - 1);
+constexpr std::array<PlaneFormat, kRasterPlanes> kPlaneFormats = {{
+    {0, kMaxDepth, kDepthFracBits, 0, i64{kMaxDepth} << kDepthFracBits},
+    {0, 255, kLevelFrac, kLevelHalf, 0},
+    {0, 256, kLevelFrac, kLevelHalf, 0},
+}};
+
+// Steeper than this per pixel cannot happen between two pixels of one
+// triangle; clamping keeps slivers' products inside 64 bits.
+constexpr i64 kMaxGradient = i64{1} << 40;
+
+// The three corners, wound clockwise, and their offsets from the first.
+struct Corners {
+    const RasterVertex* v[3];
+    i64 d1x, d1y, d2x, d2y, det;
+};
+
+// Inlined with the plane known at compile time: its format folds into constants.
+template <int P> [[gnu::always_inline]] inline Plane make_plane(const Corners& k) {
+    constexpr PlaneFormat f = kPlaneFormats[P];
+    auto value = [&](const RasterVertex* p) {
+        return (i64{std::clamp(p->value[P], f.lo, f.hi)} << f.frac) + f.offset;
+    };
+    const i64 v0 = value(k.v[0]);
+    const i64 a1 = value(k.v[1]) - v0, a2 = value(k.v[2]) - v0;
     Plane p;
     p.v0 = v0;
-    p.gx = std::clamp(floor_div((a1 * d2y - a2 * d1y) * kS, det), -kMaxGradient, kMaxGradient);
-    p.gy = std::clamp(floor_div((a2 * d1x - a1 * d2x) * kS, det), -kMaxGradient, kMaxGradient);
+    p.gx = std::clamp(floor_div((a1 * k.d2y - a2 * k.d1y) * kS, k.det), -kMaxGradient, kMaxGradient);
+    p.gy = std::clamp(floor_div((a2 * k.d1x - a1 * k.d2x) * kS, k.det), -kMaxGradient, kMaxGradient);
     return p;
 }
+
+// Calls f(std::integral_constant<int, k>) for every plane k in Mask, with k
+// known at compile time, so the span loop's value array lives in registers.
+template <unsigned Mask, class F, int... K>
+inline void each_plane(F&& f, std::integer_sequence<int, K...>) {
+    ((((Mask >> K) & 1u) ? f(std::integral_constant<int, K>{}) : void()), ...);
+}
+template <unsigned Mask, class F> inline void each_plane(F&& f) {
+    each_plane<Mask>(f, std::make_integer_sequence<int, kRasterPlanes>{});
+}
+
+constexpr unsigned bit(int plane) { return 1u << plane; }
+
+// ---- Rows and spans -------------------------------------------------------
 
 // Every triangle has one or two left edges (going up) and one or two right
 // edges; with a horizontal edge, one of each plus kNoRightBound.
@@ -90,15 +152,64 @@ struct Setup {
     int j_lo, j_hi;
     Bound left[2], right[2];
     int n_left, n_right;
-    Plane depth, shade, fog;
+    std::array<Plane, kRasterPlanes> plane;
 };
 
-template <bool TwoLeft, RasterFill Fill, bool Depth, bool Fog>
+// The colour of one pixel from the planes' values at it.
+template <RasterFill Fill, unsigned Mask>
+inline Pixel pixel_colour(const RasterStyle& style, const i64* v) {
+    Pixel colour = style.flat_color;
+    if constexpr (Fill == RasterFill::gouraud)
+        colour = style.ramp[(v[plane_shade] >> kLevelFrac) & 255];
+    if constexpr ((Mask & bit(plane_fog)) != 0) {
+        // The clamp only guards mix_q8's lanes; levels stay in 0..256.
+        const auto w = static_cast<std::uint32_t>(std::clamp<i64>(v[plane_fog] >> kLevelFrac, 0, 256));
+        colour = mix_q8(colour, style.fog_color, w);
+    }
+    return colour;
+}
+
+template <RasterFill Fill> inline void write(Pixel& dst, Pixel colour) {
+    if constexpr (Fill == RasterFill::count)
+        dst += 1;
+    else
+        dst = colour;
+}
+
+// Pixels lo..hi of row j.
+template <RasterFill Fill, unsigned Mask>
+inline void fill_span(const RasterTarget& t, const RasterStyle& style, const Setup& s, int j,
+                      int lo, int hi) {
+    constexpr bool kDepth = (Mask & bit(plane_depth)) != 0;
+    const i64 oy = kS * j + kHalf - s.y0;
+    const i64 ox = kS * lo + kHalf - s.x0;
+    Pixel* crow = t.color + static_cast<i64>(j) * t.stride;
+    std::int32_t* drow = kDepth ? t.depth + static_cast<i64>(j) * t.stride : nullptr;
+    i64 v[kRasterPlanes] = {};
+    i64 g[kRasterPlanes] = {};
+    each_plane<Mask>([&](auto k) {
+        const Plane& p = s.plane[k];
+        v[k] = p.v0 + ((p.gx * ox + p.gy * oy) >> kSubpixelBits);
+        if constexpr (kPlaneFormats[k].span_hi > 0) v[k] = std::clamp<i64>(v[k], 0, kPlaneFormats[k].span_hi);
+        g[k] = p.gx;
+    });
+    for (int x = lo; x <= hi; ++x) {
+        const Pixel colour = pixel_colour<Fill, Mask>(style, v);
+        if constexpr (kDepth) {
+            if (v[plane_depth] > drow[x]) {
+                drow[x] = static_cast<std::int32_t>(v[plane_depth]);
+                write<Fill>(crow[x], colour);
+            }
+        } else {
+            write<Fill>(crow[x], colour);
+        }
+        each_plane<Mask>([&](auto k) { v[k] += g[k]; });
+    }
+}
+
+template <bool TwoLeft, RasterFill Fill, unsigned Mask>
 void fill_rows(const RasterTarget& t, const RasterStyle& style, const Setup& s) {
     const i64 x_max = t.width - 1;
-    const Pixel flat = style.flat_color;
-    const Pixel* ramp = style.ramp;
-    const Pixel fog_color = style.fog_color;
     // Locals, not the Setup's arrays, so the bounds live in registers.
     Bound l0 = s.left[0], l1 = s.left[TwoLeft ? 1 : 0];
     Bound r0 = s.right[0], r1 = TwoLeft ? s.right[0] : s.right[1];
@@ -117,66 +228,19 @@ void fill_rows(const RasterTarget& t, const RasterStyle& style, const Setup& s) 
         lo = std::max<i64>(lo, 0);
         hi = std::min(hi, x_max);
         if (lo > hi) continue;
-
-        const i64 oy = kS * j + kHalf - s.y0;
-        const i64 ox = kS * lo + kHalf - s.x0;
-        Pixel* crow = t.color + static_cast<i64>(j) * t.stride;
-        std::int32_t* drow = Depth ? t.depth + static_cast<i64>(j) * t.stride : nullptr;
-        i64 z = 0, gz = 0;
-        if constexpr (Depth) {
-            z = std::clamp(s.depth.v0 + ((s.depth.gx * ox + s.depth.gy * oy) >> kSubpixelBits),
-                           i64{0}, kDepthLimit);
-            gz = s.depth.gx;
-        }
-        i64 c = 0, gc = 0;
-        if constexpr (Fill == RasterFill::gouraud) {
-            c = s.shade.v0 + ((s.shade.gx * ox + s.shade.gy * oy) >> kSubpixelBits);
-            gc = s.shade.gx;
-        }
-        i64 f = 0, gf = 0;
-        if constexpr (Fog) {
-            f = s.fog.v0 + ((s.fog.gx * ox + s.fog.gy * oy) >> kSubpixelBits);
-            gf = s.fog.gx;
-        }
-        const int x_end = static_cast<int>(hi);
-        for (int x = static_cast<int>(lo); x <= x_end; ++x) {
-            Pixel colour = flat;
-            if constexpr (Fill == RasterFill::gouraud) colour = ramp[(c >> kShadeFrac) & 255];
-            if constexpr (Fog) {
-                // The clamp only guards mix_q8's lanes; levels stay in 0..256.
-                const auto w = static_cast<std::uint32_t>(std::clamp<i64>(f >> kShadeFrac, 0, 256));
-                colour = mix_q8(colour, fog_color, w);
-                f += gf;
-            }
-            if constexpr (Depth) {
-                if (z > drow[x]) {
-                    drow[x] = static_cast<std::int32_t>(z);
-                    if constexpr (Fill == RasterFill::count)
-                        crow[x] += 1;
-                    else
-                        crow[x] = colour;
-                }
-                z += gz;
-            } else {
-                if constexpr (Fill == RasterFill::count)
-                    crow[x] += 1;
-                else
-                    crow[x] = colour;
-            }
-            if constexpr (Fill == RasterFill::gouraud) c += gc;
-        }
+        fill_span<Fill, Mask>(t, style, s, j, static_cast<int>(lo), static_cast<int>(hi));
     }
 }
 
-template <RasterFill Fill, bool Fog = false>
+template <RasterFill Fill, unsigned Extra = 0>
 void dispatch(bool two_left, bool depth, const RasterTarget& t, const RasterStyle& style,
               const Setup& s) {
+    constexpr unsigned kShade = Fill == RasterFill::gouraud ? bit(plane_shade) : 0u;
+    constexpr unsigned kZ = kShade | Extra | bit(plane_depth), kNoZ = kShade | Extra;
     if (two_left) {
-        depth ? fill_rows<true, Fill, true, Fog>(t, style, s)
-              : fill_rows<true, Fill, false, Fog>(t, style, s);
+        depth ? fill_rows<true, Fill, kZ>(t, style, s) : fill_rows<true, Fill, kNoZ>(t, style, s);
     } else {
-        depth ? fill_rows<false, Fill, true, Fog>(t, style, s)
-              : fill_rows<false, Fill, false, Fog>(t, style, s);
+        depth ? fill_rows<false, Fill, kZ>(t, style, s) : fill_rows<false, Fill, kNoZ>(t, style, s);
     }
 }
 
@@ -185,8 +249,10 @@ void dispatch(bool two_left, bool depth, const RasterTarget& t, const RasterStyl
 template <RasterFill Fill>
 [[gnu::noinline]] void dispatch_fog(bool two_left, bool depth, const RasterTarget& t,
                                     const RasterStyle& style, const Setup& s) {
-    dispatch<Fill, true>(two_left, depth, t, style, s);
+    dispatch<Fill, bit(plane_fog)>(two_left, depth, t, style, s);
 }
+
+// ---- Triangle setup -------------------------------------------------------
 
 bool in_range(const RasterVertex& v) {
     constexpr auto span = 2 * static_cast<std::uint32_t>(kMaxRasterCoord);
@@ -194,93 +260,48 @@ bool in_range(const RasterVertex& v) {
            static_cast<std::uint32_t>(v.y) + static_cast<std::uint32_t>(kMaxRasterCoord) <= span;
 }
 
-} // namespace
-
-bool raster_triangle(const RasterTarget& t, const RasterStyle& style, const RasterVertex& a,
-                     const RasterVertex& b_in, const RasterVertex& c_in) {
-    if (!in_range(a) || !in_range(b_in) || !in_range(c_in)) return false;
-    i64 det = signed_area2(a, b_in, c_in);
-    if (det == 0 || (det < 0 && style.cull_back)) return false;
-    if (t.width <= 0 || t.height <= 0) return false;
-    if (style.fill == RasterFill::gouraud && style.ramp == nullptr) return false;
-    if (style.depth_test && t.depth == nullptr) return false;
-    const RasterVertex* v1 = &b_in;
-    const RasterVertex* v2 = &c_in;
-    if (det < 0) {
-        std::swap(v1, v2);
-        det = -det;
-    }
-    const RasterVertex* v[3] = {&a, v1, v2};
-
-    Setup s;
-    s.n_left = s.n_right = 0;
-    s.x0 = a.x;
-    s.y0 = a.y;
-    const i64 y_min = std::min({i64{a.y}, i64{v1->y}, i64{v2->y}});
-    const i64 y_max = std::max({i64{a.y}, i64{v1->y}, i64{v2->y}});
+// The rows whose centres lie within the corners' y range and on the inner
+// side of any horizontal edge; false when there are none on the target.
+bool setup_rows(const RasterTarget& t, const Corners& k, const Edge (&edges)[3], Setup& s) {
+    const i64 y_min = std::min({i64{k.v[0]->y}, i64{k.v[1]->y}, i64{k.v[2]->y}});
+    const i64 y_max = std::max({i64{k.v[0]->y}, i64{k.v[1]->y}, i64{k.v[2]->y}});
     i64 j_lo = floor_div(y_min - kHalf + kS - 1, kS);
     i64 j_hi = floor_div(y_max - kHalf, kS);
-    for (int e = 0; e < 3; ++e) {
-        const RasterVertex& p = *v[e];
-        const RasterVertex& q = *v[(e + 1) % 3];
-        if (p.y != q.y) continue;
-        // A horizontal edge limits rows only: a top edge keeps the row through
-        // it, a bottom edge does not.
-        if (q.x > p.x)
-            j_lo = std::max(j_lo, floor_div(p.y - kHalf + kS - 1, kS));
+    for (const Edge& e : edges) {
+        if (e.dy != 0) continue;
+        // Inside iff c + 16 dx j >= 0.
+        if (e.dx > 0)
+            j_lo = std::max(j_lo, floor_div(-e.c + kS * e.dx - 1, kS * e.dx));
         else
-            j_hi = std::min(j_hi, floor_div(p.y - 1 - kHalf, kS));
+            j_hi = std::min(j_hi, floor_div(e.c, -kS * e.dx));
     }
     j_lo = std::max<i64>(j_lo, 0);
     j_hi = std::min<i64>(j_hi, t.height - 1);
-    if (j_lo > j_hi) return true;
+    if (j_lo > j_hi) return false;
     s.j_lo = static_cast<int>(j_lo);
     s.j_hi = static_cast<int>(j_hi);
+    return true;
+}
 
-    const i64 yc = kS * j_lo + kHalf;
-    for (int e = 0; e < 3; ++e) {
-        const RasterVertex& p = *v[e];
-        const RasterVertex& q = *v[(e + 1) % 3];
-        const i64 dx = i64{q.x} - p.x;
-        const i64 dy = i64{q.y} - p.y;
-        if (dy == 0) continue;
-        // E(i, j) = dx (16 j + 8 - py) - dy (16 i + 8 - px); inside iff E + bias >= 0.
-        const i64 bias = edge_bias(dx, dy);
-        const i64 ey = dx * (yc - p.y);
-        if (dy < 0) {
-            const i64 d = -dy * kS; // i >= ceil(m / d)
-            const i64 m = -bias - ey + dy * (kHalf - p.x);
-            s.left[s.n_left++] = make_bound(m + d - 1, -dx * kS, d);
+// Each sloped edge bounds the columns of every row from s.j_lo on.
+void setup_bounds(const Edge (&edges)[3], Setup& s) {
+    s.n_left = s.n_right = 0;
+    for (const Edge& e : edges) {
+        if (e.dy == 0) continue;
+        // At row j: inside iff n(j) - 16 dy i >= 0 with n(j) = c + 16 dx j.
+        const i64 n = e.c + kS * e.dx * s.j_lo;
+        if (e.dy < 0) {
+            const i64 d = -e.dy * kS; // i >= ceil(-n / d)
+            s.left[s.n_left++] = make_bound(-n + d - 1, -e.dx * kS, d);
         } else {
-            const i64 d = dy * kS; // i <= floor(m / d)
-            const i64 m = ey + bias - dy * (kHalf - p.x);
-            s.right[s.n_right++] = make_bound(m, dx * kS, d);
+            const i64 d = e.dy * kS; // i <= floor(n / d)
+            s.right[s.n_right++] = make_bound(n, e.dx * kS, d);
         }
     }
-
-    const i64 d1x = i64{v1->x} - a.x, d1y = i64{v1->y} - a.y;
-    const i64 d2x = i64{v2->x} - a.x, d2y = i64{v2->y} - a.y;
-    if (style.depth_test) {
-        auto dz = [](const RasterVertex& p) {
-            return i64{std::clamp(p.depth, 0, kMaxDepth)} << kDepthFracBits;
-        };
-        s.depth = make_plane(dz(a), dz(*v1), dz(*v2), d1x, d1y, d2x, d2y, det);
-    }
-    if (style.fill == RasterFill::gouraud) {
-        auto sh = [](const RasterVertex& p) {
-            return (i64{std::clamp(p.shade, 0, 255)} << kShadeFrac) + kShadeHalf;
-        };
-        s.shade = make_plane(sh(a), sh(*v1), sh(*v2), d1x, d1y, d2x, d2y, det);
-    }
-    const bool fog = style.fog && style.fill != RasterFill::count;
-    if (fog) {
-        auto fw = [](const RasterVertex& p) {
-            return (i64{std::clamp(p.fog, 0, 256)} << kShadeFrac) + kShadeHalf;
-        };
-        s.fog = make_plane(fw(a), fw(*v1), fw(*v2), d1x, d1y, d2x, d2y, det);
-    }
-
     if (s.n_right == 1 && s.n_left == 1) s.right[s.n_right++] = kNoRightBound;
+}
+
+void draw_rows(const RasterTarget& t, const RasterStyle& style, const Setup& s, bool fog) {
     const bool two_left = s.n_left == 2;
     switch (style.fill) {
     case RasterFill::flat:
@@ -295,6 +316,41 @@ bool raster_triangle(const RasterTarget& t, const RasterStyle& style, const Rast
         dispatch<RasterFill::count>(two_left, style.depth_test, t, style, s);
         break;
     }
+}
+
+} // namespace
+
+bool raster_triangle(const RasterTarget& t, const RasterStyle& style, const RasterVertex& a,
+                     const RasterVertex& b, const RasterVertex& c) {
+    if (!in_range(a) || !in_range(b) || !in_range(c)) return false;
+    i64 det = signed_area2(a, b, c);
+    if (det == 0 || (det < 0 && style.cull_back)) return false;
+    if (t.width <= 0 || t.height <= 0) return false;
+    if (style.fill == RasterFill::gouraud && style.ramp == nullptr) return false;
+    if (style.depth_test && t.depth == nullptr) return false;
+    Corners k{{&a, &b, &c}, 0, 0, 0, 0, det};
+    if (det < 0) {
+        std::swap(k.v[1], k.v[2]);
+        k.det = -det;
+    }
+
+    const Edge edges[3] = {make_edge(*k.v[0], *k.v[1]), make_edge(*k.v[1], *k.v[2]),
+                           make_edge(*k.v[2], *k.v[0])};
+    Setup s;
+    s.x0 = a.x;
+    s.y0 = a.y;
+    if (!setup_rows(t, k, edges, s)) return true;
+    setup_bounds(edges, s);
+
+    k.d1x = i64{k.v[1]->x} - a.x;
+    k.d1y = i64{k.v[1]->y} - a.y;
+    k.d2x = i64{k.v[2]->x} - a.x;
+    k.d2y = i64{k.v[2]->y} - a.y;
+    const bool fog = style.fog && style.fill != RasterFill::count;
+    if (style.depth_test) s.plane[plane_depth] = make_plane<plane_depth>(k);
+    if (style.fill == RasterFill::gouraud) s.plane[plane_shade] = make_plane<plane_shade>(k);
+    if (fog) s.plane[plane_fog] = make_plane<plane_fog>(k);
+    draw_rows(t, style, s, fog);
     return true;
 }
 

@@ -1,11 +1,13 @@
 // The triangle rasterizer: sub-pixel integer vertices, exact integer edge
 // functions with the top-left fill rule, per-row spans, flat or Gouraud
 // colour, optionally mixed toward a fog colour, with or without the depth
-// buffer.
+// buffer. Every per-vertex value is one plane of an array, interpolated
+// the same way (llvmpipe's a0/dadx/dady).
 #pragma once
 
 #include "engine/framebuffer.hpp"
 
+#include <array>
 #include <cstdint>
 
 namespace knot {
@@ -25,11 +27,18 @@ inline constexpr int kDepthFracBits = 6;
 // products stay exact.
 inline constexpr std::int32_t kMaxRasterCoord = 1 << 17;
 
+// The values interpolated across a triangle, each a plane (value at the
+// origin, steps per x and per y) set up, clamped and stepped by one code path.
+enum RasterPlane : int {
+    plane_depth, // 0..kMaxDepth, larger nearer
+    plane_shade, // 0..255, Gouraud intensity indexing the ramp
+    plane_fog,   // 0..256, Q8 weight of RasterStyle::fog_color (when fog is on)
+    kRasterPlanes
+};
+
 struct RasterVertex {
-    std::int32_t x = 0, y = 0; // sub-pixel screen position
-    std::int32_t depth = 0;    // 0..kMaxDepth, larger nearer
-    std::int32_t shade = 0;    // 0..255, Gouraud intensity indexing the ramp
-    std::int32_t fog = 0;      // 0..256, Q8 weight of RasterStyle::fog_color (when fog is on)
+    std::int32_t x = 0, y = 0;                       // sub-pixel screen position
+    std::array<std::int32_t, kRasterPlanes> value{}; // indexed by RasterPlane
 };
 
 enum class RasterFill : std::uint8_t {

@@ -33,24 +33,26 @@ thread_local Scratch scratch;
 // vertex's does, rather than being interpolated along the cut edge.
 RasterVertex to_raster(const View& view, const ClipVertex& c, const std::optional<Fog>& fog) {
     const ScreenPoint s = project(view, c.p);
-    return {s.x, s.y, s.depth, c.shade, fog ? fog_weight(*fog, c.p.z) : 0};
+    RasterVertex r{s.x, s.y, {}};
+    r.value[plane_depth] = s.depth;
+    r.value[plane_shade] = c.value[clip_shade];
+    r.value[plane_fog] = fog ? fog_weight(*fog, c.p.z) : 0;
+    return r;
 }
 
-} // namespace
+ClipVertex to_clip(const Scratch& s, std::uint32_t i) {
+    ClipVertex c{s.camera[i], {}};
+    c.value[clip_shade] = s.screen[i].value[plane_shade];
+    return c;
+}
 
-void draw_mesh(Framebuffer& fb, const View& view, const Mesh& mesh, const ObjectTransform& object,
-               const Light& light, const Style& style) {
+// Every vertex once: camera-space position, outcode, and its raster vertex
+// (projected only when inside every clip plane; clipped corners are projected later).
+void prepare_vertices(const View& view, const Mesh& mesh, const ObjectTransform& object,
+                      Vec3 to_light, const Light& light, const Style& style, Scratch& s) {
     const ModelView mv = make_model_view(view, object);
-    // Lighting happens in object space: one matrix product per frame instead
-    // of one per normal.
-    const Vec3 to_light =
-        transpose(rotation_xyz(object.rx, object.ry, object.rz)) * light.direction;
-    const ColorRamp ramp = make_ramp(style.color, style.fade);
     const bool gouraud = style.shading == Shading::gouraud;
-    const bool painter = style.visibility == Visibility::painter;
-
     const std::size_t n = std::min(mesh.positions.size(), mesh.normals.size());
-    Scratch& s = scratch;
     s.camera.resize(n);
     s.screen.resize(n);
     s.codes.resize(n);
@@ -64,40 +66,96 @@ void draw_mesh(Framebuffer& fb, const View& view, const Mesh& mesh, const Object
             const ScreenPoint p = project(view, c);
             r.x = p.x;
             r.y = p.y;
-            r.depth = p.depth;
+            r.value[plane_depth] = p.depth;
         }
-        r.shade =
+        r.value[plane_shade] =
             gouraud ? light_intensity(mesh.normals[i], to_light, light.ambient, light.diffuse) : 0;
-        r.fog = 0;
+        r.value[plane_fog] = 0;
     }
     if (style.fog)
         for (std::size_t i = 0; i < n; ++i)
-            s.screen[i].fog = fog_weight(*style.fog, s.camera[i].z);
+            s.screen[i].value[plane_fog] = fog_weight(*style.fog, s.camera[i].z);
+}
 
-    RasterTarget target = raster_target(fb, view.viewport.height);
-    target.width = std::clamp(view.viewport.width, 0, kScreenW);
+RasterStyle raster_style(const Style& style, const ColorRamp& ramp) {
     RasterStyle rs;
-    rs.fill = gouraud ? RasterFill::gouraud : RasterFill::flat;
-    rs.depth_test = !painter;
+    rs.fill = style.shading == Shading::gouraud ? RasterFill::gouraud : RasterFill::flat;
+    rs.depth_test = style.visibility != Visibility::painter;
     rs.cull_back = style.cull_back;
     rs.ramp = ramp.data();
     if (style.fog) {
         rs.fog = true;
         rs.fog_color = fade_color(style.fog->color, style.fade);
     }
-    s.painter.clear();
+    return rs;
+}
 
-    auto emit = [&](const RasterVertex& a, const RasterVertex& b, const RasterVertex& c,
-                    Pixel color) {
+// Where finished screen triangles go: straight to the rasterizer, or, in
+// painter's mode, into the list that is sorted and drawn at the end.
+struct Sink {
+    RasterTarget target;
+    RasterStyle rs;
+    bool painter;
+    std::vector<PainterTriangle>& queue;
+
+    void emit(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c, Pixel color) {
         if (painter) {
             const std::int64_t area = signed_area2(a, b, c);
-            if (area == 0 || (area < 0 && style.cull_back)) return;
-            s.painter.push_back({std::int64_t{a.depth} + b.depth + c.depth, {a, b, c}, color});
+            if (area == 0 || (area < 0 && rs.cull_back)) return;
+            queue.push_back({std::int64_t{a.value[plane_depth]} + b.value[plane_depth] +
+                                 c.value[plane_depth],
+                             {a, b, c},
+                             color});
         } else {
             rs.flat_color = color;
             raster_triangle(target, rs, a, b, c);
         }
-    };
+    }
+
+    void flush() {
+        if (!painter) return;
+        std::stable_sort(queue.begin(), queue.end(),
+                         [](const PainterTriangle& a, const PainterTriangle& b) { return a.key < b.key; });
+        for (const PainterTriangle& p : queue) {
+            rs.flat_color = p.color;
+            raster_triangle(target, rs, p.v[0], p.v[1], p.v[2]);
+        }
+    }
+};
+
+// A triangle crossing a clip plane: cut in camera space, then drawn as a fan.
+void draw_clipped(const View& view, const Scratch& s, Triangle tri, std::uint8_t planes,
+                  const std::optional<Fog>& fog, Pixel color, Sink& sink) {
+    const ClipPolygon poly =
+        clip_triangle(view, to_clip(s, tri.a), to_clip(s, tri.b), to_clip(s, tri.c), planes);
+    if (poly.count < 3) return;
+    const RasterVertex first = to_raster(view, poly.v[0], fog);
+    RasterVertex prev = to_raster(view, poly.v[1], fog);
+    for (int k = 2; k < poly.count; ++k) {
+        const RasterVertex next = to_raster(view, poly.v[static_cast<std::size_t>(k)], fog);
+        sink.emit(first, prev, next, color);
+        prev = next;
+    }
+}
+
+} // namespace
+
+void draw_mesh(Framebuffer& fb, const View& view, const Mesh& mesh, const ObjectTransform& object,
+               const Light& light, const Style& style) {
+    // Lighting happens in object space: one matrix product per frame instead
+    // of one per normal.
+    const Vec3 to_light =
+        transpose(rotation_xyz(object.rx, object.ry, object.rz)) * light.direction;
+    Scratch& s = scratch;
+    prepare_vertices(view, mesh, object, to_light, light, style, s);
+    const std::size_t n = s.screen.size();
+    const ColorRamp ramp = make_ramp(style.color, style.fade);
+    const bool gouraud = style.shading == Shading::gouraud;
+
+    RasterTarget target = raster_target(fb, view.viewport.height);
+    target.width = std::clamp(view.viewport.width, 0, kScreenW);
+    s.painter.clear();
+    Sink sink{target, raster_style(style, ramp), style.visibility == Visibility::painter, s.painter};
 
     const bool face_normals = mesh.face_normals.size() == mesh.triangles.size();
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -116,34 +174,13 @@ void draw_mesh(Framebuffer& fb, const View& view, const Mesh& mesh, const Object
             const RasterVertex& vc = s.screen[tri.c];
             // Culling here spares half of a closed mesh the call.
             if (style.cull_back && signed_area2(va, vb, vc) <= 0) continue;
-            emit(va, vb, vc, color);
-            continue;
-        }
-        if (ca & cb & cc) continue; // wholly outside one plane
-        const ClipPolygon poly = clip_triangle(view, {s.camera[tri.a], s.screen[tri.a].shade},
-                                               {s.camera[tri.b], s.screen[tri.b].shade},
-                                               {s.camera[tri.c], s.screen[tri.c].shade},
-                                               static_cast<std::uint8_t>(ca | cb | cc));
-        if (poly.count < 3) continue;
-        const RasterVertex first = to_raster(view, poly.v[0], style.fog);
-        RasterVertex prev = to_raster(view, poly.v[1], style.fog);
-        for (int k = 2; k < poly.count; ++k) {
-            const RasterVertex next =
-                to_raster(view, poly.v[static_cast<std::size_t>(k)], style.fog);
-            emit(first, prev, next, color);
-            prev = next;
+            sink.emit(va, vb, vc, color);
+        } else if ((ca & cb & cc) == 0) { // not wholly outside one plane
+            draw_clipped(view, s, tri, static_cast<std::uint8_t>(ca | cb | cc), style.fog, color,
+                         sink);
         }
     }
-
-    if (painter) {
-        std::stable_sort(
-            s.painter.begin(), s.painter.end(),
-            [](const PainterTriangle& a, const PainterTriangle& b) { return a.key < b.key; });
-        for (const PainterTriangle& p : s.painter) {
-            rs.flat_color = p.color;
-            raster_triangle(target, rs, p.v[0], p.v[1], p.v[2]);
-        }
-    }
+    sink.flush();
 }
 
 } // namespace knot

@@ -112,8 +112,8 @@ TEST_CASE("clipped corners take the fog weight of their own depth") {
 
 TEST_CASE("the rasterizer interpolates the fog weight across the triangle") {
     // Weight 0 at the left corners, 256 at (128.5, 0.5): 2 a pixel along x.
-    const RasterVertex a{8, 8, 100, 0, 0}, b{16 * 128 + 8, 8, 100, 0, 256},
-        c{8, 16 * 128 + 8, 100, 0, 0};
+    const RasterVertex a{8, 8, {100, 0, 0}}, b{16 * 128 + 8, 8, {100, 0, 256}},
+        c{8, 16 * 128 + 8, {100, 0, 0}};
     auto fb = std::make_unique<Framebuffer>();
     clear(*fb, kBackground);
     RasterStyle rs;

@@ -15,7 +15,7 @@ using namespace knot::test;
 namespace {
 
 RasterVertex sv(std::int32_t x, std::int32_t y) {
-    return {x, y, 0, 0};
+    return {x, y, {}};
 }
 
 // Pixels where the rasterizer's count differs from the reference's.
@@ -149,4 +149,70 @@ TEST_CASE("degenerate, sub-pixel and back-facing triangles") {
     // Counter-clockwise on screen is a back face: culled when asked.
     CHECK_FALSE(raster_triangle(c.target(), count_style(true), sv(0, 0), sv(0, 160), sv(160, 0)));
     CHECK(raster_triangle(c.target(), count_style(true), sv(0, 0), sv(160, 0), sv(0, 160)));
+}
+
+TEST_CASE("a mesh sharing edges of every orientation covers its rectangle exactly once") {
+    // A 6 x 4 grid of cells 6 pixels square, corners on pixel centres, so
+    // most edges run through pixel centres and the fill rule decides them.
+    // Each cell is a fan from a centre vertex to 12 points around its border
+    // (corners and thirds of each side): horizontal, vertical, diagonal and
+    // 1:3 / 3:1 edges in both directions, each shared by two triangles.
+    // Odd cells move the centre off the grid, for edges of arbitrary slope.
+    constexpr int kCell = 6 * 16, kCols = 6, kRows = 4;
+    constexpr int x0 = 16 * 3 + 8, y0 = 16 * 2 + 8; // pixel centres (3, 2)
+    CountCanvas c(kCols * 6 + 8, kRows * 6 + 6);
+    long drawn = 0;
+    for (int row = 0; row < kRows; ++row)
+        for (int col = 0; col < kCols; ++col) {
+            const int cx = x0 + col * kCell, cy = y0 + row * kCell;
+            std::vector<RasterVertex> ring;
+            for (int k = 0; k < 3; ++k) ring.push_back(sv(cx + k * kCell / 3, cy));
+            for (int k = 0; k < 3; ++k) ring.push_back(sv(cx + kCell, cy + k * kCell / 3));
+            for (int k = 0; k < 3; ++k) ring.push_back(sv(cx + kCell - k * kCell / 3, cy + kCell));
+            for (int k = 0; k < 3; ++k) ring.push_back(sv(cx, cy + kCell - k * kCell / 3));
+            const bool odd = (row + col) % 2 == 1;
+            const RasterVertex centre =
+                sv(cx + kCell / 2 + (odd ? 5 : 0), cy + kCell / 2 - (odd ? 3 : 0));
+            for (std::size_t k = 0; k < ring.size(); ++k) {
+                // Alternate the windings: the rule must not depend on them.
+                const RasterVertex& a = ring[k];
+                const RasterVertex& b = ring[(k + 1) % ring.size()];
+                drawn += k % 2 ? raster_triangle(c.target(), count_style(), centre, a, b)
+                               : raster_triangle(c.target(), count_style(), centre, b, a);
+            }
+        }
+    CHECK(drawn == kRows * kCols * 12);
+    // The union's top and left sides run through the centres of row 2 and
+    // column 3, which are in; its bottom and right sides through row 26 and
+    // column 39, which are out.
+    long outside = 0, not_once = 0;
+    for (int y = 0; y < c.h; ++y)
+        for (int x = 0; x < c.w; ++x) {
+            const bool in = x >= 3 && x < 3 + kCols * 6 && y >= 2 && y < 2 + kRows * 6;
+            if (in)
+                not_once += c.at(x, y) != 1;
+            else
+                outside += c.at(x, y) != 0;
+        }
+    CHECK(not_once == 0);
+    CHECK(outside == 0);
+    CHECK(c.border_writes() == 0);
+    CHECK(c.total() == kCols * 6 * kRows * 6);
+}
+
+TEST_CASE("horizontal edges through pixel centres: a top edge keeps its row, a bottom edge does not") {
+    // Triangles with one horizontal edge along row 4's centres, above and below it.
+    CountCanvas below(16, 16), above(16, 16);
+    const RasterVertex l = sv(16 * 2 + 8, 16 * 4 + 8), r = sv(16 * 10 + 8, 16 * 4 + 8);
+    CHECK(raster_triangle(below.target(), count_style(), l, r, sv(16 * 6 + 8, 16 * 8 + 8)));
+    CHECK(raster_triangle(above.target(), count_style(), l, r, sv(16 * 6 + 8, 16 * 0 + 8)));
+    long row4_below = 0, row4_above = 0;
+    for (int x = 0; x < 16; ++x) {
+        row4_below += below.at(x, 4);
+        row4_above += above.at(x, 4);
+    }
+    CHECK(row4_below == 8); // pixels 2..9: the left end is in, the right end out
+    CHECK(row4_above == 0);
+    CHECK(below.at(2, 4) == 1);
+    CHECK(below.at(10, 4) == 0);
 }

@@ -25,8 +25,8 @@ RasterStyle flat(Pixel c) {
 } // namespace
 
 TEST_CASE("the nearer triangle wins whatever the drawing order") {
-    const RasterVertex a{160, 160, 1000, 0}, b{1600, 160, 1000, 0}, c{160, 1600, 1000, 0};
-    const RasterVertex d{480, 480, 2000, 0}, e{2000, 480, 2000, 0}, f{480, 2000, 2000, 0};
+    const RasterVertex a{160, 160, {1000, 0}}, b{1600, 160, {1000, 0}}, c{160, 1600, {1000, 0}};
+    const RasterVertex d{480, 480, {2000, 0}}, e{2000, 480, {2000, 0}}, f{480, 2000, {2000, 0}};
     auto one = std::make_unique<Framebuffer>();
     auto two = std::make_unique<Framebuffer>();
     clear(*one, 0);
@@ -48,7 +48,7 @@ TEST_CASE("depth is interpolated linearly across the screen") {
     auto fb = std::make_unique<Framebuffer>();
     clear(*fb, 0);
     // Depth 0 at x = 0.5 px rising 100 per pixel along x.
-    const RasterVertex a{8, 8, 0, 0}, b{16 * 100 + 8, 8, 10000, 0}, c{8, 16 * 100 + 8, 0, 0};
+    const RasterVertex a{8, 8, {0, 0}}, b{16 * 100 + 8, 8, {10000, 0}}, c{8, 16 * 100 + 8, {0, 0}};
     raster_triangle(raster_target(*fb), flat(1), a, b, c);
     CHECK(fb->depth[10 * kScreenW + 50] == 5000 << kDepthFracBits);
     CHECK(fb->depth[0 * kScreenW + 1] == 100 << kDepthFracBits);
@@ -57,7 +57,7 @@ TEST_CASE("depth is interpolated linearly across the screen") {
 TEST_CASE("flat and Gouraud shading of a known triangle") {
     const ColorRamp grey = make_ramp(rgb(255, 255, 255));
     // Shade 0 at the left corners, 200 at (100.5, 0.5): 2 levels a pixel along x.
-    const RasterVertex a{8, 8, 100, 0}, b{16 * 100 + 8, 8, 100, 200}, c{8, 16 * 100 + 8, 100, 0};
+    const RasterVertex a{8, 8, {100, 0}}, b{16 * 100 + 8, 8, {100, 200}}, c{8, 16 * 100 + 8, {100, 0}};
     auto g = std::make_unique<Framebuffer>();
     clear(*g, rgb(1, 2, 3));
     RasterStyle gs;
@@ -89,7 +89,7 @@ TEST_CASE("painter's mode neither reads nor writes depth") {
     fb->depth.fill(1 << 30);
     RasterStyle s = flat(rgb(5, 5, 5));
     s.depth_test = false;
-    CHECK(raster_triangle(raster_target(*fb), s, {8, 8, 10, 0}, {808, 8, 10, 0}, {8, 808, 10, 0}));
+    CHECK(raster_triangle(raster_target(*fb), s, {8, 8, {10, 0}}, {808, 8, {10, 0}}, {8, 808, {10, 0}}));
     CHECK(at(*fb, 10, 10) == rgb(5, 5, 5));
     CHECK(fb->depth[10 * kScreenW + 10] == 1 << 30);
 }
