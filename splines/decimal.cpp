@@ -20,8 +20,8 @@ bool is_digit(char c) {
 
 } // namespace
 
-DecimalResult parse_decimal(std::string_view text, DecimalScale scale) {
-    DecimalResult result;
+DecimalParts parse_decimal_parts(std::string_view text) {
+    DecimalParts result;
     std::size_t i = 0;
     bool negative = false;
     if (i < text.size() && (text[i] == '+' || text[i] == '-')) negative = text[i++] == '-';
@@ -59,11 +59,22 @@ DecimalResult parse_decimal(std::string_view text, DecimalScale scale) {
         mantissa = mantissa * 10 + (c - '0');
     for (char c : frac_part)
         mantissa = mantissa * 10 + (c - '0');
-    // mantissa < 10^14 and num <= 2^15: the product stays below 2^62.
-    const std::int64_t numerator = mantissa * scale.num;
-    const std::int64_t denominator = scale.den * pow10(static_cast<int>(frac_part.size()));
-    const std::int64_t magnitude = div_round(numerator, denominator);
     result.status = DecimalStatus::ok;
+    result.mantissa = negative ? -mantissa : mantissa;
+    result.frac_digits = static_cast<int>(frac_part.size());
+    return result;
+}
+
+DecimalResult parse_decimal(std::string_view text, DecimalScale scale) {
+    DecimalResult result;
+    const DecimalParts parts = parse_decimal_parts(text);
+    result.status = parts.status;
+    if (parts.status != DecimalStatus::ok) return result;
+    const bool negative = parts.mantissa < 0;
+    // mantissa < 10^14 and num <= 2^15: the product stays below 2^62.
+    const std::int64_t numerator = (negative ? -parts.mantissa : parts.mantissa) * scale.num;
+    const std::int64_t denominator = scale.den * pow10(parts.frac_digits);
+    const std::int64_t magnitude = div_round(numerator, denominator);
     result.exact = numerator % denominator == 0;
     result.raw = negative ? -magnitude : magnitude;
     return result;

@@ -26,6 +26,16 @@ struct DecimalResult {
     bool exact = false; // the decimal is exactly raw, no rounding happened
 };
 
+// A decimal as an exact fraction: value = mantissa / 10^frac_digits (sign in
+// mantissa), trailing zeros of the fraction dropped. Same grammar and limits
+// as parse_decimal.
+struct DecimalParts {
+    DecimalStatus status = DecimalStatus::malformed;
+    std::int64_t mantissa = 0; // |mantissa| < 10^14
+    int frac_digits = 0;       // 0..kMaxDecimalDigits
+};
+DecimalParts parse_decimal_parts(std::string_view text);
+
 // Grammar: [+-] digits [. digits] or [+-] . digits. Rounds to nearest, halves
 // away from zero. More than kMaxDecimalDigits significant digits (or digits
 // after the point, trailing zeros aside) is too_long.

@@ -6,6 +6,7 @@
 #include "splines/fixed.hpp"
 #include "splines/interp.hpp"
 #include "splines/segment.hpp"
+#include "splines/timeline.hpp"
 
 #include <array>
 #include <cstdint>
@@ -61,10 +62,11 @@ struct Key {
     // Used by tcb segments on both sides of this key (so a last key that only
     // receives a tcb segment may carry them too).
     Tcb tcb{};
-    // Where the key came from in a track file (0 when built in code); not part
-    // of the key's definition.
+    // Where the key came from in a track file (0 when built in code) and the
+    // unit its time was written in; not part of the key's definition.
     int line = 0;
     int column = 0;
+    TimeUnit unit = TimeUnit::frames;
 };
 
 struct Track {
@@ -135,6 +137,9 @@ bool same_definition(const Track& a, const Track& b);
 
 struct TrackSet {
     std::vector<Track> tracks;
+    // The file's `timeline` line (or the defaults): how beats and rows map to
+    // frames, for key times, the player's HUD and Rocket.
+    Timeline timeline;
     // The index of the named track or -1. Effects resolve indices once.
     int find(std::string_view name) const;
 };

@@ -14,7 +14,6 @@ namespace {
 
 constexpr DecimalScale kDegrees{8192, 45}; // 65536 binary angle units per 360 degrees
 constexpr DecimalScale kTcbScale{kTcbOne, 1};
-constexpr DecimalScale kSecondsToFrames{kFramesPerSecond, 1};
 
 DecimalScale value_scale(const Track& t) {
     if (t.angle) return kDegrees;
@@ -74,6 +73,7 @@ class Parser {
         }
         last_line_ = std::max(line_no, 1);
         finish_track();
+        result_.set.timeline = timeline_;
         if (schema_ != nullptr && !stopped_)
             for (const TrackSpec& spec : *schema_)
                 if (std::find(seen_.begin(), seen_.end(), spec.name) == seen_.end())
@@ -122,6 +122,8 @@ class Parser {
         if (tokens_.empty()) return;
         if (tokens_[0].text == "track")
             header(line_no);
+        else if (tokens_[0].text == "timeline")
+            timeline(line_no);
         else
             key(line_no);
     }
@@ -308,28 +310,88 @@ class Parser {
         return true;
     }
 
-    bool frame(int line_no, const Token& tok, Frame& out) {
-        const std::string expected = "a frame number like 150 or seconds like 3.5s";
-        std::string_view s = tok.text;
-        const bool seconds = !s.empty() && s.back() == 's';
-        if (seconds) s.remove_suffix(1);
-        const DecimalResult r = parse_decimal(s, seconds ? kSecondsToFrames : DecimalScale{1, 1});
-        if (r.status != DecimalStatus::ok || (!seconds && s.find('.') != std::string_view::npos)) {
+    // ---- the timeline -------------------------------------------------
+
+    // `timeline fps=50 bpm=X rows_per_beat=X`, once, before the first track.
+    void timeline(int line_no) {
+        if (timeline_line_ != 0 || track_count_ > 0) {
+            error(line_no, tokens_[0].column,
+                  timeline_line_ != 0 ? "second timeline line (the first is on line " +
+                                            std::to_string(timeline_line_) + ")"
+                                      : "timeline line after a track",
+                  "one timeline line, before the first track");
+            return;
+        }
+        timeline_line_ = line_no;
+        std::vector<std::string_view> given;
+        for (std::size_t i = 1; i < tokens_.size(); ++i) {
+            const Token& tok = tokens_[i];
+            const std::size_t eq = tok.text.find('=');
+            const std::string_view attr = tok.text.substr(0, eq);
+            const std::string_view arg =
+                eq == std::string_view::npos ? std::string_view{} : tok.text.substr(eq + 1);
+            if (std::find(given.begin(), given.end(), attr) != given.end()) {
+                error(line_no, tok.column, "duplicate attribute " + quoted(attr),
+                      "each attribute once");
+                continue;
+            }
+            given.push_back(attr);
+            if (eq != std::string_view::npos && attr == "fps") {
+                if (arg != "50")
+                    error(line_no, tok.column,
+                          "fps " + quoted(arg) + " is not supported: knot's demo runs at 50 frames "
+                                                 "per second",
+                          "fps=50");
+            } else if (eq != std::string_view::npos && attr == "bpm") {
+                if (!parse_bpm(arg, timeline_.bpm))
+                    error(line_no, tok.column, "invalid bpm " + quoted(arg),
+                          "a bpm of 1 .. " + std::to_string(kMaxBpm) + " with at most " +
+                              std::to_string(kTimelineDigits) + " decimals, like bpm=127.5");
+            } else if (eq != std::string_view::npos && attr == "rows_per_beat") {
+                if (!parse_rows_per_beat(arg, timeline_.rows_per_beat))
+                    error(line_no, tok.column, "invalid rows_per_beat " + quoted(arg),
+                          "0.001 .. " + std::to_string(kMaxRowsPerBeat) + " with at most " +
+                              std::to_string(kTimelineDigits) + " decimals, like rows_per_beat=8");
+            } else {
+                error(line_no, tok.column, "unknown timeline attribute " + quoted(tok.text),
+                      "fps=50, bpm=X or rows_per_beat=X");
+            }
+        }
+    }
+
+    std::string timeline_words() const {
+        return std::string("at ") + format_ratio(timeline_.bpm) + " bpm, " +
+               format_ratio(timeline_.rows_per_beat) + " rows a beat";
+    }
+
+    bool frame(int line_no, const Token& tok, Frame& out, TimeUnit& unit) {
+        const std::string expected =
+            "a frame like 150, seconds like 3.5s, beats like b12.5 or rows like r96";
+        const TimeResult r = parse_time(tok.text, timeline_);
+        using S = TimeResult::Status;
+        if (r.status == S::malformed || r.status == S::too_long) {
             error(line_no, tok.column, "malformed time " + quoted(tok.text), expected);
             return false;
         }
-        if (!r.exact) {
-            error(line_no, tok.column, "time " + quoted(tok.text) + " is not a whole frame",
-                  "a multiple of 0.02s at 50 frames per second");
+        if (r.status == S::off_grid) {
+            const bool musical = r.unit == TimeUnit::beats || r.unit == TimeUnit::rows;
+            error(line_no, tok.column,
+                  "time " + quoted(tok.text) + " is not a whole frame: it falls between frames " +
+                      std::to_string(r.below) + " and " + std::to_string(r.above) +
+                      (musical ? " " + timeline_words() : ""),
+                  "a time on a whole frame at 50 frames per second");
             return false;
         }
-        if (r.raw < -kFrameLimit || r.raw > kFrameLimit) {
-            error(line_no, tok.column, "key frame " + std::string(tok.text) + " out of range",
+        if (r.status == S::out_of_range || r.frame < -kFrameLimit || r.frame > kFrameLimit) {
+            error(line_no, tok.column,
+                  "key frame " + (r.status == S::ok ? std::to_string(r.frame) : std::string(tok.text)) +
+                      " out of range",
                   "a frame within -" + std::to_string(kFrameLimit) + " .. " +
                       std::to_string(kFrameLimit));
             return false;
         }
-        out = static_cast<Frame>(r.raw);
+        out = static_cast<Frame>(r.frame);
+        unit = r.unit;
         return true;
     }
 
@@ -355,7 +417,7 @@ class Parser {
         k.interp = track_.default_interp;
         // Order is checked against the previous key line whose time was
         // readable, even if that key had other errors.
-        if (frame(line_no, tokens_[0], k.frame)) {
+        if (frame(line_no, tokens_[0], k.frame, k.unit)) {
             if (has_last_frame_ && k.frame <= last_frame_)
                 error(line_no, tokens_[0].column,
                       "key frame " + std::to_string(k.frame) + " is not after the previous key",
@@ -497,6 +559,8 @@ class Parser {
     bool has_last_frame_ = false;
     Frame last_frame_ = 0;
     int header_line_ = 0;
+    int timeline_line_ = 0;
+    Timeline timeline_;
     int track_count_ = 0;
     int total_keys_ = 0;
     std::vector<std::string> seen_;
@@ -526,6 +590,11 @@ std::string format_value(const Track& track, std::int64_t raw) {
 std::string write_track_file(const TrackSet& set) {
     // Built with appends only (GCC 12 warns falsely on "literal" + std::string).
     std::string out = "# knot track file (format: docs/tracks.md)\n";
+    if (!(set.timeline == Timeline{})) {
+        out += "timeline ";
+        out += timeline_text(set.timeline);
+        out += '\n';
+    }
     const auto word = [&out](std::string_view w) {
         out += ' ';
         out += w;
@@ -553,7 +622,7 @@ std::string write_track_file(const TrackSet& set) {
         out += '\n';
         for (const Key& k : t.keys) {
             out += "  ";
-            out += std::to_string(k.frame);
+            out += format_time(k.frame, k.unit, set.timeline);
             row(k.value);
             const bool numbers = interp_info(k.interp).numbers != KeyNumbers::none;
             const bool tangents =

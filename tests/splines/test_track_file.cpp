@@ -152,12 +152,12 @@ TEST_CASE("the error table: every malformed line reported with its position") {
         {"track a\n 0 1x\n 1 1.2.3\n x 1\n 1.5 1\n 0.01s 1\n 2 123456789012345\n",
          {"demo.tracks:2:4: error: malformed number '1x' (expected a decimal number like -12.5)",
           "demo.tracks:3:4: error: malformed number '1.2.3' (expected a decimal number like -12.5)",
-          "demo.tracks:4:2: error: malformed time 'x' (expected a frame number like 150 or seconds "
-          "like 3.5s)",
-          "demo.tracks:5:2: error: malformed time '1.5' (expected a frame number like 150 or "
-          "seconds like 3.5s)",
-          "demo.tracks:6:2: error: time '0.01s' is not a whole frame (expected a multiple of 0.02s "
-          "at 50 frames per second)",
+          "demo.tracks:4:2: error: malformed time 'x' (expected a frame like 150, seconds like "
+          "3.5s, beats like b12.5 or rows like r96)",
+          "demo.tracks:5:2: error: malformed time '1.5' (expected a frame like 150, seconds like "
+          "3.5s, beats like b12.5 or rows like r96)",
+          "demo.tracks:6:2: error: time '0.01s' is not a whole frame: it falls between frames 0 "
+          "and 1 (expected a time on a whole frame at 50 frames per second)",
           "demo.tracks:7:4: error: number '123456789012345' has too many digits (expected at most "
           "14 significant digits)"}},
         {"track a dims=2\n 0 1 2 linear 5\n 1 1 2 hermite 1 2 3\n 2 1 2 tension=2 wobble=1\n",
