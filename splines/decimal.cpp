@@ -1,7 +1,7 @@
 // Exact decimal parsing and shortest round-trip formatting for fixed point.
 #include "splines/decimal.hpp"
 
-#include "splines/tangents.hpp"
+#include "splines/rounding.hpp"
 
 namespace knot {
 

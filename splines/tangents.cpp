@@ -21,28 +21,19 @@ void check(const TangentInput& in) {
         throw std::invalid_argument("next segment out of the tangent range");
 }
 
-// The end key of a track: the chord to its single neighbour, scaled by
-// scale / 4096 (1.0 for catmull-rom and auto-clamped, 1-T for tcb).
-KeyTangents end_tangents(const TangentInput& in, std::int64_t scale_q12) {
+// The end key of a track: the chord to its single neighbour.
+KeyTangents end_tangents(const TangentInput& in) {
     KeyTangents t;
-    if (in.has_next) t.out = div_round(in.next_delta * scale_q12, kTcbOne);
-    if (in.has_prev) t.in = div_round(in.prev_delta * scale_q12, kTcbOne);
+    if (in.has_next) t.out = in.next_delta;
+    if (in.has_prev) t.in = in.prev_delta;
     return t;
 }
 
 } // namespace
 
-std::int64_t div_round(std::int64_t num, std::int64_t den) {
-    std::int64_t q = num / den;
-    const std::int64_t r = num % den;
-    // |r| < den, so 2|r| cannot overflow for the den used here (< 2^62).
-    if (2 * (r < 0 ? -r : r) >= den) q += num < 0 ? -1 : 1;
-    return q;
-}
-
 KeyTangents catmull_rom_tangents(const TangentInput& in) {
     check(in);
-    if (!in.has_prev || !in.has_next) return end_tangents(in, kTcbOne);
+    if (!in.has_prev || !in.has_next) return end_tangents(in);
     const std::int64_t chord = in.prev_delta + in.next_delta; // p[i+1] - p[i-1]
     const std::int64_t sum = in.prev_length + in.next_length;
     return {div_round(chord * in.prev_length, sum), div_round(chord * in.next_length, sum)};
@@ -53,26 +44,47 @@ KeyTangents tcb_tangents(const TangentInput& in, const Tcb& tcb) {
     const auto in_range = [](std::int32_t v) { return v >= -kTcbOne && v <= kTcbOne; };
     if (!in_range(tcb.tension) || !in_range(tcb.continuity) || !in_range(tcb.bias))
         throw std::invalid_argument("tcb parameters must be within -1..1");
-    const std::int64_t one_t = kTcbOne - tcb.tension; // 0..8192
-    if (!in.has_prev || !in.has_next) return end_tangents(in, one_t);
-    const std::int64_t pc = kTcbOne + tcb.continuity, mc = kTcbOne - tcb.continuity;
-    const std::int64_t pb = kTcbOne + tcb.bias, mb = kTcbOne - tcb.bias;
-    // Products in Q36 (< 2^40) rounded to Q16 (< 2^20).
-    const auto q16 = [&](std::int64_t c, std::int64_t b) {
-        return div_round(one_t * c * b, std::int64_t{1} << 20);
-    };
-    const std::int64_t out_prev = q16(pc, pb), out_next = q16(mc, mb);
-    const std::int64_t in_prev = q16(mc, pb), in_next = q16(pc, mb);
-    // Numerators < 2^20 * 2^16 * 2 = 2^37, times a length <= 2^26: < 2^63.
-    const std::int64_t sum = (in.prev_length + in.next_length) << 16;
-    const std::int64_t out_num = out_prev * in.prev_delta + out_next * in.next_delta;
-    const std::int64_t in_num = in_prev * in.prev_delta + in_next * in.next_delta;
-    return {div_round(in_num * in.prev_length, sum), div_round(out_num * in.next_length, sum)};
+    // Everything in Q12 (one = 4096): 1-T, 1+C, 1-C, 1+B, 1-B in 0..8192, |C| in 0..4096.
+    const Wide one = kTcbOne;
+    const Wide one_t = one - tcb.tension;
+    const Wide pc = one + tcb.continuity, mc = one - tcb.continuity;
+    const Wide pb = one + tcb.bias, mb = one - tcb.bias;
+    // Weights of (dprev, dnext), in Q24: out uses (1+C)(1+B), (1-C)(1-B); in
+    // uses (1-C)(1+B), (1+C)(1-B).
+    const Wide out_prev = pc * pb, out_next = mc * mb, in_prev = mc * pb, in_next = pc * mb;
+    KeyTangents t;
+    if (!in.has_prev || !in.has_next) {
+        // 3D Studio's end key: its one chord d stands for both sides, fp = fn = 1:
+        // out = (1-T)/2 [(1+C)(1+B) + (1-C)(1-B)] d = (1-T)(1+CB) d,
+        // in  = (1-T)/2 [(1-C)(1+B) + (1+C)(1-B)] d = (1-T)(1-CB) d.
+        const Wide den = 2 * one * one * one;
+        if (in.has_next)
+            t.out = static_cast<std::int64_t>(
+                div_round_wide(one_t * (out_prev + out_next) * in.next_delta, den));
+        if (in.has_prev)
+            t.in = static_cast<std::int64_t>(
+                div_round_wide(one_t * (in_prev + in_next) * in.prev_delta, den));
+        return t;
+    }
+    // Interior key: (1-T)/2 [weights . deltas] times fn' (out) or fp' (in), where
+    // fn = 2 next / sum, fp = 2 prev / sum, blended towards 1 by |C|:
+    // f' = f + |C| - |C| f = (2 (1-|C|) len + |C| sum) / sum.
+    // |numerator| < 2^13 * 2^43 * 2^41 = 2^97; the denominator is 2^49 sum.
+    const Wide ac = tcb.continuity < 0 ? -tcb.continuity : tcb.continuity;
+    const Wide sum = Wide{in.prev_length} + in.next_length;
+    const Wide den = 2 * one * one * one * one * sum;
+    const Wide fn = 2 * (one - ac) * in.next_length + ac * sum; // fn' * sum, Q12
+    const Wide fp = 2 * (one - ac) * in.prev_length + ac * sum;
+    const Wide out_num = one_t * (out_prev * in.prev_delta + out_next * in.next_delta) * fn;
+    const Wide in_num = one_t * (in_prev * in.prev_delta + in_next * in.next_delta) * fp;
+    t.out = static_cast<std::int64_t>(div_round_wide(out_num, den));
+    t.in = static_cast<std::int64_t>(div_round_wide(in_num, den));
+    return t;
 }
 
 KeyTangents auto_clamped_tangents(const TangentInput& in) {
     check(in);
-    if (!in.has_prev || !in.has_next) return end_tangents(in, kTcbOne);
+    if (!in.has_prev || !in.has_next) return end_tangents(in);
     const std::int64_t a = in.prev_delta, b = in.next_delta;
     if (a == 0 || b == 0 || (a < 0) != (b < 0)) return {0, 0};
     const std::int64_t sign = a < 0 ? -1 : 1;

@@ -3,14 +3,12 @@
 // value per frame is the same on both sides of a key (C1 in frame time).
 #pragma once
 
+#include "splines/rounding.hpp"
 #include "splines/track.hpp"
 
 #include <cstdint>
 
 namespace knot {
-
-// round(num / den) with halves away from zero; den > 0.
-std::int64_t div_round(std::int64_t num, std::int64_t den);
 
 // One dimension around key i. Deltas are p[i]-p[i-1] and p[i+1]-p[i], lengths
 // the neighbouring segments in frames. Preconditions (checked, std::invalid_argument):
@@ -37,12 +35,18 @@ struct KeyTangents {
 // End key (one neighbour): the chord to that neighbour.
 KeyTangents catmull_rom_tangents(const TangentInput& in);
 
-// Kochanek-Bartels with the 3D Studio adjustment for uneven spacing:
-//   out = [(1-T)(1+C)(1+B) dprev + (1-T)(1-C)(1-B) dnext] * next_length / sum
-//   in  = [(1-T)(1-C)(1+B) dprev + (1-T)(1+C)(1-B) dnext] * prev_length / sum
-// (the textbook /2 and the adjustment's factor 2 cancel). The three products
-// are rounded once to Q16 so every numerator fits int64. With T=C=B=0 it is
-// catmull-rom exactly. End key: the chord times (1-T).
+// Kochanek-Bartels exactly as 3D Studio computes it (lib3ds's
+// float_key_setup), with T, C, B the key's parameters, dprev/dnext the
+// neighbour deltas and sum = prev_length + next_length:
+//   fn = 2 next_length / sum,  fp = 2 prev_length / sum,
+//   fn' = fn + |C| - |C| fn,    fp' = fp + |C| - |C| fp   (the continuity blend)
+//   out = (1-T)/2 [(1+C)(1+B) dprev + (1-C)(1-B) dnext] fn'
+//   in  = (1-T)/2 [(1-C)(1+B) dprev + (1+C)(1-B) dnext] fp'
+// End key (one neighbour, chord d used for both sides, fp = fn = 1):
+//   out = (1-T)(1+CB) d (first key),  in = (1-T)(1-CB) d (last key).
+// Each tangent is the exact value for the Q12 parameters, rounded once to the
+// nearest integer (halves away from zero). With C=0 the blend vanishes and
+// T=C=B=0 is catmull-rom exactly.
 KeyTangents tcb_tangents(const TangentInput& in, const Tcb& tcb);
 
 // A key at a local extremum or plateau (neighbour deltas of opposite sign or

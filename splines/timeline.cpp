@@ -4,6 +4,7 @@
 #include "splines/timeline.hpp"
 
 #include "splines/decimal.hpp"
+#include "splines/rounding.hpp"
 
 #include <algorithm>
 
@@ -11,15 +12,7 @@ namespace knot {
 
 namespace {
 
-__extension__ typedef __int128 Wide;
-
 constexpr Wide kWideLimit = Wide{1} << 62; // results beyond this are out of range
-
-Wide floor_div(Wide a, Wide b) { // b > 0
-    Wide q = a / b;
-    if (a % b != 0 && a < 0) --q;
-    return q;
-}
 
 Wide gcd_wide(Wide a, Wide b) {
     if (a < 0) a = -a;
@@ -89,14 +82,14 @@ Ratio frames_per_row(const Timeline& tl) {
 std::int64_t row_to_frame(const Timeline& tl, std::int64_t row) {
     const Ratio q = frames_per_row(tl);
     // floor(row q + 1/2)
-    return static_cast<std::int64_t>(floor_div(Wide{2} * row * q.num + q.den, Wide{2} * q.den));
+    return static_cast<std::int64_t>(floor_div_wide(Wide{2} * row * q.num + q.den, Wide{2} * q.den));
 }
 
 std::int64_t frame_to_row(const Timeline& tl, std::int64_t frame) {
     // floor(r q + 1/2) <= f  <=>  2 r num < (2 f + 1) den  <=>  r <= floor(((2f+1) den - 1) / (2 num))
     const Ratio q = frames_per_row(tl);
     return static_cast<std::int64_t>(
-        floor_div((Wide{2} * frame + 1) * q.den - 1, Wide{2} * q.num));
+        floor_div_wide((Wide{2} * frame + 1) * q.den - 1, Wide{2} * q.num));
 }
 
 Ratio frame_to_beat(const Timeline& tl, std::int64_t frame) {
@@ -126,7 +119,7 @@ TimeResult parse_time(std::string_view text, const Timeline& tl) {
     if (p.status != DecimalStatus::ok) return r;
     const Wide num = Wide{p.mantissa} * per.num;
     const Wide den = Wide{pow10(p.frac_digits)} * per.den;
-    const Wide below = floor_div(num, den);
+    const Wide below = floor_div_wide(num, den);
     if (below > kWideLimit || below < -kWideLimit) {
         r.status = S::out_of_range;
         return r;

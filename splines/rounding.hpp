@@ -1,0 +1,37 @@
+// Integer division with a stated rounding, next to the number types of
+// fixed.hpp: every place in splines/ that divides and rounds uses these.
+#pragma once
+
+#include <cstdint>
+
+namespace knot {
+
+// A 128-bit integer for the few exact products that need more than 64 bits
+// (GCC and Clang on 64-bit targets; __extension__ keeps -Wpedantic quiet).
+__extension__ typedef __int128 Wide;
+
+// round(num / den), halves away from zero; den > 0 and |num| < 2^62 (so
+// 2|r| cannot overflow).
+constexpr std::int64_t div_round(std::int64_t num, std::int64_t den) {
+    std::int64_t q = num / den;
+    const std::int64_t r = num % den;
+    if (2 * (r < 0 ? -r : r) >= den) q += num < 0 ? -1 : 1;
+    return q;
+}
+
+// The same in 128 bits: den > 0, |num| < 2^126.
+constexpr Wide div_round_wide(Wide num, Wide den) {
+    Wide q = num / den;
+    const Wide r = num % den;
+    if (2 * (r < 0 ? -r : r) >= den) q += num < 0 ? -1 : 1;
+    return q;
+}
+
+// floor(a / b), b > 0.
+constexpr Wide floor_div_wide(Wide a, Wide b) {
+    Wide q = a / b;
+    if (a % b != 0 && a < 0) --q;
+    return q;
+}
+
+} // namespace knot
