@@ -56,8 +56,12 @@ Mesh make_trefoil(std::int32_t scale, std::int32_t tube, int segments, int sides
             const Vec3 dir = normalize_q14(scale_q14(normal, cos_q14(a)) + scale_q14(binormal, sin_q14(a)));
             m.positions.push_back(here + scale_q14(dir, tube));
             m.normals.push_back(dir);
+            // Once along the knot and once around the tube, rounded to nearest.
+            m.uvs.push_back({static_cast<std::int32_t>((std::int64_t{i} * kUvOne + segments / 2) / segments),
+                             static_cast<std::int32_t>((std::int64_t{j} * kUvOne + sides / 2) / sides)});
         }
     }
+    m.uv_periodic = true;
     auto at = [&](int i, int j) {
         return static_cast<std::uint32_t>((i % segments) * sides + (j % sides));
     };
@@ -132,6 +136,8 @@ std::array<Mesh, 2> checker_split(const Mesh& sphere, int segments, int rings) {
     for (Mesh& o : out) {
         o.positions = sphere.positions;
         o.normals = sphere.normals;
+        o.uvs = sphere.uvs;
+        o.uv_periodic = sphere.uv_periodic;
     }
     for (std::size_t t = 0; t < sphere.triangles.size(); ++t) {
         const std::size_t column = t / per_column, k = t % per_column;

@@ -5,7 +5,10 @@
 
 namespace knot {
 
-TorusBench make_torus_bench() {
+TorusBench make_torus_bench(TorusLook look) {
+    // Built once and shared: the style points at them.
+    static const Texture xor_texture = make_xor_texture(8, rgb(20, 30, 90), rgb(255, 200, 120));
+    static const Texture chrome = make_chrome_texture(8);
     TorusBench b;
     // Radii 1 and 0.4 in Q12 (0.4 rounds to 1638/4096).
     b.mesh = make_torus(kPosOne, (2 * kPosOne + 2) / 5, 96, 24);
@@ -21,6 +24,12 @@ TorusBench make_torus_bench() {
     b.style.shading = Shading::gouraud;
     b.style.visibility = Visibility::depth_buffer;
     b.background = rgb(16, 16, 40);
+    if (look != TorusLook::gouraud) {
+        b.style.shading = Shading::flat;
+        b.style.texture = look == TorusLook::textured
+                              ? TextureMap{&xor_texture, Mapping::uv, true, 4, 1}
+                              : TextureMap{&chrome, Mapping::environment, true, 1, 1};
+    }
     return b;
 }
 

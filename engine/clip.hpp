@@ -13,6 +13,8 @@ namespace knot {
 // linear in camera space (depth and fog are recomputed from the new corner).
 enum ClipValue : int {
     clip_shade, // Gouraud intensity
+    clip_u,     // texture coordinates
+    clip_v,
     kClipValues
 };
 

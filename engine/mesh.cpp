@@ -12,13 +12,19 @@ Angle step_angle(int i, int n) {
     return static_cast<Angle>(floor_div(std::int64_t{i} * kAngleTurn + n / 2, n));
 }
 
+// i / n of one repeat, rounded to nearest.
+std::int32_t uv_step(int i, int n) {
+    return static_cast<std::int32_t>(floor_div(std::int64_t{i} * kUvOne + n / 2, n));
+}
+
 std::int32_t mul_q14(std::int64_t a, std::int64_t b) {
     return static_cast<std::int32_t>(round_shift(a * b, kUnitShift));
 }
 
-std::uint32_t add_vertex(Mesh& m, Vec3 p, Vec3 n) {
+std::uint32_t add_vertex(Mesh& m, Vec3 p, Vec3 n, TexCoord uv) {
     m.positions.push_back(p);
     m.normals.push_back(n);
+    m.uvs.push_back(uv);
     return static_cast<std::uint32_t>(m.positions.size() - 1);
 }
 
@@ -43,8 +49,9 @@ void require(bool ok, const char* what) {
 } // namespace
 
 void append_quad(Mesh& m, Vec3 p0, Vec3 p1, Vec3 p2, Vec3 p3, Vec3 normal) {
-    const std::uint32_t a = add_vertex(m, p0, normal), b = add_vertex(m, p1, normal);
-    const std::uint32_t c = add_vertex(m, p2, normal), d = add_vertex(m, p3, normal);
+    const std::uint32_t a = add_vertex(m, p0, normal, {0, 0}), b = add_vertex(m, p1, normal, {kUvOne, 0});
+    const std::uint32_t c = add_vertex(m, p2, normal, {kUvOne, kUvOne});
+    const std::uint32_t d = add_vertex(m, p3, normal, {0, kUvOne});
     add_quad(m, a, b, c, d);
 }
 
@@ -75,7 +82,8 @@ Mesh make_cube(std::int32_t half, int n) {
                     c[(axis + 1) % 3] = u;
                     c[(axis + 2) % 3] = v;
                     nc[axis] = sign * kUnit;
-                    add_vertex(m, {c[0], c[1], c[2]}, {nc[0], nc[1], nc[2]});
+                    add_vertex(m, {c[0], c[1], c[2]}, {nc[0], nc[1], nc[2]},
+                               {uv_step(a, n), uv_step(b, n)});
                 }
             }
             auto at = [&](int a, int b) {
@@ -103,9 +111,10 @@ Mesh make_torus(std::int32_t major, std::int32_t minor, int segments, int rings)
             const std::int32_t ring = major + mul_q14(minor, cv);
             const Vec3 p{mul_q14(ring, cu), mul_q14(ring, su), mul_q14(minor, sv)};
             const Vec3 n = normalize_q14(Vec3{mul_q14(cv, cu), mul_q14(cv, su), sv});
-            add_vertex(m, p, n);
+            add_vertex(m, p, n, {uv_step(i, segments), uv_step(j, rings)});
         }
     }
+    m.uv_periodic = true;
     auto at = [&](int i, int j) {
         return static_cast<std::uint32_t>((i % segments) * rings + (j % rings));
     };
@@ -121,20 +130,21 @@ Mesh make_sphere(std::int32_t radius, int segments, int rings, Faces faces) {
             "make_sphere: positive radius, at least 3 segments and 2 rings");
     const std::int32_t flip = faces == Faces::inside ? -1 : 1;
     Mesh m;
-    auto add_point = [&](Angle lat, Angle lon) {
+    auto add_point = [&](Angle lat, Angle lon, TexCoord uv) {
         const std::int32_t cl = cos_q14(lat), sl = sin_q14(lat);
         const std::int32_t co = cos_q14(lon), so = sin_q14(lon);
         const Vec3 d = normalize_q14(Vec3{mul_q14(cl, co), sl, mul_q14(cl, so)});
         const Vec3 p{mul_q14(radius, d.x), mul_q14(radius, d.y), mul_q14(radius, d.z)};
-        return add_vertex(m, p, {flip * d.x, flip * d.y, flip * d.z});
+        return add_vertex(m, p, {flip * d.x, flip * d.y, flip * d.z}, uv);
     };
-    const std::uint32_t south = add_point(-kAngleTurn / 4, 0);
+    const std::uint32_t south = add_point(-kAngleTurn / 4, 0, {0, 0});
     for (int j = 1; j < rings; ++j) {
         const Angle lat = -kAngleTurn / 4 + step_angle(j, 2 * rings);
         for (int i = 0; i < segments; ++i)
-            add_point(lat, step_angle(i, segments));
+            add_point(lat, step_angle(i, segments), {uv_step(i, segments), uv_step(j, rings)});
     }
-    const std::uint32_t north = add_point(kAngleTurn / 4, 0);
+    const std::uint32_t north = add_point(kAngleTurn / 4, 0, {0, kUvOne});
+    m.uv_periodic = true;
     auto at = [&](int j, int i) { // ring j in 1..rings-1
         return static_cast<std::uint32_t>(1 + (j - 1) * segments + (i % segments));
     };
@@ -179,7 +189,11 @@ void morph(const Mesh& a, const Mesh& b, std::int32_t w, Mesh& out) {
         const Vec3 nm = normalize_q14(Vec3{lerp(na.x, nb.x), lerp(na.y, nb.y), lerp(na.z, nb.z)});
         out.normals[i] = nm == Vec3{} ? na : nm;
     }
-    if (&out != &a) out.triangles = a.triangles;
+    if (&out != &a) {
+        out.triangles = a.triangles;
+        out.uvs = a.uvs;
+        out.uv_periodic = a.uv_periodic;
+    }
     compute_face_normals(out);
 }
 

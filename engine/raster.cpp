@@ -104,6 +104,9 @@ constexpr std::array<PlaneFormat, kRasterPlanes> kPlaneFormats = {{
     {0, kMaxDepth, kDepthFracBits, 0, i64{kMaxDepth} << kDepthFracBits},
     {0, 255, kLevelFrac, kLevelHalf, 0},
     {0, 256, kLevelFrac, kLevelHalf, 0},
+    // Texture coordinates come through texture_planes, never this table's conversion.
+    {0, 0, 0, 0, 0},
+    {0, 0, 0, 0, 0},
 }};
 
 // Steeper than this per pixel cannot happen between two pixels of one
@@ -116,20 +119,36 @@ struct Corners {
     i64 d1x, d1y, d2x, d2y, det;
 };
 
-// Inlined with the plane known at compile time: its format folds into constants.
-template <int P> [[gnu::always_inline]] inline Plane make_plane(const Corners& k) {
-    constexpr PlaneFormat f = kPlaneFormats[P];
-    auto value = [&](const RasterVertex* p) {
-        return (i64{std::clamp(p->value[P], f.lo, f.hi)} << f.frac) + f.offset;
-    };
-    const i64 v0 = value(k.v[0]);
-    const i64 a1 = value(k.v[1]) - v0, a2 = value(k.v[2]) - v0;
+// The plane through values v0, v1, v2 at the three corners.
+[[gnu::always_inline]] inline Plane plane_through(const Corners& k, i64 v0, i64 v1, i64 v2) {
+    const i64 a1 = v1 - v0, a2 = v2 - v0;
     Plane p;
     p.v0 = v0;
     p.gx = std::clamp(floor_div((a1 * k.d2y - a2 * k.d1y) * kS, k.det), -kMaxGradient, kMaxGradient);
     p.gy = std::clamp(floor_div((a2 * k.d1x - a1 * k.d2x) * kS, k.det), -kMaxGradient, kMaxGradient);
     return p;
 }
+
+template <int P> constexpr i64 plane_value(const RasterVertex* v) {
+    constexpr PlaneFormat f = kPlaneFormats[P];
+    return (i64{std::clamp(v->value[P], f.lo, f.hi)} << f.frac) + f.offset;
+}
+
+// Inlined with the plane known at compile time: its format folds into constants.
+template <int P> [[gnu::always_inline]] inline Plane make_plane(const Corners& k) {
+    return plane_through(k, plane_value<P>(k.v[0]), plane_value<P>(k.v[1]), plane_value<P>(k.v[2]));
+}
+
+// Texture coordinates: affine planes hold u in Q16 texels; perspective ones
+// hold u * depth / 2^10 (u/z up to a constant; with |u| < 2^22 and depth
+// <= 2^24 under 2^36), divided by the depth plane (1/z, 6 fraction bits)
+// to give u * 2^8 again. A triangle's coordinates first move by whole
+// repeats of the texture: the first corner's into [0, repeat), the others
+// by the same amount (or the shortest way around, for periodic meshes) and
+// at most 2^21 from it.
+constexpr i64 kMaxUvSpread = i64{1} << 21;
+constexpr int kPerspectiveShift = 10;
+
 
 // Calls f(std::integral_constant<int, k>) for every plane k in Mask, with k
 // known at compile time, so the span loop's value array lives in registers.
@@ -155,16 +174,84 @@ struct Setup {
     std::array<Plane, kRasterPlanes> plane;
 };
 
-// The colour of one pixel from the planes' values at it.
-template <RasterFill Fill, unsigned Mask>
-inline Pixel pixel_colour(const RasterStyle& style, const i64* v) {
-    Pixel colour = style.flat_color;
-    if constexpr (Fill == RasterFill::gouraud)
+void texture_planes(const RasterStyle& style, const Corners& k, Setup& s) {
+    const i64 repeat = i64{style.texture->size()} << 8;
+    for (int p : {int{plane_u}, int{plane_v}}) {
+        i64 c[3];
+        const i64 first = k.v[0]->value[static_cast<std::size_t>(p)];
+        c[0] = first - floor_div(first, repeat) * repeat;
+        for (int i = 1; i < 3; ++i) {
+            i64 d = k.v[i]->value[static_cast<std::size_t>(p)] - first;
+            if (style.uv_periodic) d -= floor_div(d + repeat / 2, repeat) * repeat;
+            c[i] = c[0] + std::clamp(d, -kMaxUvSpread, kMaxUvSpread);
+        }
+        if (style.perspective) {
+            for (int i = 0; i < 3; ++i)
+                c[i] = c[i] * std::clamp(k.v[i]->value[plane_depth], 0, kMaxDepth) >> kPerspectiveShift;
+        } else {
+            for (int i = 0; i < 3; ++i)
+                c[i] *= 256;
+        }
+        s.plane[static_cast<std::size_t>(p)] = plane_through(k, c[0], c[1], c[2]);
+    }
+}
+
+// What a span loop is instantiated for: the fill, the planes it steps, and
+// whether it reads and writes the depth buffer.
+struct Mode {
+    RasterFill fill;
+    unsigned planes; // bit(plane) of every plane in use
+    bool z_test;
+    bool perspective; // u and v planes are u/z, v/z, divided by the depth plane
+};
+
+constexpr bool textured(RasterFill f) {
+    return f == RasterFill::texture || f == RasterFill::shademap;
+}
+
+// c * level / 256 per channel (level 0..256), truncated.
+inline Pixel modulate(Pixel c, std::uint32_t level) {
+    return ((((c & 0xFF00FFu) * level) >> 8) & 0xFF00FFu) | ((((c & 0xFF00u) * level) >> 8) & 0xFF00u);
+}
+
+// What the span loop reads of the style, copied into locals: the target's
+// pixels may alias nothing here, but the compiler cannot know that.
+struct Paint {
+    Pixel flat, fog;
+    const Pixel* ramp;
+    const Pixel* texels;
+    int log2;
+    i64 mask;
+};
+
+inline Paint make_paint(const RasterStyle& style) {
+    Paint p{style.flat_color, style.fog_color, style.ramp, nullptr, 0, 0};
+    if (style.texture != nullptr) {
+        p.texels = style.texture->texels.data();
+        p.log2 = style.texture->log2_size;
+        p.mask = style.texture->size() - 1;
+    }
+    return p;
+}
+
+// The colour of one pixel from the planes' values at it; (tu, tv) are the
+// texture coordinates in Q16 texels.
+template <Mode M>
+inline Pixel pixel_colour(const Paint& style, const i64* v, i64 tu, i64 tv) {
+    Pixel colour = style.flat;
+    if constexpr (M.fill == RasterFill::gouraud)
         colour = style.ramp[(v[plane_shade] >> kLevelFrac) & 255];
-    if constexpr ((Mask & bit(plane_fog)) != 0) {
+    if constexpr (textured(M.fill)) {
+        colour = style.texels[(((tv >> 16) & style.mask) << style.log2) | ((tu >> 16) & style.mask)];
+        if constexpr (M.fill == RasterFill::shademap) {
+            const auto level = static_cast<std::uint32_t>((v[plane_shade] >> kLevelFrac) & 255);
+            colour = modulate(colour, level + (level >> 7));
+        }
+    }
+    if constexpr ((M.planes & bit(plane_fog)) != 0) {
         // The clamp only guards mix_q8's lanes; levels stay in 0..256.
         const auto w = static_cast<std::uint32_t>(std::clamp<i64>(v[plane_fog] >> kLevelFrac, 0, 256));
-        colour = mix_q8(colour, style.fog_color, w);
+        colour = mix_q8(colour, style.fog, w);
     }
     return colour;
 }
@@ -176,40 +263,90 @@ template <RasterFill Fill> inline void write(Pixel& dst, Pixel colour) {
         dst = colour;
 }
 
+// u/z over 1/z as Q16 texels; the clamp only keeps a sliver's clamped
+// gradients from overflowing the product.
+inline i64 perspective_divide(i64 uz, i64 w) {
+    constexpr i64 kLimit = i64{1} << 38;
+    // uz = u * depth / 2^10 (u in Q8 texels), w = depth * 2^6: Q16 u is uz * 2^24 / w.
+    return std::clamp(uz, -kLimit, kLimit) * (i64{1} << 24) / std::max<i64>(w, 1);
+}
+
 // Pixels lo..hi of row j.
-template <RasterFill Fill, unsigned Mask>
-inline void fill_span(const RasterTarget& t, const RasterStyle& style, const Setup& s, int j,
-                      int lo, int hi) {
-    constexpr bool kDepth = (Mask & bit(plane_depth)) != 0;
+template <Mode M>
+inline void fill_span(const RasterTarget& t, const Paint& style, const Setup& s, int j, int lo,
+                      int hi) {
+    // Perspective u/z and v/z are stepped once per kPerspectiveSpan pixels,
+    // everything else once per pixel.
+    constexpr unsigned kUv = bit(plane_u) | bit(plane_v);
+    constexpr unsigned kPerPixel = M.perspective ? M.planes & ~kUv : M.planes;
     const i64 oy = kS * j + kHalf - s.y0;
     const i64 ox = kS * lo + kHalf - s.x0;
     Pixel* crow = t.color + static_cast<i64>(j) * t.stride;
-    std::int32_t* drow = kDepth ? t.depth + static_cast<i64>(j) * t.stride : nullptr;
+    std::int32_t* drow = M.z_test ? t.depth + static_cast<i64>(j) * t.stride : nullptr;
     i64 v[kRasterPlanes] = {};
     i64 g[kRasterPlanes] = {};
-    each_plane<Mask>([&](auto k) {
+    each_plane<M.planes>([&](auto k) {
         const Plane& p = s.plane[k];
         v[k] = p.v0 + ((p.gx * ox + p.gy * oy) >> kSubpixelBits);
         if constexpr (kPlaneFormats[k].span_hi > 0) v[k] = std::clamp<i64>(v[k], 0, kPlaneFormats[k].span_hi);
         g[k] = p.gx;
     });
-    for (int x = lo; x <= hi; ++x) {
-        const Pixel colour = pixel_colour<Fill, Mask>(style, v);
-        if constexpr (kDepth) {
+    auto pixel = [&](int x, i64 tu, i64 tv) {
+        const Pixel colour = pixel_colour<M>(style, v, tu, tv);
+        if constexpr (M.z_test) {
             if (v[plane_depth] > drow[x]) {
                 drow[x] = static_cast<std::int32_t>(v[plane_depth]);
-                write<Fill>(crow[x], colour);
+                write<M.fill>(crow[x], colour);
             }
         } else {
-            write<Fill>(crow[x], colour);
+            write<M.fill>(crow[x], colour);
         }
-        each_plane<Mask>([&](auto k) { v[k] += g[k]; });
+        each_plane<kPerPixel>([&](auto k) { v[k] += g[k]; });
+    };
+    if constexpr (!M.perspective) {
+        for (int x = lo; x <= hi; ++x)
+            pixel(x, v[plane_u], v[plane_v]);
+    } else {
+        // Exact u, v at the span's first pixel and every kPerspectiveSpan
+        // pixels after it (or its last pixel), linear steps in between.
+        i64 uz = v[plane_u], vz = v[plane_v], w = v[plane_depth];
+        i64 u0 = perspective_divide(uz, w), t0 = perspective_divide(vz, w);
+        int x = lo;
+        for (;;) {
+            const int rest = hi - x; // pixels after x
+            const int n = std::min(rest, kPerspectiveSpan);
+            i64 u1 = u0, t1 = t0, du = 0, dt = 0;
+            if (n > 0) {
+                uz += n * g[plane_u];
+                vz += n * g[plane_v];
+                w += n * g[plane_depth];
+                u1 = perspective_divide(uz, w);
+                t1 = perspective_divide(vz, w);
+                if (n == kPerspectiveSpan) {
+                    du = (u1 - u0) >> kPerspectiveSpanLog2;
+                    dt = (t1 - t0) >> kPerspectiveSpanLog2;
+                } else {
+                    du = (u1 - u0) / n;
+                    dt = (t1 - t0) / n;
+                }
+            }
+            if (n < kPerspectiveSpan) { // the last piece, its end pixel included
+                for (int k = 0; k <= n; ++k, ++x, u0 += du, t0 += dt)
+                    pixel(x, u0, t0);
+                break;
+            }
+            for (int k = 0; k < n; ++k, ++x, u0 += du, t0 += dt)
+                pixel(x, u0, t0);
+            u0 = u1;
+            t0 = t1;
+        }
     }
 }
 
-template <bool TwoLeft, RasterFill Fill, unsigned Mask>
-void fill_rows(const RasterTarget& t, const RasterStyle& style, const Setup& s) {
+template <bool TwoLeft, Mode M>
+void fill_rows(const RasterTarget& t, const RasterStyle& rs, const Setup& s) {
     const i64 x_max = t.width - 1;
+    const Paint style = make_paint(rs);
     // Locals, not the Setup's arrays, so the bounds live in registers.
     Bound l0 = s.left[0], l1 = s.left[TwoLeft ? 1 : 0];
     Bound r0 = s.right[0], r1 = TwoLeft ? s.right[0] : s.right[1];
@@ -228,19 +365,28 @@ void fill_rows(const RasterTarget& t, const RasterStyle& style, const Setup& s) 
         lo = std::max<i64>(lo, 0);
         hi = std::min(hi, x_max);
         if (lo > hi) continue;
-        fill_span<Fill, Mask>(t, style, s, j, static_cast<int>(lo), static_cast<int>(hi));
+        fill_span<M>(t, style, s, j, static_cast<int>(lo), static_cast<int>(hi));
     }
 }
 
-template <RasterFill Fill, unsigned Extra = 0>
+// The planes a fill reads besides depth and fog.
+constexpr unsigned fill_planes(RasterFill f, bool perspective) {
+    unsigned p = 0;
+    if (f == RasterFill::gouraud || f == RasterFill::shademap) p |= bit(plane_shade);
+    if (textured(f)) p |= bit(plane_u) | bit(plane_v) | (perspective ? bit(plane_depth) : 0u);
+    return p;
+}
+
+template <RasterFill Fill, unsigned Extra = 0, bool Perspective = false>
 void dispatch(bool two_left, bool depth, const RasterTarget& t, const RasterStyle& style,
               const Setup& s) {
-    constexpr unsigned kShade = Fill == RasterFill::gouraud ? bit(plane_shade) : 0u;
-    constexpr unsigned kZ = kShade | Extra | bit(plane_depth), kNoZ = kShade | Extra;
+    constexpr unsigned kPlanes = fill_planes(Fill, Perspective) | Extra;
+    constexpr Mode kZ{Fill, kPlanes | bit(plane_depth), true, Perspective};
+    constexpr Mode kNoZ{Fill, kPlanes, false, Perspective};
     if (two_left) {
-        depth ? fill_rows<true, Fill, kZ>(t, style, s) : fill_rows<true, Fill, kNoZ>(t, style, s);
+        depth ? fill_rows<true, kZ>(t, style, s) : fill_rows<true, kNoZ>(t, style, s);
     } else {
-        depth ? fill_rows<false, Fill, kZ>(t, style, s) : fill_rows<false, Fill, kNoZ>(t, style, s);
+        depth ? fill_rows<false, kZ>(t, style, s) : fill_rows<false, kNoZ>(t, style, s);
     }
 }
 
@@ -250,6 +396,19 @@ template <RasterFill Fill>
 [[gnu::noinline]] void dispatch_fog(bool two_left, bool depth, const RasterTarget& t,
                                     const RasterStyle& style, const Setup& s) {
     dispatch<Fill, bit(plane_fog)>(two_left, depth, t, style, s);
+}
+
+// Textured fills, out of line for the same reason.
+template <RasterFill Fill>
+[[gnu::noinline]] void dispatch_textured(bool two_left, bool depth, bool fog, bool perspective,
+                                         const RasterTarget& t, const RasterStyle& style,
+                                         const Setup& s) {
+    if (perspective)
+        fog ? dispatch<Fill, bit(plane_fog), true>(two_left, depth, t, style, s)
+            : dispatch<Fill, 0, true>(two_left, depth, t, style, s);
+    else
+        fog ? dispatch<Fill, bit(plane_fog), false>(two_left, depth, t, style, s)
+            : dispatch<Fill, 0, false>(two_left, depth, t, style, s);
 }
 
 // ---- Triangle setup -------------------------------------------------------
@@ -315,6 +474,14 @@ void draw_rows(const RasterTarget& t, const RasterStyle& style, const Setup& s, 
     case RasterFill::count:
         dispatch<RasterFill::count>(two_left, style.depth_test, t, style, s);
         break;
+    case RasterFill::texture:
+        dispatch_textured<RasterFill::texture>(two_left, style.depth_test, fog, style.perspective, t,
+                                               style, s);
+        break;
+    case RasterFill::shademap:
+        dispatch_textured<RasterFill::shademap>(two_left, style.depth_test, fog, style.perspective,
+                                                t, style, s);
+        break;
     }
 }
 
@@ -327,6 +494,7 @@ bool raster_triangle(const RasterTarget& t, const RasterStyle& style, const Rast
     if (det == 0 || (det < 0 && style.cull_back)) return false;
     if (t.width <= 0 || t.height <= 0) return false;
     if (style.fill == RasterFill::gouraud && style.ramp == nullptr) return false;
+    if (textured(style.fill) && style.texture == nullptr) return false;
     if (style.depth_test && t.depth == nullptr) return false;
     Corners k{{&a, &b, &c}, 0, 0, 0, 0, det};
     if (det < 0) {
@@ -347,9 +515,12 @@ bool raster_triangle(const RasterTarget& t, const RasterStyle& style, const Rast
     k.d2x = i64{k.v[2]->x} - a.x;
     k.d2y = i64{k.v[2]->y} - a.y;
     const bool fog = style.fog && style.fill != RasterFill::count;
-    if (style.depth_test) s.plane[plane_depth] = make_plane<plane_depth>(k);
-    if (style.fill == RasterFill::gouraud) s.plane[plane_shade] = make_plane<plane_shade>(k);
+    const bool tex = textured(style.fill);
+    if (style.depth_test || (tex && style.perspective)) s.plane[plane_depth] = make_plane<plane_depth>(k);
+    if (style.fill == RasterFill::gouraud || style.fill == RasterFill::shademap)
+        s.plane[plane_shade] = make_plane<plane_shade>(k);
     if (fog) s.plane[plane_fog] = make_plane<plane_fog>(k);
+    if (tex) texture_planes(style, k, s);
     draw_rows(t, style, s, fog);
     return true;
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "engine/framebuffer.hpp"
+#include "engine/texture.hpp"
 
 #include <array>
 #include <cstdint>
@@ -33,6 +34,8 @@ enum RasterPlane : int {
     plane_depth, // 0..kMaxDepth, larger nearer
     plane_shade, // 0..255, Gouraud intensity indexing the ramp
     plane_fog,   // 0..256, Q8 weight of RasterStyle::fog_color (when fog is on)
+    plane_u,     // texture coordinates in Q8 texels (RasterFill::texture, shademap)
+    plane_v,
     kRasterPlanes
 };
 
@@ -45,7 +48,15 @@ enum class RasterFill : std::uint8_t {
     flat,    // every pixel is RasterStyle::flat_color
     gouraud, // interpolated shade looks up RasterStyle::ramp
     count,   // adds 1 to the colour word: counts how often a pixel is written
+    texture,  // the texel at (u, v), nearest, wrapped
+    shademap, // the texel modulated by the interpolated shade (255: the texel itself)
 };
+
+// Texture coordinates are interpolated perspective-correct (u/z, v/z and 1/z
+// are the planes, divided every kPerspectiveSpan pixels with linear steps
+// between) or affine (u and v themselves are the planes).
+inline constexpr int kPerspectiveSpanLog2 = 4;
+inline constexpr int kPerspectiveSpan = 1 << kPerspectiveSpanLog2;
 
 struct RasterStyle {
     RasterFill fill = RasterFill::flat;
@@ -58,6 +69,13 @@ struct RasterStyle {
     // Its own instantiation of the span loop, so triangles without fog pay nothing.
     bool fog = false; // ignored by RasterFill::count
     Pixel fog_color = 0;
+    // For RasterFill::texture and shademap. Each triangle's coordinates are
+    // moved by whole repeats of the texture so they stay small; with
+    // uv_periodic, each corner also takes the shortest way around from the
+    // first (a mesh whose coordinates wrap at a seam, like a torus).
+    const Texture* texture = nullptr;
+    bool perspective = true;
+    bool uv_periodic = false;
 };
 
 // A rectangle of pixels with a row stride, so tests can surround it with

@@ -37,13 +37,52 @@ RasterVertex to_raster(const View& view, const ClipVertex& c, const std::optiona
     r.value[plane_depth] = s.depth;
     r.value[plane_shade] = c.value[clip_shade];
     r.value[plane_fog] = fog ? fog_weight(*fog, c.p.z) : 0;
+    r.value[plane_u] = c.value[clip_u];
+    r.value[plane_v] = c.value[clip_v];
     return r;
 }
 
 ClipVertex to_clip(const Scratch& s, std::uint32_t i) {
     ClipVertex c{s.camera[i], {}};
     c.value[clip_shade] = s.screen[i].value[plane_shade];
+    c.value[clip_u] = s.screen[i].value[plane_u];
+    c.value[clip_v] = s.screen[i].value[plane_v];
     return c;
+}
+
+std::int32_t clamp32(std::int64_t v) {
+    return static_cast<std::int32_t>(std::clamp<std::int64_t>(v, INT32_MIN, INT32_MAX));
+}
+
+// Every vertex's texture coordinates in Q8 texels.
+void texture_vertices(const View& view, const Mesh& mesh, const ObjectTransform& object,
+                      const TextureMap& map, Scratch& s) {
+    const int size = map.texture->size();
+    const std::size_t n = s.screen.size();
+    if (map.mapping == Mapping::environment) {
+        const Mat3 to_view = view.rotation * rotation_xyz(object.rx, object.ry, object.rz);
+        for (std::size_t i = 0; i < n; ++i) {
+            const EnvCoord e = environment_uv(to_view * mesh.normals[i], size);
+            s.screen[i].value[plane_u] = e.u;
+            s.screen[i].value[plane_v] = e.v;
+        }
+        return;
+    }
+    const bool has_uvs = mesh.uvs.size() >= n;
+    for (std::size_t i = 0; i < n; ++i) {
+        const TexCoord uv = has_uvs ? mesh.uvs[i] : TexCoord{};
+        // Q16 repeats times texels a side is Q16 texels; Q8 is 8 bits fewer.
+        s.screen[i].value[plane_u] = clamp32((std::int64_t{uv.u} * map.repeat_u * size) >> 8);
+        s.screen[i].value[plane_v] = clamp32((std::int64_t{uv.v} * map.repeat_v * size) >> 8);
+    }
+}
+
+// The raster fill for a style: textured styles are shademaps when lit, and
+// when faded (a constant level, set per vertex by prepare_vertices).
+RasterFill raster_fill(const Style& style) {
+    const bool gouraud = style.shading == Shading::gouraud;
+    if (!style.texture) return gouraud ? RasterFill::gouraud : RasterFill::flat;
+    return gouraud || style.fade < 256 ? RasterFill::shademap : RasterFill::texture;
 }
 
 // Every vertex once: camera-space position, outcode, and its raster vertex
@@ -52,6 +91,10 @@ void prepare_vertices(const View& view, const Mesh& mesh, const ObjectTransform&
                       Vec3 to_light, const Light& light, const Style& style, Scratch& s) {
     const ModelView mv = make_model_view(view, object);
     const bool gouraud = style.shading == Shading::gouraud;
+    // A shademap's level is the light times the fade (the ramp does both for
+    // plain Gouraud); an unlit faded texture is the fade alone.
+    const std::int32_t fade = std::clamp(style.fade, 0, 256);
+    const bool textured = style.texture.has_value();
     const std::size_t n = std::min(mesh.positions.size(), mesh.normals.size());
     s.camera.resize(n);
     s.screen.resize(n);
@@ -68,18 +111,27 @@ void prepare_vertices(const View& view, const Mesh& mesh, const ObjectTransform&
             r.y = p.y;
             r.value[plane_depth] = p.depth;
         }
-        r.value[plane_shade] =
-            gouraud ? light_intensity(mesh.normals[i], to_light, light.ambient, light.diffuse) : 0;
+        std::int32_t shade =
+            gouraud ? light_intensity(mesh.normals[i], to_light, light.ambient, light.diffuse) : 255;
+        if (textured) shade = (shade * fade + 128) >> 8;
+        r.value[plane_shade] = gouraud || textured ? shade : 0;
         r.value[plane_fog] = 0;
     }
+    if (textured) texture_vertices(view, mesh, object, *style.texture, s);
     if (style.fog)
         for (std::size_t i = 0; i < n; ++i)
             s.screen[i].value[plane_fog] = fog_weight(*style.fog, s.camera[i].z);
 }
 
-RasterStyle raster_style(const Style& style, const ColorRamp& ramp) {
+RasterStyle raster_style(const Style& style, const ColorRamp& ramp, bool mesh_periodic) {
     RasterStyle rs;
-    rs.fill = style.shading == Shading::gouraud ? RasterFill::gouraud : RasterFill::flat;
+    rs.fill = raster_fill(style);
+    if (style.texture) {
+        rs.texture = style.texture->texture;
+        rs.perspective = style.texture->perspective;
+        // Environment coordinates never wrap; mesh coordinates may, at a seam.
+        rs.uv_periodic = style.texture->mapping == Mapping::uv && mesh_periodic;
+    }
     rs.depth_test = style.visibility != Visibility::painter;
     rs.cull_back = style.cull_back;
     rs.ramp = ramp.data();
@@ -150,19 +202,20 @@ void draw_mesh(Framebuffer& fb, const View& view, const Mesh& mesh, const Object
     prepare_vertices(view, mesh, object, to_light, light, style, s);
     const std::size_t n = s.screen.size();
     const ColorRamp ramp = make_ramp(style.color, style.fade);
-    const bool gouraud = style.shading == Shading::gouraud;
+    // Flat colour per face only for untextured flat shading.
+    const bool face_colour = style.shading == Shading::flat && !style.texture;
 
     RasterTarget target = raster_target(fb, view.viewport.height);
     target.width = std::clamp(view.viewport.width, 0, kScreenW);
     s.painter.clear();
-    Sink sink{target, raster_style(style, ramp), style.visibility == Visibility::painter, s.painter};
+    Sink sink{target, raster_style(style, ramp, mesh.uv_periodic), style.visibility == Visibility::painter, s.painter};
 
     const bool face_normals = mesh.face_normals.size() == mesh.triangles.size();
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
         const Triangle tri = mesh.triangles[t];
         if (tri.a >= n || tri.b >= n || tri.c >= n) continue;
         Pixel color = 0;
-        if (!gouraud) {
+        if (face_colour) {
             const Vec3 fn = face_normals ? mesh.face_normals[t] : mesh.normals[tri.a];
             color = ramp[static_cast<std::size_t>(
                 light_intensity(fn, to_light, light.ambient, light.diffuse))];

@@ -1,11 +1,13 @@
 // Drawing a mesh: object and camera transform, lighting, clipping and
 // rasterization, depth-buffered or painter's sorted, flat or Gouraud, with
-// optional depth cueing.
+// optional depth cueing and an optional texture (mapped by the mesh's uvs or
+// by the view-space normals, as an environment map).
 #pragma once
 
 #include "engine/framebuffer.hpp"
 #include "engine/light.hpp"
 #include "engine/mesh.hpp"
+#include "engine/texture.hpp"
 #include "engine/transform.hpp"
 
 #include <cstdint>
@@ -45,6 +47,20 @@ static_assert(fog_weight({4096, 8192, 0}, 8192) == 256);
 static_assert(fog_weight({4096, 8192, 0}, 1 << 30) == 256);
 static_assert(fog_weight({4096, 4096, 0}, 4097) == 256);
 
+enum class Mapping : std::uint8_t {
+    uv,          // the mesh's texture coordinates, times repeat_u and repeat_v
+    environment, // a sphere map: (u, v) from the view-space normal, centre facing the viewer
+};
+
+// A texture on a mesh. With Shading::gouraud the texels are modulated by the
+// light ("shademap"); with Shading::flat they are drawn as they are (unlit).
+struct TextureMap {
+    const Texture* texture = nullptr; // must outlive the draw
+    Mapping mapping = Mapping::uv;
+    bool perspective = true; // false: affine, the cheaper and wobblier 90s way
+    std::int32_t repeat_u = 1, repeat_v = 1;
+};
+
 struct Style {
     Pixel color = rgb(255, 255, 255);
     Shading shading = Shading::gouraud;
@@ -52,7 +68,23 @@ struct Style {
     bool cull_back = true;
     std::int32_t fade = 256; // Q8 brightness, for fades between scenes
     std::optional<Fog> fog;  // none: no depth cueing; the fog colour is faded too
+    std::optional<TextureMap> texture; // replaces `color`; faded like it
 };
+
+// The Q8 texture coordinates (u, v) in texels of a size x size environment
+// map for a Q14 view-space normal: the map's centre for a normal straight
+// back at the viewer (0, 0, -1), its rim for normals across the view.
+struct EnvCoord {
+    std::int32_t u = 0, v = 0;
+};
+constexpr EnvCoord environment_uv(Vec3 normal, int size) {
+    const std::int64_t centre = std::int64_t{size} << 7, reach = centre - 128; // half a texel in
+    return {static_cast<std::int32_t>(centre + ((normal.x * reach) >> kUnitShift)),
+            static_cast<std::int32_t>(centre - ((normal.y * reach) >> kUnitShift))};
+}
+static_assert(environment_uv({0, 0, -kUnit}, 256).u == 128 * 256);
+static_assert(environment_uv({kUnit, 0, 0}, 256).u == 255 * 256 + 128);
+static_assert(environment_uv({0, kUnit, 0}, 256).v == 128);
 
 // Draws into the first view.viewport.height rows of fb.
 void draw_mesh(Framebuffer& fb, const View& view, const Mesh& mesh, const ObjectTransform& object,

@@ -55,7 +55,12 @@ struct TorusFigures {
     double fps = 0;
     double ms_per_frame = 0;
 };
-TorusFigures bench_torus(double seconds);
+// The bench torus untextured, textured and environment-mapped, measured in
+// alternating rounds so their ratios come from one run.
+struct TorusSet {
+    TorusFigures gouraud, textured, envmap;
+};
+TorusSet bench_torus(double seconds);
 
 struct SceneFigures {
     std::string name;

@@ -45,15 +45,17 @@ double bench_trackset(double seconds) {
     return r[0];
 }
 
-TorusFigures bench_torus(double seconds) {
-    const TorusBench scene = make_torus_bench();
+TorusSet bench_torus(double seconds) {
+    const TorusBench plain = make_torus_bench(TorusLook::gouraud);
+    const TorusBench textured = make_torus_bench(TorusLook::textured);
+    const TorusBench envmap = make_torus_bench(TorusLook::envmap);
     auto fb = std::make_unique<Framebuffer>();
-    int frame = 0;
+    int a = 0, b = 0, c = 0;
     // Best of several rounds, as for the splines: noise only ever slows a round.
-    const std::vector<double> r = best_rates(seconds, 5, 20, [&] {
-        render_torus_bench(scene, frame++, *fb);
-    });
-    return {r[0], 1000.0 / r[0]};
+    const std::vector<double> r = best_rates(
+        seconds, 5, 20, [&] { render_torus_bench(plain, a++, *fb); },
+        [&] { render_torus_bench(textured, b++, *fb); }, [&] { render_torus_bench(envmap, c++, *fb); });
+    return {{r[0], 1000.0 / r[0]}, {r[1], 1000.0 / r[1]}, {r[2], 1000.0 / r[2]}};
 }
 
 std::vector<SceneFigures> bench_scenes(int stride) {

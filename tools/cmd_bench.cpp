@@ -27,7 +27,8 @@ int run_bench(const BenchArgs& args) {
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const bench::SplineFigures sp = bench::bench_splines(slice);
     const double trackset = bench::bench_trackset(slice);
-    const bench::TorusFigures torus = bench::bench_torus(args.quick ? 0.2 : 2.0);
+    const bench::TorusSet tori = bench::bench_torus(args.quick ? 0.3 : 3.0);
+    const bench::TorusFigures& torus = tori.gouraud;
     const std::vector<bench::SceneFigures> scenes = bench::bench_scenes(args.quick ? 25 : 1);
     const bench::PngFigures png = bench::bench_png(args.quick ? 8 : 64);
     const int last = args.quick ? 99 : demo_frame_count() - 1;
@@ -42,7 +43,15 @@ int run_bench(const BenchArgs& args) {
              ",\"float_evals_per_s\":" + num(sp.float_evals_per_s) +
              ",\"precise_vs_float\":" + num(sp.precise_vs_float) +
              ",\"trackset_samples_per_s\":" + num(trackset) + "}";
-        s += ",\"torus\":{\"fps\":" + num(torus.fps) + ",\"ms_per_frame\":" + num(torus.ms_per_frame) + "}";
+        const auto fig = [&](const char* name, const bench::TorusFigures& f) {
+            s += std::string(",\"") + name + "\":{\"fps\":" + num(f.fps) + ",\"ms_per_frame\":" +
+                 num(f.ms_per_frame) + "}";
+        };
+        fig("torus", torus);
+        fig("textured_torus", tori.textured);
+        fig("envmap_torus", tori.envmap);
+        s += ",\"textured_vs_untextured\":" + num(tori.textured.fps / torus.fps) +
+             ",\"envmap_vs_untextured\":" + num(tori.envmap.fps / torus.fps);
         s += ",\"scenes\":[";
         for (std::size_t i = 0; i < scenes.size(); ++i)
             s += std::string(i ? "," : "") + "{\"name\":\"" + scenes[i].name + "\",\"avg_ms\":" +
@@ -65,8 +74,14 @@ int run_bench(const BenchArgs& args) {
     std::printf("  precise / float         %12.2fx        >= 1.0\n", sp.precise_vs_float);
     std::printf("  whole track set, 1 frame %11.0f /s\n\n", trackset);
     std::printf("rasterizer: 96x24 torus, 4608 Gouraud triangles, z-buffered, 1 thread\n");
-    std::printf("  %12.0f frames/s  %8.3f ms/frame      >= 2200 fps (3x llvmpipe's ~730)\n\n",
+    std::printf("  %12.0f frames/s  %8.3f ms/frame      >= 2200 fps (3x llvmpipe's ~730)\n",
                 torus.fps, torus.ms_per_frame);
+    std::printf("  textured (256x256, 4x1 repeats, perspective, nearest)\n");
+    std::printf("  %12.0f frames/s  %8.3f ms/frame  %5.2fx untextured   >= 0.6x\n", tori.textured.fps,
+                tori.textured.ms_per_frame, tori.textured.fps / torus.fps);
+    std::printf("  environment-mapped (256x256 chrome sphere map)\n");
+    std::printf("  %12.0f frames/s  %8.3f ms/frame  %5.2fx untextured   >= 0.6x\n\n", tori.envmap.fps,
+                tori.envmap.ms_per_frame, tori.envmap.fps / torus.fps);
     std::printf("demo scenes%s        avg ms   worst ms\n", args.quick ? " (every 25th frame)" : "");
     for (const auto& sc : scenes)
         std::printf("  %-22s %8.3f   %8.3f\n", sc.name.c_str(), sc.avg_ms, sc.worst_ms);

@@ -1,0 +1,225 @@
+// Texture mapping: procedural textures' exact texels, perspective-correct
+// interpolation against a per-pixel double-precision reference, affine
+// visibly not, shademap modulation, the environment map's centre, mesh uvs.
+#include "raster_reference.hpp"
+
+#include "engine/draw2d.hpp"
+#include "engine/render.hpp"
+#include "engine/texture.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+using namespace knot;
+using namespace knot::test;
+
+namespace {
+
+// Each texel's colour is its own coordinates: red x, green y.
+Texture id_texture() {
+    Texture t = make_texture(8);
+    for (int y = 0; y < 256; ++y)
+        for (int x = 0; x < 256; ++x)
+            t.texels[static_cast<std::size_t>(y * 256 + x)] = rgb(x, y, 7);
+    return t;
+}
+
+// The distance between two texel indices around a 256-texel wrap.
+int wrap_distance(int a, int b) {
+    const int d = ((a - b) % 256 + 256) % 256;
+    return d > 128 ? 256 - d : d;
+}
+
+struct QuadCorner {
+    double x, y, z, u, v; // camera space (world units), texels
+};
+
+// The steep floor quad: 4 units wide, from 1.2 to 12 units deep, one unit
+// below the eye; 4 repeats across and 16 along.
+constexpr QuadCorner kQuad[4] = {{-2, -1, 1.2, 0, 0},
+                                 {2, -1, 1.2, 1024, 0},
+                                 {2, -1, 12, 1024, 4096},
+                                 {-2, -1, 12, 0, 4096}};
+
+// Projected as the engine would (focal 256 pixels, centre (160, 100)),
+// snapped to sub-pixels, depth 2^32 / (z in Q12), u and v in Q8 texels.
+RasterVertex project_corner(const QuadCorner& c) {
+    RasterVertex r;
+    r.x = static_cast<std::int32_t>(std::lround((160 + 256 * c.x / c.z) * 16));
+    r.y = static_cast<std::int32_t>(std::lround((100 - 256 * c.y / c.z) * 16));
+    r.value[plane_depth] = static_cast<std::int32_t>(std::llround(4294967296.0 / (c.z * 4096)));
+    r.value[plane_u] = static_cast<std::int32_t>(c.u * 256);
+    r.value[plane_v] = static_cast<std::int32_t>(c.v * 256);
+    return r;
+}
+
+// Exact u and v at a pixel centre inside triangle (a, b, c): barycentric
+// weights of the snapped screen corners, u/z, v/z and 1/z interpolated
+// linearly and divided, all in double. Texels are the floor.
+void reference_uv(const RasterVertex* t, int i, int j, double& u, double& v) {
+    const double px = 16.0 * i + 8, py = 16.0 * j + 8;
+    auto area = [](double ax, double ay, double bx, double by, double cx, double cy) {
+        return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+    };
+    const double total = area(t[0].x, t[0].y, t[1].x, t[1].y, t[2].x, t[2].y);
+    const double l0 = area(px, py, t[1].x, t[1].y, t[2].x, t[2].y) / total;
+    const double l1 = area(t[0].x, t[0].y, px, py, t[2].x, t[2].y) / total;
+    const double l2 = 1 - l0 - l1;
+    const double w0 = t[0].value[plane_depth], w1 = t[1].value[plane_depth], w2 = t[2].value[plane_depth];
+    const double w = l0 * w0 + l1 * w1 + l2 * w2;
+    u = (l0 * w0 * t[0].value[plane_u] + l1 * w1 * t[1].value[plane_u] + l2 * w2 * t[2].value[plane_u]) /
+        w / 256;
+    v = (l0 * w0 * t[0].value[plane_v] + l1 * w1 * t[1].value[plane_v] + l2 * w2 * t[2].value[plane_v]) /
+        w / 256;
+}
+
+struct QuadErrors {
+    int max_error = 0; // texels, worst of u and v
+    long pixels = 0;
+};
+
+std::unique_ptr<Framebuffer> black_frame() {
+    auto fb = std::make_unique<Framebuffer>();
+    clear(*fb, 0);
+    return fb;
+}
+
+RasterStyle texture_style(RasterFill fill, const Texture& tex, bool perspective) {
+    RasterStyle rs;
+    rs.fill = fill;
+    rs.texture = &tex;
+    rs.perspective = perspective;
+    rs.cull_back = false;
+    return rs;
+}
+
+QuadErrors draw_quad(bool perspective) {
+    const Texture tex = id_texture();
+    auto fb = black_frame();
+    const RasterStyle rs = texture_style(RasterFill::texture, tex, perspective);
+    RasterVertex q[4];
+    for (int k = 0; k < 4; ++k)
+        q[k] = project_corner(kQuad[k]);
+    const RasterVertex tris[2][3] = {{q[0], q[1], q[2]}, {q[0], q[2], q[3]}};
+    for (const auto& t : tris)
+        raster_triangle(raster_target(*fb), rs, t[0], t[1], t[2]);
+    QuadErrors e;
+    for (int j = 0; j < kScreenH; ++j)
+        for (int i = 0; i < kScreenW; ++i)
+            for (const auto& t : tris) {
+                if (!reference_covers(t[0], t[1], t[2], i, j)) continue;
+                double u = 0, v = 0;
+                reference_uv(t, i, j, u, v);
+                const Pixel p = fb->color[static_cast<std::size_t>(j * kScreenW + i)];
+                const int got_u = static_cast<int>((p >> 16) & 255), got_v = static_cast<int>((p >> 8) & 255);
+                const int eu = wrap_distance(got_u, static_cast<int>(std::floor(u)) & 255);
+                const int ev = wrap_distance(got_v, static_cast<int>(std::floor(v)) & 255);
+                e.max_error = std::max({e.max_error, eu, ev});
+                ++e.pixels;
+            }
+    return e;
+}
+
+} // namespace
+
+TEST_CASE("procedural textures: exact texels") {
+    const Texture x = make_xor_texture(8, rgb(0, 0, 0), rgb(255, 255, 255));
+    CHECK(x.at(3, 5) == rgb(6, 6, 6)); // 3 ^ 5 = 6: mix weight 6, (255 * 6 + 128) >> 8 = 6
+    CHECK(x.at(255, 0) == rgb(255, 255, 255));
+    CHECK(x.at(256 + 3, -256 + 5) == rgb(6, 6, 6)); // wraps both ways
+    const Texture c = make_checker_texture(6, 3, rgb(1, 2, 3), rgb(4, 5, 6));
+    CHECK(c.size() == 64);
+    CHECK(c.at(0, 0) == rgb(1, 2, 3));
+    CHECK(c.at(8, 0) == rgb(4, 5, 6));
+    CHECK(c.at(8, 8) == rgb(1, 2, 3));
+    CHECK(c.at(7, 15) == rgb(4, 5, 6));
+    // The plasma repeats seamlessly: every term has whole periods across.
+    const Texture p = make_plasma_texture(8);
+    CHECK(p.texels.size() == 65536);
+    const Texture env = make_chrome_texture(8);
+    CHECK(env.at(128, 40) != env.at(128, 216)); // sky above, ground below
+    CHECK_THROWS_AS(make_texture(11), std::invalid_argument);
+    CHECK_THROWS_AS(make_texture(-1), std::invalid_argument);
+}
+
+TEST_CASE("perspective-correct texturing matches the double-precision reference within one texel") {
+    const QuadErrors e = draw_quad(true);
+    CHECK(e.pixels > 15000);
+    // Nearest sampling of the exact coordinates, off by at most one texel
+    // where the exact value lies within a rounding step of a texel edge
+    // (the linear steps between divisions every 16 pixels are part of that).
+    CHECK(e.max_error <= 1);
+}
+
+TEST_CASE("affine texturing visibly differs from the reference on the same quad") {
+    const QuadErrors e = draw_quad(false);
+    CHECK(e.pixels > 15000);
+    CHECK(e.max_error > 32);
+}
+
+TEST_CASE("shademap: the texel modulated by the interpolated shade") {
+    const Texture tex = make_checker_texture(8, 8, rgb(200, 100, 50), rgb(200, 100, 50));
+    auto fb = black_frame();
+    RasterStyle rs = texture_style(RasterFill::shademap, tex, false);
+    rs.depth_test = false;
+    // Shade 128 everywhere: level 128 (+ 128 >> 7 = 129): c * 129 >> 8.
+    const RasterVertex a{8, 8, {100, 128, 0, 0, 0}}, b{1608, 8, {100, 128, 0, 0, 0}},
+        c{8, 1608, {100, 128, 0, 0, 0}};
+    CHECK(raster_triangle(raster_target(*fb), rs, a, b, c));
+    CHECK(fb->color[10 * kScreenW + 10] == rgb(100, 50, 25)); // 200 * 129 >> 8 = 100, 50, 25
+    // Shade 255 is the texel itself.
+    const RasterVertex d{8, 8, {100, 255, 0, 0, 0}}, e{1608, 8, {100, 255, 0, 0, 0}},
+        f{8, 1608, {100, 255, 0, 0, 0}};
+    CHECK(raster_triangle(raster_target(*fb), rs, d, e, f));
+    CHECK(fb->color[10 * kScreenW + 10] == rgb(200, 100, 50));
+}
+
+TEST_CASE("an environment-mapped sphere facing the camera samples the map's centre at its centre") {
+    const Texture tex = id_texture();
+    // A pole toward the camera, whose normal there is (0, 0, -1) in view space.
+    const Mesh ball = make_sphere(kPosOne, 32, 16);
+    Camera cam;
+    cam.position = {0, 0, -4 * kPosOne};
+    const View view = make_view(cam);
+    ObjectTransform o;
+    o.rx = kAngleTurn / 4; // the sphere's y axis (its poles) turned onto the view axis
+    Style st;
+    st.shading = Shading::flat;
+    st.texture = TextureMap{&tex, Mapping::environment, true, 1, 1};
+    auto fb = black_frame();
+    draw_mesh(*fb, view, ball, o, Light{}, st);
+    const Pixel centre = fb->color[100 * kScreenW + 160];
+    CHECK(((centre >> 16) & 255) >= 127);
+    CHECK(((centre >> 16) & 255) <= 128);
+    CHECK(((centre >> 8) & 255) >= 127);
+    CHECK(((centre >> 8) & 255) <= 128);
+    // Towards the rim the map's edge: far right of the disc samples u near 255.
+    int rightmost = 0;
+    for (int x = 160; x < kScreenW; ++x)
+        if (fb->color[100 * kScreenW + x] != 0) rightmost = x;
+    const Pixel rim = fb->color[static_cast<std::size_t>(100 * kScreenW + rightmost)];
+    CHECK(((rim >> 16) & 255) > 230);
+}
+
+TEST_CASE("mesh builders give texture coordinates; morph keeps them") {
+    const Mesh t = make_torus(kPosOne, kPosOne / 2, 8, 4);
+    REQUIRE(t.uvs.size() == t.positions.size());
+    CHECK(t.uv_periodic);
+    CHECK(t.uvs[0] == TexCoord{0, 0});
+    CHECK(t.uvs[1 * 4 + 2] == TexCoord{kUvOne / 8, kUvOne / 2}); // segment 1 of 8, ring 2 of 4
+    const Mesh s = make_sphere(kPosOne, 4, 4);
+    REQUIRE(s.uvs.size() == s.positions.size());
+    CHECK(s.uvs.front() == TexCoord{0, 0});
+    CHECK(s.uvs.back() == TexCoord{0, kUvOne});
+    CHECK(s.uvs[1 + 4 + 3] == TexCoord{3 * kUvOne / 4, 2 * kUvOne / 4}); // ring 2, segment 3
+    const Mesh c = make_cube(kPosOne, 2);
+    REQUIRE(c.uvs.size() == c.positions.size());
+    CHECK_FALSE(c.uv_periodic);
+    CHECK(c.uvs[4] == TexCoord{kUvOne / 2, kUvOne / 2}); // face 0's centre vertex
+    Mesh m;
+    morph(c, spherify(c, kPosOne), 2048, m);
+    CHECK(m.uvs == c.uvs);
+}
