@@ -77,6 +77,8 @@ class Sampler {
         : tracks_(tracks), frame_(frame), mode_(mode) {}
 
     Frame frame() const { return frame_; }
+    // The same tracks at another frame (motion blur renders the frames before).
+    Sampler at(Frame frame) const { return Sampler(tracks_, frame, mode_); }
     // Every dimension in the engine format.
     TrackValue value(TrackRef track) const;
     std::int32_t scalar(TrackRef track) const { return value(track)[0]; }
@@ -118,6 +120,8 @@ std::unique_ptr<Scene> make_title_scene(const Binder& bind);
 std::unique_ptr<Scene> make_torus_scene(const Binder& bind);
 std::unique_ptr<Scene> make_sphere_flight_scene(const Binder& bind);
 std::unique_ptr<Scene> make_morph_scene(const Binder& bind);
+std::unique_ptr<Scene> make_tunnel_scene(const Binder& bind);
+std::unique_ptr<Scene> make_chrome_scene(const Binder& bind);
 std::unique_ptr<Scene> make_finale_scene(const Binder& bind);
 
 } // namespace knot::fx

@@ -28,6 +28,20 @@ Vec3 trefoil_point(std::int64_t i, int n, std::int32_t scale) {
     return scale_q14(q, scale); // Q14 * Q12 >> 14 = Q12
 }
 
+// Two triangles per quad of a tube of `rings` rings of `sides` vertices
+// each (ring i at i * sides), joining ring i to ring i + 1 modulo `rings`
+// for i < bands: bands == rings closes the tube into a loop.
+void add_tube_triangles(Mesh& m, int bands, int rings, int sides) {
+    auto at = [&](int i, int j) {
+        return static_cast<std::uint32_t>((i % rings) * sides + (j % sides));
+    };
+    for (int i = 0; i < bands; ++i)
+        for (int j = 0; j < sides; ++j) {
+            add_oriented_triangle(m, at(i, j), at(i + 1, j), at(i + 1, j + 1));
+            add_oriented_triangle(m, at(i, j), at(i + 1, j + 1), at(i, j + 1));
+        }
+}
+
 } // namespace
 
 void add_oriented_triangle(Mesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
@@ -62,14 +76,7 @@ Mesh make_trefoil(std::int32_t scale, std::int32_t tube, int segments, int sides
         }
     }
     m.uv_periodic = true;
-    auto at = [&](int i, int j) {
-        return static_cast<std::uint32_t>((i % segments) * sides + (j % sides));
-    };
-    for (int i = 0; i < segments; ++i)
-        for (int j = 0; j < sides; ++j) {
-            add_oriented_triangle(m, at(i, j), at(i + 1, j), at(i + 1, j + 1));
-            add_oriented_triangle(m, at(i, j), at(i + 1, j + 1), at(i, j + 1));
-        }
+    add_tube_triangles(m, segments, segments, sides);
     compute_face_normals(m);
     return m;
 }
@@ -124,6 +131,33 @@ Mesh make_lumpy(const Mesh& ball, std::int32_t radius, std::int32_t amount) {
         p = scale_q14(d, r);
     }
     smooth_normals(m);
+    compute_face_normals(m);
+    return m;
+}
+
+Vec3 tunnel_centre(std::int32_t z) {
+    const auto x = static_cast<Angle>(floor_div(std::int64_t{z} * kAngleTurn, 40 * kPosOne));
+    const auto y = static_cast<Angle>(floor_div(std::int64_t{z} * kAngleTurn, 56 * kPosOne));
+    return {mul_q14(3 * kPosOne, sin_q14(x)), mul_q14(2 * kPosOne, sin_q14(y)), z};
+}
+
+Mesh make_tunnel(std::int32_t radius, int length, int sides) {
+    if (radius <= 0 || length < 1 || length > 4096 || sides < 3 || sides > 256)
+        throw std::invalid_argument("make_tunnel: positive radius, 1..4096 units, 3..256 sides");
+    Mesh m;
+    for (int i = 0; i <= length; ++i) {
+        const Vec3 c = tunnel_centre(i * kPosOne);
+        for (int j = 0; j < sides; ++j) {
+            const Angle a = step_angle(j, sides);
+            const Vec3 out{cos_q14(a), sin_q14(a), 0};
+            m.positions.push_back(c + scale_q14(out, radius));
+            m.normals.push_back(-out);
+            m.uvs.push_back({static_cast<std::int32_t>((std::int64_t{j} * kUvOne + sides / 2) / sides),
+                             i * kUvOne / 4});
+        }
+    }
+    m.uv_periodic = true;
+    add_tube_triangles(m, length, length + 1, sides);
     compute_face_normals(m);
     return m;
 }

@@ -27,6 +27,15 @@ void add_oriented_triangle(Mesh& mesh, std::uint32_t a, std::uint32_t b, std::ui
 // position share one normal, so seams of duplicated vertices disappear).
 void smooth_normals(Mesh& mesh);
 
+// The tunnel's centre line at depth z (Q12): x = 3 sin(2 pi z / 40),
+// y = 2 sin(2 pi z / 56) world units, a gentle wiggle the camera path follows.
+Vec3 tunnel_centre(std::int32_t z);
+
+// A tube of radius `radius` (Q12) around tunnel_centre from z = 0 to
+// `length` whole units, a ring every unit, `sides` around; faces and
+// normals inward; u once around (periodic), v once every 4 units.
+Mesh make_tunnel(std::int32_t radius, int length, int sides);
+
 // make_sphere's triangles split by the parity of their (segment, ring) cell.
 std::array<Mesh, 2> checker_split(const Mesh& sphere, int segments, int rings);
 

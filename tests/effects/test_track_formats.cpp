@@ -59,7 +59,16 @@ std::unique_ptr<Framebuffer> render_with(const TrackSet& set, Frame frame) {
 } // namespace
 
 TEST_CASE("the same motion at q=4 and at q=8 renders the same frame, for every plain track") {
-    const TrackSet& base = test::default_tracks();
+    // Motion blur mixes in the frames just before, where a linear track's
+    // values are off the 1/16 grid and round differently at q=4 and q=8:
+    // with the blur off, a frame depends on its own samples alone.
+    TrackSet base = test::default_tracks();
+    for (const TrackRequirement& r : demo_requirements()) {
+        if (!r.name.ends_with(".blur")) continue;
+        const Track& blur = base.tracks[static_cast<std::size_t>(base.find(r.name))];
+        base.tracks[static_cast<std::size_t>(base.find(r.name))] =
+            linear_track(blur, blur.q, 0, {0.0}, demo_frame_count(), {0.0});
+    }
     for (const TrackRequirement& r : demo_requirements()) {
         if (r.angle) continue; // angle tracks have no q
         CAPTURE(r.name);

@@ -4,6 +4,7 @@
 #include "raster_reference.hpp"
 
 #include "engine/draw2d.hpp"
+#include "engine/feedback.hpp"
 #include "engine/render.hpp"
 #include "engine/texture.hpp"
 
@@ -222,4 +223,22 @@ TEST_CASE("mesh builders give texture coordinates; morph keeps them") {
     Mesh m;
     morph(c, spherify(c, kPosOne), 2048, m);
     CHECK(m.uvs == c.uvs);
+}
+
+TEST_CASE("feedback: one step of the recurrence, and how far back a trail must start") {
+    auto trail = black_frame();
+    auto fresh = black_frame();
+    trail->color[5] = rgb(200, 100, 0);
+    fresh->color[5] = rgb(0, 100, 200);
+    fresh->color[kScreenW * 100] = rgb(255, 255, 255); // row 100: beyond the rows blended
+    blend_feedback(*trail, *fresh, 100, 192);
+    // 0.25 of the fresh frame and 0.75 of the trail, rounded: (200 * 192 + 128) >> 8 = 150.
+    CHECK(trail->color[5] == rgb(150, 100, 50));
+    CHECK(trail->color[kScreenW * 100] == 0);
+    CHECK(trail->color[6] == 0);
+    // 255 * 0.75^k falls under half a level (128) at k = 3: 255, 191, 143, 107.
+    CHECK(feedback_depth(192, 8) == 3);
+    CHECK(feedback_depth(0, 8) == 1);
+    CHECK(feedback_depth(256, 8) == 8);
+    CHECK(feedback_depth(192, 2) == 2);
 }

@@ -33,6 +33,10 @@ std::vector<Case> cases() {
             out.push_back({base + "mid_" + std::to_string(mid) + m, mid, {mode, false}});
             out.push_back({base + "late_" + std::to_string(late) + m, late, {mode, false}});
         }
+        // The textured scenes in the Falcon look too: RGB565 and line doubling
+        // over texels and environment maps.
+        if (s.name == "tunnel" || s.name == "chrome")
+            out.push_back({base + "falcon_" + std::to_string(mid), mid, {knot::EvalMode::spline, true}});
         if (i + 1 < scenes.size()) // the last frames of a scene fade into the next
             out.push_back({base + "transition_" + std::to_string(s.last - 5), s.last - 5, {}});
     }
