@@ -1,18 +1,15 @@
 // PNG output: stb_image_write's encoder with zlib's deflate at level 1 and a
 // fixed SUB row filter (its own deflate and adaptive filters cost 5x the
-// time), and files that appear by rename, whole or not at all.
+// time), written by the one output writer (engine/atomic_file.hpp).
 #include "engine/png.hpp"
+
+#include "engine/atomic_file.hpp"
 
 #include <zlib.h>
 
-#include <atomic>
-#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <stdexcept>
-
-#include <unistd.h>
 
 namespace {
 
@@ -52,10 +49,6 @@ void set_filter_once() {
     (void)done;
 }
 
-std::runtime_error write_error(const std::string& path, int err) {
-    return std::runtime_error("cannot write " + path + ": " + std::strerror(err));
-}
-
 } // namespace
 
 std::vector<std::uint8_t> encode_png(const Pixel* xrgb, int w, int h, int stride) {
@@ -79,24 +72,6 @@ std::vector<std::uint8_t> encode_png(const Pixel* xrgb, int w, int h, int stride
     std::vector<std::uint8_t> bytes(png, png + len);
     STBIW_FREE(png);
     return bytes;
-}
-
-void write_file_atomic(const std::string& path, const std::vector<std::uint8_t>& bytes) {
-    static std::atomic<unsigned long> counter{0};
-    const std::string tmp = path + ".tmp." + std::to_string(static_cast<long>(getpid())) + "." +
-                            std::to_string(counter.fetch_add(1));
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (f == nullptr) throw write_error(path, errno);
-    int err = 0;
-    if (!bytes.empty() && std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size())
-        err = errno;
-    if (std::fflush(f) != 0 && err == 0) err = errno;
-    if (std::fclose(f) != 0 && err == 0) err = errno;
-    if (err == 0 && std::rename(tmp.c_str(), path.c_str()) != 0) err = errno;
-    if (err != 0) {
-        std::remove(tmp.c_str());
-        throw write_error(path, err);
-    }
 }
 
 void write_png(const std::string& path, const Pixel* xrgb, int w, int h, int stride) {

@@ -2,6 +2,7 @@
 // keys marked, and under it the velocity, where the linear path's jumps at
 // every key show. One panel pair (value, velocity) per dimension.
 #include "effects/demo.hpp"
+#include "engine/atomic_file.hpp"
 #include "engine/png.hpp"
 #include "splines/track.hpp"
 #include "tools/commands.hpp"
@@ -223,6 +224,7 @@ int run_plot(const PlotArgs& a) {
                          std::to_string(kMaxPairs) + " in one plot");
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
     const TrackSet& set = *loaded.tracks;
+    check_output_path(a.out); // before the drawing, not after
 
     Canvas canvas(kPlotW, kPairH * pairs, kBackground);
     int top = 0;

@@ -3,6 +3,7 @@
 // stream in frame order. At most a few frames are in flight at any time, so
 // memory does not grow with the length of the demo.
 #include "effects/demo.hpp"
+#include "engine/atomic_file.hpp"
 #include "engine/png.hpp"
 #include "tools/commands.hpp"
 #include "tools/frame_pipeline.hpp"
@@ -79,9 +80,15 @@ int run_render(const RenderArgs& a) {
     // Everything that can fail before the first frame fails here, with nothing written.
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
     if (write_pngs) make_output_dir(a.out);
+    // The signals are watched before the video's temporary file exists, so
+    // none can end knot with the temporary left behind.
+    InterruptGuard interrupt;
     std::unique_ptr<Y4mWriter> video;
-    if (!a.y4m.empty())
+    if (!a.y4m.empty()) {
         video = std::make_unique<Y4mWriter>(a.y4m, kScreenW, kScreenH, kFramesPerSecond, chroma);
+        // A reader that stopped reading must not keep Ctrl-C from working.
+        video->on_wait([&interrupt] { interrupt.check(); });
+    }
 
     const std::int64_t frames = (to - from) / step + 1;
     const RenderOptions options{a.interp == "linear" ? EvalMode::linear : EvalMode::spline,
@@ -93,7 +100,6 @@ int run_render(const RenderArgs& a) {
     const std::string dir = a.out;
 
     Progress progress(frames, stderr_is_terminal());
-    InterruptGuard interrupt;
     try {
         run_ordered(
             jobs, frames, 2 * jobs + 2,

@@ -1,7 +1,7 @@
 // `knot tracks dump|check|sample`: the demo's tracks as text, validated, and
 // sampled at every frame for gnuplot, a spreadsheet or a script.
 #include "effects/demo.hpp"
-#include "engine/png.hpp"
+#include "engine/atomic_file.hpp"
 #include "splines/track.hpp"
 #include "tools/commands.hpp"
 #include "tools/parse_args.hpp"
@@ -32,13 +32,7 @@ struct SampleArgs {
 };
 
 int run_dump(const DumpArgs& a) {
-    const std::string_view text = default_tracks_text();
-    if (a.out.empty()) {
-        if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
-            throw std::runtime_error("cannot write the tracks to stdout");
-        return 0;
-    }
-    write_file_atomic(a.out, std::vector<std::uint8_t>(text.begin(), text.end()));
+    write_file_atomic(a.out.empty() ? "-" : a.out, default_tracks_text());
     return 0;
 }
 
@@ -163,8 +157,7 @@ int run_sample(const SampleArgs& a) {
         }
         out += "]}\n";
     }
-    if (std::fwrite(out.data(), 1, out.size(), stdout) != out.size() || std::fflush(stdout) != 0)
-        throw std::runtime_error("cannot write the samples to stdout");
+    write_file_atomic("-", out);
     return 0;
 }
 

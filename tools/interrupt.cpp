@@ -8,9 +8,13 @@ namespace knot::cli {
 
 InterruptGuard::InterruptGuard() {
     sigemptyset(&set_);
-    sigaddset(&set_, SIGINT);
-    sigaddset(&set_, SIGTERM);
-    sigaddset(&set_, SIGHUP);
+    for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+        // Linux queues a blocked signal even when its action is "ignore", and
+        // sigtimedwait would then take it: leave ignored signals alone.
+        struct sigaction old {};
+        if (sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+        sigaddset(&set_, sig);
+    }
     pthread_sigmask(SIG_BLOCK, &set_, &old_);
     watcher_ = std::thread([this] {
         // A short timed wait, so the destructor can stop the watcher without

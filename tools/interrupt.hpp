@@ -16,7 +16,11 @@ struct Interrupted : std::runtime_error {
 };
 
 // While alive, SIGINT, SIGTERM and SIGHUP are blocked in this thread and in
-// every thread it starts afterwards, and a watcher thread records them.
+// every thread it starts afterwards, and a watcher thread records them. A
+// signal that was ignored when knot started (nohup, `cmd &` in a script) stays
+// ignored, as shells expect: it is not blocked, so it is not recorded either.
+// Create it before the first temporary file, so no signal can end knot by its
+// default action while a temporary exists.
 class InterruptGuard {
   public:
     InterruptGuard();
@@ -24,8 +28,6 @@ class InterruptGuard {
     InterruptGuard(const InterruptGuard&) = delete;
     InterruptGuard& operator=(const InterruptGuard&) = delete;
 
-    // 0, or the signal that arrived.
-    int signal() const { return signal_.load(); }
     // Throws Interrupted once a signal has arrived: call it between work items.
     void check() const {
         if (const int s = signal_.load()) throw Interrupted(s);

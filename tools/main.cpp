@@ -3,8 +3,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -30,14 +34,33 @@ std::string chosen_command(const CLI::App& app) {
     }
 }
 
+// Every write error fails the command, stdout's included: a status of 0 is
+// only returned once everything printed has really been written.
+int finish(int status) {
+    errno = 0;
+    const bool failed = std::fflush(stdout) != 0 || std::ferror(stdout) != 0;
+    if (!failed) return status;
+    const int err = errno != 0 ? errno : EIO;
+    std::fprintf(stderr, "knot: cannot write stdout: write failed: %s\n", std::strerror(err));
+    return status == 0 ? 1 : status;
+}
+
+// Help and version text through stdio (CLI11 writes to std::cout with
+// std::endl, whose failed flush would hide the reason from finish()).
+int print_exit(const CLI::App& app, const CLI::Error& e) {
+    std::ostringstream out, err;
+    const int status = app.exit(e, out, err);
+    std::fputs(out.str().c_str(), stdout);
+    std::fputs(err.str().c_str(), stderr);
+    return status;
+}
+
 int usage_error(const CLI::App& app, const char* what) {
     std::fprintf(stderr, "knot: %s (see %s --help)\n", what, chosen_command(app).c_str());
     return 2;
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
     CLI::App app{"knot: a 320x200 fixed-point demo engine driven by spline tracks", "knot"};
     app.require_subcommand(1);
     app.set_help_all_flag("--help-all", "Show help for every command");
@@ -47,16 +70,16 @@ int main(int argc, char** argv) {
     if (argc <= 1) {
         // A bare `knot`: what it is and what it can do, not just "a subcommand is required".
         std::printf("%s\n\n%s", kVersion, app.help().c_str());
-        return std::fflush(stdout) == 0 && !std::ferror(stdout) ? 0 : 1;
+        return 0;
     }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
+        return print_exit(app, e);
     } catch (const CLI::CallForAllHelp& e) {
-        return app.exit(e);
+        return print_exit(app, e);
     } catch (const CLI::CallForVersion& e) {
-        return app.exit(e);
+        return print_exit(app, e);
     } catch (const CLI::ParseError& e) {
         // One line, one convention for every bad flag: exit status 2.
         return usage_error(app, e.what());
@@ -69,4 +92,13 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "knot: %s\n", e.what());
         return 1;
     }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    // A closed pipe is a write error to report ("write failed: Broken pipe",
+    // exit 1, temporaries removed), not a silent death by SIGPIPE.
+    std::signal(SIGPIPE, SIG_IGN);
+    return finish(run(argc, argv));
 }

@@ -92,46 +92,8 @@ void append_y4m_frame(const Pixel* xrgb, int w, int h, int stride, Chroma chroma
     }
 }
 
-Y4mWriter::Y4mWriter(const std::string& path, int w, int h, int fps, Chroma chroma) : path_(path) {
-    if (path == "-") {
-        to_stdout_ = true;
-        file_ = stdout;
-    } else {
-        temp_ = path + ".tmp." + std::to_string(static_cast<long>(::getpid()));
-        file_ = std::fopen(temp_.c_str(), "wb");
-        if (!file_) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
-    }
-    const std::string header = y4m_header(w, h, fps, chroma);
-    if (std::fwrite(header.data(), 1, header.size(), file_) != header.size()) fail("write");
-}
-
-Y4mWriter::~Y4mWriter() {
-    if (to_stdout_ || committed_) return;
-    if (file_) std::fclose(file_);
-    std::remove(temp_.c_str());
-}
-
-void Y4mWriter::fail(const std::string& what) {
-    const int err = errno;
-    throw std::runtime_error("cannot write " + (to_stdout_ ? std::string("the video to stdout") : path_) +
-                             ": " + what + " failed: " + std::strerror(err));
-}
-
-void Y4mWriter::write(const std::vector<std::uint8_t>& frame_bytes) {
-    if (std::fwrite(frame_bytes.data(), 1, frame_bytes.size(), file_) != frame_bytes.size()) fail("write");
-}
-
-void Y4mWriter::commit() {
-    if (std::fflush(file_) != 0) fail("flush");
-    if (to_stdout_) {
-        committed_ = true;
-        return;
-    }
-    std::FILE* f = file_;
-    file_ = nullptr;
-    if (std::fclose(f) != 0) fail("close");
-    if (std::rename(temp_.c_str(), path_.c_str()) != 0) fail("rename");
-    committed_ = true;
+Y4mWriter::Y4mWriter(const std::string& path, int w, int h, int fps, Chroma chroma) : file_(path) {
+    file_.write(y4m_header(w, h, fps, chroma));
 }
 
 } // namespace knot::cli

@@ -2,10 +2,11 @@
 // frame layout that ffmpeg, mpv and x264 read directly.
 #pragma once
 
+#include "engine/atomic_file.hpp"
 #include "engine/framebuffer.hpp"
 
 #include <cstdint>
-#include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,26 +35,21 @@ std::size_t y4m_frame_size(int w, int h, Chroma chroma);
 void append_y4m_frame(const Pixel* xrgb, int w, int h, int stride, Chroma chroma,
                       std::vector<std::uint8_t>& out);
 
-// A stream to a file, written atomically (a temporary file beside it, renamed
-// into place by commit()), or to stdout for the path "-". Without commit()
-// the temporary file is removed. Throws std::runtime_error naming the path.
+// A video stream to a file or to stdout ("-"), through OutputFile
+// (engine/atomic_file.hpp): a file appears at commit(), whole, or not at all.
+// The header is written at once, so a path that cannot be written fails
+// before the first frame. Throws std::runtime_error naming the path.
 class Y4mWriter {
   public:
     Y4mWriter(const std::string& path, int w, int h, int fps, Chroma chroma);
-    ~Y4mWriter();
-    Y4mWriter(const Y4mWriter&) = delete;
-    Y4mWriter& operator=(const Y4mWriter&) = delete;
 
-    void write(const std::vector<std::uint8_t>& frame_bytes);
-    void commit();
+    void write(const std::vector<std::uint8_t>& frame_bytes) { file_.write(frame_bytes.data(), frame_bytes.size()); }
+    void commit() { file_.commit(); }
+    // See OutputFile::on_wait: lets a signal stop a write to a reader that stopped reading.
+    void on_wait(std::function<void()> f) { file_.on_wait = std::move(f); }
 
   private:
-    void fail(const std::string& what);
-    std::string path_;
-    std::string temp_;
-    std::FILE* file_ = nullptr;
-    bool to_stdout_ = false;
-    bool committed_ = false;
+    OutputFile file_;
 };
 
 } // namespace knot::cli

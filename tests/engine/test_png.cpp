@@ -1,5 +1,6 @@
-// PNG output: exact round trip through a decoder, atomic writes, errors.
+// PNG output: exact round trip through a decoder, written whole.
 #include "engine/png.hpp"
+#include "tests/support/files.hpp"
 
 #include <doctest/doctest.h>
 
@@ -27,12 +28,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) {
-    const fs::path d = fs::path(KNOT_TEST_OUTPUT_DIR) / "engine_png" / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+fs::path fresh_dir(const std::string& name) { return knot::test::fresh_dir("engine_png/" + name); }
 
 std::vector<std::uint8_t> read_all(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
@@ -45,16 +41,6 @@ int entries(const fs::path& d) {
         ++n;
     return n;
 }
-
-std::string error_of(const std::string& path, const std::vector<std::uint8_t>& bytes) {
-    try {
-        write_file_atomic(path, bytes);
-    } catch (const std::runtime_error& e) {
-        return e.what();
-    }
-    return "no error";
-}
-
 } // namespace
 
 TEST_CASE("a frame encodes to a PNG that decodes back exactly") {
@@ -109,24 +95,4 @@ TEST_CASE("write_png writes the whole file under its name and leaves no temporar
     write_png(p.string(), *fb);
     CHECK(entries(d) == 1);
     CHECK(read_all(p) == encode_png(fb->color.data(), kScreenW, kScreenH, kScreenW));
-}
-
-TEST_CASE("a failed rename leaves the target untouched and removes the temporary") {
-    const fs::path d = fresh_dir("fail");
-    const fs::path target = d / "busy";
-    fs::create_directory(target);
-    const fs::path inside = target / "keep.txt";
-    std::ofstream(inside) << "keep";
-    CHECK(error_of(target.string(), {1, 2, 3}) ==
-          "cannot write " + target.string() + ": Is a directory");
-    CHECK(entries(d) == 1);
-    CHECK(fs::is_directory(target));
-    CHECK(read_all(inside) == std::vector<std::uint8_t>{'k', 'e', 'e', 'p'});
-}
-
-TEST_CASE("an unwritable folder is a clear error") {
-    const std::string p = "/nonexistent-knot-folder/frame.png";
-    CHECK(error_of(p, {1}) ==
-          "cannot write /nonexistent-knot-folder/frame.png: No such file or directory");
-    CHECK_FALSE(fs::exists("/nonexistent-knot-folder"));
 }

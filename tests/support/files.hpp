@@ -1,13 +1,22 @@
-// File and process helpers for the tests: read a file, run the knot binary.
+// File and process helpers for the tests: a fresh folder, read a file, run the knot binary.
 #pragma once
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
 
 namespace knot::test {
+
+// A fresh (empty) folder under the tests' output folder.
+inline std::string fresh_dir(const std::string& name) {
+    const std::string dir = std::string(KNOT_TEST_OUTPUT_DIR) + "/" + name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
 
 inline std::string read_file(const std::string& path) {
     std::ifstream in(path, std::ios::binary);

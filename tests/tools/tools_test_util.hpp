@@ -11,14 +11,6 @@
 
 namespace knot::test {
 
-// A fresh (empty) directory under the tests' output directory.
-inline std::string fresh_dir(const std::string& name) {
-    const std::string dir = std::string(KNOT_TEST_OUTPUT_DIR) + "/" + name;
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
-
 inline void write_text(const std::string& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary);
     out << text;

@@ -1,0 +1,223 @@
+// Output files (see atomic_file.hpp for the rules and why).
+#include "engine/atomic_file.hpp"
+
+#include <atomic>
+#include <cerrno>
+#include <climits>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace knot {
+
+namespace {
+
+// The permission bits a new file gets: read once, before any thread runs,
+// because umask() can only be read by setting it.
+const mode_t kUmask = [] {
+    const mode_t m = ::umask(022);
+    ::umask(m);
+    return m;
+}();
+
+std::runtime_error error(const std::string& path, const std::string& reason) {
+    return std::runtime_error("cannot write " + path + ": " + reason);
+}
+
+// How one path is written.
+struct Plan {
+    enum class Kind { to_stdout, direct, temp } kind = Kind::temp;
+    std::string target; // direct: the path opened; temp: the path renamed over
+    int open_flags = 0; // direct only
+    bool keep_mode = false;
+    mode_t mode = 0;
+    bool regular = true;
+};
+
+std::string folder_of(const std::string& path) {
+    const std::string parent = std::filesystem::path(path).parent_path().string();
+    return parent.empty() ? "." : parent;
+}
+
+Plan plan_for(const std::string& path) {
+    Plan p;
+    if (path.empty()) throw error("''", "an empty file name");
+    if (path == "-") {
+        p.kind = Plan::Kind::to_stdout;
+        p.regular = false;
+        return p;
+    }
+    p.target = path;
+    struct stat st {};
+    if (::lstat(path.c_str(), &st) != 0) {
+        if (errno != ENOENT) throw error(path, std::strerror(errno));
+        return p; // nothing there: a new file by rename
+    }
+    const bool link = S_ISLNK(st.st_mode);
+    if (link && ::stat(path.c_str(), &st) != 0) {
+        if (errno != ENOENT) throw error(path, std::strerror(errno));
+        // A link to nothing yet: create its target through it.
+        p.kind = Plan::Kind::direct;
+        p.open_flags = O_CREAT | O_TRUNC;
+        return p;
+    }
+    if (S_ISDIR(st.st_mode)) throw error(path, std::strerror(EISDIR));
+    if (!S_ISREG(st.st_mode)) {
+        p.kind = Plan::Kind::direct; // a device, FIFO or socket: never replaced
+        p.regular = false;
+        return p;
+    }
+    if (st.st_nlink > 1) {
+        p.kind = Plan::Kind::direct; // a rename would break the hard link
+        p.open_flags = O_TRUNC;
+        return p;
+    }
+    if (link) {
+        // The temporary goes beside the link's target and replaces it; the link stays.
+        char* resolved = ::realpath(path.c_str(), nullptr);
+        if (resolved == nullptr) throw error(path, std::strerror(errno));
+        p.target = resolved;
+        std::free(resolved);
+    }
+    p.keep_mode = true;
+    p.mode = st.st_mode & 07777;
+    return p;
+}
+
+std::string temp_name(const std::string& target) {
+    static std::atomic<unsigned long> counter{0};
+    return folder_of(target) + "/.knot-" + std::to_string(static_cast<long>(::getpid())) + "-" +
+           std::to_string(counter.fetch_add(1)) + ".tmp";
+}
+
+} // namespace
+
+OutputFile::OutputFile(const std::string& path) : path_(path) {
+    const Plan p = plan_for(path);
+    target_ = p.target;
+    regular_ = p.regular;
+    switch (p.kind) {
+    case Plan::Kind::to_stdout:
+        is_stdout_ = true;
+        fd_ = STDOUT_FILENO;
+        std::fflush(stdout); // whatever stdio holds goes first
+        path_ = "stdout";
+        return;
+    case Plan::Kind::direct:
+        fd_ = ::open(p.target.c_str(), O_WRONLY | O_CLOEXEC | p.open_flags, 0666);
+        if (fd_ < 0) throw error(path_, std::strerror(errno));
+        return;
+    case Plan::Kind::temp:
+        for (;;) {
+            temp_ = temp_name(p.target);
+            fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+            if (fd_ >= 0 || errno != EEXIST) break;
+        }
+        if (fd_ < 0) {
+            const int err = errno;
+            temp_.clear();
+            throw error(path_, std::strerror(err));
+        }
+        // A file that was there keeps its mode; a new one gets 0666 less the umask.
+        if (p.keep_mode && ::fchmod(fd_, p.mode) != 0) {
+            const int err = errno;
+            ::close(fd_);
+            ::unlink(temp_.c_str());
+            temp_.clear();
+            throw error(path_, std::strerror(err));
+        }
+        return;
+    }
+}
+
+OutputFile::~OutputFile() {
+    if (done_ || is_stdout_) return;
+    if (fd_ >= 0) ::close(fd_);
+    if (!temp_.empty()) ::unlink(temp_.c_str());
+}
+
+void OutputFile::fail(const char* what, int err) const {
+    throw error(path_, std::string(what) + " failed: " + std::strerror(err));
+}
+
+void OutputFile::write(const void* data, std::size_t size) {
+    if (done_ || fd_ < 0) throw error(path_, "written after it was closed");
+    const auto* p = static_cast<const unsigned char*>(data);
+    while (size > 0) {
+        std::size_t chunk = size;
+        if (!regular_ && on_wait) {
+            // Wait for room without blocking, so that on_wait can stop a write
+            // to a reader that has stopped reading; then write no more than a
+            // pipe is sure to take at once.
+            pollfd pfd{fd_, POLLOUT, 0};
+            const int r = ::poll(&pfd, 1, 50);
+            if (r == 0 || (r < 0 && errno == EINTR)) {
+                on_wait();
+                continue;
+            }
+            if (r < 0) fail("write", errno);
+            if (chunk > PIPE_BUF) chunk = PIPE_BUF;
+        }
+        const ssize_t n = ::write(fd_, p, chunk);
+        if (n < 0) {
+            if (errno == EINTR) {
+                if (on_wait) on_wait();
+                continue;
+            }
+            fail("write", errno);
+        }
+        p += n;
+        size -= static_cast<std::size_t>(n);
+    }
+}
+
+void OutputFile::commit() {
+    if (done_) return;
+    if (is_stdout_) {
+        done_ = true;
+        return;
+    }
+    const int fd = fd_;
+    fd_ = -1;
+    if (::close(fd) != 0) {
+        const int err = errno;
+        fail("close", err);
+    }
+    if (!temp_.empty() && ::rename(temp_.c_str(), target_.c_str()) != 0) fail("rename", errno);
+    done_ = true;
+}
+
+void check_output_path(const std::string& path) {
+    const Plan p = plan_for(path);
+    if (p.kind == Plan::Kind::to_stdout) return;
+    if (p.kind == Plan::Kind::direct) {
+        if (::access(p.target.c_str(), F_OK) == 0 && ::access(p.target.c_str(), W_OK) != 0)
+            throw error(path, std::strerror(errno));
+        return;
+    }
+    const std::string folder = folder_of(p.target);
+    if (::access(folder.c_str(), W_OK | X_OK) != 0) throw error(path, std::strerror(errno));
+}
+
+void write_file_atomic(const std::string& path, const void* data, std::size_t size) {
+    OutputFile out(path);
+    out.write(data, size);
+    out.commit();
+}
+
+void write_file_atomic(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+    write_file_atomic(path, bytes.data(), bytes.size());
+}
+
+void write_file_atomic(const std::string& path, std::string_view text) {
+    write_file_atomic(path, text.data(), text.size());
+}
+
+} // namespace knot

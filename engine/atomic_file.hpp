@@ -1,0 +1,69 @@
+// The one way knot writes an output file: whole or not at all where the file
+// system allows it, straight through where the path is not a plain file.
+//
+//   nothing there, or a regular file: bytes go to a temporary with a short
+//       name in the same folder (".knot-PID-N.tmp", so a 250-character name
+//       still works), which is renamed over the path at commit; a file that
+//       was there keeps its permission bits.
+//   a symlink: followed; its target is written by the rules above (the link
+//       itself stays a link).
+//   a regular file with more than one hard link: written in place (the file
+//       is truncated first), because a rename would silently split it from its
+//       other names; the atomicity is given up, the link is kept.
+//   a device, a FIFO or a socket (/dev/null, /dev/stdout, a named pipe):
+//       written directly, never replaced by a regular file.
+//   a folder: refused.
+//   "-": standard output.
+// Every write error (a full disk, /dev/full, a closed pipe) throws; nothing
+// is silently short. Errors read "cannot write PATH: reason".
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace knot {
+
+class OutputFile {
+  public:
+    // Opens path by the rules above. Throws std::runtime_error.
+    explicit OutputFile(const std::string& path);
+    // Without commit() a temporary file is removed and the path left as it was.
+    ~OutputFile();
+    OutputFile(const OutputFile&) = delete;
+    OutputFile& operator=(const OutputFile&) = delete;
+
+    void write(const void* data, std::size_t size);
+    void write(std::string_view text) { write(text.data(), text.size()); }
+    // Closes the file (and renames the temporary into place).
+    void commit();
+
+    // Called about every 50 ms while a write waits for a slow reader (a full
+    // pipe) or is interrupted by a signal; it may throw to abandon the write.
+    std::function<void()> on_wait;
+
+  private:
+    void fail(const char* what, int err) const;
+    std::string path_;   // as given, for messages
+    std::string target_; // the file a temporary is renamed over (a symlink's target)
+    std::string temp_;   // empty when written directly
+    int fd_ = -1;
+    bool is_stdout_ = false;
+    bool regular_ = false; // a regular file: writes never wait for a reader
+    bool done_ = false;
+};
+
+// Throws what OutputFile(path) would throw for a path that cannot be written
+// (a folder, a missing or read-only parent folder), creating nothing: for
+// commands that check every output before their first frame.
+void check_output_path(const std::string& path);
+
+// OutputFile + write + commit.
+void write_file_atomic(const std::string& path, const void* data, std::size_t size);
+void write_file_atomic(const std::string& path, const std::vector<std::uint8_t>& bytes);
+void write_file_atomic(const std::string& path, std::string_view text);
+
+} // namespace knot

@@ -1,0 +1,197 @@
+// The one output writer: replace a regular file by rename (keeping its mode),
+// write through symlinks, hard links, devices and FIFOs, fail on every write
+// error, and never leave a temporary behind.
+#include "engine/atomic_file.hpp"
+#include "tests/support/files.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cerrno>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+using namespace knot;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path empty_dir(const std::string& name) { return knot::test::fresh_dir("engine_atomic/" + name); }
+
+std::string read_all(const fs::path& p) { return knot::test::read_file(p.string()); }
+
+void put(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+long entries(const fs::path& d) { return std::distance(fs::directory_iterator(d), fs::directory_iterator()); }
+
+std::string error_of(const std::string& path, const std::string& text) {
+    try {
+        write_file_atomic(path, text);
+    } catch (const std::runtime_error& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+mode_t mode_of(const fs::path& p) {
+    struct stat st {};
+    REQUIRE(::lstat(p.c_str(), &st) == 0);
+    return st.st_mode;
+}
+
+} // namespace
+
+TEST_CASE("a regular file is replaced whole and keeps its permission bits") {
+    const fs::path d = empty_dir("mode");
+    const fs::path p = d / "secret.txt";
+    put(p, "old");
+    REQUIRE(::chmod(p.c_str(), 0600) == 0);
+    write_file_atomic(p.string(), "new text");
+    CHECK(read_all(p) == "new text");
+    CHECK((mode_of(p) & 07777) == 0600);
+    CHECK(entries(d) == 1);
+
+    // A new file gets 0666 less the umask, as any program's would.
+    const mode_t mask = ::umask(022);
+    ::umask(mask);
+    write_file_atomic((d / "fresh.txt").string(), "x");
+    CHECK((mode_of(d / "fresh.txt") & 07777) == (0666 & ~mask));
+}
+
+TEST_CASE("a symlink is written through: the link stays a link, its target changes") {
+    const fs::path d = empty_dir("symlink");
+    fs::create_directories(d / "real");
+    put(d / "real/target.txt", "old");
+    fs::create_symlink("real/target.txt", d / "link.txt");
+    write_file_atomic((d / "link.txt").string(), "through the link");
+    CHECK(fs::is_symlink(d / "link.txt"));
+    CHECK(read_all(d / "real/target.txt") == "through the link");
+    CHECK(entries(d) == 2);
+    CHECK(entries(d / "real") == 1); // the temporary went beside the target, and is gone
+
+    // A link to a file that does not exist yet creates the file.
+    fs::create_symlink("real/later.txt", d / "dangling");
+    write_file_atomic((d / "dangling").string(), "made");
+    CHECK(fs::is_symlink(d / "dangling"));
+    CHECK(read_all(d / "real/later.txt") == "made");
+}
+
+TEST_CASE("a file with two hard links is written in place, so both names see it") {
+    const fs::path d = empty_dir("hardlink");
+    put(d / "a", "old");
+    fs::create_hard_link(d / "a", d / "b");
+    write_file_atomic((d / "a").string(), "shared");
+    CHECK(read_all(d / "b") == "shared");
+    CHECK(fs::hard_link_count(d / "a") == 2);
+    CHECK(entries(d) == 2);
+}
+
+TEST_CASE("devices are written, never replaced, and every write error fails") {
+    write_file_atomic("/dev/null", "gone");
+    CHECK(S_ISCHR(mode_of("/dev/null")));
+    CHECK(error_of("/dev/full", "x") == "cannot write /dev/full: write failed: No space left on device");
+    CHECK(S_ISCHR(mode_of("/dev/full")));
+}
+
+TEST_CASE("a FIFO is written directly for its reader") {
+    const fs::path d = empty_dir("fifo");
+    const fs::path f = d / "pipe";
+    REQUIRE(::mkfifo(f.c_str(), 0600) == 0);
+    std::string got;
+    std::thread reader([&] { got = read_all(f); });
+    write_file_atomic(f.string(), "through the fifo");
+    reader.join();
+    CHECK(got == "through the fifo");
+    CHECK(S_ISFIFO(mode_of(f)));
+    CHECK(entries(d) == 1);
+}
+
+TEST_CASE("folders, missing folders and empty names are refused before anything is created") {
+    const fs::path d = empty_dir("refused");
+    CHECK(error_of(d.string(), "x") == "cannot write " + d.string() + ": Is a directory");
+    CHECK_THROWS_WITH_AS(check_output_path(d.string()), ("cannot write " + d.string() + ": Is a directory").c_str(),
+                         std::runtime_error);
+    const std::string missing = (d / "no/such/x.png").string();
+    CHECK_THROWS_WITH_AS(check_output_path(missing), ("cannot write " + missing + ": No such file or directory").c_str(),
+                         std::runtime_error);
+    CHECK(error_of("", "x") == "cannot write '': an empty file name");
+    check_output_path((d / "fine.png").string());
+    check_output_path("-");
+    CHECK(entries(d) == 0);
+}
+
+TEST_CASE("a 250-character name works: the temporary's name is short") {
+    const fs::path d = empty_dir("long");
+    const std::string name(250, 'n');
+    write_file_atomic((d / name).string(), "long");
+    CHECK(read_all(d / name) == "long");
+    CHECK(entries(d) == 1);
+}
+
+TEST_CASE("an output never committed leaves the old file as it was and no temporary") {
+    const fs::path d = empty_dir("abandon");
+    put(d / "keep", "old");
+    {
+        OutputFile out((d / "keep").string());
+        out.write("half of it");
+        CHECK(entries(d) == 2); // the temporary is there while writing
+    }
+    CHECK(read_all(d / "keep") == "old");
+    CHECK(entries(d) == 1);
+}
+
+TEST_CASE("a write to a full pipe calls on_wait, which can abandon it") {
+    int fds[2];
+    REQUIRE(::pipe(fds) == 0);
+    struct Stop {};
+    int waits = 0;
+    {
+        OutputFile out("/dev/fd/" + std::to_string(fds[1]));
+        out.on_wait = [&] {
+            if (++waits == 3) throw Stop{};
+        };
+        const std::string big(1 << 20, 'x'); // far more than a pipe holds
+        CHECK_THROWS_AS(out.write(big), Stop);
+    }
+    CHECK(waits == 3);
+    ::close(fds[0]);
+    ::close(fds[1]);
+}
+
+TEST_CASE("a pipe without a reader is a write error naming the broken pipe") {
+    int fds[2];
+    REQUIRE(::pipe(fds) == 0);
+    ::close(fds[0]);
+    // SIGPIPE ignored, as knot's main does.
+    struct sigaction ign {}, old {};
+    ign.sa_handler = SIG_IGN;
+    ::sigaction(SIGPIPE, &ign, &old);
+    const std::string path = "/dev/fd/" + std::to_string(fds[1]);
+    CHECK(error_of(path, "x") == "cannot write " + path + ": write failed: Broken pipe");
+    ::sigaction(SIGPIPE, &old, nullptr);
+    ::close(fds[1]);
+}
+
+TEST_CASE("a folder in the way is refused, untouched, with no temporary left") {
+    const fs::path d = empty_dir("busy");
+    const fs::path target = d / "busy";
+    fs::create_directory(target);
+    put(target / "keep.txt", "keep");
+    CHECK(error_of(target.string(), "abc") == "cannot write " + target.string() + ": Is a directory");
+    CHECK(entries(d) == 1);
+    CHECK(read_all(target / "keep.txt") == "keep");
+}
+
+TEST_CASE("an unwritable folder is a clear error") {
+    CHECK(error_of("/nonexistent-knot-folder/frame.png", "x") ==
+          "cannot write /nonexistent-knot-folder/frame.png: No such file or directory");
+    CHECK_FALSE(fs::exists("/nonexistent-knot-folder"));
+}

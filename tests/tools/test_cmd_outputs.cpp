@@ -1,0 +1,142 @@
+// Where knot's outputs go: devices stay devices, write errors fail the command
+// (stdout's too), a closed pipe is reported, a signal stops a write blocked on
+// a reader that stopped reading, and a signal ignored at start stays ignored.
+#include "tests/support/files.hpp"
+#include "tests/tools/tools_test_util.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <sys/stat.h>
+
+using namespace knot::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kKnot = std::string("'") + KNOT_BINARY + "'";
+
+// Runs a bash script; returns its exit status. The script has
+// `wait_for FILE`: up to 20 s until FILE exists.
+int bash(const std::string& script) {
+    const std::string path = std::string(KNOT_TEST_OUTPUT_DIR) + "/script.sh";
+    write_text(path, "wait_for() { i=0; while [ ! -e \"$1\" ] && [ $i -lt 2000 ]; do sleep 0.01; i=$((i+1)); done; }\n" +
+                         script);
+    const int raw = std::system(("bash '" + path + "'").c_str());
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+int temporaries_in(const std::string& dir) {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(dir)) n += e.path().filename().string().find(".tmp") != std::string::npos;
+    return n;
+}
+
+} // namespace
+
+TEST_CASE("a write error on stdout fails the command") {
+    const std::string dir = fresh_dir("stdout_full");
+    write_text(dir + "/ok.tracks", dumped_tracks());
+    for (const std::string& args :
+         {std::string("spline hermite 0,0 50,100 10,20 15,25"), std::string("--version"), std::string("tracks dump"),
+          std::string("tracks sample fade --to 3"), "tracks check '" + dir + "/ok.tracks'",
+          "plot fade --from 0 --to 5 --out '" + dir + "/p.png'", "render --from 0 --to 0 --out '" + dir + "/f'"}) {
+        CAPTURE(args);
+        REQUIRE(bash(kKnot + " " + args + " >/dev/full 2>'" + dir + "/err'; echo $? >'" + dir + "/status'") == 0);
+        CHECK(read_file(dir + "/status") == "1\n");
+        CHECK(read_file(dir + "/err") == "knot: cannot write stdout: write failed: No space left on device\n");
+    }
+}
+
+TEST_CASE("outputs to devices write through them; /dev/full fails") {
+    const std::string dir = fresh_dir("devices");
+    CHECK(run_knot("tracks dump --out /dev/null", "dump_null").status == 0);
+    struct stat st {};
+    REQUIRE(::stat("/dev/null", &st) == 0);
+    CHECK(S_ISCHR(st.st_mode));
+    const auto full = run_knot("tracks dump --out /dev/full", "dump_full");
+    CHECK(full.status == 1);
+    CHECK(full.err == "knot: cannot write /dev/full: write failed: No space left on device\n");
+    const auto plot = run_knot("plot fade --from 0 --to 10 --out /dev/full", "plot_full");
+    CHECK(plot.status == 1);
+    CHECK(plot.err == "knot: cannot write /dev/full: write failed: No space left on device\n");
+    const auto y4m = run_knot("render --from 0 --to 1 --y4m /dev/full", "y4m_full");
+    CHECK(y4m.status == 1);
+    CHECK(y4m.err == "knot: cannot write /dev/full: write failed: No space left on device\n");
+
+    // A symlinked output stays a link; its target gets the tracks.
+    write_text(dir + "/target.tracks", "old");
+    fs::create_symlink("target.tracks", dir + "/link.tracks");
+    CHECK(run_knot("tracks dump --out '" + dir + "/link.tracks'", "dump_link").status == 0);
+    CHECK(fs::is_symlink(dir + "/link.tracks"));
+    CHECK(read_file(dir + "/target.tracks") == dumped_tracks());
+}
+
+TEST_CASE("render --y4m to a folder fails before the first frame") {
+    const std::string dir = fresh_dir("y4m_folder");
+    fs::create_directories(dir + "/video");
+    const auto r = run_knot("render --out '" + dir + "/frames' --y4m '" + dir + "/video'", "y4m_folder");
+    CHECK(r.status == 1);
+    CHECK(r.err == "knot: cannot write " + dir + "/video: Is a directory\n");
+    CHECK(fs::is_empty(dir + "/frames"));
+    CHECK(fs::is_empty(dir + "/video"));
+}
+
+TEST_CASE("a reader that stops reading: knot says Broken pipe, exits 1 and leaves no temporary") {
+    const std::string dir = fresh_dir("broken_pipe");
+    REQUIRE(bash("set -o pipefail; " + kKnot + " tracks sample 2>'" + dir + "/sample.err' | head -c 10 >/dev/null; "
+                 "echo ${PIPESTATUS[0]} >'" + dir + "/sample.status'") == 0);
+    CHECK(read_file(dir + "/sample.status") == "1\n");
+    CHECK(read_file(dir + "/sample.err") == "knot: cannot write stdout: write failed: Broken pipe\n");
+
+    // The case: a y4m stream cut after the header and a quarter of a frame.
+    REQUIRE(bash(kKnot + " render --y4m - --out '" + dir + "/frames' --from 0 --to 600 2>'" + dir +
+                 "/render.err' | head -c 24448 >/dev/null; echo ${PIPESTATUS[0]} >'" + dir + "/render.status'") == 0);
+    CHECK(read_file(dir + "/render.status") == "1\n");
+    CHECK(read_file(dir + "/render.err") == "knot: cannot write stdout: write failed: Broken pipe\n");
+    CHECK(temporaries_in(dir + "/frames") == 0);
+}
+
+TEST_CASE("SIGTERM stops a render whose --y4m - reader has stopped reading") {
+    const std::string dir = fresh_dir("blocked_pipe");
+    // The reader (sleep) never reads: the pipe fills during frame 0 and the
+    // write blocks. The signal must end knot while the reader still lives.
+    const int s = bash("d='" + dir + "'\n"
+                       "( " + kKnot + " render --y4m - --jobs 1 --out \"$d/frames\" --from 0 --to 600 2>\"$d/err\" & "
+                       "echo $! >\"$d/pid\"; wait $!; echo $? >\"$d/status\" ) | sleep 30 &\n"
+                       "reader=$!\n"
+                       "wait_for \"$d/frames/frame_00002.png\"\n"
+                       "sleep 0.3\n"
+                       "kill -TERM $(cat \"$d/pid\")\n"
+                       "wait_for \"$d/status\"\n"
+                       "if kill -0 $reader 2>/dev/null; then echo alive >\"$d/reader\"; kill $reader; fi\n"
+                       "wait\n");
+    CHECK(s == 0);
+    CHECK(read_file(dir + "/status") == "143\n");
+    CHECK(read_file(dir + "/reader") == "alive\n");
+    CHECK(read_file(dir + "/err") == "knot render: interrupted (signal 15); the frames written are whole\n");
+    CHECK(temporaries_in(dir + "/frames") == 0);
+}
+
+TEST_CASE("a signal ignored at start (nohup, a script's background job) stays ignored") {
+    const std::string dir = fresh_dir("nohup");
+    // SIGHUP ignored as nohup does: the hang-up comes as soon as a frame is on disk.
+    const int s = bash("d='" + dir + "'\n"
+                       "trap '' HUP INT\n"
+                       + kKnot + " render --jobs 1 --out \"$d/frames\" --from 0 --to 40 --y4m \"$d/v.y4m\" "
+                       ">/dev/null 2>\"$d/err\" &\n"
+                       "p=$!\n"
+                       "wait_for \"$d/frames/frame_00000.png\"\n"
+                       "kill -HUP $p; kill -INT $p\n"
+                       "wait $p; echo $? >\"$d/status\"\n");
+    CHECK(s == 0);
+    CHECK(read_file(dir + "/status") == "0\n");
+    CHECK(read_file(dir + "/err") == "");
+    int frames = 0;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir + "/frames")) ++frames;
+    CHECK(frames == 41);
+    CHECK(fs::file_size(dir + "/v.y4m") > 0);
+}
