@@ -1,9 +1,11 @@
 // Scene 4: one mesh morphing cube -> sphere -> lumpy ball (the same topology,
-// weight 0..2 from a track), turning in front of a dim plasma.
+// weight 0..2 from a track), checkered by a shademap (texture times the
+// Gouraud light), turning in front of a dim plasma.
 #include "effects/backdrop.hpp"
 #include "effects/scene.hpp"
 #include "effects/shapes.hpp"
 #include "engine/render.hpp"
+#include "engine/texture.hpp"
 
 #include <algorithm>
 
@@ -36,7 +38,10 @@ class MorphScene final : public Scene {
   public:
     explicit MorphScene(const Binder& bind)
         : cube_(make_cube(kHalf, kGrid)), ball_(spherify(cube_, kRadius)),
-          lumpy_(make_lumpy(ball_, kRadius, kLumps)), palette_(make_palette()) {
+          lumpy_(make_lumpy(ball_, kRadius, kLumps)), palette_(make_palette()),
+          // Eight checks across each cube face, carried onto the ball and the
+          // lumps by the morph, which keeps the cube's texture coordinates.
+          checks_(make_checker_texture(8, 5, rgb(255, 226, 196), rgb(190, 80, 60))) {
         camera_.bind(bind);
         weight_ = bind("weight");
         rot_ = bind("rot");
@@ -59,7 +64,7 @@ class MorphScene final : public Scene {
         ObjectTransform object;
         s.rotation(rot_, object);
         Style style;
-        style.color = rgb(255, 226, 196);
+        style.texture = TextureMap{&checks_, Mapping::uv, true, 1, 1}; // Gouraud: a shademap
         draw_mesh(canvas.fb, view, shape, object, canvas.light, style);
     }
 
@@ -68,6 +73,7 @@ class MorphScene final : public Scene {
     TrackRef weight_, rot_, plasma_;
     Mesh cube_, ball_, lumpy_;
     Palette palette_;
+    Texture checks_;
 };
 
 } // namespace
