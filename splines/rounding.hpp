@@ -19,6 +19,13 @@ constexpr std::int64_t div_round(std::int64_t num, std::int64_t den) {
     return q;
 }
 
+// floor(a / b), b > 0.
+constexpr std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+    std::int64_t q = a / b;
+    if (a % b != 0 && a < 0) --q;
+    return q;
+}
+
 // The same in 128 bits: den > 0, |num| < 2^126.
 constexpr Wide div_round_wide(Wide num, Wide den) {
     Wide q = num / den;

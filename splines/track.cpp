@@ -4,6 +4,7 @@
 #include "splines/track.hpp"
 
 #include "splines/decimal.hpp"
+#include "splines/rounding.hpp"
 #include "splines/tangents.hpp"
 
 #include <algorithm>
@@ -365,23 +366,26 @@ void sample(const Track& t, Frame frame, EvalMode mode, std::int32_t* out) {
     const std::int64_t f = at.frame;
     const TrackValue& p0 = t.resolved[i];
     const SegmentShape shape = interp_info(t.keys[i].interp).shape;
-    if (i + 1 == n || shape == SegmentShape::hold || f == t.keys[i].frame) {
+    if (i + 1 == n || shape == SegmentShape::hold) {
         std::copy(p0.begin(), p0.begin() + dims, out);
         return;
     }
     const TrackValue& p1 = t.resolved[i + 1];
-    const std::int64_t f0 = t.keys[i].frame;
-    const auto param = static_cast<Param>(((f - f0) << kParamShift) / (t.keys[i + 1].frame - f0));
+    const std::int64_t along = f - t.keys[i].frame;          // 0 .. len - 1
+    const std::int64_t len = t.keys[i + 1].frame - t.keys[i].frame; // 1 .. 2^26
     if (mode == EvalMode::linear || shape == SegmentShape::line) {
-        // Round half up: floor(p0 + (p1 - p0) t / 32768 + 1/2).
+        // The straight line itself, rounded once (halves up):
+        // p0 + floor(span along / len + 1/2). |2 span along| < 2^17 2^26.
         for (int d = 0; d < dims; ++d) {
-            const std::int64_t span =
-                std::int64_t{p1[static_cast<std::size_t>(d)]} - p0[static_cast<std::size_t>(d)];
-            out[d] = static_cast<std::int32_t>(p0[static_cast<std::size_t>(d)] +
-                                               ((span * param + (kParamOne / 2)) >> kParamShift));
+            const auto du = static_cast<std::size_t>(d);
+            const std::int64_t span = std::int64_t{p1[du]} - p0[du];
+            out[d] = static_cast<std::int32_t>(p0[du] +
+                                               floor_div(2 * span * along + len, 2 * len));
         }
         return;
     }
+    // t = round(2^15 along / len), halves up: at most 1/65536 from the true tau.
+    const auto param = static_cast<Param>(((along << (kParamShift + 1)) + len) / (2 * len));
     Value v[kMaxDims];
     eval_precise(t.segments[i], param, v);
     for (int d = 0; d < dims; ++d)
@@ -392,15 +396,6 @@ TrackValue sample(const Track& track, Frame frame, EvalMode mode) {
     TrackValue v{};
     sample(track, frame, mode, v.data());
     return v;
-}
-
-void sample_velocity(const Track& track, Frame frame, EvalMode mode, std::int32_t* out) {
-    TrackValue a{}, b{};
-    const Frame next = frame < std::numeric_limits<Frame>::max() ? frame + 1 : frame;
-    sample(track, frame, mode, a.data());
-    sample(track, next, mode, b.data());
-    for (int d = 0; d < std::clamp(track.dims, 1, kMaxDims); ++d)
-        out[d] = b[static_cast<std::size_t>(d)] - a[static_cast<std::size_t>(d)];
 }
 
 void sample_derivative(const Track& t, Frame frame, EvalMode mode, double* out) {

@@ -114,17 +114,17 @@ void build_track(Track& track);
 // The value at a frame (dims values written to out), raw int32. Outside the
 // keys: hold or loop (a loop repeats frames first..last; the last key's frame
 // itself still gives the last key's value). An unbuilt or empty track gives 0.
+// Between keys f0 and f1 a line segment (and every segment in linear mode) is
+// p0 + (p1 - p0)(f - f0)/(f1 - f0) rounded once, halves up (within 0.5 LSB of
+// the line); a curve is evaluated precisely at t = round(2^15 (f - f0)/(f1 - f0)),
+// within 1/65536 of the true tau.
 void sample(const Track& track, Frame frame, EvalMode mode, std::int32_t* out);
 TrackValue sample(const Track& track, Frame frame, EvalMode mode);
 
-// Velocity for plotting: the forward difference sample(f+1) - sample(f), raw
-// units per frame. It shows the linear path's jumps at keys as steps.
-void sample_velocity(const Track& track, Frame frame, EvalMode mode, std::int32_t* out);
-
 // The exact first derivative of the curve (raw units per frame, as a double:
 // it is drawn, never rendered), leaving `frame` towards the next key; 0 while
-// holding. Unlike sample_velocity it has no rounding steps, so the linear
-// path's jumps at keys are the only discontinuities a plot of it shows.
+// holding. It has no rounding steps, so the linear path's jumps at keys are
+// the only discontinuities a plot of it shows.
 void sample_derivative(const Track& track, Frame frame, EvalMode mode, double* out);
 
 // raw / 2^q for plain tracks; turns (raw / 65536) for angle tracks.

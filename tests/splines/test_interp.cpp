@@ -129,11 +129,13 @@ TEST_CASE("ramp is the correctly rounded p0 + (p1-p0) tau^2 at every frame") {
             const Key &a = t.keys[i], &b = t.keys[i + 1];
             const std::int64_t len = b.frame - a.frame;
             for (Frame g = a.frame; g < b.frame; ++g) {
-                // The contract: t = floor((g - f0) 2^15 / len), then the exact
-                // cubic at t / 2^15, rounded half up. In double every product
-                // here is exact (|span| t^2 < 2^47).
+                // The contract: t = round((g - f0) 2^15 / len), halves up, then
+                // the exact value at t / 2^15, rounded half up. In double every
+                // product here is exact (|span| t^2 < 2^47).
                 const double tt = std::floor(static_cast<double>(g - a.frame) * 32768.0 /
-                                             static_cast<double>(len)) / 32768.0;
+                                                 static_cast<double>(len) +
+                                             0.5) /
+                                  32768.0;
                 const TrackValue v = sample(t, g, EvalMode::spline);
                 for (int d = 0; d < t.dims; ++d) {
                     const auto du = static_cast<std::size_t>(d);

@@ -153,7 +153,8 @@ TEST_CASE("tcb tracks are 3D Studio's curves at every frame, within 1 LSB") {
             const std::int64_t len = b.frame - a.frame;
             for (Frame f = a.frame; f <= b.frame; ++f) {
                 // The sampler's t (Q1.15, the contract of docs/tracks.md) as the model's u.
-                const double u = std::floor(double(f - a.frame) * 32768.0 / double(len)) / 32768.0;
+                const double u =
+                    std::floor(double(f - a.frame) * 32768.0 / double(len) + 0.5) / 32768.0;
                 const double v = hermite(a.value[0], b.value[0], ref[i].out, ref[i + 1].in, u);
                 const double err = std::fabs(double(knot::test::at(t, f)) - v);
                 worst = std::max(worst, err);

@@ -191,7 +191,8 @@ TEST_CASE("angle tracks: many turns through relative segments") {
     CHECK(at(t, 275) == 300377);
     CHECK(at(t, 250) == 273070);
     // Even spacing and even steps: catmull-rom is a straight line here.
-    CHECK(at(t, 262) == 286177); // 273070 + 27307 * 15728/32768 (t = floor(12/25 * 32768))
+    // t = round(12/25 * 32768) = 15729: 273070 + 27307 * 15729/32768 = 273070 + 13107.66.
+    CHECK(at(t, 262) == 286178);
     CHECK(to_real(t, at(t, 275)) == doctest::Approx(4.583389).epsilon(1e-6));
 }
 
@@ -267,16 +268,6 @@ TEST_CASE("automatic tangents beyond int16 are refused") {
                       "track 't' key 0: automatic tangent 64000 out of the 16-bit range in "
                       "dimension 1 (expected a value within -32768 .. 32767; move the keys closer "
                       "or use gentler tangents)");
-}
-
-TEST_CASE("velocity is the forward difference per frame") {
-    Track t = track1({{0, 0}, {4, 100}, {8, 100}});
-    build_track(t);
-    std::int32_t v = 0;
-    sample_velocity(t, 0, EvalMode::spline, &v);
-    CHECK(v == 25);
-    sample_velocity(t, 4, EvalMode::spline, &v);
-    CHECK(v == 0);
 }
 
 TEST_CASE("to_real and multi-dimensional samples") {

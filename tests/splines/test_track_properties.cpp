@@ -9,6 +9,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 using namespace knot;
@@ -151,12 +152,13 @@ TEST_CASE("the binary search finds the same segment as a linear scan") {
                 ++i;
             std::int32_t expected = t.keys[i].value[0];
             if (i + 1 < t.keys.size() && t.keys[i].interp != Interp::step) {
-                const std::int64_t span = t.keys[i + 1].frame - t.keys[i].frame;
-                const auto param =
-                    static_cast<Param>((std::int64_t{g - t.keys[i].frame} << 15) / span);
+                const double len = t.keys[i + 1].frame - t.keys[i].frame;
+                const double along = g - t.keys[i].frame;
+                // t rounded to the nearest 1/32768 (exact in double), a line exact then rounded.
+                const auto param = static_cast<Param>(std::floor(along * 32768.0 / len + 0.5));
                 if (t.keys[i].interp == Interp::linear) {
-                    const std::int64_t dv = t.keys[i + 1].value[0] - t.keys[i].value[0];
-                    expected += static_cast<std::int32_t>((dv * param + 16384) >> 15);
+                    const double dv = t.keys[i + 1].value[0] - t.keys[i].value[0];
+                    expected += static_cast<std::int32_t>(std::floor(dv * along / len + 0.5));
                 } else {
                     Value v[kMaxDims] = {};
                     eval_precise(t.segments[i], param, v);
