@@ -51,7 +51,7 @@ class TitleScene final : public Scene {
             const auto x = static_cast<std::int32_t>(slot * kSpacing * spread / 512);
             ObjectTransform letter = word;
             letter.position = centre + turn * Vec3{x, 0, 0};
-            letter.ry = word.ry + static_cast<Angle>(slot * twist / 2);
+            letter.ry = wrap_angle(std::int64_t{word.ry} + slot * twist / 2);
             Style style;
             style.color = kColors[i];
             draw_mesh(canvas.fb, view, letters_[i], letter, canvas.light, style);

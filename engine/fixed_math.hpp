@@ -60,6 +60,14 @@ static_assert(requantize(-392, 8, 4) == -24); // -1.53125 rounds to -1.5
 static_assert(requantize(-376, 8, 4) == -23); // -1.46875: halves go up
 static_assert(requantize(7, 2, 0) == 2 && requantize(6, 2, 0) == 2 && requantize(5, 2, 0) == 1);
 
+// A sum of angles, taken in 64 bits, reduced to one turn [0, 65536): all a
+// rotation sees (sin_q14 reads the low 16 bits), and no int32 overflow on
+// the way for unwrapped angles of up to 2^30 (16384 turns).
+constexpr Angle wrap_angle(std::int64_t a) {
+    return static_cast<Angle>(a & (kAngleTurn - 1));
+}
+static_assert(wrap_angle(-1) == 65535 && wrap_angle(3 * (std::int64_t{1} << 29)) == 0);
+
 namespace detail {
 
 // sin(k * pi/2 / 1024) for k in [0, 1024] by a Taylor series in double.
