@@ -13,15 +13,25 @@ using test::differing_pixels;
 using test::distinct_colors;
 using test::render;
 
-TEST_CASE("frame 0 and every scene's first frame are the same in linear and spline mode") {
-    std::vector<Frame> frames{0};
-    for (const SceneInfo& s : demo_scenes()) frames.push_back(s.first);
-    for (Frame f : frames) {
-        CAPTURE(f);
+TEST_CASE("at every scene's first frame linear and spline give the same picture") {
+    // Every track has a key there (or holds), so the two paths agree. The
+    // fade is black or white on those frames, which would make the check
+    // empty: it is held at 1.0 here so that the scene itself is compared.
+    TrackSet set = test::default_tracks();
+    Track& fade = set.tracks[static_cast<std::size_t>(set.find("fade"))];
+    Key one;
+    one.value[0] = 1 << fade.q;
+    fade.keys = {one};
+    build_track(fade);
+    const DemoPtr demo = make_demo(set);
+    for (const SceneInfo& s : demo_scenes()) {
+        CAPTURE(s.name);
         for (bool falcon : {false, true}) {
             CAPTURE(falcon);
-            const auto lin = render(f, EvalMode::linear, falcon);
-            const auto spl = render(f, EvalMode::spline, falcon);
+            auto lin = std::make_unique<Framebuffer>(), spl = std::make_unique<Framebuffer>();
+            render_frame(*demo, s.first, RenderOptions{EvalMode::linear, falcon}, *lin);
+            render_frame(*demo, s.first, RenderOptions{EvalMode::spline, falcon}, *spl);
+            CHECK(distinct_colors(*spl) > 20); // the scene, not a fade
             CHECK(differing_pixels(*lin, *spl) == 0);
         }
     }

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 #include <string_view>
 
 namespace knot::golden {
@@ -83,9 +84,23 @@ bool load_png(const std::string& path, Image& out, std::string& why) {
     return true;
 }
 
+std::size_t distinct_colors(const Image& img) {
+    return std::set<std::uint32_t>(img.px.begin(), img.px.end()).size();
+}
+
 Outcome check(const std::string& golden_dir, const std::string& failures_dir,
-              const std::string& name, const Image& actual) {
+              const std::string& name, const Image& actual, Content content) {
     const std::string path = golden_dir + "/" + name + ".png";
+    if (content == Content::picture) {
+        const std::size_t colors = distinct_colors(actual);
+        if (colors < kMinGoldenColors)
+            return {false, false,
+                    name + ": the frame has " + std::to_string(colors) + " distinct colour" +
+                        (colors == 1 ? "" : "s") + " (at least " +
+                        std::to_string(kMinGoldenColors) +
+                        " for a golden): pick a frame where the scene is visible, or state "
+                        "Content::flat_intended"};
+    }
     Image expected;
     std::string why;
     const bool have = load_png(path, expected, why);

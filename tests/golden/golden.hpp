@@ -3,6 +3,7 @@
 // <name>_expected.png, <name>_actual.png and <name>_diff.png where a person can look.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -37,10 +38,21 @@ struct Outcome {
     std::string message; // one line: why it failed, or what was updated
 };
 
+// A golden of one flat colour (a frame in the middle of a fade) says nothing
+// about its scene: the harness refuses a frame with fewer distinct colours
+// than this, unless the test states that a flat frame is what it means.
+inline constexpr std::size_t kMinGoldenColors = 8;
+enum class Content { picture, flat_intended };
+
+// How many distinct colours an image has.
+std::size_t distinct_colors(const Image& img);
+
 // Compares `actual` with golden_dir/name.png. With KNOT_UPDATE_GOLDENS=1 it
 // writes the golden instead (only when it changed, so a second update writes
-// nothing). On failure it writes the three images into failures_dir.
+// nothing). On failure it writes the three images into failures_dir. A
+// picture with fewer than kMinGoldenColors colours fails (and is never
+// written) unless content is flat_intended.
 Outcome check(const std::string& golden_dir, const std::string& failures_dir,
-              const std::string& name, const Image& actual);
+              const std::string& name, const Image& actual, Content content = Content::picture);
 
 } // namespace knot::golden

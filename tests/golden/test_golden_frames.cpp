@@ -1,6 +1,8 @@
-// The demo's golden frames: two or more per scene in spline and linear mode,
-// a transition, the Falcon look and a --compare frame, each compared bit for
-// bit with tests/golden/<name>.png. KNOT_UPDATE_GOLDENS=1 rewrites them.
+// The demo's golden frames: per scene its first fully faded-in frame, two
+// more in spline and linear mode and a transition, then the Falcon look and a
+// --compare frame, each compared bit for bit with tests/golden/<name>.png
+// (and refused if it is nearly flat: see golden.hpp). KNOT_UPDATE_GOLDENS=1
+// rewrites them. Scenes added to the scene table get theirs here too.
 #include "tests/golden/golden.hpp"
 
 #include "effects/demo.hpp"
@@ -19,15 +21,25 @@ struct Case {
     bool compare = false;
 };
 
-std::vector<Case> cases() {
+// The first frame of a scene where the fade has come up to full brightness
+// (1.0): the scene itself is on screen, not the black or white of a fade.
+knot::Frame visible_frame(const knot::TrackSet& set, const knot::SceneInfo& s) {
+    const knot::Track& fade = set.tracks[static_cast<std::size_t>(set.find("fade"))];
+    for (knot::Frame f = s.first; f <= s.last; ++f)
+        if (knot::sample(fade, f, knot::EvalMode::spline)[0] == (1 << fade.q)) return f;
+    return s.first;
+}
+
+std::vector<Case> cases(const knot::TrackSet& set) {
     std::vector<Case> out;
     const auto& scenes = knot::demo_scenes();
     for (std::size_t i = 0; i < scenes.size(); ++i) {
         const auto& s = scenes[i];
         const std::string base = "s" + std::to_string(i) + "_";
+        const knot::Frame visible = visible_frame(set, s);
         const knot::Frame mid = s.first + (s.last - s.first) * 3 / 8; // between keys
         const knot::Frame late = s.first + (s.last - s.first) * 3 / 4;
-        out.push_back({base + "first_" + std::to_string(s.first), s.first, {}});
+        out.push_back({base + "visible_" + std::to_string(visible), visible, {}});
         for (auto mode : {knot::EvalMode::spline, knot::EvalMode::linear}) {
             const std::string m = mode == knot::EvalMode::spline ? "_spline" : "_linear";
             out.push_back({base + "mid_" + std::to_string(mid) + m, mid, {mode, false}});
@@ -56,7 +68,7 @@ TEST_CASE("golden frames of the demo match bit for bit") {
     const auto parsed = knot::parse_track_file(knot::default_tracks_text(), knot::kDefaultTracksName);
     REQUIRE(parsed.ok());
     const auto demo = knot::make_demo(parsed.set);
-    const auto list = cases();
+    const auto list = cases(parsed.set);
     REQUIRE(list.size() >= 2 * knot::demo_scenes().size() + 2);
     auto fb = std::make_unique<knot::Framebuffer>();
     int failed = 0;
@@ -75,6 +87,22 @@ TEST_CASE("golden frames of the demo match bit for bit") {
         }
     }
     CHECK(failed == 0);
+}
+
+TEST_CASE(
+    "every scene's visible golden is its first frame at full brightness, soon after it starts") {
+    const auto parsed =
+        knot::parse_track_file(knot::default_tracks_text(), knot::kDefaultTracksName);
+    REQUIRE(parsed.ok());
+    const knot::Track& fade = parsed.set.tracks[static_cast<std::size_t>(parsed.set.find("fade"))];
+    for (const auto& s : knot::demo_scenes()) {
+        CAPTURE(s.name);
+        const knot::Frame f = visible_frame(parsed.set, s);
+        CHECK(f > s.first);
+        CHECK(f <= s.first + 2 * knot::kFramesPerSecond);
+        CHECK(knot::sample(fade, f, knot::EvalMode::spline)[0] == 1 << fade.q);
+        CHECK(knot::sample(fade, f - 1, knot::EvalMode::spline)[0] != 1 << fade.q);
+    }
 }
 
 TEST_CASE("one pixel changed in a rendered frame is exactly one difference from its golden") {

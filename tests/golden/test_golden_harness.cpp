@@ -79,3 +79,30 @@ TEST_CASE("a golden of another size, a missing one and a corrupt one all fail") 
     CHECK_FALSE(corrupt.ok);
     CHECK(corrupt.message.find("is not a readable PNG") != std::string::npos);
 }
+
+TEST_CASE("a flat frame is refused as a golden unless the test says it is intended") {
+    const std::string golden = dir("golden3"), failures = dir("failures3");
+    knot::golden::Image flat{320, 200, std::vector<std::uint32_t>(320 * 200, 0x102030u)};
+    const auto refused = knot::golden::check(golden, failures, "flat", flat);
+    CHECK_FALSE(refused.ok);
+    CHECK(refused.message ==
+          "flat: the frame has 1 distinct colour (at least 8 for a golden): pick a frame where the "
+          "scene is visible, or state Content::flat_intended");
+    CHECK_FALSE(std::filesystem::exists(golden + "/flat.png")); // not written, even when updating
+
+    // Seven colours are still too few; eight are a picture.
+    for (std::uint32_t i = 0; i < 7; ++i)
+        flat.px[i] = i;
+    CHECK(knot::golden::distinct_colors(flat) == 8);
+    flat.px[6] = 0x102030u;
+    CHECK(knot::golden::distinct_colors(flat) == 7);
+    CHECK_FALSE(knot::golden::check(golden, failures, "flat", flat).ok);
+
+    if (std::getenv("KNOT_UPDATE_GOLDENS")) return;
+    const knot::golden::Image white{4, 4, std::vector<std::uint32_t>(16, 0xffffffu)};
+    knot::write_png(golden + "/white.png", white.px.data(), white.w, white.h, white.w);
+    CHECK_FALSE(knot::golden::check(golden, failures, "white", white).ok);
+    CHECK(
+        knot::golden::check(golden, failures, "white", white, knot::golden::Content::flat_intended)
+            .ok);
+}
