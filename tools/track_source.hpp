@@ -14,8 +14,9 @@
 
 namespace knot::cli {
 
-// Tracks bound to the demo. The TrackSet lives on the heap so the demo's view
-// of it stays valid when a LoadedDemo is moved.
+// Tracks bound to the demo: `tracks` is the set as parsed, which the tools
+// list, plot and sample; make_demo keeps a copy of its own (demo_tracks), so
+// the demo never points into this one.
 struct LoadedDemo {
     std::unique_ptr<TrackSet> tracks;
     DemoPtr demo;

@@ -1,6 +1,7 @@
 // libFuzzer entry point: parse (and thereby build) arbitrary bytes as a track
 // file, then write and re-parse whatever parsed cleanly; the round trip must
-// hold and sampling must stay defined. Not wired into CMake here (KNOT_FUZZ).
+// hold and sampling must stay defined. Built by tests/CMakeLists.txt as
+// knot_fuzz_tracks when configured with -DKNOT_FUZZ=ON (clang); scripts/fuzz runs it.
 #include "splines/track_file.hpp"
 
 #include <cstddef>
