@@ -17,9 +17,10 @@ namespace {
 
 constexpr Gradient<4> kSky = {
     {{0, rgb(8, 6, 30)}, {120, rgb(40, 20, 70)}, {200, rgb(90, 40, 80)}, {256, rgb(20, 10, 30)}}};
-// At most this many frames back: the blur track stays at or under 0.75,
-// whose fourth power leaves older frames under half a level.
-constexpr int kMaxTrail = 4;
+// At most this many frames back (each costs a render): the blur track stays
+// at or under 0.7, whose square already leaves older frames under half a
+// level; heavier blur is cut off three frames back.
+constexpr int kMaxTrail = 3;
 
 class ChromeScene final : public Scene {
   public:

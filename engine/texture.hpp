@@ -1,11 +1,13 @@
 // Textures for the rasterizer: square power-of-two texel grids sampled
-// nearest with wrap-around, and the procedural ones the demo builds at
-// start-up in integer code (XOR, plasma, checkers, a chrome environment map).
+// nearest with wrap-around, the procedural ones the demo builds at start-up
+// in integer code (XOR, plasma, checkers, a chrome environment map), and
+// user PNGs.
 #pragma once
 
 #include "engine/framebuffer.hpp"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace knot {
@@ -40,5 +42,10 @@ Texture make_plasma_texture(int log2_size);
 // ground below, and a highlight up and to the left; the centre texel is the
 // direction straight back at the viewer.
 Texture make_chrome_texture(int log2_size);
+
+// A user texture from a PNG file (RGB; alpha is dropped). Throws
+// std::runtime_error with one line naming the file when it cannot be read or
+// is not square with a power-of-two side of 1..1024 texels.
+Texture load_texture_png(const std::string& path);
 
 } // namespace knot
