@@ -2,41 +2,34 @@
 #include "effects/backdrop.hpp"
 
 #include "engine/fixed_math.hpp"
+#include "engine/light.hpp"
 
 #include <algorithm>
 
 namespace knot::fx {
 
-namespace {
-
-int channel(Pixel p, int shift) { return static_cast<int>((p >> shift) & 255u); }
-
-} // namespace
-
-Pixel mix(Pixel a, Pixel b, std::int32_t w) {
-    const std::int32_t t = std::clamp(w, 0, 256);
-    auto ch = [&](int shift) {
-        const int x = channel(a, shift), y = channel(b, shift);
-        return x + (((y - x) * t + 128) >> 8);
-    };
-    return rgb(ch(16), ch(8), ch(0));
+Pixel gradient_color(const GradientStop* stops, std::size_t count, std::int64_t num,
+                     std::int64_t den) {
+    if (count == 0) return 0;
+    // Compared in 1/256 of the whole, times den, so no rounding before the mix.
+    const std::int64_t pos = num * 256;
+    std::size_t k = 0;
+    while (k + 1 < count && pos >= std::int64_t{stops[k + 1].at} * den)
+        ++k;
+    if (k + 1 == count) return stops[k].color;
+    const std::int64_t a = std::int64_t{stops[k].at} * den, b = std::int64_t{stops[k + 1].at} * den;
+    if (b <= a) return stops[k].color;
+    const auto w =
+        static_cast<std::uint32_t>(std::clamp<std::int64_t>((pos - a) * 256 / (b - a), 0, 256));
+    return mix_q8(stops[k].color, stops[k + 1].color, w);
 }
 
 void fill_gradient(Framebuffer& fb, int rows, const GradientStop* stops, std::size_t count) {
     rows = std::clamp(rows, 0, kScreenH);
     if (count == 0 || rows == 0) return;
-    std::size_t k = 0;
     for (int y = 0; y < rows; ++y) {
-        // Position of the row centre in 1/256 of the height, times 2*rows.
-        const std::int64_t pos = (std::int64_t{2} * y + 1) * 256; // /(2*rows)
-        while (k + 1 < count && pos >= std::int64_t{stops[k + 1].at} * 2 * rows) ++k;
-        Pixel c = stops[k].color;
-        if (k + 1 < count) {
-            const std::int64_t a = std::int64_t{stops[k].at} * 2 * rows;
-            const std::int64_t b = std::int64_t{stops[k + 1].at} * 2 * rows;
-            if (b > a) c = mix(stops[k].color, stops[k + 1].color,
-                               static_cast<std::int32_t>((pos - a) * 256 / (b - a)));
-        }
+        // The row centre, (2y + 1) / (2 rows) of the height.
+        const Pixel c = gradient_color(stops, count, 2 * y + 1, 2 * rows);
         std::fill(fb.color.begin() + y * kScreenW, fb.color.begin() + (y + 1) * kScreenW, c);
     }
 }
@@ -59,7 +52,7 @@ void draw_starfield(Framebuffer& fb, const View& view, const Starfield& field, s
         if (px < 0 || py < 0 || px >= kScreenW || py >= rows) continue;
         // Nearer is brighter; the nearest quarter is drawn two pixels wide.
         const auto w = static_cast<std::int32_t>(256 - (z - 4096) * 224 / depth);
-        const Pixel c = mix(0, field.tint, w);
+        const Pixel c = mix_q8(0, field.tint, static_cast<std::uint32_t>(std::clamp(w, 0, 256)));
         Pixel& dst = fb.color[static_cast<std::size_t>(py * kScreenW + px)];
         dst = std::max(dst, c);
         if (z - 4096 < depth / 4 && px + 1 < kScreenW)

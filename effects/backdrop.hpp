@@ -20,9 +20,6 @@ constexpr std::uint32_t hash32(std::uint32_t x) {
     return x;
 }
 
-// Channel-wise a + (b - a) * w / 256, rounded, for w in 0..256.
-Pixel mix(Pixel a, Pixel b, std::int32_t w);
-
 // A gradient through stops at rows given in 1/256 of the height (first at 0,
 // last at 256, increasing), over rows 0 .. rows-1.
 struct GradientStop {
@@ -34,6 +31,15 @@ using Gradient = std::array<GradientStop, N>;
 void fill_gradient(Framebuffer& fb, int rows, const GradientStop* stops, std::size_t count);
 template <std::size_t N> void fill_gradient(Framebuffer& fb, int rows, const Gradient<N>& g) {
     fill_gradient(fb, rows, g.data(), N);
+}
+// The gradient's colour num/den of the way from 0 to 256 (0 <= num/den <= 1),
+// mixed between the two stops around it (mix_q8): the one stepping rule that
+// fill_gradient applies per row centre and a palette per entry.
+Pixel gradient_color(const GradientStop* stops, std::size_t count, std::int64_t num,
+                     std::int64_t den);
+template <std::size_t N>
+Pixel gradient_color(const Gradient<N>& g, std::int64_t num, std::int64_t den) {
+    return gradient_color(g.data(), N, num, den);
 }
 
 // Stars fixed in camera space (a warp field): `travel` (Q12 world units)

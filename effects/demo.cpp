@@ -17,6 +17,10 @@ namespace knot {
 namespace {
 
 constexpr Unit A = Unit::angle, W = Unit::world, F = Unit::factor;
+// The demo-wide light: 0..255 intensities, ambient + diffuse = 255 so that a
+// face turned to the light is lit to its full colour.
+constexpr int kAmbient = 46, kDiffuse = 209;
+
 constexpr bool HUD = true; // the player's HUD shows this track
 
 // The running order, 50 frames a second: one entry per scene with its length
@@ -228,8 +232,8 @@ void render_frame(const Demo& demo, Frame frame, const RenderOptions& options, F
     };
     canvas.light.direction = normalize_q14(
         Vec3{horizontal(sin_q14(light[0])), sin_q14(light[1]), horizontal(-cos_q14(light[0]))});
-    canvas.light.ambient = 46;
-    canvas.light.diffuse = 209;
+    canvas.light.ambient = kAmbient;
+    canvas.light.diffuse = kDiffuse;
 
     clear(fb, 0);
     demo.scenes[static_cast<std::size_t>(scene_at(frame))]->render(s, canvas);

@@ -12,6 +12,10 @@ namespace knot::fx {
 
 namespace {
 
+// The trefoil: its centre line scaled by 0.575 units (Q12: it reaches 1.7
+// units from the centre), a tube 0.315 units thick, 120 x 10 quads.
+constexpr std::int32_t kKnotScale = 2355, kKnotTube = 1290;
+constexpr int kKnotSegments = 120, kKnotSides = 10;
 constexpr Gradient<3> kSky = {{{0, rgb(0, 0, 0)}, {150, rgb(4, 10, 30)}, {256, rgb(10, 26, 60)}}};
 constexpr std::string_view kScroller =
     "KNOT  *  EVERY MOTION HERE IS A SPLINE  *  PRESS L TO SEE IT JERK  *  "
@@ -19,7 +23,8 @@ constexpr std::string_view kScroller =
 
 class FinaleScene final : public Scene {
   public:
-    explicit FinaleScene(const Binder& bind) : knot_(make_trefoil(2355, 1290, 120, 10)) {
+    explicit FinaleScene(const Binder& bind)
+        : knot_(make_trefoil(kKnotScale, kKnotTube, kKnotSegments, kKnotSides)) {
         camera_.bind(bind);
         rot_ = bind("knot.rot");
         travel_ = bind("stars.travel");

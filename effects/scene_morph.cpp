@@ -25,12 +25,8 @@ Palette make_palette() {
                                     {190, rgb(64, 18, 74)},
                                     {256, rgb(6, 8, 26)}}};
     Palette p{};
-    std::size_t k = 0;
-    for (int i = 0; i < 256; ++i) {
-        while (k + 2 < stops.size() && i >= stops[k + 1].at) ++k;
-        const std::int32_t w = (i - stops[k].at) * 256 / (stops[k + 1].at - stops[k].at);
-        p[static_cast<std::size_t>(i)] = mix(stops[k].color, stops[k + 1].color, w);
-    }
+    for (int i = 0; i < 256; ++i)
+        p[static_cast<std::size_t>(i)] = gradient_color(stops, i, 256);
     return p;
 }
 

@@ -15,6 +15,9 @@ namespace {
 // The sky: deep blue at the top, a glow at the horizon, dark below it.
 constexpr Pixel kZenith = rgb(6, 8, 34), kSkyLow = rgb(40, 28, 92), kGlow = rgb(130, 64, 124),
                 kBelow = rgb(20, 8, 30);
+// The torus: radii 1 and 0.4 units (Q12), 48 x 20 quads.
+constexpr std::int32_t kMajor = kPosOne, kMinor = 1638;
+constexpr int kTorusSegments = 48, kTorusRings = 20;
 constexpr std::int32_t kFloorY = -7 * 1024;  // Q12: 1.75 units below the torus
 constexpr int kFloorCells = 16;              // per side
 constexpr std::int32_t kCell = 5 * 4096;     // Q12
@@ -37,8 +40,8 @@ std::array<Mesh, 2> make_floor() {
                 m.positions.push_back({x0 + dx, kFloorY, z0 + dz});
                 m.normals.push_back({0, kUnit, 0});
             }
-            add_oriented_triangle(m, base, base + 1, base + 2);
-            add_oriented_triangle(m, base, base + 2, base + 3);
+            add_triangle(m, base, base + 1, base + 2);
+            add_triangle(m, base, base + 2, base + 3);
         }
     for (Mesh& m : floor) compute_face_normals(m);
     return floor;
@@ -71,7 +74,7 @@ Gradient<6> sky(const View& view, const Camera& camera) {
 class TorusScene final : public Scene {
   public:
     explicit TorusScene(const Binder& bind)
-        : torus_(make_torus(4096, 1638, 48, 20)), floor_(make_floor()) {
+        : torus_(make_torus(kMajor, kMinor, kTorusSegments, kTorusRings)), floor_(make_floor()) {
         camera_.bind(bind);
         pos_ = bind("pos");
         rot_ = bind("rot");

@@ -10,15 +10,7 @@ namespace knot::fx {
 
 namespace {
 
-std::int32_t mul_q14(std::int64_t a, std::int64_t b) {
-    return static_cast<std::int32_t>(round_shift(a * b, kUnitShift));
-}
-
 Vec3 scale_q14(Vec3 v, std::int32_t s) { return {mul_q14(v.x, s), mul_q14(v.y, s), mul_q14(v.z, s)}; }
-
-Angle step_angle(std::int64_t i, int n) {
-    return static_cast<Angle>(floor_div(i * kAngleTurn + n / 2, n));
-}
 
 // The trefoil's centre line at step i of n, Q12.
 Vec3 trefoil_point(std::int64_t i, int n, std::int32_t scale) {
@@ -37,19 +29,12 @@ void add_tube_triangles(Mesh& m, int bands, int rings, int sides) {
     };
     for (int i = 0; i < bands; ++i)
         for (int j = 0; j < sides; ++j) {
-            add_oriented_triangle(m, at(i, j), at(i + 1, j), at(i + 1, j + 1));
-            add_oriented_triangle(m, at(i, j), at(i + 1, j + 1), at(i, j + 1));
+            add_triangle(m, at(i, j), at(i + 1, j), at(i + 1, j + 1));
+            add_triangle(m, at(i, j), at(i + 1, j + 1), at(i, j + 1));
         }
 }
 
 } // namespace
-
-void add_oriented_triangle(Mesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    // Both vectors are scaled down to Q14 directions first so the dot product fits 64 bits.
-    const Vec3 g = normalize_q14(cross64(m.positions[b] - m.positions[a], m.positions[c] - m.positions[a]));
-    if (dot64(g, m.normals[a] + m.normals[b] + m.normals[c]) < 0) std::swap(b, c);
-    m.triangles.push_back({a, b, c});
-}
 
 Mesh make_trefoil(std::int32_t scale, std::int32_t tube, int segments, int sides) {
     if (scale <= 0 || tube <= 0 || segments < 8 || sides < 3 || segments * sides >= (1 << 20))

@@ -19,10 +19,6 @@ Mesh make_trefoil(std::int32_t scale, std::int32_t tube, int segments, int sides
 // lumpy function of its direction, up to `amount` (Q12); same topology.
 Mesh make_lumpy(const Mesh& ball, std::int32_t radius, std::int32_t amount);
 
-// Appends triangle (a, b, c), swapping b and c if needed so that its
-// geometric normal cross(b - a, c - a) agrees with its vertex normals.
-void add_oriented_triangle(Mesh& mesh, std::uint32_t a, std::uint32_t b, std::uint32_t c);
-
 // Vertex normals from the faces around each position (vertices at the same
 // position share one normal, so seams of duplicated vertices disappear).
 void smooth_normals(Mesh& mesh);

@@ -41,6 +41,18 @@ constexpr std::int64_t round_shift(std::int64_t v, int s) {
     return (v + (std::int64_t{1} << (s - 1))) >> s;
 }
 
+// a * b >> 14, rounded to nearest (halves up): a Q14 factor applied to a
+// value of any format, which keeps that format.
+constexpr std::int32_t mul_q14(std::int64_t a, std::int64_t b) {
+    return static_cast<std::int32_t>(round_shift(a * b, kUnitShift));
+}
+
+// The binary angle of step i of n around a full turn, rounded to nearest.
+constexpr Angle step_angle(std::int64_t i, int n) {
+    return static_cast<Angle>(floor_div(i * kAngleTurn + n / 2, n));
+}
+static_assert(step_angle(1, 3) == 21845 && step_angle(1, 6) == 10923);
+
 // A value with `from` fractional bits in `to` fractional bits (0..30 each):
 // exact when `to` is finer, rounded to nearest (halves up) when coarser;
 // clamped to int32 (a plain track's int16 values never get there).

@@ -7,18 +7,9 @@ namespace knot {
 
 namespace {
 
-// The binary angle of step i of n around a full turn, rounded to nearest.
-Angle step_angle(int i, int n) {
-    return static_cast<Angle>(floor_div(std::int64_t{i} * kAngleTurn + n / 2, n));
-}
-
 // i / n of one repeat, rounded to nearest.
 std::int32_t uv_step(int i, int n) {
     return static_cast<std::int32_t>(floor_div(std::int64_t{i} * kUvOne + n / 2, n));
-}
-
-std::int32_t mul_q14(std::int64_t a, std::int64_t b) {
-    return static_cast<std::int32_t>(round_shift(a * b, kUnitShift));
 }
 
 std::uint32_t add_vertex(Mesh& m, Vec3 p, Vec3 n, TexCoord uv) {
@@ -26,15 +17,6 @@ std::uint32_t add_vertex(Mesh& m, Vec3 p, Vec3 n, TexCoord uv) {
     m.normals.push_back(n);
     m.uvs.push_back(uv);
     return static_cast<std::uint32_t>(m.positions.size() - 1);
-}
-
-// Winds the triangle so that its geometric normal agrees with its vertex
-// normals: the builders need not reason about handedness case by case.
-void add_triangle(Mesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    const Vec3 g =
-        normalize_q14(cross64(m.positions[b] - m.positions[a], m.positions[c] - m.positions[a]));
-    if (dot64(g, m.normals[a] + m.normals[b] + m.normals[c]) < 0) std::swap(b, c);
-    m.triangles.push_back({a, b, c});
 }
 
 void add_quad(Mesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
@@ -47,6 +29,15 @@ void require(bool ok, const char* what) {
 }
 
 } // namespace
+
+void add_triangle(Mesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    // The geometric normal is brought down to a Q14 direction first so that
+    // the dot product with the summed vertex normals fits 64 bits.
+    const Vec3 g =
+        normalize_q14(cross64(m.positions[b] - m.positions[a], m.positions[c] - m.positions[a]));
+    if (dot64(g, m.normals[a] + m.normals[b] + m.normals[c]) < 0) std::swap(b, c);
+    m.triangles.push_back({a, b, c});
+}
 
 void append_quad(Mesh& m, Vec3 p0, Vec3 p1, Vec3 p2, Vec3 p3, Vec3 normal) {
     const std::uint32_t a = add_vertex(m, p0, normal, {0, 0}), b = add_vertex(m, p1, normal, {kUvOne, 0});

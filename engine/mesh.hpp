@@ -65,6 +65,11 @@ Mesh spherify(const Mesh& mesh, std::int32_t radius);
 inline constexpr std::int32_t kMorphOne = 4096;
 void morph(const Mesh& a, const Mesh& b, std::int32_t weight_q12, Mesh& out);
 
+// Appends triangle (a, b, c), swapping b and c if needed so that its
+// geometric normal cross(b - a, c - a) agrees with its vertex normals: the
+// builders need not reason about handedness case by case.
+void add_triangle(Mesh& mesh, std::uint32_t a, std::uint32_t b, std::uint32_t c);
+
 // Appends a flat quad (corners in order around it) with its own four
 // vertices, wound to face along `normal` (Q14), textured once across
 // (p0 at uv (0, 0), p1 at (1, 0), p2 at (1, 1)). face_normals is not updated.

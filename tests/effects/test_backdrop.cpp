@@ -16,11 +16,18 @@ TEST_CASE("hash32 is a fixed integer mix") {
     CHECK(hash32(12345) == 0x912efcf7u);
 }
 
-TEST_CASE("mix rounds channel by channel") {
-    CHECK(mix(rgb(0, 0, 0), rgb(255, 128, 10), 128) == rgb(128, 64, 5));
-    CHECK(mix(rgb(10, 20, 30), rgb(200, 100, 0), 0) == rgb(10, 20, 30));
-    CHECK(mix(rgb(10, 20, 30), rgb(200, 100, 0), 256) == rgb(200, 100, 0));
-    CHECK(mix(rgb(10, 20, 30), rgb(200, 100, 0), 999) == rgb(200, 100, 0)); // clamped
+TEST_CASE("gradient_color: the stop below, mixed toward the next, rounded channel by channel") {
+    const Gradient<3> g = {{{0, rgb(0, 0, 0)}, {128, rgb(255, 128, 10)}, {256, rgb(10, 20, 30)}}};
+    CHECK(gradient_color(g, 0, 1) == rgb(0, 0, 0));
+    // 1/4 of the whole: halfway from stop 0 to stop 1, w = 128:
+    // (255 * 128 + 128) >> 8 = 128, (128 * 128 + 128) >> 8 = 64, (10 * 128 + 128) >> 8 = 5.
+    CHECK(gradient_color(g, 1, 4) == rgb(128, 64, 5));
+    CHECK(gradient_color(g, 1, 2) == rgb(255, 128, 10)); // on stop 1 exactly
+    // 3/4: halfway from stop 1 to stop 2: (255 + 10) / 2 = 132.5 -> 133 (halves up), 74, 20.
+    CHECK(gradient_color(g, 3, 4) == rgb(133, 74, 20));
+    CHECK(gradient_color(g, 1, 1) == rgb(10, 20, 30)); // the last stop
+    // A palette entry i is i/256 of the way: entry 64 is the 1/4 point.
+    CHECK(gradient_color(g, 64, 256) == gradient_color(g, 1, 4));
 }
 
 TEST_CASE("fill_gradient samples each row's centre between its stops") {

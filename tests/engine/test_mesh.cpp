@@ -115,3 +115,25 @@ TEST_CASE("extruded letters: faces only toward empty cells") {
     CHECK(make_text_mesh("KNOT", 256, 256).triangles.size() >
           make_text_mesh("I", 256, 256).triangles.size());
 }
+
+TEST_CASE("add_triangle winds a triangle to agree with its vertex normals") {
+    Mesh m;
+    // A triangle in the z = 0 plane; cross(b - a, c - a) of (0,0),(1,0),(0,1) is +z.
+    m.positions = {{0, 0, 0}, {kPosOne, 0, 0}, {0, kPosOne, 0}};
+    m.normals = {{0, 0, kUnit}, {0, 0, kUnit}, {0, 0, kUnit}};
+    add_triangle(m, 0, 1, 2); // agrees: kept
+    m.normals = {{0, 0, -kUnit}, {0, 0, -kUnit}, {0, 0, -kUnit}};
+    add_triangle(m, 0, 1, 2); // disagrees: b and c swapped
+    REQUIRE(m.triangles.size() == 2);
+    CHECK(m.triangles[0] == Triangle{0, 1, 2});
+    CHECK(m.triangles[1] == Triangle{0, 2, 1});
+}
+
+TEST_CASE("mul_q14 and step_angle round to nearest") {
+    CHECK(mul_q14(kUnit / 2, 3) == 2);    // 1.5 rounds up
+    CHECK(mul_q14(kUnit / 2, -3) == -1);  // -1.5 rounds up too
+    CHECK(mul_q14(11585, 11585) == 8192); // (16384 / sqrt 2)^2 = 8191.9 -> 8192
+    CHECK(step_angle(1, 6) == 10923);     // 65536 / 6 = 10922.67
+    CHECK(step_angle(5, 6) == 54613);     // 54613.33
+    CHECK(step_angle(-1, 4) == -16384);
+}
