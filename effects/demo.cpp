@@ -95,8 +95,16 @@ const std::vector<fx::SceneEntry>& table() {
     return entries;
 }
 
-// The tracks every scene shares, read by render_frame itself.
-const std::vector<fx::TrackNeed> kDemoWideTracks = {{"fade", 1, F, HUD}, {"light.dir", 2, A, HUD}};
+// The tracks every scene shares: read by render_frame itself, and the
+// soundtrack's voice parameters (effects/demo.score reads them by name).
+const std::vector<fx::TrackNeed> kDemoWideTracks = {
+    {"fade", 1, F, HUD},
+    {"light.dir", 2, A, HUD},
+    {"music.volume", 1, F},
+    {"music.bass.cutoff", 1, Unit::hertz},
+    {"music.pad.cutoff", 1, Unit::hertz},
+    {"music.lead.cutoff", 1, Unit::hertz},
+    {"music.arp.pw", 1, Unit::fraction}};
 
 std::vector<SceneInfo> make_scene_infos() {
     std::vector<SceneInfo> out;
@@ -159,6 +167,8 @@ const char* unit_name(Unit unit) {
         return "fraction";
     case Unit::pixels:
         return "pixels";
+    case Unit::hertz:
+        return "Hz";
     }
     return "?";
 }

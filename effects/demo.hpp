@@ -37,6 +37,7 @@ enum class Unit : std::uint8_t {
     factor,   // a plain multiplier (zoom, brightness, spacing), Q8 in the engine
     fraction, // a blend weight (morph), Q12 in the engine
     pixels,   // screen pixels, whole pixels in the engine
+    hertz,    // a frequency (the synth's filter cutoffs), whole Hz in the synth
 };
 const char* unit_name(Unit unit); // "degrees", "world units", ...
 

@@ -19,6 +19,7 @@ int engine_q(Unit unit) {
     case Unit::fraction:
         return kPosShift;
     case Unit::pixels:
+    case Unit::hertz:
         return 0;
     }
     return 0;

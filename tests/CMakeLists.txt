@@ -27,8 +27,9 @@ target_compile_definitions(knot_tests_golden PRIVATE
   KNOT_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   KNOT_GOLDEN_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden_failures")
 
-# libFuzzer target for the track-file parser and track building (clang only):
-# the splines sources are compiled into it so they carry the fuzzer's coverage.
+# libFuzzer targets (clang only): the track-file parser and track building,
+# and the score parser and synth; the sources are compiled into them so they
+# carry the fuzzer's coverage.
 if(KNOT_FUZZ)
   file(GLOB fuzz_splines CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/splines/*.cpp)
   add_executable(knot_fuzz_tracks ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_track_file.cpp ${fuzz_splines})
@@ -37,4 +38,14 @@ if(KNOT_FUZZ)
                          -fno-sanitize-recover=all -g -O1)
   target_link_options(knot_fuzz_tracks PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(knot_fuzz_tracks PRIVATE knot_warnings)
+
+  # The score parser, song layout and renderer (the engine's synth files and
+  # the splines they sample tracks through).
+  file(GLOB fuzz_synth CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/synth*.cpp ${PROJECT_SOURCE_DIR}/engine/score.cpp)
+  add_executable(knot_fuzz_score ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_score.cpp ${fuzz_synth} ${fuzz_splines})
+  target_include_directories(knot_fuzz_score PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(knot_fuzz_score PRIVATE -fsanitize=fuzzer,address,undefined
+                         -fno-sanitize-recover=all -g -O1)
+  target_link_options(knot_fuzz_score PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(knot_fuzz_score PRIVATE knot_warnings)
 endif()

@@ -85,4 +85,11 @@ struct RenderRun {
 // `knot render --jobs J --to LAST` in a child process, into a temporary folder.
 RenderRun bench_render_run(int jobs, int last_frame);
 
+struct AudioFigures {
+    double seconds_per_demo = 0; // CPU seconds synthesising the whole soundtrack, one thread
+    double realtime_factor = 0;  // seconds of music per second of work
+};
+// The demo's soundtrack, best of `runs` runs.
+AudioFigures bench_audio(int runs);
+
 } // namespace knot::bench

@@ -35,6 +35,7 @@ int run_bench(const BenchArgs& args) {
     const bench::RenderRun one = bench::bench_render_run(1, last);
     const bench::RenderRun many = bench::bench_render_run(cores, last);
     const double peak = std::max(one.peak_rss_mb, many.peak_rss_mb);
+    const bench::AudioFigures audio = bench::bench_audio(args.quick ? 1 : 3);
 
     if (args.json) {
         std::string s = "{\"cores\":" + std::to_string(cores);
@@ -62,6 +63,8 @@ int run_bench(const BenchArgs& args) {
         s += ",\"render\":{\"frames\":" + std::to_string(one.frames) + ",\"fps_jobs1\":" + num(one.fps) +
              ",\"fps_jobsN\":" + num(many.fps) + ",\"jobs\":" + std::to_string(cores) +
              ",\"speedup\":" + num(many.fps / one.fps) + ",\"seconds_jobsN\":" + num(many.seconds) + "}";
+        s += ",\"audio\":{\"seconds_per_demo\":" + num(audio.seconds_per_demo) +
+             ",\"realtime_factor\":" + num(audio.realtime_factor) + "}";
         s += ",\"peak_rss_mb\":" + num(peak) + "}";
         std::printf("%s\n", s.c_str());
         return 0;
@@ -91,7 +94,10 @@ int run_bench(const BenchArgs& args) {
     std::printf("  --jobs 1   %8.1f frames/s\n", one.fps);
     std::printf("  --jobs %-3d %8.1f frames/s  (%.2fs)  speed-up %.2fx   >= 1.8x, whole demo < 10 s\n",
                 cores, many.fps, many.seconds, many.fps / one.fps);
-    std::printf("  peak memory %6.1f MB                          < 64 MB\n", peak);
+    std::printf("  peak memory %6.1f MB                          < 64 MB\n\n", peak);
+    std::printf("soundtrack (the whole demo's music, 48000 Hz stereo, 1 thread)\n");
+    std::printf("  %8.3f s   %8.0fx real time                 >= 200x\n", audio.seconds_per_demo,
+                audio.realtime_factor);
     return 0;
 }
 
@@ -99,7 +105,7 @@ int run_bench(const BenchArgs& args) {
 
 void add_bench_command(CLI::App& app, Registry& registry) {
     auto args = std::make_shared<BenchArgs>();
-    CLI::App* sub = app.add_subcommand("bench", "Measure spline, rasterizer, scene, PNG and render speed");
+    CLI::App* sub = app.add_subcommand("bench", "Measure spline, rasterizer, scene, PNG, render and synth speed");
     sub->add_flag("--json", args->json, "print one JSON object with every figure");
     sub->add_flag("--quick", args->quick, "finish in a few seconds (for smoke tests)");
     registry.add(sub, [args] { return run_bench(*args); });

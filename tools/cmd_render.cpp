@@ -3,8 +3,10 @@
 // stream in frame order. At most a few frames are in flight at any time, so
 // memory does not grow with the length of the demo.
 #include "effects/demo.hpp"
+#include "effects/demo_music.hpp"
 #include "engine/atomic_file.hpp"
 #include "engine/png.hpp"
+#include "engine/wav.hpp"
 #include "tools/commands.hpp"
 #include "tools/frame_pipeline.hpp"
 #include "tools/interrupt.hpp"
@@ -34,6 +36,7 @@ struct RenderArgs {
     std::string interp = "spline";
     std::string tracks;
     std::string y4m;
+    std::string wav;
     std::string chroma = "444";
     bool compare = false;
     bool falcon = false;
@@ -62,6 +65,16 @@ void make_output_dir(const std::string& dir) {
         throw std::runtime_error("cannot write " + dir + ": " + std::strerror(errno));
 }
 
+// The soundtrack of frames from..to (every frame, whatever --step is), 960
+// stereo samples each, as the bytes of a WAV file.
+std::vector<std::uint8_t> soundtrack_wav(const Demo& demo, EvalMode mode, Frame from, Frame to) {
+    synth::Renderer music = make_demo_music(demo, mode);
+    std::vector<std::int16_t> pcm(static_cast<std::size_t>(to - from + 1) * synth::kFrameValues);
+    for (Frame f = from; f <= to; ++f)
+        music.render_frame(f, pcm.data() + static_cast<std::size_t>(f - from) * synth::kFrameValues);
+    return encode_wav(pcm, synth::kSampleRate);
+}
+
 int run_render(const RenderArgs& a) {
     const Frame count = demo_frame_count();
     const Frame last = count - 1;
@@ -73,13 +86,15 @@ int run_render(const RenderArgs& a) {
     const bool to_stdout = a.y4m == "-";
     if (to_stdout && ::isatty(STDOUT_FILENO) == 1)
         throw UsageError("--y4m -: stdout is a terminal; redirect it to a file or a pipe");
-    // With only --y4m the PNG frames are not written unless --out asks for them.
-    const bool write_pngs = a.y4m.empty() || a.out_option->count() > 0;
+    // With only --y4m or --wav the PNG frames are not written unless --out asks for them.
+    const bool write_pngs = (a.y4m.empty() && a.wav.empty()) || a.out_option->count() > 0;
+    const bool pictures = write_pngs || !a.y4m.empty();
     const Chroma chroma = a.chroma == "420jpeg" ? Chroma::c420jpeg : Chroma::c444;
 
     // Everything that can fail before the first frame fails here, with nothing written.
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
     if (write_pngs) make_output_dir(a.out);
+    if (!a.wav.empty()) check_output_path(a.wav);
     // The signals are watched before the video's temporary file exists, so
     // none can end knot with the temporary left behind.
     InterruptGuard interrupt;
@@ -101,7 +116,7 @@ int run_render(const RenderArgs& a) {
 
     Progress progress(frames, stderr_is_terminal());
     try {
-        run_ordered(
+        if (pictures) run_ordered(
             jobs, frames, 2 * jobs + 2,
             [&](int worker, std::int64_t index) {
                 interrupt.check(); // a frame already started is finished and written whole
@@ -130,6 +145,7 @@ int run_render(const RenderArgs& a) {
                      stop.signal);
         return 128 + stop.signal;
     }
+    if (!a.wav.empty()) write_file_atomic(a.wav, soundtrack_wav(demo, options.mode, from, to));
     if (video) video->commit();
     progress.finish();
     if (!to_stdout) {
@@ -141,6 +157,10 @@ int run_render(const RenderArgs& a) {
         if (video)
             std::printf("knot render: %lld frame%s of video in %s\n",
                         static_cast<long long>(frames), frames == 1 ? "" : "s", a.y4m.c_str());
+        if (!a.wav.empty())
+            std::printf("knot render: %lld frame%s of sound (%lld samples at 48000 Hz) in %s\n",
+                        static_cast<long long>(to - from + 1), to == from ? "" : "s",
+                        static_cast<long long>(to - from + 1) * synth::kSamplesPerFrame, a.wav.c_str());
     }
     return 0;
 }
@@ -175,6 +195,10 @@ void add_render_command(CLI::App& app, Registry& registry) {
     sub->add_option("--y4m", a->y4m,
                     "also write a YUV4MPEG2 video to FILE (atomically), or to stdout for '-'; "
                     "with --y4m and no --out no PNG frames are written");
+    sub->add_option("--wav", a->wav,
+                    "also write the soundtrack of frames --from..--to (960 samples a frame, "
+                    "48000 Hz 16-bit stereo) to FILE.wav, atomically; with --wav and no --out "
+                    "no PNG frames are written");
     sub->add_option("--y4m-chroma", a->chroma,
                     "chroma of the video: 444 (C444, default) or 420jpeg")
         ->check(CLI::IsMember({"444", "420jpeg"}))
