@@ -2,6 +2,7 @@
 // scene of the running order, music plays to the demo's end, and the music.*
 // tracks of the built-in track file drive it.
 #include "effects/demo_music.hpp"
+#include "splines/timeline.hpp"
 #include "tests/effects/demo_fixture.hpp"
 
 #include <doctest/doctest.h>
@@ -19,6 +20,10 @@ TEST_CASE("demo music: the built-in score parses and names every scene of the de
     }
     CHECK(parsed.score.bpm_milli == 125000);
     CHECK(parsed.score.rows_per_beat_milli == 8000);
+    // The track files' default timeline is the soundtrack's tempo.
+    const knot::Timeline tl;
+    CHECK(parsed.score.bpm_milli * tl.bpm.den == 1000 * tl.bpm.num);
+    CHECK(parsed.score.rows_per_beat_milli * tl.rows_per_beat.den == 1000 * tl.rows_per_beat.num);
 }
 
 TEST_CASE("demo music: notes in every scene, to the end of the demo") {

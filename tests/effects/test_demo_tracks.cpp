@@ -58,7 +58,8 @@ TEST_CASE("the scenes tile the timeline in the order and lengths of the scene ta
 TEST_CASE("the requirements are the demo-wide tracks, then every scene's tracks named after it") {
     const std::vector<TrackRequirement>& req = demo_requirements();
     std::size_t i = 0;
-    for (const char* name : {"fade", "light.dir"}) {
+    for (const char* name : {"fade", "light.dir", "music.volume", "music.bass.cutoff", "music.pad.cutoff",
+                             "music.lead.cutoff", "music.arp.pw"}) {
         REQUIRE(i < req.size());
         CHECK(req[i].name == name);
         CHECK(req[i].scene.empty());
@@ -121,7 +122,8 @@ TEST_CASE("each scene's own tracks start on its first frame and end on its last"
             CHECK(t.keys.back().frame == s.last);
         }
     // The demo-wide tracks have a key on every scene's first frame.
-    for (const char* name : {"fade", "light.dir"}) {
+    for (const char* name : {"fade", "light.dir", "music.volume", "music.bass.cutoff", "music.pad.cutoff",
+                             "music.lead.cutoff", "music.arp.pw"}) {
         const Track& t = set.tracks[static_cast<std::size_t>(set.find(name))];
         for (const SceneInfo& s : demo_scenes())
             CHECK(std::any_of(t.keys.begin(), t.keys.end(), [&](const Key& k) { return k.frame == s.first; }));
