@@ -7,13 +7,6 @@ namespace knot {
 
 namespace {
 
-std::int64_t pow10(int k) {
-    std::int64_t p = 1;
-    for (int i = 0; i < k; ++i)
-        p *= 10;
-    return p;
-}
-
 bool is_digit(char c) {
     return c >= '0' && c <= '9';
 }
@@ -50,8 +43,15 @@ DecimalParts parse_decimal_parts(std::string_view text) {
             ++z;
         significant -= z;
     }
-    if (significant > kMaxDecimalDigits || frac_part.size() > kMaxDecimalDigits) {
+    result.significant = static_cast<int>(significant);
+    result.frac_digits = static_cast<int>(frac_part.size());
+    // Only a number below 1 can have more fraction digits than significant ones.
+    if (significant > kMaxDecimalDigits) {
         result.status = DecimalStatus::too_long;
+        return result;
+    }
+    if (frac_part.size() > kMaxFractionDigits) {
+        result.status = DecimalStatus::too_precise;
         return result;
     }
     std::int64_t mantissa = 0;
@@ -61,7 +61,6 @@ DecimalParts parse_decimal_parts(std::string_view text) {
         mantissa = mantissa * 10 + (c - '0');
     result.status = DecimalStatus::ok;
     result.mantissa = negative ? -mantissa : mantissa;
-    result.frac_digits = static_cast<int>(frac_part.size());
     return result;
 }
 
@@ -71,12 +70,15 @@ DecimalResult parse_decimal(std::string_view text, DecimalScale scale) {
     result.status = parts.status;
     if (parts.status != DecimalStatus::ok) return result;
     const bool negative = parts.mantissa < 0;
-    // mantissa < 10^14 and num <= 2^15: the product stays below 2^62.
-    const std::int64_t numerator = (negative ? -parts.mantissa : parts.mantissa) * scale.num;
-    const std::int64_t denominator = scale.den * pow10(parts.frac_digits);
-    const std::int64_t magnitude = div_round(numerator, denominator);
-    result.exact = numerator % denominator == 0;
-    result.raw = negative ? -magnitude : magnitude;
+    // mantissa < 10^14, num <= 2^15, den * 10^30 < 2^106: all fit Wide.
+    const Wide numerator = Wide{negative ? -parts.mantissa : parts.mantissa} * scale.num;
+    const Wide denominator = Wide{scale.den} * pow10_wide(parts.frac_digits);
+    const Wide magnitude = div_round_wide(numerator, denominator);
+    const Wide rest = numerator - magnitude * denominator; // exact - raw, times denominator
+    result.exact = rest == 0;
+    const int down = rest > 0 ? 1 : rest < 0 ? -1 : 0; // in magnitude
+    result.residue = negative ? -down : down;
+    result.raw = static_cast<std::int64_t>(negative ? -magnitude : magnitude);
     return result;
 }
 

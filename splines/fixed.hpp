@@ -18,7 +18,9 @@ inline constexpr int kParamShift = 15;
 inline constexpr Param kParamOne = Param{1} << kParamShift;
 static_assert(kParamOne == 32768);
 
-// A basis coefficient: sums of up to nine int16 values need 19 bits.
+// A basis coefficient: a row of a basis matrix applied to four int16 control
+// rows. The largest row weight sum is 12 (Bezier's b row: 3 + 6 + 3), so
+// |coefficient| <= 12 * 32768 < 2^19: 20 bits with the sign, an int32.
 using Coeff = std::int32_t;
 
 // Binary angle units: 65536 per turn. An angle track can spin many turns, so

@@ -29,12 +29,6 @@ Ratio reduce(Wide num, Wide den) {
     return {static_cast<std::int64_t>(num / g), static_cast<std::int64_t>(den / g)};
 }
 
-std::int64_t pow10(int k) {
-    std::int64_t p = 1;
-    for (int i = 0; i < k; ++i) p *= 10;
-    return p;
-}
-
 // num / den as a decimal when it has one of at most kMaxDecimalDigits
 // fraction digits, else "".
 std::string exact_decimal(Wide num, Wide den) {
@@ -115,10 +109,11 @@ TimeResult parse_time(std::string_view text, const Timeline& tl) {
     const bool whole_only = r.unit == TimeUnit::frames || r.unit == TimeUnit::rows;
     if (whole_only && body.find('.') != std::string_view::npos) return r; // malformed
     const DecimalParts p = parse_decimal_parts(body);
-    if (p.status == DecimalStatus::too_long) r.status = S::too_long;
+    if (p.status == DecimalStatus::too_long || p.status == DecimalStatus::too_precise)
+        r.status = S::too_long;
     if (p.status != DecimalStatus::ok) return r;
     const Wide num = Wide{p.mantissa} * per.num;
-    const Wide den = Wide{pow10(p.frac_digits)} * per.den;
+    const Wide den = pow10_wide(p.frac_digits) * per.den;
     const Wide below = floor_div_wide(num, den);
     if (below > kWideLimit || below < -kWideLimit) {
         r.status = S::out_of_range;

@@ -38,6 +38,21 @@ bool looks_numeric(std::string_view s) {
            ((s[0] >= '0' && s[0] <= '9') || s[0] == '+' || s[0] == '-' || s[0] == '.');
 }
 
+// nan, inf, infinity (any case, optional sign): what a float printer writes,
+// never a number in a track file.
+bool not_a_number(std::string_view s) {
+    if (!s.empty() && (s[0] == '+' || s[0] == '-')) s.remove_prefix(1);
+    std::string lower;
+    for (char c : s.substr(0, 9)) lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c + 32 : c);
+    return s.size() <= 8 && (lower == "nan" || lower == "inf" || lower == "infinity");
+}
+
+// A token in a place where numbers go: a number, or a non-number that a
+// person meant as one.
+bool number_like(std::string_view s) {
+    return looks_numeric(s) || not_a_number(s);
+}
+
 bool valid_name(std::string_view s) {
     if (s.empty() || s.size() > 128) return false;
     const auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
@@ -63,6 +78,7 @@ class Parser {
 
     ParsedTracks run() {
         std::size_t pos = 0;
+        if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos = 3; // a UTF-8 byte-order mark
         int line_no = 0;
         while (pos < text_.size() && !stopped_) {
             std::size_t end = text_.find('\n', pos);
@@ -289,7 +305,12 @@ class Parser {
     // on malformed input or a value outside [lo, hi] raw.
     bool number(int line_no, const Token& tok, DecimalScale scale, std::int64_t lo, std::int64_t hi,
                 const std::string& what, std::int64_t& raw, const std::string& context = "range",
-                const std::string& unit = "") {
+                const std::string& unit = "", bool exact_range = false) {
+        if (not_a_number(tok.text)) {
+            error(line_no, tok.column, quoted(tok.text) + " is not a number",
+                  "a decimal number like -12.5");
+            return false;
+        }
         const DecimalResult r = parse_decimal(tok.text, scale);
         if (r.status == DecimalStatus::malformed) {
             error(line_no, tok.column, "malformed number " + quoted(tok.text),
@@ -297,11 +318,27 @@ class Parser {
             return false;
         }
         if (r.status == DecimalStatus::too_long) {
-            error(line_no, tok.column, "number " + quoted(tok.text) + " has too many digits",
+            error(line_no, tok.column,
+                  "number " + quoted(tok.text) + " has " +
+                      std::to_string(parse_decimal_parts(tok.text).significant) +
+                      " significant digits",
                   "at most " + std::to_string(kMaxDecimalDigits) + " significant digits");
             return false;
         }
-        if (r.raw < lo || r.raw > hi) {
+        if (r.status == DecimalStatus::too_precise) {
+            error(line_no, tok.column,
+                  "number " + quoted(tok.text) + " has " +
+                      std::to_string(parse_decimal_parts(tok.text).frac_digits) +
+                      " digits after the point",
+                  "at most " + std::to_string(kMaxFractionDigits) +
+                      " (the smallest step of any track is 1/32768; write 0 for less)");
+            return false;
+        }
+        // exact_range: the written value itself must be within [lo, hi], not
+        // just its rounding (tension=1.0001 is out of -1 .. 1).
+        const bool above = r.raw > hi || (exact_range && r.raw == hi && r.residue > 0);
+        const bool below = r.raw < lo || (exact_range && r.raw == lo && r.residue < 0);
+        if (above || below) {
             error(line_no, tok.column, what + " " + quoted(tok.text) + " out of " + context,
                   format_decimal(lo, scale) + " .. " + format_decimal(hi, scale) + unit);
             return false;
@@ -431,7 +468,7 @@ class Parser {
         const std::int64_t hi = track_.angle ? kAngleLimit : kValueMax;
         const std::size_t dims = static_cast<std::size_t>(track_.dims);
         std::size_t i = 1;
-        while (i < tokens_.size() && looks_numeric(tokens_[i].text))
+        while (i < tokens_.size() && number_like(tokens_[i].text))
             ++i;
         const std::size_t nvalues = i - 1;
         for (std::size_t v = 0; v < nvalues && v < dims; ++v) {
@@ -476,7 +513,7 @@ class Parser {
     // 2 x dims numbers.
     std::size_t tangents(int line_no, Key& k, std::size_t i) {
         std::size_t j = i;
-        while (j < tokens_.size() && looks_numeric(tokens_[j].text))
+        while (j < tokens_.size() && number_like(tokens_[j].text))
             ++j;
         const std::size_t count = j - i;
         if (count == 0) return j;
@@ -535,7 +572,8 @@ class Parser {
             given[which] = true;
             const Token arg{tok.text.substr(eq + 1), tok.column + static_cast<int>(eq) + 1};
             std::int64_t raw = 0;
-            if (number(line_no, arg, kTcbScale, -kTcbOne, kTcbOne, std::string(name), raw))
+            if (number(line_no, arg, kTcbScale, -kTcbOne, kTcbOne, std::string(name), raw, "range",
+                       "", true))
                 (which == 0   ? k.tcb.tension
                  : which == 1 ? k.tcb.continuity
                               : k.tcb.bias) = static_cast<std::int32_t>(raw);

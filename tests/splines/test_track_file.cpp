@@ -67,7 +67,15 @@ TEST_CASE("decimals convert to raw exactly, rounding halves away from zero") {
     CHECK(parse_decimal("1.5", q8).exact);
     CHECK_FALSE(parse_decimal("0.1", q8).exact);
     CHECK(parse_decimal("123456789012345", q0).status == DecimalStatus::too_long);
-    CHECK(parse_decimal("0.000000000000001", q0).status == DecimalStatus::too_long);
+    CHECK(parse_decimal("0.000000000000001", q0).status == DecimalStatus::ok); // 1 significant
+    CHECK(parse_decimal("0.000000000000001", q0).raw == 0);
+    CHECK(parse_decimal("0.000000000000001", q0).residue == 1); // rounded down
+    CHECK(parse_decimal("-0.6", q0).residue == 1);              // -1 is below -0.6
+    CHECK(parse_decimal("0.6", q0).residue == -1);
+    CHECK(parse_decimal("0.5", q0).exact == false);
+    CHECK(parse_decimal("3", q0).residue == 0);
+    CHECK(parse_decimal("0.0000000000000000000000000000001", q0).status ==
+          DecimalStatus::too_precise);
     for (const char* bad : {"", "-", ".", "1.2.3", "1e5", "0x10", "--1", "1-", " 1"})
         CHECK(parse_decimal(bad, q8).status == DecimalStatus::malformed);
 }
@@ -158,8 +166,8 @@ TEST_CASE("the error table: every malformed line reported with its position") {
           "3.5s, beats like b12.5 or rows like r96)",
           "demo.tracks:6:2: error: time '0.01s' is not a whole frame: it falls between frames 0 "
           "and 1 (expected a time on a whole frame at 50 frames per second)",
-          "demo.tracks:7:4: error: number '123456789012345' has too many digits (expected at most "
-          "14 significant digits)"}},
+          "demo.tracks:7:4: error: number '123456789012345' has 15 significant digits (expected "
+          "at most 14 significant digits)"}},
         {"track a dims=2\n 0 1 2 linear 5\n 1 1 2 hermite 1 2 3\n 2 1 2 tension=2 wobble=1\n",
          {"demo.tracks:2:15: error: unexpected number '5' after 'linear' (expected numbers after "
           "hermite or bezier only)",
@@ -295,8 +303,10 @@ TEST_CASE("every kind, angles, loops, tangents and tcb survive write then parse"
 
     const std::string text = write_track_file(set);
     const ParsedTracks back = parse_track_file(text, "written.tracks");
+    std::string problems;
     for (const Diagnostic& d : back.diagnostics)
-        CAPTURE(d.text());
+        problems += d.text() + "\n";
+    CAPTURE(problems);
     REQUIRE(back.ok());
     REQUIRE(back.set.tracks.size() == set.tracks.size());
     for (std::size_t i = 0; i < set.tracks.size(); ++i) {

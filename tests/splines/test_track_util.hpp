@@ -29,7 +29,8 @@ struct K {
     Interp interp = Interp::linear;
 };
 
-// A built 1-D plain track (q=0) from (frame, value, interp) keys.
+// A 1-D plain track (q=0) from (frame, value, interp) keys, not yet built:
+// call build_track (or try_build_track) before sampling it.
 inline Track track1(std::initializer_list<K> keys, Interp all = Interp::linear,
                     bool use_all = false) {
     Track t;

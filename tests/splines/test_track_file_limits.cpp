@@ -1,0 +1,119 @@
+// The track parser's limits and its messages for input a person gets wrong:
+// a byte-order mark, nan/inf, tiny and over-precise numbers, parameters just
+// outside their range, too many tracks or keys, repeated tcb parameters and
+// the wrong number of bezier handles.
+#include "splines/track_file.hpp"
+
+#include <doctest/doctest.h>
+
+#include <string>
+#include <vector>
+
+using namespace knot;
+
+namespace {
+
+std::vector<std::string> errors(const std::string& text) {
+    std::vector<std::string> out;
+    for (const Diagnostic& d : parse_track_file(text, "demo.tracks").diagnostics)
+        out.push_back(d.text());
+    return out;
+}
+
+using Lines = std::vector<std::string>;
+
+} // namespace
+
+TEST_CASE("a UTF-8 byte-order mark is accepted") {
+    const ParsedTracks p = parse_track_file("\xEF\xBB\xBFtrack a\n 0 1\n", "bom.tracks");
+    CHECK(p.ok());
+    REQUIRE(p.set.tracks.size() == 1);
+    CHECK(p.set.tracks[0].name == "a");
+    // Only at the very start: elsewhere it is an unknown token.
+    CHECK_FALSE(parse_track_file("track a\n\xEF\xBB\xBF 0 1\n", "x.tracks").ok());
+}
+
+TEST_CASE("nan and inf are named as not numbers, once") {
+    CHECK(errors("track a\n 0 nan\n") ==
+          Lines{"demo.tracks:2:4: error: 'nan' is not a number (expected a decimal number like "
+                "-12.5)"});
+    CHECK(errors("track a dims=2\n 0 1 -Inf\n") ==
+          Lines{"demo.tracks:2:6: error: '-Inf' is not a number (expected a decimal number like "
+                "-12.5)"});
+    CHECK(errors("track a\n 0 1 tcb tension=NaN\n") ==
+          Lines{"demo.tracks:2:18: error: 'NaN' is not a number (expected a decimal number like "
+                "-12.5)"});
+    CHECK(errors("track a\n 0 0 hermite infinity 1\n 1 0\n") ==
+          Lines{"demo.tracks:2:14: error: 'infinity' is not a number (expected a decimal number "
+                "like -12.5)"});
+}
+
+TEST_CASE("significant digits are counted properly; tiny values round or are refused clearly") {
+    const ParsedTracks tiny = parse_track_file("track a q=15\n 0 0.00000000000000000000001\n", "t");
+    REQUIRE(tiny.ok()); // one significant digit; rounds to raw 0
+    CHECK(tiny.set.tracks[0].keys[0].value[0] == 0);
+    const ParsedTracks small = parse_track_file("track a q=15\n 0 0.0000152587890625\n", "t");
+    REQUIRE(small.ok()); // 2^-16: half a step at q=15, rounds away from zero to 1
+    CHECK(small.set.tracks[0].keys[0].value[0] == 1);
+    CHECK(errors("track a\n 0 0.12345678901234567\n") ==
+          Lines{"demo.tracks:2:4: error: number '0.12345678901234567' has 17 significant digits "
+                "(expected at most 14 significant digits)"});
+    CHECK(errors("track a\n 0 0.0000000000000000000000000000001\n") ==
+          Lines{"demo.tracks:2:4: error: number '0.0000000000000000000000000000001' has 31 "
+                "digits after the point (expected at most 30 (the smallest step of any track is "
+                "1/32768; write 0 for less))"});
+    CHECK(errors("track a\n 0 12.50000000000000000000000000000000000000\n").empty());
+}
+
+TEST_CASE("tcb parameters are range-checked before rounding") {
+    CHECK(errors("track a\n 0 1 tcb tension=1.0001\n") ==
+          Lines{"demo.tracks:2:18: error: tension '1.0001' out of range (expected -1 .. 1)"});
+    CHECK(errors("track a\n 0 1 tcb bias=-1.00001\n") ==
+          Lines{"demo.tracks:2:15: error: bias '-1.00001' out of range (expected -1 .. 1)"});
+    const ParsedTracks p =
+        parse_track_file("track a\n 0 1 tcb tension=1 continuity=-1 bias=0.99999\n", "t");
+    REQUIRE(p.ok());
+    CHECK(p.set.tracks[0].keys[0].tcb == Tcb{4096, -4096, 4096}); // 0.99999 rounds to 1
+}
+
+TEST_CASE("repeated tcb parameters and a wrong bezier handle count") {
+    CHECK(errors("track a\n 0 1 tcb tension=0.5 tension=0.5\n") ==
+          Lines{"demo.tracks:2:22: error: duplicate tension (expected each tcb parameter once)"});
+    CHECK(errors("track a\n 0 1 continuity=0 bias=0 continuity=1\n") ==
+          Lines{"demo.tracks:2:26: error: duplicate continuity (expected each tcb parameter "
+                "once)"});
+    CHECK(errors("track a dims=2\n 0 0 0 bezier 1 2 3\n 1 0 0\n") ==
+          Lines{"demo.tracks:2:15: error: bezier key has 3 handle numbers (expected none or 4: 2 "
+                "handle offsets from this key, then 2 from the next)"});
+    CHECK(errors("track a dims=2\n 0 0 0 bezier 1 2 3 4 5\n 1 0 0\n") ==
+          Lines{"demo.tracks:2:15: error: bezier key has 5 handle numbers (expected none or 4: 2 "
+                "handle offsets from this key, then 2 from the next)"});
+}
+
+TEST_CASE("at most kMaxTracks tracks") {
+    std::string text;
+    for (int i = 0; i <= kMaxTracks; ++i) text += "track t" + std::to_string(i) + "\n 0 1\n";
+    const ParsedTracks p = parse_track_file(text, "demo.tracks");
+    REQUIRE(p.diagnostics.size() == 1);
+    CHECK(p.diagnostics[0].text() ==
+          "demo.tracks:" + std::to_string(2 * kMaxTracks + 1) +
+              ":1: error: too many tracks (expected at most 1024 tracks)");
+    text.resize(text.size() - std::string("track t1024\n 0 1\n").size());
+    CHECK(parse_track_file(text, "demo.tracks").ok());
+}
+
+TEST_CASE("at most kMaxKeysPerTrack keys a track, reported once") {
+    std::string text = "track a\n";
+    for (int i = 0; i < kMaxKeysPerTrack + 2; ++i) text += std::to_string(i) + " 0\n";
+    const ParsedTracks p = parse_track_file(text, "demo.tracks");
+    REQUIRE(p.diagnostics.size() == 1);
+    CHECK(p.diagnostics[0].text() ==
+          "demo.tracks:" + std::to_string(kMaxKeysPerTrack + 2) +
+              ":1: error: too many keys (expected at most 65536 keys a track and 1048576 in a "
+              "file)");
+    std::string ok = "track a\n";
+    for (int i = 0; i < kMaxKeysPerTrack; ++i) ok += std::to_string(i) + " 0\n";
+    const ParsedTracks q = parse_track_file(ok, "demo.tracks");
+    REQUIRE(q.ok());
+    CHECK(q.set.tracks[0].keys.size() == static_cast<std::size_t>(kMaxKeysPerTrack));
+}
