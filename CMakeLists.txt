@@ -36,6 +36,7 @@ find_package(glm CONFIG REQUIRED)
 find_package(doctest CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(EXPAT REQUIRED) # .rocket XML files
 find_package(Threads REQUIRED)
 if(KNOT_BUILD_PLAYER)
   find_package(SDL2 CONFIG REQUIRED)

@@ -221,6 +221,15 @@ DemoPtr make_demo(const TrackSet& tracks) {
 
 const TrackSet& demo_tracks(const Demo& demo) { return demo.tracks; }
 
+bool set_demo_track(Demo& demo, const Track& track) {
+    const int i = demo.tracks.find(track.name);
+    if (i < 0 || !track.built) return false;
+    Track& t = demo.tracks.tracks[static_cast<std::size_t>(i)];
+    if (t.dims != track.dims || t.angle != track.angle) return false;
+    t = track; // the scenes hold indices into the set, which stay valid
+    return true;
+}
+
 void render_frame(const Demo& demo, Frame frame, const RenderOptions& options, Framebuffer& fb) {
     const fx::Sampler s(demo.tracks, frame, options.mode);
     fx::Canvas canvas{fb, Viewport{kScreenW, options.falcon ? kHalfHeight : kScreenH}, Light{}};

@@ -75,6 +75,9 @@ using DemoPtr = std::unique_ptr<Demo, DemoDeleter>;
 // Throws std::runtime_error when a required track is missing or mismatched.
 DemoPtr make_demo(const TrackSet& tracks);
 const TrackSet& demo_tracks(const Demo& demo);
+// Replaces the demo's track of the same name (live editing), which must have
+// the same dims and unit and be built; false (nothing changed) otherwise.
+bool set_demo_track(Demo& demo, const Track& track);
 
 // Draws frame n (clears first). Safe to call from several threads at once on
 // different framebuffers.

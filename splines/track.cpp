@@ -76,6 +76,9 @@ class Builder {
         if (t_.angle && t_.q != 0) issue(-1, "an angle track has no Q format", "q=0 with angle");
         if (t_.shortest && !t_.angle)
             issue(-1, "shortest applies to angle tracks only", "angle together with shortest");
+        if (!rocket_kind_allowed(t_.rocket))
+            issue(-1, std::string("rocket=") + interp_name(t_.rocket) + " is not a Rocket kind",
+                  "rocket=linear, catmull-rom, auto-clamped or tcb");
         if (t_.keys.empty()) issue(-1, "track has no keys", "at least one key");
         if (n_ > kMaxKeysPerTrack)
             issue(-1, "track has " + std::to_string(n_) + " keys",
@@ -427,7 +430,8 @@ double to_real(const Track& track, std::int32_t raw) {
 bool same_definition(const Track& a, const Track& b) {
     if (a.name != b.name || a.dims != b.dims || a.q != b.q || a.angle != b.angle ||
         a.shortest != b.shortest || a.before != b.before || a.after != b.after ||
-        a.default_interp != b.default_interp || a.keys.size() != b.keys.size())
+        a.default_interp != b.default_interp || a.rocket != b.rocket ||
+        a.keys.size() != b.keys.size())
         return false;
     const auto dims = static_cast<std::size_t>(std::clamp(a.dims, 1, kMaxDims));
     const auto same_prefix = [dims](const TrackValue& x, const TrackValue& y) {
@@ -444,6 +448,10 @@ bool same_definition(const Track& a, const Track& b) {
             return false;
     }
     return true;
+}
+
+bool rocket_kind_allowed(Interp interp) {
+    return interp == Interp::linear || automatic(interp_info(interp).tangents);
 }
 
 int TrackSet::find(std::string_view name) const {

@@ -78,6 +78,9 @@ struct Track {
     Extrapolation before = Extrapolation::hold;
     Extrapolation after = Extrapolation::hold;
     Interp default_interp = Interp::linear; // what keys in a file get when they name none
+    // What a Rocket editor's `linear` key becomes in knot (splines/rocket_map.hpp):
+    // linear, catmull_rom, auto_clamped or tcb (see rocket_kind_allowed).
+    Interp rocket = Interp::auto_clamped;
     std::vector<Key> keys;
 
     // Filled by build_track: the key values actually used (after "shortest"),
@@ -134,6 +137,9 @@ double to_real(const Track& track, std::int32_t raw);
 // and file positions are ignored, and so are the fields a key's kind does not
 // use (tangents of a non-hermite/bezier key).
 bool same_definition(const Track& a, const Track& b);
+
+// The kinds a track's rocket= attribute may name: linear and the automatic ones.
+bool rocket_kind_allowed(Interp interp);
 
 struct TrackSet {
     std::vector<Track> tracks;

@@ -38,7 +38,9 @@ bool looks_numeric(std::string_view s) {
            ((s[0] >= '0' && s[0] <= '9') || s[0] == '+' || s[0] == '-' || s[0] == '.');
 }
 
-bool valid_name(std::string_view s) {
+} // namespace
+
+bool valid_track_name(std::string_view s) {
     if (s.empty() || s.size() > 128) return false;
     const auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
     if (!letter(s[0]) && s[0] != '_') return false;
@@ -46,6 +48,8 @@ bool valid_name(std::string_view s) {
         return letter(c) || (c >= '0' && c <= '9') || c == '_' || c == '.' || c == '-';
     });
 }
+
+namespace {
 
 // Quote a token for a message, cut short so garbage cannot make huge messages.
 std::string quoted(std::string_view s) {
@@ -165,7 +169,7 @@ class Parser {
             return;
         }
         const Token& name = tokens_[1];
-        if (!valid_name(name.text)) {
+        if (!valid_track_name(name.text)) {
             error(line_no, name.column, "invalid track name " + quoted(name.text),
                   "a name of letters, digits, '_', '.' or '-' starting with a letter");
         } else if (const auto it = std::find(seen_.begin(), seen_.end(), name.text);
@@ -180,7 +184,7 @@ class Parser {
         }
         track_.name = std::string(name.text.substr(0, 128));
         const TrackSpec* spec = nullptr;
-        if (schema_ != nullptr && valid_name(name.text)) {
+        if (schema_ != nullptr && valid_track_name(name.text)) {
             for (const TrackSpec& s : *schema_)
                 if (s.name == name.text) spec = &s;
             if (spec == nullptr)
@@ -238,6 +242,13 @@ class Parser {
                 if (!interp_from_name(arg, track_.default_interp))
                     error(line_no, tok.column, "unknown interpolation " + quoted(arg),
                           interp_name_list());
+            } else if (attr == "rocket" && has_arg) {
+                Interp kind{};
+                if (interp_from_name(arg, kind) && rocket_kind_allowed(kind))
+                    track_.rocket = kind;
+                else
+                    error(line_no, tok.column, "invalid Rocket kind " + quoted(arg),
+                          "rocket=linear, catmull-rom, auto-clamped or tcb");
             } else if ((attr == "before" || attr == "after") && has_arg) {
                 Extrapolation& e = attr == "before" ? track_.before : track_.after;
                 if (arg == "hold")
@@ -249,8 +260,8 @@ class Parser {
                           "hold or loop");
             } else {
                 error(line_no, tok.column, "unknown track attribute " + quoted(tok.text),
-                      "dims=N, q=N, angle, shortest, interp=KIND, before=hold|loop or "
-                      "after=hold|loop");
+                      "dims=N, q=N, angle, shortest, interp=KIND, rocket=KIND, before=hold|loop "
+                      "or after=hold|loop");
             }
         }
         if (track_.angle && q_column != 0) {
@@ -617,6 +628,10 @@ std::string write_track_file(const TrackSet& set) {
         if (t.shortest) word("shortest");
         word("interp=");
         out += interp_name(t.default_interp);
+        if (t.rocket != Interp::auto_clamped) {
+            word("rocket=");
+            out += interp_name(t.rocket);
+        }
         if (t.before == Extrapolation::loop) word("before=loop");
         if (t.after == Extrapolation::loop) word("after=loop");
         out += '\n';

@@ -50,6 +50,10 @@ struct ParsedTracks {
 ParsedTracks parse_track_file(std::string_view text, const std::string& filename,
                               const std::vector<TrackSpec>* schema = nullptr);
 
+// A track name: letters, digits, '_', '.' and '-', starting with a letter or
+// '_', at most 128 characters.
+bool valid_track_name(std::string_view name);
+
 // The canonical text of a set (names must be valid track names).
 std::string write_track_file(const TrackSet& set);
 

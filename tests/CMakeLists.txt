@@ -37,4 +37,16 @@ if(KNOT_FUZZ)
                          -fno-sanitize-recover=all -g -O1)
   target_link_options(knot_fuzz_tracks PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(knot_fuzz_tracks PRIVATE knot_warnings)
+  # The Rocket readers: .track files (splines) and .rocket XML (tools, expat).
+  add_executable(knot_fuzz_rocket_track ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_rocket_track.cpp ${fuzz_splines})
+  add_executable(knot_fuzz_rocket_xml ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_rocket_xml.cpp ${fuzz_splines}
+                 ${PROJECT_SOURCE_DIR}/tools/rocket_xml.cpp)
+  target_link_libraries(knot_fuzz_rocket_xml PRIVATE EXPAT::EXPAT)
+  foreach(target knot_fuzz_rocket_track knot_fuzz_rocket_xml)
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined
+                           -fno-sanitize-recover=all -g -O1)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${target} PRIVATE knot_warnings)
+  endforeach()
 endif()

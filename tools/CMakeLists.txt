@@ -5,15 +5,17 @@ target_link_libraries(knot_reference INTERFACE glm::glm)
 
 # The pieces of the command that need no SDL and no command line (unit-tested
 # on their own): the y4m writer, the progress bar, the ordered job queue, the
-# plot canvas, loading the tracks and the player's state.
+# plot canvas, loading the tracks, the player's state, and Rocket: the
+# protocol codec, the client, live editing, the socket and .rocket files.
 set(KNOT_TOOLS_CORE_SOURCES y4m.cpp progress.cpp frame_pipeline.cpp plot_canvas.cpp track_source.cpp
-    player_state.cpp)
+    player_state.cpp rocket_protocol.cpp rocket_xml.cpp rocket_client.cpp rocket_live.cpp
+    rocket_socket.cpp rocket_player.cpp)
 list(TRANSFORM KNOT_TOOLS_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 add_library(knot_tools_core STATIC ${KNOT_TOOLS_CORE_SOURCES})
 target_include_directories(knot_tools_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(knot_tools_core SYSTEM PUBLIC ${STB_INCLUDE_DIR})
 target_link_libraries(knot_tools_core PUBLIC knot_effects knot_engine knot_splines Threads::Threads
-                      PRIVATE knot_warnings)
+                      EXPAT::EXPAT PRIVATE knot_warnings)
 
 file(GLOB KNOT_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM KNOT_TOOL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/player_sdl.cpp ${KNOT_TOOLS_CORE_SOURCES})

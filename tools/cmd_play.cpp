@@ -3,6 +3,7 @@
 #include "tools/commands.hpp"
 #include "tools/parse_args.hpp"
 #include "tools/player.hpp"
+#include "tools/rocket_client.hpp"
 
 #include <cstdio>
 #include <memory>
@@ -42,8 +43,15 @@ void add_play_command(CLI::App& app, Registry& registry) {
     sub->add_option("--tracks", a->tracks, "a track file to play (watched and reloaded when it changes)");
     sub->add_option("--shots", a->shots, "folder for S's screenshots (default out/screenshots, created on the first S)");
     sub->add_option("--frames", *frames, "quit after showing N frames (for smoke tests)");
+    sub->add_option("--rocket", a->rocket,
+                    "follow a GNU Rocket editor at [HOST:]PORT (default host 127.0.0.1, Rocket's port "
+                    "1338): its keys, rows, pause and save (docs/rocket.md)");
     registry.add(sub, [a, scale, frames] {
         a->scale = static_cast<int>(parse_int(*scale, 1, 16, "--scale"));
+        RocketAddress address;
+        std::string why;
+        if (!a->rocket.empty() && !parse_rocket_address(a->rocket, address, why))
+            throw UsageError("--rocket: " + why);
         if (!frames->empty()) a->frames = parse_int(*frames, 1, 1000000000, "--frames");
         return run_play(*a);
     });

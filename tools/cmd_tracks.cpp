@@ -164,7 +164,7 @@ int run_sample(const SampleArgs& a) {
 } // namespace
 
 void add_tracks_command(CLI::App& app, Registry& registry) {
-    CLI::App* tracks = app.add_subcommand("tracks", "The demo's tracks: write them out, validate a file, sample them");
+    CLI::App* tracks = app.add_subcommand("tracks", "The demo's tracks: write them out, validate a file, sample them, Rocket files");
     tracks->require_subcommand(1);
 
     auto dump = std::make_shared<DumpArgs>();
@@ -191,6 +191,8 @@ void add_tracks_command(CLI::App& app, Registry& registry) {
     sm->add_flag("--csv", s->csv, "one row per frame instead of JSON");
     sm->add_option("--tracks", s->tracks, "a track file to use instead of the built-in tracks");
     registry.add(sm, [s] { return run_sample(*s); });
+
+    add_tracks_rocket_commands(*tracks, registry);
 }
 
 } // namespace knot::cli

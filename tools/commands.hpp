@@ -36,6 +36,7 @@ void add_play_command(CLI::App& app, Registry& registry);
 void add_render_command(CLI::App& app, Registry& registry);
 void add_plot_command(CLI::App& app, Registry& registry);
 void add_tracks_command(CLI::App& app, Registry& registry);
+void add_tracks_rocket_commands(CLI::App& tracks, Registry& registry);
 void add_bench_command(CLI::App& app, Registry& registry);
 
 } // namespace knot::cli

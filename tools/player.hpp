@@ -12,6 +12,7 @@ struct PlayArgs {
     int scale = 3;
     std::string tracks;
     std::string shots; // where S saves screenshots; empty: out/screenshots
+    std::string rocket; // [HOST:]PORT of a Rocket editor to follow; empty: none
     long long frames = 0; // > 0: quit after showing this many frames (smoke tests)
 };
 

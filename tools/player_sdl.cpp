@@ -5,6 +5,8 @@
 // WallClock on SDL_GetPerformanceCounter, whatever the display's rate.
 #include "tools/player.hpp"
 #include "tools/player_state.hpp"
+#include "tools/rocket_player.hpp"
+#include "tools/rocket_socket.hpp"
 
 #include <SDL.h>
 
@@ -117,6 +119,14 @@ int run_player(const PlayArgs& args) {
     PlayerState state = make_player_state(args);
     Window win(args.scale);
     WallClock clock(SDL_GetPerformanceCounter, SDL_GetPerformanceFrequency());
+    std::unique_ptr<RocketSession> rocket;
+    if (!args.rocket.empty()) {
+        RocketAddress address;
+        std::string why;
+        if (!parse_rocket_address(args.rocket, address, why)) throw std::runtime_error("--rocket: " + why);
+        rocket = std::make_unique<RocketSession>(state, address, make_tcp_transport(address));
+        state.hud = true; // the connection state and row are on the HUD
+    }
     auto fb = std::make_unique<Framebuffer>();
     long long shown = 0;
     while (!state.quit) {
@@ -131,6 +141,7 @@ int run_player(const PlayArgs& args) {
         if (state.quit) break;
         advance(state, clock);
         const long long now = now_ms();
+        if (rocket) rocket_update(state, *rocket, clock, now);
         watch_tracks(state, now);
         expire_messages(state, now);
         if (state.dirty || messages_fading(state, now)) {

@@ -297,6 +297,7 @@ std::vector<std::string> hud_lines(const PlayerState& s) {
                     (s.paused ? " paused" : ""));
     lines.push_back("scene " + (known ? current : std::string("?")));
     lines.push_back(std::string(s.mode == EvalMode::spline ? "spline" : "linear") + (s.falcon ? " falcon" : ""));
+    lines.insert(lines.end(), s.hud_extra.begin(), s.hud_extra.end());
     // The demo-wide HUD tracks, and those of the scene on screen: its camera
     // first, then the rest of its main tracks.
     auto scene_of = [&](const std::string& name) -> std::string {

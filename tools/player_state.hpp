@@ -104,6 +104,7 @@ struct PlayerState {
     bool dirty = true; // the picture changed since it was last presented
     std::vector<Message> messages;
     std::string shots_dir; // where S saves: args.shots, or out/screenshots
+    std::vector<std::string> hud_extra; // lines a follower adds (the Rocket connection and row)
 };
 
 // Loads the tracks (throwing TracksFailed, every error already on stderr).

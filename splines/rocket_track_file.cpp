@@ -1,0 +1,150 @@
+// .track files: a fixed little-endian layout, checked in full before a key
+// is trusted (the count against the size first).
+#include "splines/rocket_track_file.hpp"
+
+#include <bit>
+#include <cmath>
+
+namespace knot {
+
+namespace {
+
+constexpr std::size_t kKeyBytes = 4 + 4 + 1;
+constexpr const char* kHex = "0123456789ABCDEF";
+
+bool plain_byte(unsigned char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+           c == '.' || c == '_' || c == '/';
+}
+
+void encode(std::string_view s, std::string& out) {
+    for (const char ch : s) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (plain_byte(c)) {
+            out += ch;
+        } else {
+            out += '-';
+            out += kHex[c >> 4];
+            out += kHex[c & 15];
+        }
+    }
+}
+
+int hex_digit(char c) {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+}
+
+void put_u32(std::uint32_t v, std::vector<std::uint8_t>& out) {
+    for (int shift = 0; shift < 32; shift += 8) out.push_back(static_cast<std::uint8_t>(v >> shift));
+}
+
+std::uint32_t get_u32(std::span<const std::uint8_t> b, std::size_t at) {
+    return std::uint32_t{b[at]} | std::uint32_t{b[at + 1]} << 8 | std::uint32_t{b[at + 2]} << 16 |
+           std::uint32_t{b[at + 3]} << 24;
+}
+
+} // namespace
+
+std::string rocket_track_file_name(std::string_view prefix, std::string_view name) {
+    std::string out;
+    encode(prefix, out);
+    out += '_';
+    encode(name, out);
+    return out + ".track";
+}
+
+bool rocket_track_name_of_file(std::string_view file, std::string_view prefix, std::string& name,
+                               std::string& why) {
+    std::string head;
+    encode(prefix, head);
+    head += '_';
+    const std::string_view tail = ".track";
+    if (file.size() <= head.size() + tail.size() || file.substr(0, head.size()) != head ||
+        file.substr(file.size() - tail.size()) != tail) {
+        why = "not named " + head + "NAME.track";
+        return false;
+    }
+    const std::string_view enc = file.substr(head.size(), file.size() - head.size() - tail.size());
+    name.clear();
+    for (std::size_t i = 0; i < enc.size(); ++i) {
+        if (enc[i] != '-') {
+            name += enc[i];
+            continue;
+        }
+        const int hi = i + 2 < enc.size() ? hex_digit(enc[i + 1]) : -1;
+        const int lo = i + 2 < enc.size() ? hex_digit(enc[i + 2]) : -1;
+        if (hi < 0 || lo < 0) {
+            why = "bad escape in the name at byte " + std::to_string(head.size() + i + 1) +
+                  " (expected '-' and two upper-case hex digits)";
+            return false;
+        }
+        name += static_cast<char>(hi * 16 + lo);
+        i += 2;
+    }
+    return true;
+}
+
+std::vector<std::uint8_t> write_rocket_track(const RocketTrack& track) {
+    std::vector<std::uint8_t> out;
+    out.reserve(4 + track.keys.size() * kKeyBytes);
+    put_u32(static_cast<std::uint32_t>(track.keys.size()), out);
+    for (const RocketKey& k : track.keys) {
+        put_u32(static_cast<std::uint32_t>(k.row), out);
+        put_u32(std::bit_cast<std::uint32_t>(k.value), out);
+        out.push_back(k.type);
+    }
+    return out;
+}
+
+bool read_rocket_track(std::span<const std::uint8_t> b, RocketTrack& track, std::string& why) {
+    track.keys.clear();
+    if (b.size() < 4) {
+        why = "truncated: " + std::to_string(b.size()) + " bytes (expected at least the 4-byte key count)";
+        return false;
+    }
+    const auto count = static_cast<std::int32_t>(get_u32(b, 0));
+    if (count < 0 || count > kMaxRocketTrackKeys) {
+        why = "key count " + std::to_string(count) + " (expected 0 .. " +
+              std::to_string(kMaxRocketTrackKeys) + ")";
+        return false;
+    }
+    const std::size_t want = 4 + static_cast<std::size_t>(count) * kKeyBytes;
+    if (b.size() != want) {
+        why = std::string(b.size() < want ? "truncated" : "oversized") + ": " +
+              std::to_string(b.size()) + " bytes for " + std::to_string(count) + " keys (expected " +
+              std::to_string(want) + ")";
+        return false;
+    }
+    for (std::int32_t i = 0; i < count; ++i) {
+        const std::size_t at = 4 + static_cast<std::size_t>(i) * kKeyBytes;
+        RocketKey k;
+        k.row = static_cast<std::int32_t>(get_u32(b, at));
+        k.value = std::bit_cast<float>(get_u32(b, at + 4));
+        k.type = b[at + 8];
+        const std::string where = "key " + std::to_string(i) + " (byte " + std::to_string(at) + ")";
+        if (k.row < 0 || (!track.keys.empty() && k.row <= track.keys.back().row)) {
+            why = where + ": row " + std::to_string(k.row) + " out of order (expected " +
+                  (track.keys.empty() ? std::string("a row >= 0")
+                                      : "a row after " + std::to_string(track.keys.back().row)) +
+                  ")";
+            track.keys.clear();
+            return false;
+        }
+        if (k.type >= kRocketTypeCount) {
+            why = where + ": key type " + std::to_string(k.type) + " (expected 0 .. 3)";
+            track.keys.clear();
+            return false;
+        }
+        if (!std::isfinite(k.value)) {
+            why = where + ": value is not a finite number";
+            track.keys.clear();
+            return false;
+        }
+        track.keys.push_back(k);
+    }
+    return true;
+}
+
+} // namespace knot

@@ -1,0 +1,147 @@
+// `knot tracks export-rocket` / `import-rocket` as a user runs them: the
+// demo's tracks moved onto rows and Rocket's kinds go to a .rocket project
+// and to .track files and come back with the same values at every row, in
+// both modes; bad files and flags fail with one clear line.
+#include "splines/track_file.hpp"
+#include "tools_test_util.hpp"
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+using namespace knot;
+using knot::test::run_knot;
+
+namespace {
+
+// The demo's tracks with every key moved to the row at or before it (later
+// keys landing on the same row left out) and every kind Rocket cannot show
+// turned into the track's rocket= kind: tracks that use only Rocket's kinds.
+TrackSet rocket_kind_tracks() {
+    const ParsedTracks p = parse_track_file(knot::test::dumped_tracks(), "dump");
+    REQUIRE(p.ok());
+    TrackSet set = p.set;
+    const Timeline& tl = set.timeline;
+    for (Track& t : set.tracks) {
+        std::vector<Key> keys;
+        for (Key k : t.keys) {
+            k.frame = static_cast<Frame>(row_to_frame(tl, frame_to_row(tl, k.frame)));
+            if (!keys.empty() && keys.back().frame >= k.frame) continue;
+            if (k.interp != Interp::step && k.interp != Interp::smooth && k.interp != Interp::ramp)
+                k.interp = t.rocket;
+            k.tcb = Tcb{};
+            k.unit = TimeUnit::frames;
+            keys.push_back(k);
+        }
+        t.keys = keys;
+        t.before = t.after = Extrapolation::hold;
+        REQUIRE_MESSAGE(try_build_track(t).empty(), t.name);
+    }
+    return set;
+}
+
+void same_at_every_row(const TrackSet& a, const TrackSet& b) {
+    REQUIRE(a.tracks.size() == b.tracks.size());
+    const Timeline& tl = a.timeline;
+    for (std::size_t i = 0; i < a.tracks.size(); ++i) {
+        CAPTURE(a.tracks[i].name);
+        REQUIRE(b.tracks[i].name == a.tracks[i].name);
+        int differ = 0;
+        for (std::int64_t row = 0; row_to_frame(tl, row) < 3500; ++row)
+            for (EvalMode m : {EvalMode::spline, EvalMode::linear}) {
+                const auto f = static_cast<Frame>(row_to_frame(tl, row));
+                differ += sample(a.tracks[i], f, m) != sample(b.tracks[i], f, m);
+            }
+        CHECK(differ == 0);
+    }
+}
+
+TrackSet parse_file(const std::string& path) {
+    const ParsedTracks p = parse_track_file(knot::test::read_file(path), path);
+    for (const Diagnostic& d : p.diagnostics) MESSAGE(d.text());
+    REQUIRE(p.ok());
+    return p.set;
+}
+
+} // namespace
+
+TEST_CASE("export-rocket / import-rocket: .rocket and .track round trips, every row") {
+    const std::string dir = knot::test::fresh_dir("cmd_rocket");
+    const TrackSet original = rocket_kind_tracks();
+    const std::string src = dir + "/rows.tracks";
+    knot::test::write_text(src, write_track_file(original));
+
+    auto r = run_knot("tracks export-rocket '" + dir + "/rows.rocket' --track-files '" + dir +
+                          "/sync' --tracks '" + src + "'",
+                      "rocket_export");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK(r.err.empty()); // nothing lost: every key on a row, every kind Rocket's
+    CHECK(r.out.find("wrote " + dir + "/rows.rocket: ") == 0);
+    CHECK(knot::test::exists(dir + "/sync/sync_torus.camera.pos.x.track"));
+    CHECK(knot::test::exists(dir + "/sync/sync_fade.track"));
+
+    r = run_knot("tracks import-rocket '" + dir + "/rows.rocket' --tracks '" + src + "' --out '" +
+                     dir + "/back.tracks'",
+                 "rocket_import");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    same_at_every_row(original, parse_file(dir + "/back.tracks"));
+
+    std::string files;
+    for (const auto& e : std::filesystem::directory_iterator(dir + "/sync"))
+        files += " '" + e.path().string() + "'";
+    r = run_knot("tracks import-rocket" + files + " --tracks '" + src + "' --out '" + dir +
+                     "/back2.tracks'",
+                 "rocket_import_tracks");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    same_at_every_row(original, parse_file(dir + "/back2.tracks"));
+    // The imported file is a demo track file.
+    CHECK(run_knot("tracks check '" + dir + "/back2.tracks'", "rocket_check").status == 0);
+}
+
+TEST_CASE("export-rocket of the demo itself reports what Rocket cannot carry") {
+    const std::string dir = knot::test::fresh_dir("cmd_rocket_demo");
+    const auto r = run_knot("tracks export-rocket '" + dir + "/demo.rocket'", "rocket_export_demo");
+    REQUIRE(r.status == 0);
+    // The demo's keys are on frames, not all on rows: each one is named.
+    CHECK(r.err.find("knot: note: track '") != std::string::npos);
+    CHECK(r.err.find(" is not on a row: exported at row ") != std::string::npos);
+}
+
+TEST_CASE("import-rocket and export-rocket: bad files and flags") {
+    const std::string dir = knot::test::fresh_dir("cmd_rocket_bad");
+    knot::test::write_text(dir + "/bad.rocket", "<sync>\n <tracks>\n  <track name=\"fade\">\n </tracks>\n");
+    auto r = run_knot("tracks import-rocket '" + dir + "/bad.rocket'", "rocket_bad_xml");
+    CHECK(r.status == 1);
+    CHECK(r.err == "knot: " + dir + "/bad.rocket:4:4: error: malformed XML: mismatched tag (expected a "
+                                   "Rocket project file)\n");
+    CHECK(r.out.empty());
+
+    knot::test::write_text(dir + "/sync_fade.track", std::string("\x01\x00\x00\x00\x00\x00", 6));
+    r = run_knot("tracks import-rocket '" + dir + "/sync_fade.track'", "rocket_bad_track");
+    CHECK(r.status == 1);
+    CHECK(r.err == "knot: " + dir + "/sync_fade.track: error: truncated: 6 bytes for 1 keys (expected 13)\n");
+
+    knot::test::write_text(dir + "/other_fade.track", std::string("\x00\x00\x00\x00", 4));
+    r = run_knot("tracks import-rocket '" + dir + "/other_fade.track'", "rocket_bad_prefix");
+    CHECK(r.status == 1);
+    CHECK(r.err.find("error: not named sync_NAME.track (see --prefix)") != std::string::npos);
+    r = run_knot("tracks import-rocket --prefix other '" + dir + "/other_fade.track' --out '" + dir +
+                     "/p.tracks'",
+                 "rocket_prefix");
+    CHECK(r.status == 0); // an empty fade track: the demo's fade keeps its keys
+
+    knot::test::write_text(dir + "/x.txt", "");
+    r = run_knot("tracks import-rocket '" + dir + "/x.txt'", "rocket_bad_ext");
+    CHECK(r.status == 2);
+    r = run_knot("tracks export-rocket", "rocket_no_args");
+    CHECK(r.status == 2);
+    CHECK(r.err.find("export-rocket needs FILE.rocket, --track-files DIR or both") != std::string::npos);
+    r = run_knot("tracks export-rocket '" + dir + "/no/such/dir/x.rocket'", "rocket_unwritable");
+    CHECK(r.status == 1);
+    CHECK(r.err.find("no/such/dir/x.rocket") != std::string::npos);
+}

@@ -1,0 +1,352 @@
+// Live editing against a scripted Rocket editor on a real TCP socket: the
+// greeting, GET_TRACK names in order, keys becoming knot tracks, rows, pause,
+// save, garbage (each case dropping the connection and keeping the last good
+// tracks), loss and reconnection; and the retry timing on a fake transport.
+#include "splines/track_file.hpp"
+#include "tests/support/files.hpp"
+#include "tests/support/rocket_editor.hpp"
+#include "tools/rocket_client.hpp"
+#include "tools/rocket_live.hpp"
+#include "tools/rocket_socket.hpp"
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+using namespace knot;
+using namespace knot::cli;
+using knot::test::ScriptedEditor;
+using Bytes = std::vector<std::uint8_t>;
+
+namespace {
+
+const char* const kTracks = "track zoom q=8 interp=linear\n"
+                            "  0   2\n"
+                            "  30  4\n"
+                            "track pos dims=3 q=4 rocket=catmull-rom\n"
+                            "  0   0 0 0\n"
+                            "  60  1 2 3\n";
+
+TrackSet file_tracks() {
+    const ParsedTracks p = parse_track_file(kTracks, "live.tracks");
+    REQUIRE(p.ok());
+    return p.set;
+}
+
+Bytes text(const std::string& s) {
+    return {s.begin(), s.end()};
+}
+
+bool contains(const std::vector<std::string>& lines, const std::string& part) {
+    for (const std::string& l : lines)
+        if (l.find(part) != std::string::npos) return true;
+    return false;
+}
+
+// knot's side as the player drives it: the client and the live tracks,
+// advanced 20 ms of (fake) time per pump.
+struct Knot {
+    TrackSet file = file_tracks();
+    TrackSet playing = file;
+    RocketLive live{file, Timeline{}};
+    RocketAddress address;
+    std::unique_ptr<RocketTransport> transport;
+    std::unique_ptr<RocketClient> client;
+    long long now = 0;
+    std::vector<std::string> messages;
+    std::vector<std::uint32_t> seeks;
+    std::vector<bool> pauses;
+    int saves = 0;
+    bool refused = false;
+
+    explicit Knot(std::uint16_t port) {
+        address.port = port;
+        transport = make_tcp_transport(address);
+        client = std::make_unique<RocketClient>(*transport, address, live.names());
+    }
+    void pump() {
+        const RocketEvents ev = client->update(now);
+        now += 20;
+        messages.insert(messages.end(), ev.messages.begin(), ev.messages.end());
+        if (ev.seek_row) seeks.push_back(*ev.seek_row);
+        if (ev.paused) pauses.push_back(*ev.paused);
+        saves += ev.save ? 1 : 0;
+        const RocketApplied a = live.apply(client->tracks(), ev.changed, playing);
+        messages.insert(messages.end(), a.messages.begin(), a.messages.end());
+        refused = refused || a.error;
+    }
+    std::function<void()> pumper() {
+        return [this] { pump(); };
+    }
+    void pump_for(int n) {
+        for (int i = 0; i < n; ++i) pump();
+    }
+    const Track& zoom() const { return playing.tracks[0]; }
+    const Track& pos() const { return playing.tracks[1]; }
+};
+
+// The handshake as the editor sees it: the greeting, then one GET_TRACK per
+// Rocket track in knot's order.
+void handshake(ScriptedEditor& editor, Knot& k) {
+    REQUIRE(editor.accept(k.pumper()));
+    CHECK(editor.read(19, k.pumper()) == text("hello, synctracker!"));
+    editor.write("hello, demo!");
+    Bytes expected;
+    for (const char* n : {"zoom", "pos.x", "pos.y", "pos.z"}) {
+        const Bytes b = ScriptedEditor::get_track(n);
+        expected.insert(expected.end(), b.begin(), b.end());
+    }
+    CHECK(editor.read(expected.size(), k.pumper()) == expected);
+    CHECK(k.client->phase() == RocketClient::Phase::connected);
+}
+
+// Pumps until cond holds (bounded).
+template <class F>
+bool pump_until(Knot& k, F cond) {
+    for (int i = 0; i < 300; ++i) {
+        if (cond()) return true;
+        k.pump();
+        usleep(1000);
+    }
+    return cond();
+}
+
+} // namespace
+
+TEST_CASE("scripted editor: greeting, tracks, keys, rows, pause and save") {
+    ScriptedEditor editor;
+    Knot k(editor.port());
+    handshake(editor, k);
+    CHECK(k.client->status() == "rocket 127.0.0.1:" + std::to_string(editor.port()) + ": connected");
+    // Connecting changed nothing: the editor has sent no keys yet.
+    CHECK(same_definition(k.zoom(), k.file.tracks[0]));
+
+    // zoom: row 10 (frame 30) = 3.0, Rocket linear (the track's rocket=,
+    // auto-clamped by default); one key holds everywhere: raw 3 * 256.
+    editor.write(ScriptedEditor::set_key(0, 10, 3.0f, 1));
+    REQUIRE(pump_until(k, [&] { return k.zoom().keys.size() == 1; }));
+    CHECK(k.zoom().keys[0].frame == 30);
+    CHECK(k.zoom().keys[0].interp == Interp::auto_clamped);
+    CHECK(sample(k.zoom(), 0, EvalMode::spline)[0] == 768);
+    CHECK(sample(k.zoom(), 99, EvalMode::spline)[0] == 768);
+
+    // A second zoom key, smooth from row 0: value 1 at frame 0 to 3 at frame 30;
+    // smoothstep at frame 15 is exactly half way: 2.0 = raw 512.
+    editor.write(ScriptedEditor::set_key(0, 0, 1.0f, 2));
+    REQUIRE(pump_until(k, [&] { return k.zoom().keys.size() == 2; }));
+    CHECK(sample(k.zoom(), 0, EvalMode::spline)[0] == 256);
+    CHECK(sample(k.zoom(), 15, EvalMode::spline)[0] == 512);
+    CHECK(sample(k.zoom(), 30, EvalMode::spline)[0] == 768);
+    CHECK(same_definition(k.pos(), k.file.tracks[1])); // untouched
+
+    // pos.x only: y and z keep the file's values at that frame (frame 30: the
+    // file's line from 0 to (1, 2, 3) over 60 frames is half way: 1 and 1.5).
+    editor.write(ScriptedEditor::set_key(1, 10, -1.5f, 0));
+    REQUIRE(pump_until(k, [&] { return k.pos().keys.size() == 1; }));
+    CHECK(sample(k.pos(), 30, EvalMode::spline) == TrackValue{-24, 16, 24, 0, 0, 0, 0, 0});
+
+    // DELETE_KEY: back to one zoom key.
+    editor.write(ScriptedEditor::delete_key(0, 0));
+    REQUIRE(pump_until(k, [&] { return k.zoom().keys.size() == 1; }));
+
+    // SET_ROW and PAUSE from the editor arrive as events.
+    editor.write(ScriptedEditor::set_row(20));
+    editor.write(ScriptedEditor::pause(true));
+    REQUIRE(pump_until(k, [&] { return !k.pauses.empty(); }));
+    CHECK(k.seeks == std::vector<std::uint32_t>{20});
+    CHECK(k.pauses == std::vector<bool>{true});
+
+    // knot playing tells the editor its row, once per change: 3, row 21.
+    RocketEvents ev;
+    k.client->playing_row(21, k.now, ev);
+    k.client->playing_row(21, k.now, ev);
+    CHECK(editor.read(5, k.pumper()) == Bytes{3, 0, 0, 0, 21});
+    editor.write(ScriptedEditor::save());
+    REQUIRE(pump_until(k, [&] { return k.saves == 1; }));
+    const std::string dir = std::string(KNOT_TEST_OUTPUT_DIR) + "/rocket_live";
+    std::filesystem::create_directories(dir);
+    const std::string path = dir + "/saved.tracks";
+    const std::string note = save_rocket_tracks(k.playing, path);
+    CHECK(note == "rocket: saved 2 tracks to " +
+                      std::filesystem::absolute(path).lexically_normal().string());
+    const ParsedTracks saved = parse_track_file(knot::test::read_file(path), path);
+    REQUIRE(saved.ok());
+    REQUIRE(saved.set.tracks.size() == 2);
+    CHECK(same_definition(saved.set.tracks[0], k.zoom()));
+    CHECK(same_definition(saved.set.tracks[1], k.pos()));
+    CHECK(saved.set.tracks[0].keys[0].frame == 30);
+}
+
+TEST_CASE("scripted editor: a key that overshoots int16 is refused, the last good track stays") {
+    ScriptedEditor editor;
+    Knot k(editor.port());
+    handshake(editor, k);
+    // pos is catmull-rom in Rocket's linear keys, q=4: -2048 .. 2047.9375.
+    // Two keys 0 -> 2000: a straight cubic (both end tangents the chord).
+    editor.write(ScriptedEditor::set_key(1, 0, 0.0f, 1));
+    editor.write(ScriptedEditor::set_key(1, 10, 2000.0f, 1));
+    REQUIRE(pump_until(k, [&] { return k.pos().keys.size() == 2 && k.pos().keys[1].frame == 30; }));
+    const Track good = k.pos();
+    // A third key holding 2000: the middle key's tangent (1000 a segment)
+    // carries the second segment above 2000 + 128 > 2047.9375.
+    editor.write(ScriptedEditor::set_key(1, 20, 2000.0f, 1));
+    REQUIRE(pump_until(k, [&] { return k.refused; }));
+    CHECK(same_definition(k.pos(), good));
+    CHECK(contains(k.messages, "rocket: track 'pos' key at row 10 (frame 30): segment to the "
+                               "next key overshoots the 16-bit range in dimension 1"));
+    CHECK(contains(k.messages, "; keeping the last good track"));
+    // Still connected, still following the editor.
+    editor.write(ScriptedEditor::set_key(1, 20, 0.0f, 1));
+    REQUIRE(pump_until(k, [&] { return k.pos().keys.size() == 3; }));
+    CHECK(sample(k.pos(), 60, EvalMode::spline)[0] == 0);
+}
+
+TEST_CASE("scripted editor: garbage drops the connection, knot keeps its tracks") {
+    struct Case {
+        const char* what;
+        Bytes bytes;
+        const char* message;
+    };
+    const std::vector<Case> cases = {
+        {"unknown command", {9}, "garbage from the editor (unknown command byte 9)"},
+        {"GET_TRACK from the editor", ScriptedEditor::get_track("zoom"),
+         "garbage from the editor (unknown command byte 2)"},
+        {"type above 3", ScriptedEditor::set_key(0, 5, 1.0f, 4),
+         "garbage from the editor (key type 4 at row 5 (types are 0 .. 3))"},
+        {"track not asked for", ScriptedEditor::set_key(4, 5, 1.0f, 0),
+         "garbage from the editor (key for track index 4, but only 4 tracks were asked for)"},
+        {"delete on a track not asked for", ScriptedEditor::delete_key(100, 0),
+         "garbage from the editor (key for track index 100"},
+    };
+    for (const Case& c : cases) {
+        CAPTURE(c.what);
+        ScriptedEditor editor;
+        Knot k(editor.port());
+        handshake(editor, k);
+        editor.write(ScriptedEditor::set_key(0, 10, 3.0f, 1));
+        REQUIRE(pump_until(k, [&] { return k.zoom().keys.size() == 1; }));
+        const Track good = k.zoom();
+        // A whole good key and the garbage in one packet: the key is applied,
+        // the garbage drops the connection.
+        Bytes b = ScriptedEditor::set_key(0, 20, 5.0f, 0);
+        b.insert(b.end(), c.bytes.begin(), c.bytes.end());
+        editor.write(b);
+        CHECK(editor.closed_by_client(k.pumper()));
+        CHECK(contains(k.messages, std::string("rocket: ") + c.message));
+        CHECK(contains(k.messages, "connection dropped"));
+        CHECK(k.zoom().keys.size() == 2);
+        CHECK(k.zoom().keys[0].frame == good.keys[0].frame);
+        CHECK(same_definition(k.pos(), k.file.tracks[1]));
+        CHECK(k.client->phase() == RocketClient::Phase::waiting);
+        // It retries a second later and takes the editor's keys again.
+        handshake(editor, k);
+    }
+}
+
+TEST_CASE("scripted editor: half a command is never applied") {
+    ScriptedEditor editor;
+    Knot k(editor.port());
+    handshake(editor, k);
+    const Bytes key = ScriptedEditor::set_key(0, 10, 3.0f, 1);
+    editor.write(Bytes(key.begin(), key.begin() + 9));
+    k.pump_for(20);
+    CHECK(same_definition(k.zoom(), k.file.tracks[0]));
+    editor.drop(); // the editor quits mid-command
+    REQUIRE(pump_until(k, [&] { return k.client->phase() == RocketClient::Phase::waiting; }));
+    CHECK(same_definition(k.zoom(), k.file.tracks[0]));
+    CHECK(contains(k.messages, "lost"));
+}
+
+TEST_CASE("scripted editor: a wrong greeting is not a Rocket editor") {
+    ScriptedEditor editor;
+    Knot k(editor.port());
+    REQUIRE(editor.accept(k.pumper()));
+    CHECK(editor.read(19, k.pumper()) == text("hello, synctracker!"));
+    editor.write("HTTP/1.1 400");
+    CHECK(editor.closed_by_client(k.pumper()));
+    CHECK(contains(k.messages, "is not a Rocket editor (its greeting is not 'hello, demo!')"));
+}
+
+TEST_CASE("scripted editor: a lost connection keeps the keys and reconnects") {
+    ScriptedEditor editor;
+    Knot k(editor.port());
+    handshake(editor, k);
+    editor.write(ScriptedEditor::set_key(0, 10, 3.0f, 1));
+    REQUIRE(pump_until(k, [&] { return k.zoom().keys.size() == 1; }));
+    editor.drop();
+    REQUIRE(pump_until(k, [&] { return k.client->phase() == RocketClient::Phase::waiting; }));
+    CHECK(contains(k.messages, "connection to 127.0.0.1:" + std::to_string(editor.port()) +
+                                   " lost (the editor closed the connection); keeping the last "
+                                   "keys, retrying every second"));
+    CHECK(k.client->status().find("lost, reconnecting") != std::string::npos);
+    CHECK(k.zoom().keys.size() == 1); // the last keys play on
+    CHECK(sample(k.zoom(), 0, EvalMode::spline)[0] == 768);
+    // The editor is back: the same handshake, then its keys.
+    handshake(editor, k);
+    editor.write(ScriptedEditor::set_key(0, 4, 1.0f, 0));
+    REQUIRE(pump_until(k, [&] { return k.zoom().keys.size() == 1 && k.zoom().keys[0].frame == 12; }));
+}
+
+TEST_CASE("no editor yet: knot says so once and plays the file's tracks") {
+    std::uint16_t port = 0;
+    {
+        ScriptedEditor gone; // a port nobody listens on once it is closed
+        port = gone.port();
+    }
+    Knot k(port);
+    k.pump_for(120); // 2.4 s of fake time: three attempts
+    CHECK(k.client->phase() != RocketClient::Phase::connected);
+    int told = 0;
+    for (const std::string& m : k.messages) told += m.find("no editor at") != std::string::npos;
+    CHECK(told == 1);
+    CHECK(k.client->status() == "rocket 127.0.0.1:" + std::to_string(port) + ": waiting for the editor");
+    CHECK(same_definition(k.zoom(), k.file.tracks[0]));
+}
+
+namespace {
+
+// A transport whose connection always fails, counting the attempts.
+struct Refusing final : RocketTransport {
+    std::vector<long long>* attempts;
+    long long* now;
+    bool open(std::string& why) override {
+        attempts->push_back(*now);
+        why = "refused";
+        return false;
+    }
+    State poll(std::string&) override { return State::closed; }
+    bool receive(std::vector<std::uint8_t>&, std::string&) override { return false; }
+    bool send(std::span<const std::uint8_t>, std::string&) override { return false; }
+    void close() override {}
+};
+
+} // namespace
+
+TEST_CASE("retry timing: one attempt a second") {
+    std::vector<long long> attempts;
+    long long now = 0;
+    Refusing t;
+    t.attempts = &attempts;
+    t.now = &now;
+    RocketClient c(t, RocketAddress{}, {"a"});
+    for (now = 0; now <= 3000; now += 100) c.update(now);
+    CHECK(attempts == std::vector<long long>{0, 1000, 2000, 3000});
+}
+
+TEST_CASE("[HOST:]PORT") {
+    RocketAddress a;
+    std::string why;
+    REQUIRE(parse_rocket_address("1338", a, why));
+    CHECK(a.text() == "127.0.0.1:1338");
+    REQUIRE(parse_rocket_address("editor.local:9000", a, why));
+    CHECK(a.host == "editor.local");
+    CHECK(a.port == 9000);
+    CHECK_FALSE(parse_rocket_address("70000", a, why));
+    CHECK(why == "port '70000' is not 1 .. 65535 (expected [HOST:]PORT, e.g. 1338)");
+    CHECK_FALSE(parse_rocket_address(":12", a, why));
+    CHECK_FALSE(parse_rocket_address("host:", a, why));
+    CHECK_FALSE(parse_rocket_address("12x", a, why));
+}
