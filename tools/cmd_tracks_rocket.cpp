@@ -1,7 +1,7 @@
 // `knot tracks export-rocket` and `knot tracks import-rocket`: the demo's
 // tracks as a GNU Rocket project (.rocket XML) or Rocket's binary .track
 // files, and back. Notes on what Rocket cannot carry go to stderr.
-#include "engine/png.hpp"
+#include "engine/atomic_file.hpp"
 #include "splines/rocket_map.hpp"
 #include "splines/rocket_track_file.hpp"
 #include "splines/track_file.hpp"

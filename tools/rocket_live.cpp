@@ -1,7 +1,7 @@
 // Applying the editor's keys to knot's tracks, one knot track at a time.
 #include "tools/rocket_live.hpp"
 
-#include "engine/png.hpp"
+#include "engine/atomic_file.hpp"
 #include "splines/track_file.hpp"
 
 #include <algorithm>
