@@ -211,26 +211,6 @@ constexpr Vec3 operator*(const Mat3& a, Vec3 v) {
 }
 static_assert(identity_mat3() * Vec3{1, -2, 3} == Vec3{1, -2, 3});
 
-// floor(sqrt(v)), exact for every 64-bit unsigned v.
-constexpr std::uint64_t isqrt64(std::uint64_t v) {
-    std::uint64_t r = 0;
-    std::uint64_t bit = std::uint64_t{1} << 62;
-    while (bit > v)
-        bit >>= 2;
-    while (bit != 0) {
-        if (v >= r + bit) {
-            v -= r + bit;
-            r = (r >> 1) + bit;
-        } else {
-            r >>= 1;
-        }
-        bit >>= 2;
-    }
-    return r;
-}
-static_assert(isqrt64(0) == 0 && isqrt64(15) == 3 && isqrt64(16) == 4);
-static_assert(isqrt64(~std::uint64_t{0}) == 4294967295u);
-
 // The Q14 unit vector along v (any magnitude up to 2^62); zero stays zero.
 constexpr Vec3 normalize_q14(Vec3l v) {
     auto mag = [](std::int64_t c) { return c < 0 ? -c : c; };

@@ -34,4 +34,24 @@ inline constexpr int kMaxDims = 8;
 using Frame = std::int32_t;
 inline constexpr int kFramesPerSecond = 50;
 
+// floor(sqrt(v)), exact for every 64-bit unsigned v.
+constexpr std::uint64_t isqrt64(std::uint64_t v) {
+    std::uint64_t r = 0;
+    std::uint64_t bit = std::uint64_t{1} << 62;
+    while (bit > v)
+        bit >>= 2;
+    while (bit != 0) {
+        if (v >= r + bit) {
+            v -= r + bit;
+            r = (r >> 1) + bit;
+        } else {
+            r >>= 1;
+        }
+        bit >>= 2;
+    }
+    return r;
+}
+static_assert(isqrt64(0) == 0 && isqrt64(15) == 3 && isqrt64(16) == 4);
+static_assert(isqrt64(~std::uint64_t{0}) == 4294967295u);
+
 } // namespace knot

@@ -4,6 +4,7 @@
 #include "splines/track.hpp"
 
 #include "splines/decimal.hpp"
+#include "splines/orientation.hpp"
 #include "splines/rounding.hpp"
 #include "splines/tangents.hpp"
 
@@ -41,6 +42,11 @@ class Builder {
         t_.built = false;
         t_.resolved.clear();
         t_.segments.clear();
+        if (t_.orientation) { // its own builder (orientation.cpp) after the common checks
+            if (check_header() && check_keys()) issues_ = build_orientation(t_);
+            t_.built = issues_.empty();
+            return issues_;
+        }
         if (!check_header() || !check_keys() || !resolve() || !check_spans()) return issues_;
         cyclic_ = closed_loop();
         for (int i = 0; i + 1 < n_; ++i)
@@ -95,7 +101,7 @@ class Builder {
                       "a frame greater than " + std::to_string(key(i - 1).frame));
             if (static_cast<int>(k.interp) >= kInterpCount)
                 issue(i, "unknown interpolation", "one of the Interp values");
-            for (int d = 0; d < t_.dims && d < kMaxDims; ++d) {
+            for (int d = 0; d < t_.dims && d < kMaxDims && !t_.orientation; ++d) {
                 const std::int64_t v = k.value[static_cast<std::size_t>(d)];
                 if (t_.angle ? (v < -kAngleLimit || v > kAngleLimit) : !fits_int16(v))
                     issue(i,
@@ -322,16 +328,6 @@ void build_track(Track& track) {
     if (!issues.empty()) throw TrackError(track.name, issues.front());
 }
 
-namespace {
-
-// Where a frame falls: the segment's first key and the frame within the keys
-// (after hold or loop). `outside` is true when hold clamped the frame.
-struct Location {
-    std::size_t key = 0;
-    std::int64_t frame = 0;
-    bool outside = false;
-};
-
 Location locate(const Track& t, Frame frame) {
     const std::int64_t first = t.keys.front().frame, last = t.keys.back().frame;
     std::int64_t f = frame;
@@ -347,6 +343,8 @@ Location locate(const Track& t, Frame frame) {
                                      [](std::int64_t v, const Key& k) { return v < k.frame; });
     return {static_cast<std::size_t>(it - t.keys.begin()) - 1, f, outside};
 }
+
+namespace {
 
 bool sampleable(const Track& t) {
     return t.built && !t.keys.empty() && t.resolved.size() == t.keys.size();
@@ -364,6 +362,7 @@ void sample(const Track& t, Frame frame, EvalMode mode, std::int32_t* out) {
     const Location at = locate(t, frame);
     const std::size_t i = at.key;
     const std::int64_t f = at.frame;
+    if (t.orientation) return sample_orientation(t, at, mode, out);
     const TrackValue& p0 = t.resolved[i];
     const SegmentShape shape = interp_info(t.keys[i].interp).shape;
     if (i + 1 == n || shape == SegmentShape::hold) {
@@ -405,7 +404,8 @@ void sample_derivative(const Track& t, Frame frame, EvalMode mode, double* out) 
     const Location at = locate(t, frame);
     const std::size_t i = at.key;
     const SegmentShape shape = interp_info(t.keys[i].interp).shape;
-    if (at.outside || i + 1 == t.keys.size() || shape == SegmentShape::hold) return;
+    if (at.outside || i + 1 == t.keys.size() || shape == SegmentShape::hold || t.orientation)
+        return;
     const auto length = static_cast<double>(t.keys[i + 1].frame - t.keys[i].frame);
     const double tau = static_cast<double>(at.frame - t.keys[i].frame) / length;
     for (int d = 0; d < dims; ++d) {
@@ -426,7 +426,7 @@ double to_real(const Track& track, std::int32_t raw) {
 
 bool same_definition(const Track& a, const Track& b) {
     if (a.name != b.name || a.dims != b.dims || a.q != b.q || a.angle != b.angle ||
-        a.shortest != b.shortest || a.before != b.before || a.after != b.after ||
+        a.shortest != b.shortest || a.orientation != b.orientation || a.before != b.before || a.after != b.after ||
         a.default_interp != b.default_interp || a.keys.size() != b.keys.size())
         return false;
     const auto dims = static_cast<std::size_t>(std::clamp(a.dims, 1, kMaxDims));
@@ -436,7 +436,7 @@ bool same_definition(const Track& a, const Track& b) {
     for (std::size_t i = 0; i < a.keys.size(); ++i) {
         const Key &x = a.keys[i], &y = b.keys[i];
         if (x.frame != y.frame || x.interp != y.interp || !same_prefix(x.value, y.value) ||
-            !(x.tcb == y.tcb))
+            !(x.tcb == y.tcb) || x.form != y.form || x.long_way != y.long_way)
             return false;
         if (interp_info(x.interp).numbers != KeyNumbers::none &&
             (!same_prefix(x.tangent_out, y.tangent_out) ||

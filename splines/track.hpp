@@ -5,6 +5,7 @@
 
 #include "splines/fixed.hpp"
 #include "splines/interp.hpp"
+#include "splines/quat.hpp"
 #include "splines/segment.hpp"
 #include "splines/timeline.hpp"
 
@@ -48,6 +49,14 @@ inline constexpr std::int32_t kAngleLimit = std::int32_t{1} << 30;
 // Sanity caps for untrusted input (a track file is edited by hand).
 inline constexpr int kMaxKeysPerTrack = 65536;
 
+// How a key of an orientation track is written (docs/tracks.md): its numbers
+// are kept in Key::value as written, and become a quaternion when built.
+enum class KeyForm : std::uint8_t {
+    value,     // the values of a plain or angle track
+    euler,     // yaw pitch roll, binary angle units
+    axis_angle // axis x y z (Q14, any length but zero), angle in binary units
+};
+
 struct Key {
     Frame frame = 0;
     TrackValue value{};
@@ -62,6 +71,10 @@ struct Key {
     // Used by tcb segments on both sides of this key (so a last key that only
     // receives a tcb segment may carry them too).
     Tcb tcb{};
+    // Orientation tracks only: the form of the key, and whether the segment
+    // leaving it goes the long way round (more than half a turn).
+    KeyForm form = KeyForm::value;
+    bool long_way = false;
     // Where the key came from in a track file (0 when built in code) and the
     // unit its time was written in; not part of the key's definition.
     int line = 0;
@@ -75,6 +88,9 @@ struct Track {
     int q = 0;             // fractional bits of plain values, 0..15 (0 for angle tracks)
     bool angle = false;    // binary angle units, 65536 per turn, unwrapped int32 keys
     bool shortest = false; // angle only: each key becomes its equivalent nearest the previous
+    // A rotation: dims=4 and q=14 (the Q14 quaternion w x y z), keys of form
+    // euler or axis_angle; slerp in linear mode, squad in spline mode.
+    bool orientation = false;
     Extrapolation before = Extrapolation::hold;
     Extrapolation after = Extrapolation::hold;
     Interp default_interp = Interp::linear; // what keys in a file get when they name none
@@ -84,8 +100,11 @@ struct Track {
     // and one segment per pair of neighbouring keys. Plain tracks keep their
     // segments absolute (the int16 limit is the values' own); angle tracks keep
     // them relative to their first key, so only a segment's span is 16-bit.
+    // Orientation tracks: resolved holds the key quaternions (normalised, each
+    // in the hemisphere of the previous), and arcs one SquadSegment per pair.
     std::vector<TrackValue> resolved;
     std::vector<Segment> segments;
+    std::vector<SquadSegment> arcs;
     bool built = false;
 };
 
@@ -110,6 +129,15 @@ class TrackError : public std::runtime_error {
 std::vector<TrackIssue> try_build_track(Track& track);
 // The same, throwing TrackError for the first problem.
 void build_track(Track& track);
+
+// Where a frame falls: the segment's first key and the frame within the keys
+// (after hold or loop). `outside` is true when hold clamped the frame.
+struct Location {
+    std::size_t key = 0;
+    std::int64_t frame = 0;
+    bool outside = false;
+};
+Location locate(const Track& track, Frame frame); // the track has keys
 
 // The value at a frame (dims values written to out), raw int32. Outside the
 // keys: hold or loop (a loop repeats frames first..last; the last key's frame

@@ -5,6 +5,7 @@
 #include "splines/track_file.hpp"
 
 #include "splines/decimal.hpp"
+#include "splines/orientation.hpp"
 
 #include <algorithm>
 
@@ -21,6 +22,7 @@ DecimalScale value_scale(const Track& t) {
 }
 
 std::string q_text(const Track& t) {
+    if (t.orientation) return "orientation";
     return t.angle ? "angle" : "q=" + std::to_string(t.q);
 }
 
@@ -201,7 +203,7 @@ class Parser {
 
     void attributes(int line_no, const TrackSpec* spec) {
         std::vector<std::string_view> given;
-        int q_column = 0, dims_column = 0, shortest_column = 0;
+        int q_column = 0, dims_column = 0, shortest_column = 0, orientation_column = 0;
         for (std::size_t i = 2; i < tokens_.size(); ++i) {
             const Token& tok = tokens_[i];
             const std::size_t eq = tok.text.find('=');
@@ -231,6 +233,9 @@ class Parser {
                 }
             } else if (attr == "angle" && !has_arg) {
                 track_.angle = true;
+            } else if (attr == "orientation" && !has_arg) {
+                track_.orientation = true;
+                orientation_column = tok.column;
             } else if (attr == "shortest" && !has_arg) {
                 track_.shortest = true;
                 shortest_column = tok.column;
@@ -249,14 +254,15 @@ class Parser {
                           "hold or loop");
             } else {
                 error(line_no, tok.column, "unknown track attribute " + quoted(tok.text),
-                      "dims=N, q=N, angle, shortest, interp=KIND, before=hold|loop or "
-                      "after=hold|loop");
+                      "dims=N, q=N, angle, orientation, shortest, interp=KIND, "
+                      "before=hold|loop or after=hold|loop");
             }
         }
         if (track_.angle && q_column != 0) {
             error(line_no, q_column, "an angle track has no Q format", "either q=N or angle");
             keys_usable_ = false;
         }
+        if (track_.orientation) orientation_header(line_no, orientation_column, q_column, dims_column);
         if (track_.shortest && !track_.angle)
             error(line_no, shortest_column, "shortest without angle",
                   "shortest on angle tracks only");
@@ -269,6 +275,27 @@ class Parser {
                   "track '" + track_.name + "' is " +
                       (track_.angle ? "an angle track" : "not an angle track"),
                   spec->angle ? "'angle' in its header" : "a q=N track");
+    }
+
+    // dims=4 and q=14 are implied; q= and angle contradict it.
+    void orientation_header(int line_no, int column, int q_column, int dims_column) {
+        if (q_column != 0)
+            error(line_no, q_column, "an orientation track has no Q format",
+                  "either q=N or orientation (always the Q14 quaternion)");
+        if (track_.angle)
+            error(line_no, column, "angle together with orientation", "either angle or orientation");
+        if (dims_column != 0 && track_.dims != kOrientationDims)
+            error(line_no, dims_column, "an orientation track has dims=4",
+                  "no dims= or dims=4 with orientation");
+        if (q_column != 0 || track_.angle || (dims_column != 0 && track_.dims != kOrientationDims))
+            keys_usable_ = false;
+        track_.dims = kOrientationDims;
+        track_.q = kOrientationQ;
+        for (const Token& tok : tokens_)
+            if (tok.text.substr(0, 7) == "interp=" && !orientation_interp(track_.default_interp))
+                error(line_no, tok.column, "interpolation " + quoted(tok.text.substr(7)) +
+                                               " on an orientation track",
+                      "interp=" + orientation_interp_list());
     }
 
     static bool small_int(std::string_view s, int lo, int hi, int& out) {
@@ -426,6 +453,20 @@ class Parser {
                 last_frame_ = k.frame, has_last_frame_ = true;
         }
 
+        std::size_t i = 1;
+        if (track_.orientation)
+            i = orientation_values(line_no, k);
+        else
+            i = plain_values(line_no, k);
+        key_tail(line_no, k, i);
+        if (result_.diagnostics.size() == errors_before) {
+            track_.keys.push_back(k);
+            ++total_keys_;
+        }
+    }
+
+    // The values of a plain or angle key; returns the index of the token after them.
+    std::size_t plain_values(int line_no, Key& k) {
         const DecimalScale scale = value_scale(track_);
         const std::int64_t lo = track_.angle ? -kAngleLimit : kValueMin;
         const std::int64_t hi = track_.angle ? kAngleLimit : kValueMax;
@@ -445,11 +486,67 @@ class Parser {
                   "key has " + std::to_string(nvalues) + (nvalues == 1 ? " value" : " values"),
                   std::to_string(dims) + (dims == 1 ? " value" : " values") +
                       ", one per dimension");
+        return i;
+    }
 
-        if (i < tokens_.size() && tokens_[i].text.find('=') == std::string_view::npos) {
+    // "yaw pitch roll" in degrees, or "axis X Y Z ANGLE" (orientation.hpp).
+    std::size_t orientation_values(int line_no, Key& k) {
+        std::size_t i = 1;
+        k.form = KeyForm::euler;
+        if (i < tokens_.size() && tokens_[i].text == "axis") k.form = KeyForm::axis_angle, ++i;
+        const std::size_t first = i;
+        while (i < tokens_.size() && looks_numeric(tokens_[i].text))
+            ++i;
+        const std::size_t count = i - first;
+        const auto wanted = static_cast<std::size_t>(orientation_numbers(k.form));
+        const bool axis = k.form == KeyForm::axis_angle;
+        const std::string expected =
+            axis ? "4 numbers after 'axis': the axis X Y Z and the angle in degrees"
+                 : "3 angles in degrees: yaw pitch roll, or 'axis X Y Z ANGLE'";
+        if (count != wanted) {
+            Interp ignored{};
+            const bool word = count < wanted && i < tokens_.size() &&
+                              tokens_[i].text.find('=') == std::string_view::npos &&
+                              !interp_from_name(tokens_[i].text, ignored) && tokens_[i].text != "long";
+            if (word)
+                error(line_no, tokens_[i].column, "malformed number " + quoted(tokens_[i].text),
+                      expected);
+            else
+                error(line_no, count > wanted ? tokens_[first + wanted].column : column_of(i),
+                      "orientation key has " + std::to_string(count) +
+                          (count == 1 ? " number" : " numbers"),
+                      expected);
+            return tokens_.size();
+        }
+        for (std::size_t v = 0; v < count; ++v) {
+            const bool angle = !axis || v == 3;
+            std::int64_t raw = 0;
+            if (number(line_no, tokens_[first + v], angle ? kDegrees : DecimalScale{kAxisOne, 1},
+                       angle ? -kOrientationAngleLimit : -kAxisLimit,
+                       angle ? kOrientationAngleLimit : kAxisLimit,
+                       angle ? "angle" : "axis component", raw, "range", angle ? " degrees" : ""))
+                k.value[v] = static_cast<std::int32_t>(raw);
+            else
+                return tokens_.size();
+        }
+        if (const KeyProblem p = orientation_key_problem(k); !p.message.empty())
+            error(line_no, tokens_[first + static_cast<std::size_t>(std::max(p.number, 0))].column,
+                  p.message, p.expected);
+        return i;
+    }
+
+    // What follows the values: [KIND [NUMBERS...]] [long] [tension=X] ...
+    void key_tail(int line_no, Key& k, std::size_t i) {
+        if (i < tokens_.size() && tokens_[i].text.find('=') == std::string_view::npos &&
+            !(track_.orientation && tokens_[i].text == "long")) {
             if (!interp_from_name(tokens_[i].text, k.interp)) {
                 error(line_no, tokens_[i].column,
                       "unknown interpolation " + quoted(tokens_[i].text), interp_name_list());
+                i = tokens_.size();
+            } else if (track_.orientation && !orientation_interp(k.interp)) {
+                error(line_no, tokens_[i].column,
+                      "interpolation " + quoted(tokens_[i].text) + " on an orientation track",
+                      orientation_interp_list());
                 i = tokens_.size();
             } else {
                 ++i;
@@ -457,10 +554,6 @@ class Parser {
             }
         }
         tcb_params(line_no, k, i);
-        if (result_.diagnostics.size() == errors_before) {
-            track_.keys.push_back(k);
-            ++total_keys_;
-        }
     }
 
     // "the 16-bit range for q=8"; angle keys are 32-bit, so just "range".
@@ -518,6 +611,12 @@ class Parser {
             const Token& tok = tokens_[i];
             const std::size_t eq = tok.text.find('=');
             const std::string_view name = tok.text.substr(0, eq);
+            if (track_.orientation && tok.text == "long") {
+                if (k.long_way)
+                    error(line_no, tok.column, "duplicate long", "long once");
+                k.long_way = true;
+                continue;
+            }
             const int which = name == "tension"      ? 0
                               : name == "continuity" ? 1
                               : name == "bias"       ? 2
@@ -566,6 +665,15 @@ class Parser {
     std::vector<std::string> seen_;
     std::vector<int> seen_lines_;
 };
+
+// An orientation key as it was written: "yaw pitch roll" or "axis X Y Z ANGLE".
+template <class Word> void orientation_row(const Key& k, const Word& word) {
+    const bool axis = k.form == KeyForm::axis_angle;
+    if (axis) word("axis");
+    for (int v = 0; v < orientation_numbers(k.form); ++v)
+        word(format_decimal(k.value[static_cast<std::size_t>(v)],
+                            !axis || v == 3 ? kDegrees : DecimalScale{kAxisOne, 1}));
+}
 
 bool any_nonzero(const TrackValue& v, int dims) {
     return std::any_of(v.begin(), v.begin() + dims, [](std::int32_t x) { return x != 0; });
@@ -623,7 +731,10 @@ std::string write_track_file(const TrackSet& set) {
         for (const Key& k : t.keys) {
             out += "  ";
             out += format_time(k.frame, k.unit, set.timeline);
-            row(k.value);
+            if (t.orientation)
+                orientation_row(k, word);
+            else
+                row(k.value);
             const bool numbers = interp_info(k.interp).numbers != KeyNumbers::none;
             const bool tangents =
                 numbers && (any_nonzero(k.tangent_out, dims) || any_nonzero(k.tangent_in, dims));
@@ -632,6 +743,7 @@ std::string write_track_file(const TrackSet& set) {
                 row(k.tangent_out);
                 row(k.tangent_in);
             }
+            if (t.orientation && k.long_way) word("long");
             param("tension=", k.tcb.tension);
             param("continuity=", k.tcb.continuity);
             param("bias=", k.tcb.bias);

@@ -198,7 +198,7 @@ TEST_CASE("the error table: every malformed line reported with its position") {
          {"demo.tracks:1:9: error: invalid dimension count '9' (expected dims=1 .. dims=8)",
           "demo.tracks:3:9: error: invalid Q format '16' (expected q=0 .. q=15)",
           "demo.tracks:5:19: error: unknown track attribute 'colour=red' (expected dims=N, q=N, "
-          "angle, shortest, interp=KIND, before=hold|loop or after=hold|loop)",
+          "angle, orientation, shortest, interp=KIND, before=hold|loop or after=hold|loop)",
           "demo.tracks:5:30: error: invalid extrapolation 'bounce' (expected hold or loop)",
           "demo.tracks:5:50: error: duplicate attribute 'dims' (expected each attribute once)",
           "demo.tracks:5:9: error: an angle track has no Q format (expected either q=N or angle)",
