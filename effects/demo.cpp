@@ -61,7 +61,7 @@ const std::vector<fx::SceneEntry>& table() {
          700,
          fx::make_morph_scene,
          {{"weight", 1, Unit::fraction, HUD},
-          {"rot", 3, A},
+          {"rot", 4, Unit::orientation, HUD},
           {"camera.pos", 3, W},
           {"camera.target", 3, W},
           {"camera.zoom", 1, F},
@@ -119,8 +119,8 @@ std::vector<SceneInfo> make_scene_infos() {
 std::vector<TrackRequirement> make_requirements() {
     std::vector<TrackRequirement> out;
     const auto add = [&](std::string name, const fx::TrackNeed& t, std::string_view scene) {
-        out.push_back(
-            {std::move(name), t.dims, t.unit, t.unit == Unit::angle, std::string(scene), t.hud});
+        out.push_back({std::move(name), t.dims, t.unit, t.unit == Unit::angle,
+                       t.unit == Unit::orientation, std::string(scene), t.hud});
     };
     for (const fx::TrackNeed& t : kDemoWideTracks)
         add(std::string(t.name), t, "");
@@ -136,7 +136,8 @@ const std::vector<SceneInfo>& scenes() {
 }
 
 std::string describe(const TrackRequirement& r) {
-    return "dims=" + std::to_string(r.dims) + (r.angle ? " angle" : "");
+    return "dims=" + std::to_string(r.dims) + (r.angle ? " angle" : "") +
+           (r.orientation ? " orientation" : "");
 }
 
 } // namespace
@@ -169,6 +170,8 @@ const char* unit_name(Unit unit) {
         return "pixels";
     case Unit::hertz:
         return "Hz";
+    case Unit::orientation:
+        return "orientation";
     }
     return "?";
 }
@@ -181,7 +184,7 @@ const std::vector<TrackRequirement>& demo_requirements() {
 std::vector<TrackSpec> demo_schema() {
     std::vector<TrackSpec> schema;
     for (const TrackRequirement& r : demo_requirements())
-        schema.push_back({r.name, r.dims, r.angle});
+        schema.push_back({r.name, r.dims, r.angle, r.orientation});
     return schema;
 }
 const std::vector<SceneInfo>& demo_scenes() {
@@ -216,9 +219,11 @@ DemoPtr make_demo(const TrackSet& tracks) {
             throw std::runtime_error("the demo needs track '" + r.name + "' (" + describe(r) +
                                      "), which is missing");
         Track& t = demo->tracks.tracks[static_cast<std::size_t>(index)];
-        if (t.dims != r.dims || t.angle != r.angle)
+        if (t.dims != r.dims || t.angle != r.angle || t.orientation != r.orientation)
             throw std::runtime_error("track '" + r.name + "' has dims=" + std::to_string(t.dims) +
-                                     (t.angle ? " angle" : "") + ", the demo needs " + describe(r));
+                                     (t.angle ? " angle" : "") +
+                                     (t.orientation ? " orientation" : "") + ", the demo needs " +
+                                     describe(r));
         if (!t.built) build_track(t); // throws TrackError naming the track
     }
     const fx::Binder bind(demo->tracks, "", kDemoWideTracks);

@@ -38,6 +38,8 @@ enum class Unit : std::uint8_t {
     fraction, // a blend weight (morph), Q12 in the engine
     pixels,   // screen pixels, whole pixels in the engine
     hertz,    // a frequency (the synth's filter cutoffs), whole Hz in the synth
+    orientation, // yaw pitch roll or axis-angle keys in the file, a Q14 unit
+                 // quaternion w x y z in the engine (an orientation track, dims 4)
 };
 const char* unit_name(Unit unit); // "degrees", "world units", ...
 
@@ -50,6 +52,7 @@ struct TrackRequirement {
     int dims = 1;
     Unit unit = Unit::world;
     bool angle = false; // unit == Unit::angle: the track's header says 'angle'
+    bool orientation = false; // unit == Unit::orientation: its header says 'orientation'
     std::string scene;
     bool hud = false; // listed by demo_hud_tracks()
 };

@@ -21,6 +21,8 @@ int engine_q(Unit unit) {
     case Unit::pixels:
     case Unit::hertz:
         return 0;
+    case Unit::orientation:
+        return kQuatShift;
     }
     return 0;
 }
@@ -53,6 +55,11 @@ Vec3 Sampler::position(TrackRef track) const {
 
 void Sampler::rotation(TrackRef track, ObjectTransform& object) const {
     const TrackValue v = value(track);
+    if (tracks_.tracks[static_cast<std::size_t>(track.index)].orientation) {
+        object.oriented = true; // the quaternion goes straight to the matrix
+        object.orientation = {v[0], v[1], v[2], v[3]};
+        return;
+    }
     object.rx = v[0];
     object.ry = v[1];
     object.rz = v[2];

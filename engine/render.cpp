@@ -197,7 +197,7 @@ void draw_mesh(Framebuffer& fb, const View& view, const Mesh& mesh, const Object
     // Lighting happens in object space: one matrix product per frame instead
     // of one per normal.
     const Vec3 to_light =
-        transpose(rotation_xyz(object.rx, object.ry, object.rz)) * light.direction;
+        transpose(object_rotation(object)) * light.direction;
     Scratch& s = scratch;
     prepare_vertices(view, mesh, object, to_light, light, style, s);
     const std::size_t n = s.screen.size();

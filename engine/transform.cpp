@@ -19,6 +19,26 @@ Mat3 rotation_xyz(Angle rx, Angle ry, Angle rz) {
     return z * (y * x);
 }
 
+Mat3 rotation_from_quat(const Quat& q) {
+    const std::int64_t w = q.w, x = q.x, y = q.y, z = q.z;
+    const std::int64_t n2 = w * w + x * x + y * y + z * z; // ~2^28
+    if (n2 == 0) return identity_mat3();
+    // entry = round(kUnit * num / n2), num the classic formula times |q|^2.
+    const auto e = [n2](std::int64_t num) {
+        return static_cast<std::int32_t>(floor_div(2 * num * kUnit + n2, 2 * n2));
+    };
+    Mat3 m;
+    m.m = {{{e(n2 - 2 * (y * y + z * z)), e(2 * (x * y - w * z)), e(2 * (x * z + w * y))},
+            {e(2 * (x * y + w * z)), e(n2 - 2 * (x * x + z * z)), e(2 * (y * z - w * x))},
+            {e(2 * (x * z - w * y)), e(2 * (y * z + w * x)), e(n2 - 2 * (x * x + y * y))}}};
+    return m;
+}
+
+Mat3 object_rotation(const ObjectTransform& object) {
+    return object.oriented ? rotation_from_quat(object.orientation)
+                           : rotation_xyz(object.rx, object.ry, object.rz);
+}
+
 namespace {
 
 Vec3 cross_unit(Vec3 a, Vec3 b) {
@@ -68,7 +88,7 @@ View make_view(const Camera& camera, const Viewport& viewport) {
 }
 
 ModelView make_model_view(const View& view, const ObjectTransform& object) {
-    const Mat3 m = view.rotation * rotation_xyz(object.rx, object.ry, object.rz);
+    const Mat3 m = view.rotation * object_rotation(object);
     ModelView mv;
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)

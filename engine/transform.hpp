@@ -7,6 +7,7 @@
 
 #include "engine/fixed_math.hpp"
 #include "engine/framebuffer.hpp"
+#include "splines/quat.hpp"
 
 #include <cstdint>
 
@@ -27,10 +28,13 @@ struct Camera {
 inline constexpr std::int32_t kMinNear = kPosOne / 16;
 inline constexpr std::int64_t kDepthNumerator = std::int64_t{1} << 32;
 
-// Rotation about x, then y, then z; uniform scale Q8 (256 = 1.0).
+// Rotation about x, then y, then z, or (oriented) the rotation of a Q14
+// unit quaternion from an orientation track; uniform scale Q8 (256 = 1.0).
 struct ObjectTransform {
     Vec3 position{};
     Angle rx = 0, ry = 0, rz = 0;
+    bool oriented = false;
+    Quat orientation{};
     std::int32_t scale = 256;
 };
 
@@ -54,6 +58,14 @@ struct View {
 
 // Q14 rotation Rz * Ry * Rx.
 Mat3 rotation_xyz(Angle rx, Angle ry, Angle rz);
+
+// The Q14 rotation matrix of a quaternion, directly (no Euler angles):
+// R = I + 2 [..] / |q|^2, each entry rounded once, so a quaternion a little
+// off unit length still gives a rotation. The zero quaternion gives I.
+Mat3 rotation_from_quat(const Quat& q);
+
+// The object's rotation: rotation_xyz or rotation_from_quat.
+Mat3 object_rotation(const ObjectTransform& object);
 
 // Looks from position to target (world y is up), then rolls about the view axis.
 Mat3 look_at(Vec3 position, Vec3 target, Angle roll);

@@ -190,6 +190,25 @@ bool sampleable(const Track& t) {
 
 } // namespace
 
+Track make_orientation_track(std::string name) {
+    Track t;
+    t.name = std::move(name);
+    t.orientation = true;
+    t.dims = kOrientationDims;
+    t.q = kOrientationQ;
+    return t;
+}
+
+Key make_euler_key(Frame frame, std::int32_t yaw, std::int32_t pitch, std::int32_t roll,
+                   Interp interp) {
+    Key k;
+    k.frame = frame;
+    k.form = KeyForm::euler;
+    k.value[0] = yaw, k.value[1] = pitch, k.value[2] = roll;
+    k.interp = interp;
+    return k;
+}
+
 int orientation_numbers(KeyForm form) {
     return form == KeyForm::axis_angle ? 4 : 3;
 }
@@ -258,13 +277,17 @@ WideQuat sample_orientation_wide(const Track& t, Frame frame, EvalMode mode) {
     return wide_at(t, locate(t, frame), mode);
 }
 
-double angular_speed(const Track& t, Frame frame, EvalMode mode) {
+std::array<double, 3> angular_velocity(const Track& t, Frame frame, EvalMode mode) {
     const WideQuat a = sample_orientation_wide(t, frame, mode);
-    const WideQuat b = sample_orientation_wide(t, frame + 1, mode);
-    const WideQuat r = conjugate(a) * b;
-    const double v = std::hypot(static_cast<double>(r.x), static_cast<double>(r.y),
-                                static_cast<double>(r.z));
-    return 2.0 * std::atan2(v, std::fabs(static_cast<double>(r.w))) * 180.0 / 3.14159265358979323846;
+    const WideQuat b = sample_orientation_wide(t, frame < kFrameLimit ? frame + 1 : frame, mode);
+    WideQuat r = conjugate(a) * b;
+    if (r.w < 0) r = negate(r); // the same turn, the short way (a loop's seam flips the sign)
+    const double x = static_cast<double>(r.x), y = static_cast<double>(r.y),
+                 z = static_cast<double>(r.z);
+    const double v = std::hypot(x, y, z);
+    if (v == 0) return {0, 0, 0};
+    const double k = 2.0 * std::atan2(v, static_cast<double>(r.w)) * 180.0 / 3.14159265358979323846 / v;
+    return {x * k, y * k, z * k};
 }
 
 } // namespace knot

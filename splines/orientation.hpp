@@ -7,6 +7,7 @@
 #include "splines/quat.hpp"
 #include "splines/track.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,12 @@ inline constexpr int kOrientationQ = kQuatShift;
 inline constexpr std::int64_t kAxisOne = 16384;
 inline constexpr std::int64_t kAxisLimit = 1000 * kAxisOne;
 inline constexpr std::int64_t kOrientationAngleLimit = kAngleTurn;
+
+// An empty orientation track (the header of "track NAME orientation").
+Track make_orientation_track(std::string name);
+// A key of Euler form: yaw pitch roll in binary angle units.
+Key make_euler_key(Frame frame, std::int32_t yaw, std::int32_t pitch, std::int32_t roll,
+                   Interp interp = Interp::linear);
 
 // How many numbers a key of this form has (euler 3, axis_angle 4).
 int orientation_numbers(KeyForm form);
@@ -52,8 +59,9 @@ void sample_orientation(const Track& track, const Location& at, EvalMode mode, s
 // The same before the final rounding to Q14 (unit, Q30).
 WideQuat sample_orientation_wide(const Track& track, Frame frame, EvalMode mode);
 
-// The angle the orientation turns from frame to frame + 1, in degrees (from
-// the Q30 samples, so without Q14 steps). For plots, never for pixels.
-double angular_speed(const Track& track, Frame frame, EvalMode mode);
+// The turn from frame to frame + 1 as a rotation vector in the body frame,
+// in degrees (its length is the angular speed in degrees per frame), from
+// the Q30 samples, so without Q14 steps. For plots, never for pixels.
+std::array<double, 3> angular_velocity(const Track& track, Frame frame, EvalMode mode);
 
 } // namespace knot

@@ -81,7 +81,8 @@ class Parser {
                 if (std::find(seen_.begin(), seen_.end(), spec.name) == seen_.end())
                     error(last_line_, 1, "missing track '" + spec.name + "'",
                           "a 'track " + spec.name + " dims=" + std::to_string(spec.dims) +
-                              (spec.angle ? " angle" : "") + "' section");
+                              (spec.angle ? " angle" : "") +
+                              (spec.orientation ? " orientation" : "") + "' section");
         return std::move(result_);
     }
 
@@ -262,7 +263,8 @@ class Parser {
             error(line_no, q_column, "an angle track has no Q format", "either q=N or angle");
             keys_usable_ = false;
         }
-        if (track_.orientation) orientation_header(line_no, orientation_column, q_column, dims_column);
+        if (track_.orientation)
+            orientation_header(line_no, orientation_column, q_column, dims_column);
         if (track_.shortest && !track_.angle)
             error(line_no, shortest_column, "shortest without angle",
                   "shortest on angle tracks only");
@@ -275,6 +277,11 @@ class Parser {
                   "track '" + track_.name + "' is " +
                       (track_.angle ? "an angle track" : "not an angle track"),
                   spec->angle ? "'angle' in its header" : "a q=N track");
+        if (spec != nullptr && spec->orientation != track_.orientation)
+            error(line_no, tokens_[1].column,
+                  "track '" + track_.name + "' is " +
+                      (track_.orientation ? "an orientation track" : "not an orientation track"),
+                  spec->orientation ? "'orientation' in its header" : "no 'orientation' in its header");
     }
 
     // dims=4 and q=14 are implied; q= and angle contradict it.

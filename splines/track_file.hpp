@@ -25,6 +25,7 @@ struct TrackSpec {
     std::string name;
     int dims = 1;
     bool angle = false;
+    bool orientation = false;
 };
 
 struct Diagnostic {

@@ -4,6 +4,7 @@
 #include "effects/demo.hpp"
 #include "engine/atomic_file.hpp"
 #include "engine/png.hpp"
+#include "splines/orientation.hpp"
 #include "splines/track.hpp"
 #include "tools/commands.hpp"
 #include "tools/parse_args.hpp"
@@ -11,6 +12,7 @@
 #include "tools/track_source.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -161,6 +163,69 @@ void legend(Canvas& c, int x, int y) {
     c.text(x + 12, y, "keys", kText);
 }
 
+// One panel pair: a title, the values (keys marked) and under them their
+// rate of change, both with the linear and the spline path.
+struct PairText {
+    std::string title, value_axis, rate_axis;
+};
+
+void draw_panels(Canvas& c, int top, const PairText& text, const Series& val, const Series& vel,
+                 const std::vector<Frame>& keys, const std::vector<double>& key_values, Frame from,
+                 Frame to) {
+    c.text(80, top + 8, text.title + "   frames " + std::to_string(from) + ".." + std::to_string(to),
+           kText, 2);
+    legend(c, kPlotW - 260, top + 12);
+
+    const Box value_box{80, top + 40, kPlotW - 100, 280};
+    const Box velocity_box{80, top + 360, kPlotW - 100, 140};
+    double lo = 0, hi = 0;
+    value_range(val, false, lo, hi);
+    Panel vp(c, value_box, from, to, lo, hi);
+    vp.frame_and_axes(text.value_axis);
+    vp.key_lines(keys);
+    vp.curve(val.linear, kLinear);
+    vp.curve(val.spline, kSpline);
+    vp.key_marks(keys, key_values);
+
+    value_range(vel, true, lo, hi);
+    Panel dp(c, velocity_box, from, to, lo, hi);
+    dp.frame_and_axes(text.rate_axis);
+    dp.key_lines(keys);
+    dp.curve(vel.linear, kLinear);
+    dp.curve(vel.spline, kSpline);
+    c.text(kPlotW / 2 - text_width("frame") / 2, top + kPairH - 20, "frame", kAxis);
+}
+
+// An orientation track: its angular speed in degrees per frame (slerp steps
+// at every key, squad glides through them), and under it how much the
+// angular velocity changes from one frame to the next (slerp's jumps at the
+// keys are spikes; squad stays low).
+void draw_orientation(Canvas& c, int top, const Track& t, Frame from, Frame to) {
+    Series speed, change;
+    for (const EvalMode mode : {EvalMode::linear, EvalMode::spline}) {
+        std::vector<double>& s = mode == EvalMode::linear ? speed.linear : speed.spline;
+        std::vector<double>& d = mode == EvalMode::linear ? change.linear : change.spline;
+        std::array<double, 3> prev = angular_velocity(t, from - 1, mode);
+        for (Frame f = from; f <= to; ++f) {
+            const std::array<double, 3> w = angular_velocity(t, f, mode);
+            s.push_back(std::hypot(w[0], w[1], w[2]));
+            d.push_back(std::hypot(w[0] - prev[0], w[1] - prev[1], w[2] - prev[2]));
+            prev = w;
+        }
+    }
+    std::vector<Frame> keys;
+    std::vector<double> key_values;
+    for (const Key& k : t.keys) {
+        keys.push_back(k.frame);
+        const std::array<double, 3> w = angular_velocity(t, k.frame, EvalMode::spline);
+        key_values.push_back(std::hypot(w[0], w[1], w[2]));
+    }
+    draw_panels(c, top,
+                {t.name + "   (orientation)", "angular speed (degrees per frame)",
+                 "change of angular velocity (degrees per frame, per frame)"},
+                speed, change, keys, key_values, from, to);
+}
+
 void draw_pair(Canvas& c, int top, const Track& t, int dim, Frame from, Frame to) {
     Series val, vel;
     double buf[kMaxDims];
@@ -183,28 +248,8 @@ void draw_pair(Canvas& c, int top, const Track& t, int dim, Frame from, Frame to
     std::string title = t.name;
     if (t.dims > 1) title += "[" + std::to_string(dim) + "]";
     title += t.angle ? "   (turns)" : "   (q=" + std::to_string(t.q) + ")";
-    title += "   frames " + std::to_string(from) + ".." + std::to_string(to);
-    c.text(80, top + 8, title, kText, 2);
-    legend(c, kPlotW - 260, top + 12);
-
-    const Box value_box{80, top + 40, kPlotW - 100, 280};
-    const Box velocity_box{80, top + 360, kPlotW - 100, 140};
-    double lo = 0, hi = 0;
-    value_range(val, false, lo, hi);
-    Panel vp(c, value_box, from, to, lo, hi);
-    vp.frame_and_axes("value");
-    vp.key_lines(keys);
-    vp.curve(val.linear, kLinear);
-    vp.curve(val.spline, kSpline);
-    vp.key_marks(keys, key_values);
-
-    value_range(vel, true, lo, hi);
-    Panel dp(c, velocity_box, from, to, lo, hi);
-    dp.frame_and_axes("velocity (per frame)");
-    dp.key_lines(keys);
-    dp.curve(vel.linear, kLinear);
-    dp.curve(vel.spline, kSpline);
-    c.text(kPlotW / 2 - text_width("frame") / 2, top + kPairH - 20, "frame", kAxis);
+    draw_panels(c, top, {title, "value", "velocity (per frame)"}, val, vel, keys, key_values, from,
+                to);
 }
 
 int run_plot(const PlotArgs& a) {
@@ -217,7 +262,7 @@ int run_plot(const PlotArgs& a) {
         for (const TrackRequirement& r : demo_requirements())
             if (r.name == n) req = &r;
         if (!req) throw UsageError("unknown track '" + n + "' (knot tracks sample lists the tracks)");
-        pairs += req->dims;
+        pairs += req->orientation ? 1 : req->dims; // an orientation is one angular-speed pair
     }
     if (pairs > kMaxPairs)
         throw UsageError("too many panels: " + std::to_string(pairs) + " dimensions, at most " +
@@ -230,6 +275,11 @@ int run_plot(const PlotArgs& a) {
     int top = 0;
     for (const std::string& n : a.names) {
         const Track& t = set.tracks[static_cast<std::size_t>(set.find(n))];
+        if (t.orientation) {
+            draw_orientation(canvas, top, t, from, to);
+            top += kPairH;
+            continue;
+        }
         for (int d = 0; d < t.dims; ++d, top += kPairH) draw_pair(canvas, top, t, d, from, to);
     }
     write_png(a.out, canvas.pixels(), canvas.width(), canvas.height(), canvas.width());
@@ -243,7 +293,9 @@ void add_plot_command(CLI::App& app, Registry& registry) {
     auto a = std::make_shared<PlotArgs>();
     CLI::App* sub = app.add_subcommand("plot", "Plot tracks over time: linear and spline paths, keys, velocity");
     sub->footer("One 960x540 panel pair per dimension: the value (linear orange, spline blue, keys as squares)\n"
-                "and under it the velocity in units per frame, where the linear path jumps at every key.");
+                "and under it the velocity in units per frame, where the linear path jumps at every key.\n"
+                "An orientation track is one pair: its angular speed in degrees per frame (slerp and squad),\n"
+                "and under it the change of its angular velocity from frame to frame.");
     sub->add_option("names", a->names, "the tracks to plot (knot tracks sample lists them)")->required();
     sub->add_option("--out", a->out, "the PNG to write (atomically)")->default_str("plot.png");
     sub->add_option("--from", a->from, "first frame (default 0)");

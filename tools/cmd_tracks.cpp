@@ -57,6 +57,11 @@ const char* effective_interp(Interp interp, EvalMode mode) {
     return interp_name(interp);
 }
 
+// "plain", "angle" or "orientation" (a Q14 quaternion w x y z).
+const char* track_kind(const Track& t) {
+    return t.orientation ? "orientation" : t.angle ? "angle" : "plain";
+}
+
 std::string json_string(const std::string& s) {
     std::string out = "\"";
     for (char c : s) {
@@ -123,6 +128,7 @@ int run_sample(const SampleArgs& a) {
             const Track& t = *chosen[i];
             if (i) out += ',';
             out += "{\"name\":" + json_string(t.name) +
+                   ",\"kind\":\"" + track_kind(t) + "\"" +
                    ",\"dims\":" + std::to_string(t.dims) + ",\"q\":" + std::to_string(t.q) +
                    ",\"keys\":[";
             for (std::size_t k = 0; k < t.keys.size(); ++k) {
@@ -180,9 +186,9 @@ void add_tracks_command(CLI::App& app, Registry& registry) {
 
     auto s = std::make_shared<SampleArgs>();
     CLI::App* sm = tracks->add_subcommand("sample", "The value of tracks at every frame, as JSON (default) or CSV");
-    sm->footer("JSON: {\"fps\":50,\"frames\":[from,to],\"interp\":\"spline\",\"tracks\":[{\"name\",\"dims\",\"q\",\n"
+    sm->footer("JSON: {\"fps\":50,\"frames\":[from,to],\"interp\":\"spline\",\"tracks\":[{\"name\",\"kind\" (plain, angle or orientation),\"dims\",\"q\",\n"
                "\"keys\" (key frames),\"modes\" (interpolation leaving each key, as used in this mode),\n"
-               "\"raw\" (int values, one array per frame),\"values\" (raw / 2^q; angle tracks in turns)}]}.\n"
+               "\"raw\" (int values, one array per frame; orientation: [w,x,y,z] in Q14),\"values\" (raw / 2^q; angle tracks in turns)}]}.\n"
                "CSV: a header row (frame, then each track, NAME[d] per dimension), one row per frame, real units.");
     sm->add_option("names", s->names, "tracks to sample (default: every track)");
     sm->add_option("--from", s->from, "first frame (default 0)");

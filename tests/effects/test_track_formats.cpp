@@ -70,7 +70,7 @@ TEST_CASE("the same motion at q=4 and at q=8 renders the same frame, for every p
             linear_track(blur, blur.q, 0, {0.0}, demo_frame_count(), {0.0});
     }
     for (const TrackRequirement& r : demo_requirements()) {
-        if (r.angle) continue; // angle tracks have no q
+        if (r.angle || r.orientation) continue; // angle and orientation tracks have no free q
         CAPTURE(r.name);
         // The scene that reads the track (the demo-wide ones: the first scene).
         const auto scene = std::find_if(demo_scenes().begin(), demo_scenes().end(),

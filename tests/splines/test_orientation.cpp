@@ -15,28 +15,12 @@ using namespace knot;
 
 namespace {
 
-struct EulerKey {
-    Frame frame;
-    std::int32_t yaw, pitch, roll; // binary angle units
-    Interp interp = Interp::linear;
-};
-
 Key euler_key(Frame f, std::int32_t yaw, std::int32_t pitch, std::int32_t roll, Interp interp) {
-    Key k;
-    k.frame = f;
-    k.form = KeyForm::euler;
-    k.value[0] = yaw, k.value[1] = pitch, k.value[2] = roll;
-    k.interp = interp;
-    return k;
+    return make_euler_key(f, yaw, pitch, roll, interp);
 }
 
 Track orientation_track() {
-    Track t;
-    t.name = "o";
-    t.orientation = true;
-    t.dims = kOrientationDims;
-    t.q = kOrientationQ;
-    return t;
+    return make_orientation_track("o");
 }
 
 // Random keys: orientations anywhere, segments of min_length..150 frames.

@@ -11,6 +11,7 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -364,4 +365,51 @@ TEST_CASE("bare knot prints its version and the commands; --version the version;
     const auto nested = run_knot("tracks check x --bogus", "nested_hint");
     CHECK(nested.status == 2);
     CHECK(nested.err == "knot: The following argument was not expected: --bogus (see knot tracks check --help)\n");
+}
+
+TEST_CASE("tracks sample: an orientation track is kind orientation, dims 4, q 14, raw [w,x,y,z]") {
+    const auto r = run_knot("tracks sample morph.rot fade --from 2200 --to 2330", "tracks_sample_orientation");
+    REQUIRE(r.status == 0);
+    const Json j = parse_json(r.out);
+    const Json& jt = j["tracks"][0];
+    CHECK(jt["kind"].str == "orientation");
+    CHECK(j["tracks"][1]["kind"].str == "plain");
+    CHECK(jt["dims"].as_int() == 4);
+    CHECK(jt["q"].as_int() == 14);
+    const knot::Track& t = builtin("morph.rot");
+    REQUIRE(jt["raw"].size() == 131);
+    std::size_t wrong = 0;
+    for (knot::Frame f = 2200; f <= 2330; ++f) {
+        const knot::TrackValue v = knot::sample(t, f, knot::EvalMode::spline);
+        const Json& raw = jt["raw"][static_cast<std::size_t>(f - 2200)];
+        const Json& val = jt["values"][static_cast<std::size_t>(f - 2200)];
+        REQUIRE(raw.size() == 4);
+        double norm = 0;
+        for (std::size_t d = 0; d < 4; ++d) {
+            wrong += raw[d].as_int() != v[d];
+            wrong += val[d].num != v[d] / 16384.0;
+            norm += val[d].num * val[d].num;
+        }
+        wrong += std::fabs(std::sqrt(norm) - 1) > 1.0 / 4096;
+    }
+    CHECK(wrong == 0);
+    // The first key is the identity: yaw pitch roll 0 0 0.
+    CHECK(jt["raw"][0][0].as_int() == 16384);
+    CHECK(jt["raw"][0][1].as_int() == 0);
+}
+
+TEST_CASE("plot: an orientation track is one pair, its angular speed for both paths") {
+    const std::string dir = fresh_dir("plot_orientation");
+    const auto r = run_knot("plot morph.rot fade --out '" + dir + "/rot.png' --from 2200 --to 2899",
+                            "plot_orientation");
+    REQUIRE(r.status == 0);
+    CHECK(png_size(read_file(dir + "/rot.png")) == Size{960, 2 * 540});
+    const Image img = load_png(dir + "/rot.png");
+    std::size_t linear = 0, spline = 0;
+    for (std::size_t i = 0; i < img.px.size() / 2; ++i) { // the orientation pair only
+        linear += img.px[i] == 0xff8c28u;
+        spline += img.px[i] == 0x3cc8ffu;
+    }
+    CHECK(linear > 500);
+    CHECK(spline > 500);
 }
