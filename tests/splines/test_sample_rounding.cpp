@@ -32,7 +32,8 @@ TEST_CASE("over the demo's tracks, lines are within 0.5 LSB and curves within th
     double worst_line = 0, worst_curve = 0;
     long frames = 0;
     for (const Track& t : set.tracks)
-        for (std::size_t i = 0; i + 1 < t.keys.size(); ++i) {
+        for (std::size_t i = 0; i + 1 < t.keys.size() && !t.orientation; ++i) {
+            // (orientation tracks slerp and squad: test_orientation.cpp)
             const SegmentShape shape = interp_info(t.keys[i].interp).shape;
             if (shape == SegmentShape::hold) continue;
             const Frame f0 = t.keys[i].frame, f1 = t.keys[i + 1].frame;

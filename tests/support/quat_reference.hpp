@@ -1,8 +1,8 @@
 // A double-precision quaternion reference for the orientation tests, written
 // independently of splines/quat.*: Hamilton product, log and exp, slerp by
 // the sine-weight formula (as glm::mix), squad as in lib3ds/glm, and
-// Catmull-Rom / Kochanek-Bartels tangents in log space with the 3D Studio
-// adjustment for uneven key spacing.
+// Catmull-Rom / Kochanek-Bartels tangents in log space, as lib3ds computes
+// them (float_key_setup: the continuity blend of the uneven-spacing factors).
 #pragma once
 
 #include <array>
@@ -98,15 +98,18 @@ inline std::array<Q, 2> controls(const Keys& k, int i) {
         if (j == 0) prev = k.closed ? n - 2 : -1;
         if (j == n - 1) next = k.closed ? 0 : -1;
         const Tcb p = k.use_tcb ? k.tcb[j] : Tcb{};
-        if (prev < 0 || next < 0) {
+        if (prev < 0 || next < 0) { // the chord, (1-T)(1+CB) leaving the first key, (1-T)(1-CB) into the last
             const V chord = prev < 0 ? seg_log(next) : seg_log(prev);
-            return scale(chord, 1 - p.t);
+            return scale(chord, (1 - p.t) * (prev < 0 ? 1 + p.c * p.b : 1 - p.c * p.b));
         }
         const V dp = seg_log(prev), dn = seg_log(next);
         const double lp = len(prev), ln = len(next);
-        const double wp = out ? (1 - p.t) * (1 + p.c) * (1 + p.b) : (1 - p.t) * (1 - p.c) * (1 + p.b);
-        const double wn = out ? (1 - p.t) * (1 - p.c) * (1 - p.b) : (1 - p.t) * (1 + p.c) * (1 - p.b);
-        return scale(add(scale(dp, wp), scale(dn, wn)), (out ? ln : lp) / (lp + ln));
+        const double c = std::fabs(p.c);
+        const double f = 2 * (out ? ln : lp) / (lp + ln);
+        const double blend = f + c - c * f;
+        const double wp = out ? (1 + p.c) * (1 + p.b) : (1 - p.c) * (1 + p.b);
+        const double wn = out ? (1 - p.c) * (1 - p.b) : (1 + p.c) * (1 - p.b);
+        return scale(add(scale(dp, wp), scale(dn, wn)), (1 - p.t) / 2 * blend);
     };
     const V l = seg_log(i);
     const Q a = mul(k.q[i], exp(scale(sub(tangent(i, true), l), 0.5)));
