@@ -5,6 +5,7 @@
 // overflow or bad shift halts this test. Outside the sanitizer it checks what
 // can be said exactly about such frames.
 #include "demo_fixture.hpp"
+#include "splines/orientation.hpp"
 
 #include <doctest/doctest.h>
 
@@ -26,6 +27,16 @@ std::int32_t extreme(bool angle, bool high) {
 
 // A track holding one value: every dimension at an end of its range.
 Track held(const TrackRequirement& r, Pattern p) {
+    if (r.orientation) { // Euler keys at the ends of their range, +-360 degrees
+        Track t = make_orientation_track(r.name);
+        const auto at = [p](int d) {
+            const bool high = p == Pattern::max || (p == Pattern::alternate && d % 2 == 1);
+            return static_cast<std::int32_t>(high ? kOrientationAngleLimit : -kOrientationAngleLimit);
+        };
+        t.keys = {make_euler_key(0, at(0), at(1), at(2))};
+        build_track(t);
+        return t;
+    }
     Track t;
     t.name = r.name;
     t.dims = r.dims;
