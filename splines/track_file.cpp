@@ -58,8 +58,9 @@ std::string quoted(std::string_view s) {
 
 class Parser {
   public:
-    Parser(std::string_view text, const std::string& file, const std::vector<TrackSpec>* schema)
-        : text_(text), file_(file), schema_(schema) {}
+    Parser(std::string_view text, const std::string& file, const std::vector<TrackSpec>* schema,
+           MissingTracks missing)
+        : text_(text), file_(file), schema_(schema), missing_(missing) {}
 
     ParsedTracks run() {
         std::size_t pos = 0;
@@ -74,16 +75,29 @@ class Parser {
         last_line_ = std::max(line_no, 1);
         finish_track();
         result_.set.timeline = timeline_;
-        if (schema_ != nullptr && !stopped_)
-            for (const TrackSpec& spec : *schema_)
-                if (std::find(seen_.begin(), seen_.end(), spec.name) == seen_.end())
-                    error(last_line_, 1, "missing track '" + spec.name + "'",
-                          "a 'track " + spec.name + " dims=" + std::to_string(spec.dims) +
-                              (spec.angle ? " angle" : "") + "' section");
+        if (schema_ != nullptr && !stopped_ && missing_ == MissingTracks::error) report_missing();
         return std::move(result_);
     }
 
   private:
+    // One line however many are missing: an empty file is one error, not 32.
+    void report_missing() {
+        std::vector<const TrackSpec*> missing;
+        for (const TrackSpec& spec : *schema_)
+            if (std::find(seen_.begin(), seen_.end(), spec.name) == seen_.end()) missing.push_back(&spec);
+        if (missing.size() == 1) {
+            const TrackSpec& spec = *missing.front();
+            error(last_line_, 1, "missing track '" + spec.name + "'",
+                  "a 'track " + spec.name + " dims=" + std::to_string(spec.dims) + (spec.angle ? " angle" : "") +
+                      "' section");
+        } else if (missing.size() > 1) {
+            std::string names;
+            for (const TrackSpec* spec : missing) names += (names.empty() ? "'" : ", '") + spec->name + "'";
+            error(last_line_, 1, "missing " + std::to_string(missing.size()) + " tracks: " + names,
+                  "a 'track NAME' section for each");
+        }
+    }
+
     void error(int line, int column, std::string message, std::string expected) {
         if (stopped_) return;
         if (static_cast<int>(result_.diagnostics.size()) + 1 >= kMaxDiagnostics) {
@@ -545,6 +559,7 @@ class Parser {
     std::string_view text_;
     const std::string& file_;
     const std::vector<TrackSpec>* schema_;
+    MissingTracks missing_;
     ParsedTracks result_;
     std::vector<Token> tokens_;
     int end_column_ = 1;
@@ -579,8 +594,8 @@ std::string Diagnostic::text() const {
 }
 
 ParsedTracks parse_track_file(std::string_view text, const std::string& filename,
-                              const std::vector<TrackSpec>* schema) {
-    return Parser(text, filename, schema).run();
+                              const std::vector<TrackSpec>* schema, MissingTracks missing) {
+    return Parser(text, filename, schema, missing).run();
 }
 
 std::string format_value(const Track& track, std::int64_t raw) {

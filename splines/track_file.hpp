@@ -45,10 +45,16 @@ struct ParsedTracks {
     bool ok() const { return diagnostics.empty(); }
 };
 
+// Whether a schema's tracks must all be in the file (one error lists those
+// missing), or the file may give any of them (the caller fills in the rest).
+enum class MissingTracks { error, allowed };
+
 // With a schema, every track in the file must be one of it (with its dims
-// and angle flag) and every track of it must be in the file. Without one, any track goes.
+// and angle flag) and, unless `missing` allows it, every track of it must be
+// in the file. Without one, any track goes.
 ParsedTracks parse_track_file(std::string_view text, const std::string& filename,
-                              const std::vector<TrackSpec>* schema = nullptr);
+                              const std::vector<TrackSpec>* schema = nullptr,
+                              MissingTracks missing = MissingTracks::error);
 
 // The canonical text of a set (names must be valid track names).
 std::string write_track_file(const TrackSet& set);

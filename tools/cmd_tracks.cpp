@@ -7,6 +7,7 @@
 #include "tools/parse_args.hpp"
 #include "tools/track_source.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -21,6 +22,10 @@ struct DumpArgs {
 
 struct CheckArgs {
     std::string file;
+};
+
+struct ListArgs {
+    std::string tracks;
 };
 
 struct SampleArgs {
@@ -44,9 +49,40 @@ int run_check(const CheckArgs& a) {
         std::fprintf(stderr, "%s: %zu error%s\n", a.file.c_str(), n, n == 1 ? "" : "s");
         return 1;
     }
-    const std::size_t tracks = out.loaded->tracks->tracks.size();
-    std::printf("%s: OK, %zu track%s, %d key%s\n", a.file.c_str(), tracks, tracks == 1 ? "" : "s", out.key_count,
-                out.key_count == 1 ? "" : "s");
+    // The keys of the tracks the file gives (the others are the built-in ones).
+    int keys = 0;
+    for (const std::string& name : out.from_file)
+        keys += static_cast<int>(out.loaded->tracks->tracks[static_cast<std::size_t>(out.loaded->tracks->find(name))]
+                                     .keys.size());
+    const std::size_t tracks = out.from_file.size();
+    std::printf("%s: OK, %zu track%s, %d key%s\n", a.file.c_str(), tracks, tracks == 1 ? "" : "s", keys,
+                keys == 1 ? "" : "s");
+    if (!out.note.empty()) std::printf("%s\n", out.note.c_str());
+    return 0;
+}
+
+// One row per track the demo reads: where its values come from and what they mean.
+int run_list(const ListArgs& a) {
+    const LoadedDemo loaded = load_demo_or_fail(a.tracks);
+    const TrackSet& set = *loaded.tracks;
+    std::vector<std::string> from_file;
+    if (!a.tracks.empty()) from_file = load_demo(a.tracks).from_file;
+    int width = 5; // the longest name, for the columns
+    for (const TrackRequirement& r : demo_requirements()) width = std::max(width, static_cast<int>(r.name.size()));
+    std::string out;
+    char line[512];
+    std::snprintf(line, sizeof line, "%-*s %4s  %-12s %-8s %4s%s\n", width, "track", "dims", "unit", "scene", "keys",
+                  a.tracks.empty() ? "" : "  from");
+    out += line;
+    for (const TrackRequirement& r : demo_requirements()) {
+        const Track& t = set.tracks[static_cast<std::size_t>(set.find(r.name))];
+        const bool mine = std::find(from_file.begin(), from_file.end(), r.name) != from_file.end();
+        std::snprintf(line, sizeof line, "%-*s %4d  %-12s %-8s %4zu%s\n", width, r.name.c_str(), r.dims,
+                      unit_name(r.unit), r.scene.empty() ? "(all)" : r.scene.c_str(), t.keys.size(),
+                      a.tracks.empty() ? "" : mine ? "  file" : "  built-in");
+        out += line;
+    }
+    write_file_atomic("-", out);
     return 0;
 }
 
@@ -164,13 +200,19 @@ int run_sample(const SampleArgs& a) {
 } // namespace
 
 void add_tracks_command(CLI::App& app, Registry& registry) {
-    CLI::App* tracks = app.add_subcommand("tracks", "The demo's tracks: write them out, validate a file, sample them");
+    CLI::App* tracks =
+        app.add_subcommand("tracks", "The demo's tracks: list them, write them out, validate a file, sample them");
     tracks->require_subcommand(1);
 
     auto dump = std::make_shared<DumpArgs>();
     CLI::App* d = tracks->add_subcommand("dump", "Write the built-in track file (to edit it and use it with --tracks)");
     d->add_option("--out", dump->out, "write to FILE (atomically) instead of stdout");
     registry.add(d, [dump] { return run_dump(*dump); });
+
+    auto list = std::make_shared<ListArgs>();
+    CLI::App* l = tracks->add_subcommand("list", "The tracks the demo reads: name, dimensions, unit, scene, key count");
+    l->add_option("--tracks", list->tracks, "a track file: also say which tracks come from it");
+    registry.add(l, [list] { return run_list(*list); });
 
     auto check = std::make_shared<CheckArgs>();
     CLI::App* c = tracks->add_subcommand(

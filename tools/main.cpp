@@ -55,6 +55,21 @@ int print_exit(const CLI::App& app, const CLI::Error& e) {
     return status;
 }
 
+// An empty value is never "not given": `--tracks ""` or `tracks check ""` is a
+// mistake (an unset shell variable, most often), not a request for the default.
+void refuse_empty_values(const CLI::App& app) {
+    for (const CLI::App* sub : app.get_subcommands())
+        if (sub->parsed()) refuse_empty_values(*sub);
+    for (const CLI::Option* opt : app.get_options()) {
+        if (opt->count() == 0) continue;
+        for (const std::string& value : opt->results())
+            if (value.empty()) {
+                const std::string name = opt->get_name(false, true);
+                throw knot::cli::UsageError("empty value for " + (opt->nonpositional() ? name : "<" + name + ">"));
+            }
+    }
+}
+
 int usage_error(const CLI::App& app, const char* what) {
     std::fprintf(stderr, "knot: %s (see %s --help)\n", what, chosen_command(app).c_str());
     return 2;
@@ -85,6 +100,7 @@ int run(int argc, char** argv) {
         return usage_error(app, e.what());
     }
     try {
+        refuse_empty_values(app);
         return registry.run();
     } catch (const knot::cli::UsageError& e) {
         return usage_error(app, e.what());

@@ -252,6 +252,7 @@ void reload(PlayerState& s, long long now_ms) {
         s.messages.erase(std::remove_if(s.messages.begin(), s.messages.end(), [](const Message& m) { return m.error; }),
                          s.messages.end());
         post(s, "reloaded " + s.args.tracks, false, now_ms);
+        if (!out.note.empty()) post(s, out.note, false, now_ms);
         std::printf("knot play: reloaded %s\n", s.args.tracks.c_str());
         std::fflush(stdout);
         return;

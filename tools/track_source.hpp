@@ -14,9 +14,10 @@
 
 namespace knot::cli {
 
-// Tracks bound to the demo: `tracks` is the set as parsed, which the tools
-// list, plot and sample; make_demo keeps a copy of its own (demo_tracks), so
-// the demo never points into this one.
+// Tracks bound to the demo: `tracks` is the set the demo was made from (the
+// built-in tracks with a file's in their place), which the tools list, plot
+// and sample; make_demo keeps a copy of its own (demo_tracks), so the demo
+// never points into this one.
 struct LoadedDemo {
     std::unique_ptr<TrackSet> tracks;
     DemoPtr demo;
@@ -27,14 +28,19 @@ struct LoadOutcome {
     std::vector<std::string> errors;  // one line each: FILE:LINE:COL: error: ... (expected ...)
     std::string name;                 // the file name, or the built-in tracks' name
     int key_count = 0;
+    // A file gives any of the demo's tracks; the rest are the built-in ones.
+    std::vector<std::string> from_file; // the tracks the file gave, in file order
+    int total_tracks = 0;               // the demo's
+    std::string note;                   // "FILE: note: 3 of 32 tracks from this file (...)": when not all
 };
 
-// path empty: the built-in tracks. Never throws for a bad or unreadable file:
-// every problem is one line of errors.
+// path empty: the built-in tracks. Otherwise the built-in tracks with those
+// the file gives in their place (a file need not give all of them). Never
+// throws for a bad or unreadable file: every problem is one line of errors.
 LoadOutcome load_demo(const std::string& path);
 
 // The text of a track file; false with a reason for a folder, a device, a
-// file over kMaxTrackFileBytes or a read error.
+// kernel file (/proc, /sys), a file over kMaxTrackFileBytes or a read error.
 inline constexpr long long kMaxTrackFileBytes = 16LL << 20;
 bool read_track_text(const std::string& path, std::string& text, std::string& why);
 
@@ -43,8 +49,8 @@ struct TracksFailed : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// load_demo, printing every error on stderr and throwing TracksFailed
-// ("N errors in FILE; nothing was done") when there is any.
+// load_demo, printing the note (if any) or every error on stderr, and
+// throwing TracksFailed ("N errors in FILE; nothing was done") on errors.
 LoadedDemo load_demo_or_fail(const std::string& path);
 
 } // namespace knot::cli

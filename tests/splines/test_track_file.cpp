@@ -251,6 +251,25 @@ TEST_CASE("a schema names the tracks that must be angle tracks, and no others") 
               "demo.tracks:2:1: error: missing track 'spin' (expected a 'track spin dims=1 angle' section)"});
 }
 
+TEST_CASE("many missing tracks are one error listing them; MissingTracks::allowed accepts a subset") {
+    const std::vector<TrackSpec> schema = {{"camera.zoom", 1}, {"camera.pos", 3}, {"fade", 1}};
+    CHECK(errors("", &schema) ==
+          std::vector<std::string>{"demo.tracks:1:1: error: missing 3 tracks: 'camera.zoom', 'camera.pos', 'fade' "
+                                   "(expected a 'track NAME' section for each)"});
+    const ParsedTracks part =
+        parse_track_file("track fade\n 0 1\n", "part.tracks", &schema, MissingTracks::allowed);
+    CHECK(part.ok());
+    REQUIRE(part.set.tracks.size() == 1);
+    CHECK(part.set.tracks[0].name == "fade");
+    // A subset is still checked against the schema.
+    const ParsedTracks bad =
+        parse_track_file("track fade dims=2\n 0 1 2\ntrack nope\n 0 1\n", "part.tracks", &schema, MissingTracks::allowed);
+    REQUIRE(bad.diagnostics.size() == 2);
+    CHECK(bad.diagnostics[0].text() == "part.tracks:1:12: error: track 'fade' has dims=2 (expected dims=1 for this track)");
+    CHECK(bad.diagnostics[1].text() ==
+          "part.tracks:3:7: error: unknown track 'nope' (expected one of camera.zoom, camera.pos or fade)");
+}
+
 TEST_CASE("every kind, angles, loops, tangents and tcb survive write then parse") {
     const ParsedTracks first = parse_track_file(kExample, "demo.tracks");
     REQUIRE(first.ok());
