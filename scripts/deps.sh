@@ -22,6 +22,44 @@ knot_install_missing() {
     DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 }
 
+# One configuration for scripts/demo and scripts/test, so neither throws away
+# the other's CMake cache (a rebuild of everything): g++, no sanitizers.
+#   knot_configure BUILD_DIR [cmake flags...]
+knot_configure() {
+    local build="$1"
+    shift
+    cmake -S "$root" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER="${KNOT_CXX:-g++}" "$@" >/dev/null
+}
+
+# Builds quietly: the compiler's lines go to BUILD_DIR/build.log; one summary
+# line, or the errors and the end of the log when the build fails.
+# KNOT_VERBOSE=1 shows every line instead.
+#   knot_build BUILD_DIR [cmake --build flags...]
+knot_build() {
+    local build="$1"
+    shift
+    if [ "${KNOT_VERBOSE:-0}" = 1 ]; then
+        cmake --build "$build" -j"$(nproc)" "$@"
+        return
+    fi
+    local log="$build/build.log"
+    if cmake --build "$build" -j"$(nproc)" "$@" >"$log" 2>&1; then
+        local steps
+        steps=$(grep -c '^\[[0-9]*/[0-9]*\]' "$log" || true)
+        if [ "$steps" -eq 0 ]; then
+            echo "knot: build up to date ($build)" >&2
+        else
+            echo "knot: built $steps step(s) in $build (log: $log)" >&2
+        fi
+    else
+        grep -E 'error|FAILED' "$log" | head -n 20 >&2 || true
+        echo "..." >&2
+        tail -n 20 "$log" >&2
+        echo "knot: the build failed; the whole log is $log" >&2
+        return 1
+    fi
+}
+
 if [ "${BASH_SOURCE[0]}" = "$0" ]; then
     knot_install_missing "${knot_packages[@]}" "$@"
 fi

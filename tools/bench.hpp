@@ -37,9 +37,6 @@ template <class... Fns> std::vector<double> best_rates(double seconds, int round
     return best;
 }
 
-// A flat list of named figures for one JSON object ("name": number).
-using Figures = std::vector<std::pair<std::string, double>>;
-
 struct SplineFigures {
     double precise_evals_per_s = 0;
     double truncating_evals_per_s = 0;

@@ -69,35 +69,47 @@ int run_bench(const BenchArgs& args) {
         std::printf("%s\n", s.c_str());
         return 0;
     }
+    // Each goal met or not: a miss is marked on its line and counted at the end.
+    int missed = 0;
+    const auto goal = [&missed](bool met) {
+        missed += met ? 0 : 1;
+        return met ? "" : "  MISSED";
+    };
     std::printf("knot bench (%d cores)%s\n\n", cores, args.quick ? ", quick: short runs" : "");
     std::printf("spline evaluation (3D Hermite segments)          goal\n");
     std::printf("  precise fixed point     %12.0f evals/s\n", sp.precise_evals_per_s);
     std::printf("  truncating fixed point  %12.0f evals/s\n", sp.truncating_evals_per_s);
     std::printf("  GLM float hermite       %12.0f evals/s\n", sp.float_evals_per_s);
-    std::printf("  precise / float         %12.2fx        >= 1.0\n", sp.precise_vs_float);
+    std::printf("  precise / float         %12.2fx        >= 1.0%s\n", sp.precise_vs_float,
+                goal(sp.precise_vs_float >= 1.0));
     std::printf("  whole track set, 1 frame %11.0f /s\n\n", trackset);
     std::printf("rasterizer: 96x24 torus, 4608 Gouraud triangles, z-buffered, 1 thread\n");
-    std::printf("  %12.0f frames/s  %8.3f ms/frame      >= 2200 fps (3x llvmpipe's ~730)\n",
-                torus.fps, torus.ms_per_frame);
+    std::printf("  %12.0f frames/s  %8.3f ms/frame      >= 2200 fps (3x llvmpipe's ~730)%s\n", torus.fps,
+                torus.ms_per_frame, goal(torus.fps >= 2200));
     std::printf("  textured (256x256, 4x1 repeats, perspective, nearest)\n");
-    std::printf("  %12.0f frames/s  %8.3f ms/frame  %5.2fx untextured   >= 0.6x\n", tori.textured.fps,
-                tori.textured.ms_per_frame, tori.textured.fps / torus.fps);
+    std::printf("  %12.0f frames/s  %8.3f ms/frame  %5.2fx untextured   >= 0.6x%s\n", tori.textured.fps,
+                tori.textured.ms_per_frame, tori.textured.fps / torus.fps, goal(tori.textured.fps >= 0.6 * torus.fps));
     std::printf("  environment-mapped (256x256 chrome sphere map)\n");
-    std::printf("  %12.0f frames/s  %8.3f ms/frame  %5.2fx untextured   >= 0.6x\n\n", tori.envmap.fps,
-                tori.envmap.ms_per_frame, tori.envmap.fps / torus.fps);
+    std::printf("  %12.0f frames/s  %8.3f ms/frame  %5.2fx untextured   >= 0.6x%s\n\n", tori.envmap.fps,
+                tori.envmap.ms_per_frame, tori.envmap.fps / torus.fps, goal(tori.envmap.fps >= 0.6 * torus.fps));
     std::printf("demo scenes%s        avg ms   worst ms\n", args.quick ? " (every 25th frame)" : "");
     for (const auto& sc : scenes)
         std::printf("  %-22s %8.3f   %8.3f\n", sc.name.c_str(), sc.avg_ms, sc.worst_ms);
-    std::printf("\nPNG encoding\n  %8.3f ms/frame   %8.0f bytes/frame     <= 1.5 ms\n\n",
-                png.ms_per_frame, png.bytes_per_frame);
+    std::printf("\nPNG encoding\n  %8.3f ms/frame   %8.0f bytes/frame     <= 1.5 ms%s\n\n", png.ms_per_frame,
+                png.bytes_per_frame, goal(png.ms_per_frame <= 1.5));
     std::printf("render to PNG (%d frames, knot render)\n", one.frames);
     std::printf("  --jobs 1   %8.1f frames/s\n", one.fps);
-    std::printf("  --jobs %-3d %8.1f frames/s  (%.2fs)  speed-up %.2fx   >= 1.8x, whole demo < 10 s\n",
-                cores, many.fps, many.seconds, many.fps / one.fps);
-    std::printf("  peak memory %6.1f MB                          < 64 MB\n\n", peak);
-    std::printf("soundtrack (the whole demo's music, 48000 Hz stereo, 1 thread)\n");
-    std::printf("  %8.3f s   %8.0fx real time                 >= 200x\n", audio.seconds_per_demo,
-                audio.realtime_factor);
+    // The speed-up goal needs a second core; the whole-demo time a full run.
+    const bool whole = !args.quick;
+    std::printf("  --jobs %-3d %8.1f frames/s  (%.2fs)  speed-up %.2fx   >= 1.8x%s, whole demo < 10 s%s\n", cores,
+                many.fps, many.seconds, many.fps / one.fps, cores < 2 ? " (one core: not measured)" : goal(many.fps >= 1.8 * one.fps),
+                whole ? goal(many.seconds < 10.0) : " (not measured by --quick)");
+    std::printf("  peak memory %6.1f MB                          < 64 MB%s\n", peak, goal(peak < 64.0));
+    std::printf("\nsoundtrack (the whole demo's music, 48000 Hz stereo, 1 thread)\n");
+    std::printf("  %8.3f s   %8.0fx real time                 >= 200x%s\n", audio.seconds_per_demo,
+                audio.realtime_factor, goal(audio.realtime_factor >= 200));
+    std::printf("\n%s\n", missed == 0 ? "every goal met" : (std::to_string(missed) + (missed == 1 ? " goal" : " goals") +
+                                                             " missed (marked MISSED)").c_str());
     return 0;
 }
 

@@ -38,10 +38,10 @@ void add_play_command(CLI::App& app, Registry& registry) {
         ->check(CLI::IsMember({"spline", "linear"}))
         ->default_str("spline");
     sub->add_flag("--falcon", a->falcon, "start with the Falcon look (F toggles)");
-    sub->add_option("--scale", *scale, "integer window scale 1..16 (default 3)");
+    sub->add_option("--scale", *scale, "integer window scale 1..16 (default 3)")->type_name("K");
     sub->add_option("--tracks", a->tracks, "a track file to play (watched and reloaded when it changes)");
     sub->add_option("--shots", a->shots, "folder for S's screenshots (default out/screenshots, created on the first S)");
-    sub->add_option("--frames", *frames, "quit after showing N frames (for smoke tests)");
+    sub->add_option("--frames", *frames, "quit after showing N frames (for smoke tests)")->type_name("N");
     registry.add(sub, [a, scale, frames] {
         a->scale = static_cast<int>(parse_int(*scale, 1, 16, "--scale"));
         if (!frames->empty()) a->frames = parse_int(*frames, 1, 1000000000, "--frames");

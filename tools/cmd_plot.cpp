@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -207,10 +208,37 @@ void draw_pair(Canvas& c, int top, const Track& t, int dim, Frame from, Frame to
     c.text(kPlotW / 2 - text_width("frame") / 2, top + kPairH - 20, "frame", kAxis);
 }
 
+// The frames from the first key to the last of the named tracks, with a
+// margin of a twentieth of that span (at least 10 frames) on each side.
+struct KeyRange {
+    Frame from, to;
+};
+KeyRange key_range(const TrackSet& set, const std::vector<std::string>& names, Frame last) {
+    Frame lo = last, hi = 0;
+    for (const std::string& n : names)
+        for (const Key& k : set.tracks[static_cast<std::size_t>(set.find(n))].keys) {
+            lo = std::min(lo, k.frame);
+            hi = std::max(hi, k.frame);
+        }
+    if (lo > hi) return {0, last};
+    const Frame margin = std::max<Frame>(10, (hi - lo) / 20);
+    return {std::max<Frame>(0, lo - margin), std::min(last, hi + margin)};
+}
+
+// plot writes PNG only: a name that says otherwise is a mistake, not a PNG under another name.
+void check_png_name(const std::string& out) {
+    const std::string ext = std::filesystem::path(out).extension().string();
+    std::string lower;
+    for (char c : ext) lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+    if (!ext.empty() && lower != ".png")
+        throw UsageError("--out " + out + ": knot plot writes PNG only (name the file .png)");
+}
+
 int run_plot(const PlotArgs& a) {
+    check_png_name(a.out);
     const Frame last = demo_frame_count() - 1;
     const FrameRange range = parse_frame_range(a.from, a.to, last);
-    const Frame from = range.from, to = range.to;
+    Frame from = range.from, to = range.to;
     int pairs = 0;
     for (const std::string& n : a.names) {
         const TrackRequirement* req = nullptr;
@@ -225,6 +253,13 @@ int run_plot(const PlotArgs& a) {
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
     const TrackSet& set = *loaded.tracks;
     check_output_path(a.out); // before the drawing, not after
+    if (a.from.empty() && a.to.empty()) {
+        // By default the tracks' own keys, not the whole demo: a scene's track
+        // would otherwise fill a fifth of the width.
+        const KeyRange keys = key_range(set, a.names, last);
+        from = keys.from;
+        to = keys.to;
+    }
 
     Canvas canvas(kPlotW, kPairH * pairs, kBackground);
     int top = 0;
@@ -233,7 +268,8 @@ int run_plot(const PlotArgs& a) {
         for (int d = 0; d < t.dims; ++d, top += kPairH) draw_pair(canvas, top, t, d, from, to);
     }
     write_png(a.out, canvas.pixels(), canvas.width(), canvas.height(), canvas.width());
-    std::printf("knot plot: %s (%dx%d)\n", a.out.c_str(), canvas.width(), canvas.height());
+    std::printf("knot plot: %s (%dx%d, frames %d..%d)\n", a.out.c_str(), canvas.width(), canvas.height(),
+                static_cast<int>(from), static_cast<int>(to));
     return 0;
 }
 
@@ -246,8 +282,8 @@ void add_plot_command(CLI::App& app, Registry& registry) {
                 "and under it the velocity in units per frame, where the linear path jumps at every key.");
     sub->add_option("names", a->names, "the tracks to plot (knot tracks sample lists them)")->required();
     sub->add_option("--out", a->out, "the PNG to write (atomically)")->default_str("plot.png");
-    sub->add_option("--from", a->from, "first frame (default 0)");
-    sub->add_option("--to", a->to, "last frame, inclusive (default: the demo's last frame)");
+    sub->add_option("--from", a->from, "first frame (default: the tracks' first key, less a margin)")->type_name("FRAME");
+    sub->add_option("--to", a->to, "last frame, inclusive (default: the tracks' last key, plus a margin)")->type_name("FRAME");
     sub->add_option("--tracks", a->tracks, "a track file to use instead of the built-in tracks");
     registry.add(sub, [a] { return run_plot(*a); });
 }

@@ -37,7 +37,7 @@ struct RenderArgs {
     std::string tracks;
     std::string y4m;
     std::string wav;
-    std::string chroma = "444";
+    std::string chroma = "420jpeg"; // what H.264 players expect
     bool compare = false;
     bool falcon = false;
     CLI::Option* out_option = nullptr;
@@ -150,9 +150,10 @@ int run_render(const RenderArgs& a) {
     progress.finish();
     if (!to_stdout) {
         const Frame end = static_cast<Frame>(from + (frames - 1) * step);
-        if (write_pngs)
-            std::printf("knot render: %lld frame%s in %s (%s .. %s)\n",
-                        static_cast<long long>(frames), frames == 1 ? "" : "s", dir.c_str(),
+        if (write_pngs && frames == 1)
+            std::printf("knot render: 1 frame, %s/%s\n", dir.c_str(), frame_name(from).c_str());
+        else if (write_pngs)
+            std::printf("knot render: %lld frames in %s (%s .. %s)\n", static_cast<long long>(frames), dir.c_str(),
                         frame_name(from).c_str(), frame_name(end).c_str());
         if (video)
             std::printf("knot render: %lld frame%s of video in %s\n",
@@ -178,18 +179,20 @@ void add_render_command(CLI::App& app, Registry& registry) {
     a->out_option =
         sub->add_option("--out", a->out, "directory for the PNG frames (created if missing)")
             ->default_str("out/frames");
-    sub->add_option("--from", a->from, "first frame (default 0)");
-    sub->add_option("--to", a->to, "last frame, inclusive (default: the demo's last frame)");
-    sub->add_option("--step", a->step, "render every S-th frame (default 1)");
-    sub->add_option("--interp", a->interp, "spline (each key's own interpolation) or linear")
-        ->check(CLI::IsMember({"spline", "linear"}))
-        ->default_str("spline");
-    sub->add_flag("--compare", a->compare,
-                  "linear on the left half, spline on the right half, labelled");
+    sub->add_option("--from", a->from, "first frame (default 0)")->type_name("FRAME");
+    sub->add_option("--to", a->to, "last frame, inclusive (default: the demo's last frame)")->type_name("FRAME");
+    sub->add_option("--step", a->step, "render every S-th frame (default 1)")->type_name("N");
+    CLI::Option* interp = sub->add_option("--interp", a->interp, "spline (each key's own interpolation) or linear")
+                              ->check(CLI::IsMember({"spline", "linear"}))
+                              ->default_str("spline");
+    // --compare shows both paths: an --interp with it would be silently ignored.
+    sub->add_flag("--compare", a->compare, "linear on the left half, spline on the right half, labelled")
+        ->excludes(interp);
     sub->add_flag("--falcon", a->falcon, "the Falcon look: RGB565, line-doubled half height");
     sub->add_option("--jobs", a->jobs,
                     "threads rendering and encoding frames, 1..256 (default: the cores, " +
-                        std::to_string(default_jobs()) + " here)");
+                        std::to_string(default_jobs()) + " here)")
+        ->type_name("N");
     sub->add_option("--tracks", a->tracks,
                     "a track file to use instead of the built-in tracks (see knot tracks dump)");
     sub->add_option("--y4m", a->y4m,
@@ -200,9 +203,9 @@ void add_render_command(CLI::App& app, Registry& registry) {
                     "48000 Hz 16-bit stereo) to FILE.wav, atomically; with --wav and no --out "
                     "no PNG frames are written");
     sub->add_option("--y4m-chroma", a->chroma,
-                    "chroma of the video: 444 (C444, default) or 420jpeg")
+                    "chroma of the video: 420jpeg (C420jpeg, default: playable H.264 from ffmpeg) or 444")
         ->check(CLI::IsMember({"444", "420jpeg"}))
-        ->default_str("444");
+        ->default_str("420jpeg");
     registry.add(sub, [a] { return run_render(*a); });
 }
 

@@ -144,8 +144,14 @@ void add_spline_command(CLI::App& app, Registry& registry) {
         ->required()
         ->expected(2, 4);
     sub->add_option("--t", args->ts,
-                    "a parameter: 0..32768 (32768 = 1.0), a hex word like 0x4000, or 0.5; repeatable")
+                    "a parameter: a whole number is raw Q1.15, 0..32768 (32768 = 1.0); a hex word like 0x4000 "
+                    "is raw too; a number with a point (0.5, 1.0) is a fraction 0..1. A bare 1 is refused as "
+                    "ambiguous (write 1.0 or 0x1). Repeatable")
+        ->type_name("T")
         ->allow_extra_args(false);
+    sub->footer("Columns: t (raw, 32768 = 1.0) and tau (t / 32768); precise: the exact value rounded to\n"
+                "nearest, as the demo evaluates it; truncating: the classic 68000-style shift-truncate Horner\n"
+                "(off by up to about 3, only for t <= 32767); exact: the value in double precision.");
     sub->add_flag("--json", args->json, "print one JSON object");
     registry.add(sub, [args] { return run_spline(*args); });
 }

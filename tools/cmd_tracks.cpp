@@ -227,8 +227,8 @@ void add_tracks_command(CLI::App& app, Registry& registry) {
                "\"raw\" (int values, one array per frame),\"values\" (raw / 2^q; angle tracks in turns)}]}.\n"
                "CSV: a header row (frame, then each track, NAME[d] per dimension), one row per frame, real units.");
     sm->add_option("names", s->names, "tracks to sample (default: every track)");
-    sm->add_option("--from", s->from, "first frame (default 0)");
-    sm->add_option("--to", s->to, "last frame, inclusive (default: the demo's last frame)");
+    sm->add_option("--from", s->from, "first frame (default 0)")->type_name("FRAME");
+    sm->add_option("--to", s->to, "last frame, inclusive (default: the demo's last frame)")->type_name("FRAME");
     sm->add_option("--interp", s->interp, "spline or linear")->check(CLI::IsMember({"spline", "linear"}))->default_str("spline");
     sm->add_flag("--csv", s->csv, "one row per frame instead of JSON");
     sm->add_option("--tracks", s->tracks, "a track file to use instead of the built-in tracks");

@@ -60,6 +60,9 @@ Param parse_param(const std::string& text) {
         v = static_cast<long long>(std::floor(f * kParamOne + 0.5));
     } else if (!parse_whole(text, 10, v)) {
         throw UsageError(bad);
+    } else if (v == 1) {
+        // 1 reads as 1.0 to a person and as 1/32768 to the parser: neither is guessed.
+        throw UsageError("ambiguous t '1': write 1.0 for the end of the segment (32768) or 0x1 for raw 1/32768");
     }
     if (v < 0 || v > kParamOne) throw UsageError(bad);
     return static_cast<Param>(v);

@@ -133,3 +133,15 @@ TEST_CASE("tracks list: every track the demo reads, with dims, unit, scene and k
     for (std::size_t i = 1; i < rows.size(); ++i)
         CHECK(words(rows[i]).back() == (words(rows[i])[0] == "fade" ? "file" : "built-in"));
 }
+
+TEST_CASE("scripts/demo: --help is its own, and an unknown option is refused before any build") {
+    const std::string script = std::string(KNOT_TEST_DATA_DIR) + "/../scripts/demo";
+    const std::string out = std::string(KNOT_TEST_OUTPUT_DIR) + "/demo_script";
+    std::system(("env -u DISPLAY -u WAYLAND_DISPLAY '" + script + "' --help >'" + out + ".out' 2>'" + out + ".err'").c_str());
+    CHECK(read_file(out + ".out").rfind("Usage: scripts/demo [--interp spline|linear]", 0) == 0);
+    CHECK(read_file(out + ".out").find("out/frames") != std::string::npos);
+    CHECK(read_file(out + ".err") == "");
+    const int raw = std::system(("'" + script + "' --scale >'" + out + ".out' 2>'" + out + ".err'").c_str());
+    CHECK(WEXITSTATUS(raw) == 2);
+    CHECK(read_file(out + ".err") == "scripts/demo: --scale needs a value (see scripts/demo --help)\n");
+}

@@ -162,7 +162,7 @@ TEST_CASE("render --y4m: header, frame layout and the PNG's own colours") {
     const int m = mid_frame();
     const std::string dir = fresh_dir("render_y4m");
     const std::string range = " --from " + std::to_string(m) + " --to " + std::to_string(m + 2);
-    const auto r = run_knot("render --out '" + dir + "' --y4m '" + dir + "/demo.y4m'" + range, "render_y4m");
+    const auto r = run_knot("render --out '" + dir + "' --y4m '" + dir + "/demo.y4m' --y4m-chroma 444" + range, "render_y4m");
     REQUIRE(r.status == 0);
     const std::string video = read_file(dir + "/demo.y4m");
     const std::string header = "YUV4MPEG2 W320 H200 F50:1 Ip A1:1 C444\n";
@@ -245,3 +245,24 @@ TEST_CASE("render: an output that cannot be written exits 1 with one line") {
     CHECK(read_file(dir + "/plain") == "a regular file\n");
 }
 
+
+TEST_CASE("render: the video defaults to 4:2:0, one frame is named as one, --compare refuses --interp") {
+    const std::string dir = fresh_dir("render_defaults");
+    const auto r = run_knot("render --from 5 --to 5 --out '" + dir + "' --y4m '" + dir + "/v.y4m'", "render_defaults");
+    REQUIRE(r.status == 0);
+    const std::string header = "YUV4MPEG2 W320 H200 F50:1 Ip A1:1 C420jpeg\n";
+    const std::string video = read_file(dir + "/v.y4m");
+    CHECK(video.compare(0, header.size(), header) == 0);
+    CHECK(video.size() == header.size() + 6 + 320 * 200 + 2 * 160 * 100);
+    CHECK(r.out == "knot render: 1 frame, " + dir + "/frame_00005.png\nknot render: 1 frame of video in " + dir +
+                       "/v.y4m\n");
+    const auto both = run_knot("render --compare --interp linear --from 5 --to 5 --out '" + dir + "'", "render_conflict");
+    CHECK(both.status == 2);
+    CHECK(both.err == "knot: --interp excludes --compare (see knot render --help)\n");
+    const auto help = run_knot("render --help", "render_help");
+    // Numeric options say what they take, not TEXT.
+    for (const char* opt : {"--from FRAME", "--to FRAME", "--step N", "--jobs N"}) {
+        CAPTURE(opt);
+        CHECK(help.out.find(opt) != std::string::npos);
+    }
+}

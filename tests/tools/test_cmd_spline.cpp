@@ -78,7 +78,7 @@ TEST_CASE("knot spline: without --t it samples five points, 0 to 1.0") {
 
 TEST_CASE("knot spline ramp: two rows, p0 + (p1 - p0) tau^2 from its basis") {
     // As Hermite rows this would need g1 = 2 * 60000, far outside int16.
-    const auto r = run_knot("spline ramp -30000 30000 --t 8192 --t 16384 --t 1 --json", "spline_ramp");
+    const auto r = run_knot("spline ramp -30000 30000 --t 8192 --t 16384 --t 0x1 --json", "spline_ramp");
     REQUIRE(r.status == 0);
     const auto j = parse_json(r.out);
     CHECK(j["kind"].str == "ramp");
@@ -141,4 +141,17 @@ TEST_CASE("knot spline: the text table of the article's example") {
                    "      t tau        precise                  truncating               exact\n"
                    "  16384 0.5        24 49                    24 49                    24.375 49.375\n"
                    "  32768 1          50 100                   - (only t <= 32767)      50 100\n");
+}
+
+TEST_CASE("knot spline: a bare --t 1 is refused as ambiguous; 1.0 and 0x1 say which is meant") {
+    const auto r = run_knot("spline hermite 0,0 50,100 10,20 15,25 --t 1", "spline_t_ambiguous");
+    CHECK(r.status == 2);
+    CHECK(r.out == "");
+    CHECK(r.err == "knot: ambiguous t '1': write 1.0 for the end of the segment (32768) or 0x1 for raw 1/32768 "
+                   "(see knot spline --help)\n");
+    CHECK(run_knot("spline hermite 0,0 50,100 10,20 15,25 --t 1.0", "spline_t_one").status == 0);
+    const auto help = run_knot("spline --help", "spline_help");
+    CHECK(help.out.find("truncating: the classic 68000-style shift-truncate Horner") != std::string::npos);
+    CHECK(help.out.find("A bare 1 is refused") != std::string::npos);
+    CHECK(help.out.find("--t T") != std::string::npos);
 }

@@ -365,3 +365,26 @@ TEST_CASE("bare knot prints its version and the commands; --version the version;
     CHECK(nested.status == 2);
     CHECK(nested.err == "knot: The following argument was not expected: --bogus (see knot tracks check --help)\n");
 }
+
+TEST_CASE("plot: PNG only, and one track's default range is its own keys plus a margin") {
+    const std::string dir = fresh_dir("plot_range");
+    const auto svg = run_knot("plot fade --out '" + dir + "/x.svg'", "plot_svg");
+    CHECK(svg.status == 2);
+    CHECK(svg.err == "knot: --out " + dir + "/x.svg: knot plot writes PNG only (name the file .png) (see knot plot --help)\n");
+    CHECK(!exists(dir + "/x.svg"));
+    // torus.camera.zoom's keys, read from the dumped file: the first and last key frames.
+    const std::vector<std::string> lines = split_lines(dumped_tracks());
+    const int start = find_line(lines, "track torus.camera.zoom ");
+    REQUIRE(start >= 0);
+    int first = -1, last_key = -1;
+    for (std::size_t i = static_cast<std::size_t>(start) + 1; i < lines.size() && lines[i].rfind("  ", 0) == 0; ++i) {
+        const int f = std::stoi(words(lines[i])[0]);
+        if (first < 0) first = f;
+        last_key = f;
+    }
+    const int margin = std::max(10, (last_key - first) / 20); // the documented margin
+    const auto r = run_knot("plot torus.camera.zoom --out '" + dir + "/z.png'", "plot_range");
+    CHECK(r.status == 0);
+    CHECK(r.out == "knot plot: " + dir + "/z.png (960x540, frames " + std::to_string(first - margin) + ".." +
+                       std::to_string(last_key + margin) + ")\n");
+}
