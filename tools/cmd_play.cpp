@@ -39,10 +39,10 @@ void add_play_command(CLI::App& app, Registry& registry) {
         ->check(CLI::IsMember({"spline", "linear"}))
         ->default_str("spline");
     sub->add_flag("--falcon", a->falcon, "start with the Falcon look (F toggles)");
-    sub->add_option("--scale", *scale, "integer window scale 1..16 (default 3)");
+    sub->add_option("--scale", *scale, "integer window scale 1..16 (default 3)")->type_name("K");
     sub->add_option("--tracks", a->tracks, "a track file to play (watched and reloaded when it changes)");
     sub->add_option("--shots", a->shots, "folder for S's screenshots (default out/screenshots, created on the first S)");
-    sub->add_option("--frames", *frames, "quit after showing N frames (for smoke tests)");
+    sub->add_option("--frames", *frames, "quit after showing N frames (for smoke tests)")->type_name("N");
     sub->add_option("--rocket", a->rocket,
                     "follow a GNU Rocket editor at [HOST:]PORT (default host 127.0.0.1, Rocket's port "
                     "1338): its keys, rows, pause and save (docs/rocket.md)");
