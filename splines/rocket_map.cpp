@@ -115,6 +115,9 @@ bool frame_on_row(const Timeline& c, std::int64_t frame, std::int64_t& row) {
 }
 
 std::vector<std::string> rocket_names(const Track& track) {
+    // A quaternion's four numbers are no four independent columns a person
+    // could edit: orientation tracks stay in knot's own file.
+    if (track.orientation) return {};
     const int dims = std::clamp(track.dims, 1, kMaxDims);
     if (dims == 1) return {track.name};
     std::vector<std::string> names;
@@ -185,6 +188,11 @@ double rocket_value_at(const RocketTrack& t, std::int64_t row) {
 RocketExport export_rocket(const TrackSet& set, const Timeline& clock) {
     RocketExport out;
     for (const Track& t : set.tracks) {
+        if (t.orientation) {
+            out.notes.push_back("track '" + t.name +
+                                "' is an orientation track: not exported (Rocket has no rotation keys)");
+            continue;
+        }
         const std::vector<std::string> names = rocket_names(t);
         const std::size_t first = out.tracks.size();
         for (const std::string& n : names) out.tracks.push_back({n, {}});
@@ -363,6 +371,11 @@ RocketImportSet import_rocket(const TrackSet& known, const std::vector<RocketTra
     };
     int kept = 0;
     for (const Track& base : known.tracks) {
+        if (base.orientation) { // never in a Rocket file: the known track as it is
+            out.set.tracks.push_back(base);
+            ++kept;
+            continue;
+        }
         std::vector<const RocketTrack*> comps;
         for (const std::string& n : rocket_names(base)) comps.push_back(find(n));
         RocketImport imp = track_from_rocket(base, comps, clock);

@@ -49,7 +49,8 @@ int rocket_type_of(Interp interp);
 // Otherwise false, with row the nearest row (halves up).
 bool frame_on_row(const Timeline& clock, std::int64_t frame, std::int64_t& row);
 
-// The Rocket names of a track's dimensions.
+// The Rocket names of a track's dimensions (none for an orientation track:
+// it is not edited in Rocket).
 std::vector<std::string> rocket_names(const Track& track);
 
 // A Rocket value in the track's raw units, rounded to the nearest raw step

@@ -25,6 +25,7 @@ TrackSet rocket_kind_tracks() {
     TrackSet set = p.set;
     const Timeline& tl = set.timeline;
     for (Track& t : set.tracks) {
+        if (t.orientation) continue; // stays in knot's file, as it is
         std::vector<Key> keys;
         for (Key k : t.keys) {
             k.frame = static_cast<Frame>(row_to_frame(tl, frame_to_row(tl, k.frame)));
@@ -78,7 +79,10 @@ TEST_CASE("export-rocket / import-rocket: .rocket and .track round trips, every 
                       "rocket_export");
     INFO(r.err);
     REQUIRE(r.status == 0);
-    CHECK(r.err.empty()); // nothing lost: every key on a row, every kind Rocket's
+    // Nothing lost (every key on a row, every kind Rocket's) but the
+    // orientation track, which is not a Rocket track and says so.
+    CHECK(r.err == "knot: note: track 'morph.rot' is an orientation track: not exported (Rocket has no "
+                   "rotation keys)\n");
     CHECK(r.out.find("wrote " + dir + "/rows.rocket: ") == 0);
     CHECK(knot::test::exists(dir + "/sync/sync_torus.camera.pos.x.track"));
     CHECK(knot::test::exists(dir + "/sync/sync_fade.track"));

@@ -66,10 +66,12 @@ struct Player {
 };
 
 // Rocket's names for the tracks of a file, worked out here: NAME, or NAME.x,
-// NAME.y, NAME.z (the demo has no track of more than 3 dimensions).
+// NAME.y, NAME.z (the demo has no plain track of more than 3 dimensions;
+// its orientation tracks are not Rocket tracks).
 std::vector<std::string> expected_names(const TrackSet& set) {
     std::vector<std::string> names;
     for (const Track& t : set.tracks) {
+        if (t.orientation) continue; // not a Rocket track
         REQUIRE(t.dims <= 3);
         if (t.dims == 1) names.push_back(t.name);
         for (int d = 0; t.dims > 1 && d < t.dims; ++d)
