@@ -97,14 +97,13 @@ const std::vector<fx::SceneEntry>& table() {
 
 // The tracks every scene shares: read by render_frame itself, and the
 // soundtrack's voice parameters (effects/demo.score reads them by name).
-const std::vector<fx::TrackNeed> kDemoWideTracks = {
-    {"fade", 1, F, HUD},
-    {"light.dir", 2, A, HUD},
-    {"music.volume", 1, F},
-    {"music.bass.cutoff", 1, Unit::hertz},
-    {"music.pad.cutoff", 1, Unit::hertz},
-    {"music.lead.cutoff", 1, Unit::hertz},
-    {"music.arp.pw", 1, Unit::fraction}};
+const std::vector<fx::TrackNeed> kDemoWideTracks = {{"fade", 1, F, HUD},
+                                                    {"light.dir", 2, A, HUD},
+                                                    {"music.volume", 1, F},
+                                                    {"music.bass.cutoff", 1, Unit::hertz},
+                                                    {"music.pad.cutoff", 1, Unit::hertz},
+                                                    {"music.lead.cutoff", 1, Unit::hertz},
+                                                    {"music.arp.pw", 1, Unit::fraction}};
 
 std::vector<SceneInfo> make_scene_infos() {
     std::vector<SceneInfo> out;
@@ -148,7 +147,9 @@ struct Demo {
     std::vector<std::unique_ptr<fx::Scene>> scenes; // in running order
 };
 
-void DemoDeleter::operator()(Demo* demo) const { delete demo; }
+void DemoDeleter::operator()(Demo* demo) const {
+    delete demo;
+}
 
 namespace fx {
 const std::vector<SceneEntry>& scene_table() {
@@ -234,7 +235,9 @@ DemoPtr make_demo(const TrackSet& tracks) {
     return demo;
 }
 
-const TrackSet& demo_tracks(const Demo& demo) { return demo.tracks; }
+const TrackSet& demo_tracks(const Demo& demo) {
+    return demo.tracks;
+}
 
 bool set_demo_track(Demo& demo, const Track& track) {
     const int i = demo.tracks.find(track.name);
@@ -284,10 +287,12 @@ void render_compare(const Demo& demo, Frame frame, bool falcon, Framebuffer& fb)
                                     half->color[i + kScreenW + 1]};
                 auto avg = [&](int shift) {
                     int sum = 2;
-                    for (Pixel p : q) sum += static_cast<int>((p >> shift) & 255u);
+                    for (Pixel p : q)
+                        sum += static_cast<int>((p >> shift) & 255u);
                     return sum >> 2;
                 };
-                fb.color[static_cast<std::size_t>((kTop + y) * kScreenW + x0 + x)] = rgb(avg(16), avg(8), avg(0));
+                fb.color[static_cast<std::size_t>((kTop + y) * kScreenW + x0 + x)] =
+                    rgb(avg(16), avg(8), avg(0));
             }
         const std::string_view label = side == 0 ? "LINEAR" : "SPLINE";
         draw_text(fb, x0 + (kScreenW / 2 - text_width(label)) / 2, kTop - 14, label,

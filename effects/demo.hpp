@@ -32,12 +32,12 @@ struct SceneInfo {
 // What a scene reads a track's values as. The file's q is free (its values
 // are real units); the scenes convert to the engine format of the unit.
 enum class Unit : std::uint8_t {
-    angle,    // degrees in the file, binary angle units in the engine (an angle track)
-    world,    // world units (positions, distances), Q12 in the engine
-    factor,   // a plain multiplier (zoom, brightness, spacing), Q8 in the engine
-    fraction, // a blend weight (morph), Q12 in the engine
-    pixels,   // screen pixels, whole pixels in the engine
-    hertz,    // a frequency (the synth's filter cutoffs), whole Hz in the synth
+    angle,       // degrees in the file, binary angle units in the engine (an angle track)
+    world,       // world units (positions, distances), Q12 in the engine
+    factor,      // a plain multiplier (zoom, brightness, spacing), Q8 in the engine
+    fraction,    // a blend weight (morph), Q12 in the engine
+    pixels,      // screen pixels, whole pixels in the engine
+    hertz,       // a frequency (the synth's filter cutoffs), whole Hz in the synth
     orientation, // yaw pitch roll or axis-angle keys in the file, a Q14 unit
                  // quaternion w x y z in the engine (an orientation track, dims 4)
 };
@@ -51,7 +51,7 @@ struct TrackRequirement {
     std::string name;
     int dims = 1;
     Unit unit = Unit::world;
-    bool angle = false; // unit == Unit::angle: the track's header says 'angle'
+    bool angle = false;       // unit == Unit::angle: the track's header says 'angle'
     bool orientation = false; // unit == Unit::orientation: its header says 'orientation'
     std::string scene;
     bool hud = false; // listed by demo_hud_tracks()
@@ -66,7 +66,7 @@ const std::vector<TrackRequirement>& demo_requirements();
 // The requirements as the track-file parser's schema (names, dims, angle).
 std::vector<TrackSpec> demo_schema();
 const std::vector<SceneInfo>& demo_scenes();
-Frame demo_frame_count(); // frames 0 .. demo_frame_count() - 1
+Frame demo_frame_count();  // frames 0 .. demo_frame_count() - 1
 int scene_at(Frame frame); // index into demo_scenes()
 
 // The demo bound to one set of tracks (indices resolved once; meshes built once).

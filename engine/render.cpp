@@ -112,7 +112,8 @@ void prepare_vertices(const View& view, const Mesh& mesh, const ObjectTransform&
             r.value[plane_depth] = p.depth;
         }
         std::int32_t shade =
-            gouraud ? light_intensity(mesh.normals[i], to_light, light.ambient, light.diffuse) : 255;
+            gouraud ? light_intensity(mesh.normals[i], to_light, light.ambient, light.diffuse)
+                    : 255;
         if (textured) shade = (shade * fade + 128) >> 8;
         r.value[plane_shade] = gouraud || textured ? shade : 0;
         r.value[plane_fog] = 0;
@@ -154,10 +155,10 @@ struct Sink {
         if (painter) {
             const std::int64_t area = signed_area2(a, b, c);
             if (area == 0 || (area < 0 && rs.cull_back)) return;
-            queue.push_back({std::int64_t{a.value[plane_depth]} + b.value[plane_depth] +
-                                 c.value[plane_depth],
-                             {a, b, c},
-                             color});
+            queue.push_back(
+                {std::int64_t{a.value[plane_depth]} + b.value[plane_depth] + c.value[plane_depth],
+                 {a, b, c},
+                 color});
         } else {
             rs.flat_color = color;
             raster_triangle(target, rs, a, b, c);
@@ -166,8 +167,9 @@ struct Sink {
 
     void flush() {
         if (!painter) return;
-        std::stable_sort(queue.begin(), queue.end(),
-                         [](const PainterTriangle& a, const PainterTriangle& b) { return a.key < b.key; });
+        std::stable_sort(
+            queue.begin(), queue.end(),
+            [](const PainterTriangle& a, const PainterTriangle& b) { return a.key < b.key; });
         for (const PainterTriangle& p : queue) {
             rs.flat_color = p.color;
             raster_triangle(target, rs, p.v[0], p.v[1], p.v[2]);
@@ -196,8 +198,7 @@ void draw_mesh(Framebuffer& fb, const View& view, const Mesh& mesh, const Object
                const Light& light, const Style& style) {
     // Lighting happens in object space: one matrix product per frame instead
     // of one per normal.
-    const Vec3 to_light =
-        transpose(object_rotation(object)) * light.direction;
+    const Vec3 to_light = transpose(object_rotation(object)) * light.direction;
     Scratch& s = scratch;
     prepare_vertices(view, mesh, object, to_light, light, style, s);
     const std::size_t n = s.screen.size();
@@ -208,7 +209,8 @@ void draw_mesh(Framebuffer& fb, const View& view, const Mesh& mesh, const Object
     RasterTarget target = raster_target(fb, view.viewport.height);
     target.width = std::clamp(view.viewport.width, 0, kScreenW);
     s.painter.clear();
-    Sink sink{target, raster_style(style, ramp, mesh.uv_periodic), style.visibility == Visibility::painter, s.painter};
+    Sink sink{target, raster_style(style, ramp, mesh.uv_periodic),
+              style.visibility == Visibility::painter, s.painter};
 
     const bool face_normals = mesh.face_normals.size() == mesh.triangles.size();
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {

@@ -59,8 +59,7 @@ class Builder {
         closed_ = t_.after == Extrapolation::loop && n_ >= 3 && same_rotation(0, n_ - 1);
         logs_.resize(static_cast<std::size_t>(std::max(0, n_ - 1)));
         for (int i = 0; i + 1 < n_; ++i)
-            logs_[static_cast<std::size_t>(i)] =
-                quat_log(conjugate(wide(i)) * wide(i + 1));
+            logs_[static_cast<std::size_t>(i)] = quat_log(conjugate(wide(i)) * wide(i + 1));
         for (int i = 0; i + 1 < n_; ++i)
             t_.arcs.push_back(segment(i));
         t_.segments.resize(t_.arcs.size()); // unused, kept parallel to the keys
@@ -115,10 +114,14 @@ class Builder {
     };
     LogTangents tangents(int i, Interp kind) const {
         int prev = -1, next = -1;
-        if (i > 0) prev = i - 1;
-        else if (closed_) prev = n_ - 2;
-        if (i + 1 < n_) next = i;
-        else if (closed_) next = 0;
+        if (i > 0)
+            prev = i - 1;
+        else if (closed_)
+            prev = n_ - 2;
+        if (i + 1 < n_)
+            next = i;
+        else if (closed_)
+            next = 0;
         LogTangents lt;
         std::int64_t* in[3] = {&lt.in.x, &lt.in.y, &lt.in.z};
         std::int64_t* out[3] = {&lt.out.x, &lt.out.y, &lt.out.z};
@@ -126,9 +129,11 @@ class Builder {
             const auto comp = [c](const WideVec& v) { return c == 0 ? v.x : c == 1 ? v.y : v.z; };
             TangentInput ti;
             if (prev >= 0)
-                ti.has_prev = true, ti.prev_delta = q14(comp(log(prev))), ti.prev_length = length(prev);
+                ti.has_prev = true, ti.prev_delta = q14(comp(log(prev))),
+                ti.prev_length = length(prev);
             if (next >= 0)
-                ti.has_next = true, ti.next_delta = q14(comp(log(next))), ti.next_length = length(next);
+                ti.has_next = true, ti.next_delta = q14(comp(log(next))),
+                ti.next_length = length(next);
             const KeyTangents kt = interp_info(kind).tangents == TangentRule::tcb
                                        ? tcb_tangents(ti, key(i).tcb)
                                        : catmull_rom_tangents(ti);
@@ -151,7 +156,8 @@ class Builder {
         const auto half = [](std::int64_t tangent_q14, std::int64_t minus) {
             return (tangent_q14 * 65536 - minus) / 2;
         };
-        const WideQuat a = q0 * quat_exp({half(v_out.x, l.x), half(v_out.y, l.y), half(v_out.z, l.z)});
+        const WideQuat a =
+            q0 * quat_exp({half(v_out.x, l.x), half(v_out.y, l.y), half(v_out.z, l.z)});
         const WideQuat b =
             q1 * quat_exp({-half(v_in.x, l.x), -half(v_in.y, l.y), -half(v_in.z, l.z)});
         s.inner = make_arc(a, b);
@@ -218,8 +224,10 @@ KeyProblem orientation_key_problem(const Key& k) {
     if (k.form == KeyForm::euler) {
         for (int d = 0; d < 3; ++d)
             if (!in_range(k.value[static_cast<std::size_t>(d)], kOrientationAngleLimit))
-                return {d, "angle " + degrees_text(k.value[static_cast<std::size_t>(d)]) +
-                               " out of range", angle_range};
+                return {d,
+                        "angle " + degrees_text(k.value[static_cast<std::size_t>(d)]) +
+                            " out of range",
+                        angle_range};
         return {};
     }
     if (k.form != KeyForm::axis_angle)
@@ -227,9 +235,11 @@ KeyProblem orientation_key_problem(const Key& k) {
                 "yaw pitch roll, or axis X Y Z ANGLE"};
     for (int d = 0; d < 3; ++d)
         if (!in_range(k.value[static_cast<std::size_t>(d)], kAxisLimit))
-            return {d, "axis component " +
-                           format_decimal(k.value[static_cast<std::size_t>(d)], {kAxisOne, 1}) +
-                           " out of range", "-1000 .. 1000"};
+            return {d,
+                    "axis component " +
+                        format_decimal(k.value[static_cast<std::size_t>(d)], {kAxisOne, 1}) +
+                        " out of range",
+                    "-1000 .. 1000"};
     if (k.value[0] == 0 && k.value[1] == 0 && k.value[2] == 0)
         return {0, "zero axis", "an axis with a non-zero component"};
     if (!in_range(k.value[3], kOrientationAngleLimit))
@@ -286,7 +296,8 @@ std::array<double, 3> angular_velocity(const Track& t, Frame frame, EvalMode mod
                  z = static_cast<double>(r.z);
     const double v = std::hypot(x, y, z);
     if (v == 0) return {0, 0, 0};
-    const double k = 2.0 * std::atan2(v, static_cast<double>(r.w)) * 180.0 / 3.14159265358979323846 / v;
+    const double k =
+        2.0 * std::atan2(v, static_cast<double>(r.w)) * 180.0 / 3.14159265358979323846 / v;
     return {x * k, y * k, z * k};
 }
 

@@ -166,12 +166,14 @@ WideQuat quat_from_axis_angle(std::int64_t ax, std::int64_t ay, std::int64_t az,
         ax *= 2, ay *= 2, az *= 2;
     const std::int64_t n = wide_length(ax, ay, az);
     const SinCos sc = cordic_sincos(div_round(fine_from_binary(angle), 2));
-    return normalize({sc.cos, div_round(ax * sc.sin, n), div_round(ay * sc.sin, n),
-                      div_round(az * sc.sin, n)});
+    return normalize(
+        {sc.cos, div_round(ax * sc.sin, n), div_round(ay * sc.sin, n), div_round(az * sc.sin, n)});
 }
 
 WideQuat quat_from_euler(std::int64_t yaw, std::int64_t pitch, std::int64_t roll) {
-    const auto half = [](std::int64_t a) { return cordic_sincos(div_round(fine_from_binary(a), 2)); };
+    const auto half = [](std::int64_t a) {
+        return cordic_sincos(div_round(fine_from_binary(a), 2));
+    };
     const SinCos x = half(pitch), y = half(yaw), z = half(roll);
     const WideQuat qx{x.cos, x.sin, 0, 0}, qy{y.cos, 0, y.sin, 0}, qz{z.cos, 0, 0, z.sin};
     return normalize(qz * (qy * qx));
