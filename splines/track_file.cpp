@@ -45,7 +45,8 @@ bool looks_numeric(std::string_view s) {
 bool not_a_number(std::string_view s) {
     if (!s.empty() && (s[0] == '+' || s[0] == '-')) s.remove_prefix(1);
     std::string lower;
-    for (char c : s.substr(0, 9)) lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c + 32 : c);
+    for (char c : s.substr(0, 9))
+        lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c + 32 : c);
     return s.size() <= 8 && (lower == "nan" || lower == "inf" || lower == "infinity");
 }
 
@@ -106,15 +107,18 @@ class Parser {
     void report_missing() {
         std::vector<const TrackSpec*> missing;
         for (const TrackSpec& spec : *schema_)
-            if (std::find(seen_.begin(), seen_.end(), spec.name) == seen_.end()) missing.push_back(&spec);
+            if (std::find(seen_.begin(), seen_.end(), spec.name) == seen_.end())
+                missing.push_back(&spec);
         if (missing.size() == 1) {
             const TrackSpec& spec = *missing.front();
             error(last_line_, 1, "missing track '" + spec.name + "'",
-                  "a 'track " + spec.name + " dims=" + std::to_string(spec.dims) + (spec.angle ? " angle" : "") +
-                      (spec.orientation ? " orientation" : "") + "' section");
+                  "a 'track " + spec.name + " dims=" + std::to_string(spec.dims) +
+                      (spec.angle ? " angle" : "") + (spec.orientation ? " orientation" : "") +
+                      "' section");
         } else if (missing.size() > 1) {
             std::string names;
-            for (const TrackSpec* spec : missing) names += (names.empty() ? "'" : ", '") + spec->name + "'";
+            for (const TrackSpec* spec : missing)
+                names += (names.empty() ? "'" : ", '") + spec->name + "'";
             error(last_line_, 1, "missing " + std::to_string(missing.size()) + " tracks: " + names,
                   "a 'track NAME' section for each");
         }
@@ -235,22 +239,31 @@ class Parser {
         return n == 0 ? "no track (the schema is empty)" : s;
     }
 
+    // Splits a NAME=VALUE token of a header line (has_arg: there was an '='),
+    // refusing a NAME given twice on the line; false: skip the token.
+    bool take_attribute(int line_no, const Token& tok, std::vector<std::string_view>& given,
+                        std::string_view& attr, std::string_view& arg, bool& has_arg) {
+        const std::size_t eq = tok.text.find('=');
+        attr = tok.text.substr(0, eq);
+        has_arg = eq != std::string_view::npos;
+        arg = has_arg ? tok.text.substr(eq + 1) : std::string_view{};
+        if (std::find(given.begin(), given.end(), attr) != given.end()) {
+            error(line_no, tok.column, "duplicate attribute " + quoted(attr),
+                  "each attribute once");
+            return false;
+        }
+        given.push_back(attr);
+        return true;
+    }
+
     void attributes(int line_no, const TrackSpec* spec) {
         std::vector<std::string_view> given;
         int q_column = 0, dims_column = 0, shortest_column = 0, orientation_column = 0;
         for (std::size_t i = 2; i < tokens_.size(); ++i) {
             const Token& tok = tokens_[i];
-            const std::size_t eq = tok.text.find('=');
-            const std::string_view attr = tok.text.substr(0, eq);
-            const std::string_view arg =
-                eq == std::string_view::npos ? std::string_view{} : tok.text.substr(eq + 1);
-            if (std::find(given.begin(), given.end(), attr) != given.end()) {
-                error(line_no, tok.column, "duplicate attribute " + quoted(attr),
-                      "each attribute once");
-                continue;
-            }
-            given.push_back(attr);
-            const bool has_arg = eq != std::string_view::npos;
+            std::string_view attr, arg;
+            bool has_arg = false;
+            if (!take_attribute(line_no, tok, given, attr, arg, has_arg)) continue;
             if (attr == "dims" && has_arg) {
                 dims_column = tok.column;
                 if (!small_int(arg, 1, kMaxDims, track_.dims)) {
@@ -321,7 +334,8 @@ class Parser {
             error(line_no, tokens_[1].column,
                   "track '" + track_.name + "' is " +
                       (track_.orientation ? "an orientation track" : "not an orientation track"),
-                  spec->orientation ? "'orientation' in its header" : "no 'orientation' in its header");
+                  spec->orientation ? "'orientation' in its header"
+                                    : "no 'orientation' in its header");
     }
 
     // dims=4 and q=14 are implied; q= and angle contradict it.
@@ -330,7 +344,8 @@ class Parser {
             error(line_no, q_column, "an orientation track has no Q format",
                   "either q=N or orientation (always the Q14 quaternion)");
         if (track_.angle)
-            error(line_no, column, "angle together with orientation", "either angle or orientation");
+            error(line_no, column, "angle together with orientation",
+                  "either angle or orientation");
         if (dims_column != 0 && track_.dims != kOrientationDims)
             error(line_no, dims_column, "an orientation track has dims=4",
                   "no dims= or dims=4 with orientation");
@@ -340,8 +355,8 @@ class Parser {
         track_.q = kOrientationQ;
         for (const Token& tok : tokens_)
             if (tok.text.substr(0, 7) == "interp=" && !orientation_interp(track_.default_interp))
-                error(line_no, tok.column, "interpolation " + quoted(tok.text.substr(7)) +
-                                               " on an orientation track",
+                error(line_no, tok.column,
+                      "interpolation " + quoted(tok.text.substr(7)) + " on an orientation track",
                       "interp=" + orientation_interp_list());
     }
 
@@ -421,28 +436,22 @@ class Parser {
         std::vector<std::string_view> given;
         for (std::size_t i = 1; i < tokens_.size(); ++i) {
             const Token& tok = tokens_[i];
-            const std::size_t eq = tok.text.find('=');
-            const std::string_view attr = tok.text.substr(0, eq);
-            const std::string_view arg =
-                eq == std::string_view::npos ? std::string_view{} : tok.text.substr(eq + 1);
-            if (std::find(given.begin(), given.end(), attr) != given.end()) {
-                error(line_no, tok.column, "duplicate attribute " + quoted(attr),
-                      "each attribute once");
-                continue;
-            }
-            given.push_back(attr);
-            if (eq != std::string_view::npos && attr == "fps") {
+            std::string_view attr, arg;
+            bool has_arg = false;
+            if (!take_attribute(line_no, tok, given, attr, arg, has_arg)) continue;
+            if (has_arg && attr == "fps") {
                 if (arg != "50")
                     error(line_no, tok.column,
-                          "fps " + quoted(arg) + " is not supported: knot's demo runs at 50 frames "
-                                                 "per second",
+                          "fps " + quoted(arg) +
+                              " is not supported: knot's demo runs at 50 frames "
+                              "per second",
                           "fps=50");
-            } else if (eq != std::string_view::npos && attr == "bpm") {
+            } else if (has_arg && attr == "bpm") {
                 if (!parse_bpm(arg, timeline_.bpm))
                     error(line_no, tok.column, "invalid bpm " + quoted(arg),
                           "a bpm of 1 .. " + std::to_string(kMaxBpm) + " with at most " +
                               std::to_string(kTimelineDigits) + " decimals, like bpm=127.5");
-            } else if (eq != std::string_view::npos && attr == "rows_per_beat") {
+            } else if (has_arg && attr == "rows_per_beat") {
                 if (!parse_rows_per_beat(arg, timeline_.rows_per_beat))
                     error(line_no, tok.column, "invalid rows_per_beat " + quoted(arg),
                           "0.001 .. " + std::to_string(kMaxRowsPerBeat) + " with at most " +
@@ -479,7 +488,8 @@ class Parser {
         }
         if (r.status == S::out_of_range || r.frame < -kFrameLimit || r.frame > kFrameLimit) {
             error(line_no, tok.column,
-                  "key frame " + (r.status == S::ok ? std::to_string(r.frame) : std::string(tok.text)) +
+                  "key frame " +
+                      (r.status == S::ok ? std::to_string(r.frame) : std::string(tok.text)) +
                       " out of range",
                   "a frame within -" + std::to_string(kFrameLimit) + " .. " +
                       std::to_string(kFrameLimit));
@@ -575,7 +585,8 @@ class Parser {
             Interp ignored{};
             const bool word = count < wanted && i < tokens_.size() &&
                               tokens_[i].text.find('=') == std::string_view::npos &&
-                              !interp_from_name(tokens_[i].text, ignored) && tokens_[i].text != "long";
+                              !interp_from_name(tokens_[i].text, ignored) &&
+                              tokens_[i].text != "long";
             if (word)
                 error(line_no, tokens_[i].column, "malformed number " + quoted(tokens_[i].text),
                       expected);
@@ -680,8 +691,7 @@ class Parser {
             const std::size_t eq = tok.text.find('=');
             const std::string_view name = tok.text.substr(0, eq);
             if (track_.orientation && tok.text == "long") {
-                if (k.long_way)
-                    error(line_no, tok.column, "duplicate long", "long once");
+                if (k.long_way) error(line_no, tok.column, "duplicate long", "long once");
                 k.long_way = true;
                 continue;
             }
