@@ -9,7 +9,7 @@ target_link_libraries(knot_reference INTERFACE glm::glm)
 # protocol codec, the client, live editing, the socket and .rocket files.
 set(KNOT_TOOLS_CORE_SOURCES y4m.cpp progress.cpp frame_pipeline.cpp plot_canvas.cpp track_source.cpp
     player_state.cpp rocket_protocol.cpp rocket_xml.cpp rocket_client.cpp rocket_live.cpp
-    rocket_socket.cpp rocket_player.cpp)
+    rocket_socket.cpp rocket_player.cpp soundtrack.cpp)
 list(TRANSFORM KNOT_TOOLS_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 add_library(knot_tools_core STATIC ${KNOT_TOOLS_CORE_SOURCES})
 target_include_directories(knot_tools_core PUBLIC ${PROJECT_SOURCE_DIR})

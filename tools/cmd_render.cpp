@@ -3,10 +3,10 @@
 // stream in frame order. At most a few frames are in flight at any time, so
 // memory does not grow with the length of the demo.
 #include "effects/demo.hpp"
-#include "effects/demo_music.hpp"
 #include "engine/atomic_file.hpp"
 #include "engine/png.hpp"
 #include "engine/wav.hpp"
+#include "tools/soundtrack.hpp"
 #include "tools/commands.hpp"
 #include "tools/frame_pipeline.hpp"
 #include "tools/interrupt.hpp"
@@ -68,11 +68,8 @@ void make_output_dir(const std::string& dir) {
 // The soundtrack of frames from..to (every frame, whatever --step is), 960
 // stereo samples each, as the bytes of a WAV file.
 std::vector<std::uint8_t> soundtrack_wav(const Demo& demo, EvalMode mode, Frame from, Frame to) {
-    synth::Renderer music = make_demo_music(demo, mode);
-    std::vector<std::int16_t> pcm(static_cast<std::size_t>(to - from + 1) * synth::kFrameValues);
-    for (Frame f = from; f <= to; ++f)
-        music.render_frame(f, pcm.data() + static_cast<std::size_t>(f - from) * synth::kFrameValues);
-    return encode_wav(pcm, synth::kSampleRate);
+    const std::unique_ptr<Soundtrack> sound = make_soundtrack(demo, mode, "");
+    return encode_wav(render_soundtrack(*sound, from, to), synth::kSampleRate);
 }
 
 int run_render(const RenderArgs& a) {
