@@ -37,6 +37,7 @@ struct RenderArgs {
     std::string tracks;
     std::string y4m;
     std::string wav;
+    std::string music; // --music FILE; empty: the demo's own synth (tools/soundtrack.hpp)
     std::string chroma = "420jpeg"; // what H.264 players expect
     bool compare = false;
     bool falcon = false;
@@ -67,8 +68,9 @@ void make_output_dir(const std::string& dir) {
 
 // The soundtrack of frames from..to (every frame, whatever --step is), 960
 // stereo samples each, as the bytes of a WAV file.
-std::vector<std::uint8_t> soundtrack_wav(const Demo& demo, EvalMode mode, Frame from, Frame to) {
-    const std::unique_ptr<Soundtrack> sound = make_soundtrack(demo, mode, "");
+std::vector<std::uint8_t> soundtrack_wav(const Demo& demo, EvalMode mode, const std::string& music, Frame from,
+                                        Frame to) {
+    const std::unique_ptr<Soundtrack> sound = make_soundtrack(demo, mode, music);
     return encode_wav(render_soundtrack(*sound, from, to), synth::kSampleRate);
 }
 
@@ -142,7 +144,7 @@ int run_render(const RenderArgs& a) {
                      stop.signal);
         return 128 + stop.signal;
     }
-    if (!a.wav.empty()) write_file_atomic(a.wav, soundtrack_wav(demo, options.mode, from, to));
+    if (!a.wav.empty()) write_file_atomic(a.wav, soundtrack_wav(demo, options.mode, a.music, from, to));
     if (video) video->commit();
     progress.finish();
     if (!to_stdout) {

@@ -13,6 +13,7 @@ struct PlayArgs {
     std::string tracks;
     std::string shots; // where S saves screenshots; empty: out/screenshots
     std::string rocket; // [HOST:]PORT of a Rocket editor to follow; empty: none
+    std::string music;  // --music FILE; empty: the demo's own synth (tools/soundtrack.hpp)
     long long frames = 0; // > 0: quit after showing this many frames (smoke tests)
 };
 
