@@ -6,12 +6,12 @@
 #include "engine/atomic_file.hpp"
 #include "engine/png.hpp"
 #include "engine/wav.hpp"
-#include "tools/soundtrack.hpp"
 #include "tools/commands.hpp"
 #include "tools/frame_pipeline.hpp"
 #include "tools/interrupt.hpp"
 #include "tools/parse_args.hpp"
 #include "tools/progress.hpp"
+#include "tools/soundtrack.hpp"
 #include "tools/track_source.hpp"
 #include "tools/y4m.hpp"
 
@@ -68,75 +68,118 @@ void make_output_dir(const std::string& dir) {
 
 // The soundtrack of frames from..to (every frame, whatever --step is), 960
 // stereo samples each, as the bytes of a WAV file.
-std::vector<std::uint8_t> soundtrack_wav(const Demo& demo, EvalMode mode, const std::string& music, Frame from,
-                                        Frame to) {
+std::vector<std::uint8_t> soundtrack_wav(const Demo& demo, EvalMode mode, const std::string& music,
+                                         Frame from, Frame to) {
     const std::unique_ptr<Soundtrack> sound = make_soundtrack(demo, mode, music);
     return encode_wav(render_soundtrack(*sound, from, to), synth::kSampleRate);
 }
 
-int run_render(const RenderArgs& a) {
+// What a run writes, decided from the flags alone (nothing read or written yet).
+struct RenderPlan {
+    Frame from = 0, to = 0, step = 1;
+    std::int64_t frames = 0; // from, from + step, ... up to to
+    int jobs = 1;
+    bool to_stdout = false;  // --y4m -
+    bool write_pngs = false; // PNG frames into --out
+    bool pictures = false;   // frames rendered at all (PNG or video)
+    Chroma chroma = Chroma::c420jpeg;
+    RenderOptions options;
+
+    Frame frame(std::int64_t index) const { return static_cast<Frame>(from + index * step); }
+};
+
+RenderPlan plan_render(const RenderArgs& a) {
     const Frame count = demo_frame_count();
-    const Frame last = count - 1;
-    const FrameRange range = parse_frame_range(a.from, a.to, last);
-    const Frame from = range.from, to = range.to;
-    const Frame step = static_cast<Frame>(parse_int(a.step, 1, count, "--step"));
-    const int jobs =
+    const FrameRange range = parse_frame_range(a.from, a.to, count - 1);
+    RenderPlan p;
+    p.from = range.from;
+    p.to = range.to;
+    p.step = static_cast<Frame>(parse_int(a.step, 1, count, "--step"));
+    p.frames = (p.to - p.from) / p.step + 1;
+    p.jobs =
         a.jobs.empty() ? default_jobs() : static_cast<int>(parse_int(a.jobs, 1, 256, "--jobs"));
-    const bool to_stdout = a.y4m == "-";
-    if (to_stdout && ::isatty(STDOUT_FILENO) == 1)
+    p.to_stdout = a.y4m == "-";
+    if (p.to_stdout && ::isatty(STDOUT_FILENO) == 1)
         throw UsageError("--y4m -: stdout is a terminal; redirect it to a file or a pipe");
     // With only --y4m or --wav the PNG frames are not written unless --out asks for them.
-    const bool write_pngs = (a.y4m.empty() && a.wav.empty()) || a.out_option->count() > 0;
-    const bool pictures = write_pngs || !a.y4m.empty();
-    const Chroma chroma = a.chroma == "420jpeg" ? Chroma::c420jpeg : Chroma::c444;
+    p.write_pngs = (a.y4m.empty() && a.wav.empty()) || a.out_option->count() > 0;
+    p.pictures = p.write_pngs || !a.y4m.empty();
+    p.chroma = a.chroma == "420jpeg" ? Chroma::c420jpeg : Chroma::c444;
+    p.options = RenderOptions{a.interp == "linear" ? EvalMode::linear : EvalMode::spline, a.falcon};
+    return p;
+}
 
+// Renders every planned frame on p.jobs threads; writes the PNGs from the
+// workers and the video (if any) in frame order. Throws Interrupted on a signal.
+void render_pictures(const RenderArgs& a, const RenderPlan& p, const Demo& demo, Y4mWriter* video,
+                     InterruptGuard& interrupt, Progress& progress) {
+    std::vector<std::unique_ptr<Framebuffer>> buffers;
+    for (int i = 0; i < p.jobs; ++i)
+        buffers.push_back(std::make_unique<Framebuffer>());
+    run_ordered(
+        p.jobs, p.frames, 2 * p.jobs + 2,
+        [&](int worker, std::int64_t index) {
+            interrupt.check(); // a frame already started is finished and written whole
+            const Frame f = p.frame(index);
+            Framebuffer& fb = *buffers[static_cast<std::size_t>(worker)];
+            if (a.compare)
+                render_compare(demo, f, a.falcon, fb);
+            else
+                render_frame(demo, f, p.options, fb);
+            if (p.write_pngs)
+                write_file_atomic(a.out + "/" + frame_name(f),
+                                  encode_png(fb.color.data(), kScreenW, kScreenH, kScreenW));
+            std::vector<std::uint8_t> yuv;
+            if (video)
+                append_y4m_frame(fb.color.data(), kScreenW, kScreenH, kScreenW, p.chroma, yuv);
+            return yuv;
+        },
+        [&](std::int64_t index, std::vector<std::uint8_t>& yuv) {
+            if (video) video->write(yuv);
+            progress.update(index + 1);
+        });
+}
+
+// The summary lines on stdout (none when stdout is the video stream).
+void print_summary(const RenderArgs& a, const RenderPlan& p, bool video) {
+    if (p.to_stdout) return;
+    const long long frames = static_cast<long long>(p.frames);
+    const Frame end = p.frame(p.frames - 1);
+    if (p.write_pngs && frames == 1)
+        std::printf("knot render: 1 frame, %s/%s\n", a.out.c_str(), frame_name(p.from).c_str());
+    else if (p.write_pngs)
+        std::printf("knot render: %lld frames in %s (%s .. %s)\n", frames, a.out.c_str(),
+                    frame_name(p.from).c_str(), frame_name(end).c_str());
+    if (video)
+        std::printf("knot render: %lld frame%s of video in %s\n", frames, frames == 1 ? "" : "s",
+                    a.y4m.c_str());
+    if (!a.wav.empty()) {
+        const long long sound = static_cast<long long>(p.to - p.from + 1);
+        std::printf("knot render: %lld frame%s of sound (%lld samples at 48000 Hz) in %s\n", sound,
+                    sound == 1 ? "" : "s", sound * synth::kSamplesPerFrame, a.wav.c_str());
+    }
+}
+
+int run_render(const RenderArgs& a) {
+    const RenderPlan p = plan_render(a);
     // Everything that can fail before the first frame fails here, with nothing written.
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
-    if (write_pngs) make_output_dir(a.out);
+    if (p.write_pngs) make_output_dir(a.out);
     if (!a.wav.empty()) check_output_path(a.wav);
     // The signals are watched before the video's temporary file exists, so
     // none can end knot with the temporary left behind.
     InterruptGuard interrupt;
     std::unique_ptr<Y4mWriter> video;
     if (!a.y4m.empty()) {
-        video = std::make_unique<Y4mWriter>(a.y4m, kScreenW, kScreenH, kFramesPerSecond, chroma);
+        video = std::make_unique<Y4mWriter>(a.y4m, kScreenW, kScreenH, kFramesPerSecond, p.chroma);
         // A reader that stopped reading must not keep Ctrl-C from working.
         video->on_wait([&interrupt] { interrupt.check(); });
     }
-
-    const std::int64_t frames = (to - from) / step + 1;
-    const RenderOptions options{a.interp == "linear" ? EvalMode::linear : EvalMode::spline,
-                                a.falcon};
-    std::vector<std::unique_ptr<Framebuffer>> buffers;
-    for (int i = 0; i < jobs; ++i)
-        buffers.push_back(std::make_unique<Framebuffer>());
     const Demo& demo = *loaded.demo;
-    const std::string dir = a.out;
 
-    Progress progress(frames, stderr_is_terminal());
+    Progress progress(p.frames, stderr_is_terminal());
     try {
-        if (pictures) run_ordered(
-            jobs, frames, 2 * jobs + 2,
-            [&](int worker, std::int64_t index) {
-                interrupt.check(); // a frame already started is finished and written whole
-                const Frame f = static_cast<Frame>(from + index * step);
-                Framebuffer& fb = *buffers[static_cast<std::size_t>(worker)];
-                if (a.compare)
-                    render_compare(demo, f, a.falcon, fb);
-                else
-                    render_frame(demo, f, options, fb);
-                if (write_pngs)
-                    write_file_atomic(dir + "/" + frame_name(f),
-                                      encode_png(fb.color.data(), kScreenW, kScreenH, kScreenW));
-                std::vector<std::uint8_t> yuv;
-                if (video)
-                    append_y4m_frame(fb.color.data(), kScreenW, kScreenH, kScreenW, chroma, yuv);
-                return yuv;
-            },
-            [&](std::int64_t index, std::vector<std::uint8_t>& yuv) {
-                if (video) video->write(yuv);
-                progress.update(index + 1);
-            });
+        if (p.pictures) render_pictures(a, p, demo, video.get(), interrupt, progress);
     } catch (const Interrupted& stop) {
         progress.finish();
         video.reset(); // an unfinished video is removed, never left half-written
@@ -144,24 +187,11 @@ int run_render(const RenderArgs& a) {
                      stop.signal);
         return 128 + stop.signal;
     }
-    if (!a.wav.empty()) write_file_atomic(a.wav, soundtrack_wav(demo, options.mode, a.music, from, to));
+    if (!a.wav.empty())
+        write_file_atomic(a.wav, soundtrack_wav(demo, p.options.mode, a.music, p.from, p.to));
     if (video) video->commit();
     progress.finish();
-    if (!to_stdout) {
-        const Frame end = static_cast<Frame>(from + (frames - 1) * step);
-        if (write_pngs && frames == 1)
-            std::printf("knot render: 1 frame, %s/%s\n", dir.c_str(), frame_name(from).c_str());
-        else if (write_pngs)
-            std::printf("knot render: %lld frames in %s (%s .. %s)\n", static_cast<long long>(frames), dir.c_str(),
-                        frame_name(from).c_str(), frame_name(end).c_str());
-        if (video)
-            std::printf("knot render: %lld frame%s of video in %s\n",
-                        static_cast<long long>(frames), frames == 1 ? "" : "s", a.y4m.c_str());
-        if (!a.wav.empty())
-            std::printf("knot render: %lld frame%s of sound (%lld samples at 48000 Hz) in %s\n",
-                        static_cast<long long>(to - from + 1), to == from ? "" : "s",
-                        static_cast<long long>(to - from + 1) * synth::kSamplesPerFrame, a.wav.c_str());
-    }
+    print_summary(a, p, video != nullptr);
     return 0;
 }
 
@@ -179,13 +209,16 @@ void add_render_command(CLI::App& app, Registry& registry) {
         sub->add_option("--out", a->out, "directory for the PNG frames (created if missing)")
             ->default_str("out/frames");
     sub->add_option("--from", a->from, "first frame (default 0)")->type_name("FRAME");
-    sub->add_option("--to", a->to, "last frame, inclusive (default: the demo's last frame)")->type_name("FRAME");
+    sub->add_option("--to", a->to, "last frame, inclusive (default: the demo's last frame)")
+        ->type_name("FRAME");
     sub->add_option("--step", a->step, "render every S-th frame (default 1)")->type_name("N");
-    CLI::Option* interp = sub->add_option("--interp", a->interp, "spline (each key's own interpolation) or linear")
-                              ->check(CLI::IsMember({"spline", "linear"}))
-                              ->default_str("spline");
+    CLI::Option* interp =
+        sub->add_option("--interp", a->interp, "spline (each key's own interpolation) or linear")
+            ->check(CLI::IsMember({"spline", "linear"}))
+            ->default_str("spline");
     // --compare shows both paths: an --interp with it would be silently ignored.
-    sub->add_flag("--compare", a->compare, "linear on the left half, spline on the right half, labelled")
+    sub->add_flag("--compare", a->compare,
+                  "linear on the left half, spline on the right half, labelled")
         ->excludes(interp);
     sub->add_flag("--falcon", a->falcon, "the Falcon look: RGB565, line-doubled half height");
     sub->add_option("--jobs", a->jobs,
@@ -201,8 +234,9 @@ void add_render_command(CLI::App& app, Registry& registry) {
                     "also write the soundtrack of frames --from..--to (960 samples a frame, "
                     "48000 Hz 16-bit stereo) to FILE.wav, atomically; with --wav and no --out "
                     "no PNG frames are written");
-    sub->add_option("--y4m-chroma", a->chroma,
-                    "chroma of the video: 420jpeg (C420jpeg, default: playable H.264 from ffmpeg) or 444")
+    sub->add_option(
+           "--y4m-chroma", a->chroma,
+           "chroma of the video: 420jpeg (C420jpeg, default: playable H.264 from ffmpeg) or 444")
         ->check(CLI::IsMember({"444", "420jpeg"}))
         ->default_str("420jpeg");
     registry.add(sub, [a] { return run_render(*a); });

@@ -30,103 +30,136 @@ struct SplineKind {
     Segment (*make)(int dims, const Controls& rows); // throws SegmentRangeError
 };
 constexpr SplineKind kSplineKinds[] = {
-    {"hermite", 4, [](int d, const Controls& c) { return make_segment(SegmentKind::hermite, d, c); }},
+    {"hermite", 4,
+     [](int d, const Controls& c) { return make_segment(SegmentKind::hermite, d, c); }},
     {"bezier", 4, [](int d, const Controls& c) { return make_segment(SegmentKind::bezier, d, c); }},
     {"ramp", 2, [](int d, const Controls& c) { return make_ramp_segment(d, c[0], c[1]); }},
 };
 
 std::string join(const std::vector<std::string>& v) {
     std::string out;
-    for (std::size_t i = 0; i < v.size(); ++i) out += (i ? "," : "") + v[i];
+    for (std::size_t i = 0; i < v.size(); ++i)
+        out += (i ? "," : "") + v[i];
     return out;
 }
 
-int run_spline(const SplineArgs& args) {
-    const SplineKind* kind = nullptr;
+const SplineKind& find_kind(const std::string& name) {
     for (const SplineKind& k : kSplineKinds)
-        if (args.kind == k.name) kind = &k;
-    if (kind == nullptr) {
-        std::string names;
-        for (const SplineKind& k : kSplineKinds) names += std::string(names.empty() ? "" : ", ") + k.name;
-        throw UsageError("unknown segment kind '" + args.kind + "': expected one of " + names + "; " + kUsage);
-    }
-    const int nrows = kind->rows;
-    if (static_cast<int>(args.rows.size()) != nrows)
-        throw UsageError("expected " + std::to_string(nrows) + " rows for " + kind->name + ", got " +
-                         std::to_string(args.rows.size()) + "; " + kUsage);
+        if (name == k.name) return k;
+    std::string names;
+    for (const SplineKind& k : kSplineKinds)
+        names += std::string(names.empty() ? "" : ", ") + k.name;
+    throw UsageError("unknown segment kind '" + name + "': expected one of " + names + "; " +
+                     kUsage);
+}
+
+// The rows as control points; every row must have as many values as the first.
+Controls parse_controls(const SplineKind& kind, const std::vector<std::string>& rows, int& dims) {
+    const int nrows = kind.rows;
+    if (static_cast<int>(rows.size()) != nrows)
+        throw UsageError("expected " + std::to_string(nrows) + " rows for " + kind.name + ", got " +
+                         std::to_string(rows.size()) + "; " + kUsage);
     Controls controls{};
-    int dims = 0;
+    dims = 0;
     for (int r = 0; r < nrows; ++r) {
-        const std::vector<int> row = parse_row(args.rows[static_cast<std::size_t>(r)]);
+        const std::vector<int> row = parse_row(rows[static_cast<std::size_t>(r)]);
         if (r == 0) dims = static_cast<int>(row.size());
         if (static_cast<int>(row.size()) != dims)
             throw UsageError("row " + std::to_string(r + 1) + " has " + std::to_string(row.size()) +
                              " values, row 1 has " + std::to_string(dims) + "; " + kUsage);
-        for (int d = 0; d < dims; ++d) controls[r][d] = static_cast<Value>(row[static_cast<std::size_t>(d)]);
+        for (int d = 0; d < dims; ++d)
+            controls[r][d] = static_cast<Value>(row[static_cast<std::size_t>(d)]);
     }
-    std::vector<Param> ts;
-    for (const auto& t : args.ts) ts.push_back(parse_param(t));
-    if (ts.empty()) ts = {0, 8192, 16384, 24576, kParamOne};
+    return controls;
+}
 
-    Segment seg;
-    try {
-        seg = kind->make(dims, controls);
-    } catch (const SegmentRangeError& e) {
-        std::fprintf(stderr, "knot spline: %s\n", e.what());
-        return 1;
+// One parameter evaluated three ways, each dimension as text.
+struct SampleText {
+    std::vector<std::string> precise, truncating, exact;
+};
+
+SampleText sample_text(const Segment& seg, int dims, Param t) {
+    Value p[kMaxDims];
+    std::int32_t tr[kMaxDims];
+    eval_precise(seg, t, p);
+    eval_truncating(seg, t, tr);
+    SampleText s;
+    for (int d = 0; d < dims; ++d) {
+        s.precise.push_back(std::to_string(p[d]));
+        s.truncating.push_back(std::to_string(tr[d]));
+        s.exact.push_back(format_double(eval_exact(seg, d, t)));
     }
+    return s;
+}
 
-    if (args.json) {
-        std::vector<std::string> basis, samples;
-        for (int r = 0; r < 4; ++r) {
-            std::vector<std::string> v;
-            for (int d = 0; d < dims; ++d) v.push_back(std::to_string(seg.basis[r][d]));
-            basis.push_back("[" + join(v) + "]");
-        }
-        for (Param t : ts) {
-            Value p[kMaxDims];
-            std::int32_t tr[kMaxDims];
-            eval_precise(seg, t, p);
-            eval_truncating(seg, t, tr);
-            std::vector<std::string> pv, tv, ev;
-            for (int d = 0; d < dims; ++d) {
-                pv.push_back(std::to_string(p[d]));
-                tv.push_back(std::to_string(tr[d]));
-                ev.push_back(format_double(eval_exact(seg, d, t)));
-            }
-            samples.push_back("{\"t\":" + std::to_string(t) + ",\"precise\":[" + join(pv) +
-                              "],\"truncating\":" + (t < kParamOne ? "[" + join(tv) + "]" : "null") +
-                              ",\"exact\":[" + join(ev) + "]}");
-        }
-        std::printf("{\"kind\":\"%s\",\"basis\":[%s],\"samples\":[%s]}\n", kind->name,
-                    join(basis).c_str(), join(samples).c_str());
-        return 0;
+void print_json(const SplineKind& kind, const Segment& seg, int dims,
+                const std::vector<Param>& ts) {
+    std::vector<std::string> basis, samples;
+    for (int r = 0; r < 4; ++r) {
+        std::vector<std::string> v;
+        for (int d = 0; d < dims; ++d)
+            v.push_back(std::to_string(seg.basis[r][d]));
+        basis.push_back("[" + join(v) + "]");
     }
+    for (Param t : ts) {
+        const SampleText s = sample_text(seg, dims, t);
+        samples.push_back(
+            "{\"t\":" + std::to_string(t) + ",\"precise\":[" + join(s.precise) +
+            "],\"truncating\":" + (t < kParamOne ? "[" + join(s.truncating) + "]" : "null") +
+            ",\"exact\":[" + join(s.exact) + "]}");
+    }
+    std::printf("{\"kind\":\"%s\",\"basis\":[%s],\"samples\":[%s]}\n", kind.name,
+                join(basis).c_str(), join(samples).c_str());
+}
 
-    std::printf("%s segment, %d dimension%s\n", kind->name, dims, dims == 1 ? "" : "s");
+std::string spaced(const std::vector<std::string>& v) {
+    std::string out;
+    for (std::size_t i = 0; i < v.size(); ++i)
+        out += (i ? " " : "") + v[i];
+    return out;
+}
+
+void print_table(const SplineKind& kind, const Segment& seg, int dims,
+                 const std::vector<Param>& ts) {
+    std::printf("%s segment, %d dimension%s\n", kind.name, dims, dims == 1 ? "" : "s");
     std::printf("basis matrix (computed once):\n");
     const char* names = "abcd";
     for (int r = 0; r < 4; ++r) {
         std::printf("  %c ", names[r]);
-        for (int d = 0; d < dims; ++d) std::printf(" %8d", seg.basis[r][d]);
+        for (int d = 0; d < dims; ++d)
+            std::printf(" %8d", seg.basis[r][d]);
         std::printf("\n");
     }
     std::printf("%7s %-10s %-24s %-24s %s\n", "t", "tau", "precise", "truncating", "exact");
     for (Param t : ts) {
-        Value p[kMaxDims];
-        std::int32_t tr[kMaxDims];
-        eval_precise(seg, t, p);
-        eval_truncating(seg, t, tr);
-        std::string ps, ts_, es;
-        for (int d = 0; d < dims; ++d) {
-            ps += (d ? " " : "") + std::to_string(p[d]);
-            ts_ += (d ? " " : "") + std::to_string(tr[d]);
-            es += (d ? " " : "") + format_double(eval_exact(seg, d, t));
-        }
-        if (t == kParamOne) ts_ = "- (only t <= 32767)";
-        std::printf("%7d %-10s %-24s %-24s %s\n", t, format_double(t / 32768.0).c_str(), ps.c_str(),
-                    ts_.c_str(), es.c_str());
+        const SampleText s = sample_text(seg, dims, t);
+        const std::string truncating =
+            t == kParamOne ? "- (only t <= 32767)" : spaced(s.truncating);
+        std::printf("%7d %-10s %-24s %-24s %s\n", t, format_double(t / 32768.0).c_str(),
+                    spaced(s.precise).c_str(), truncating.c_str(), spaced(s.exact).c_str());
     }
+}
+
+int run_spline(const SplineArgs& args) {
+    const SplineKind& kind = find_kind(args.kind);
+    int dims = 0;
+    const Controls controls = parse_controls(kind, args.rows, dims);
+    std::vector<Param> ts;
+    for (const auto& t : args.ts)
+        ts.push_back(parse_param(t));
+    if (ts.empty()) ts = {0, 8192, 16384, 24576, kParamOne};
+
+    Segment seg;
+    try {
+        seg = kind.make(dims, controls);
+    } catch (const SegmentRangeError& e) {
+        std::fprintf(stderr, "knot spline: %s\n", e.what());
+        return 1;
+    }
+    if (args.json)
+        print_json(kind, seg, dims, ts);
+    else
+        print_table(kind, seg, dims, ts);
     return 0;
 }
 
@@ -144,14 +177,18 @@ void add_spline_command(CLI::App& app, Registry& registry) {
         ->required()
         ->expected(2, 4);
     sub->add_option("--t", args->ts,
-                    "a parameter: a whole number is raw Q1.15, 0..32768 (32768 = 1.0); a hex word like 0x4000 "
-                    "is raw too; a number with a point (0.5, 1.0) is a fraction 0..1. A bare 1 is refused as "
+                    "a parameter: a whole number is raw Q1.15, 0..32768 (32768 = 1.0); a hex word "
+                    "like 0x4000 "
+                    "is raw too; a number with a point (0.5, 1.0) is a fraction 0..1. A bare 1 is "
+                    "refused as "
                     "ambiguous (write 1.0 or 0x1). Repeatable")
         ->type_name("T")
         ->allow_extra_args(false);
-    sub->footer("Columns: t (raw, 32768 = 1.0) and tau (t / 32768); precise: the exact value rounded to\n"
-                "nearest, as the demo evaluates it; truncating: the classic 68000-style shift-truncate Horner\n"
-                "(off by up to about 3, only for t <= 32767); exact: the value in double precision.");
+    sub->footer(
+        "Columns: t (raw, 32768 = 1.0) and tau (t / 32768); precise: the exact value rounded to\n"
+        "nearest, as the demo evaluates it; truncating: the classic 68000-style shift-truncate "
+        "Horner\n"
+        "(off by up to about 3, only for t <= 32767); exact: the value in double precision.");
     sub->add_flag("--json", args->json, "print one JSON object");
     registry.add(sub, [args] { return run_spline(*args); });
 }

@@ -44,7 +44,8 @@ int run_dump(const DumpArgs& a) {
 int run_check(const CheckArgs& a) {
     const LoadOutcome out = load_demo(a.file);
     if (!out.loaded) {
-        for (const std::string& e : out.errors) std::fprintf(stderr, "%s\n", e.c_str());
+        for (const std::string& e : out.errors)
+            std::fprintf(stderr, "%s\n", e.c_str());
         const std::size_t n = out.errors.size();
         std::fprintf(stderr, "%s: %zu error%s\n", a.file.c_str(), n, n == 1 ? "" : "s");
         return 1;
@@ -52,11 +53,12 @@ int run_check(const CheckArgs& a) {
     // The keys of the tracks the file gives (the others are the built-in ones).
     int keys = 0;
     for (const std::string& name : out.from_file)
-        keys += static_cast<int>(out.loaded->tracks->tracks[static_cast<std::size_t>(out.loaded->tracks->find(name))]
-                                     .keys.size());
+        keys += static_cast<int>(
+            out.loaded->tracks->tracks[static_cast<std::size_t>(out.loaded->tracks->find(name))]
+                .keys.size());
     const std::size_t tracks = out.from_file.size();
-    std::printf("%s: OK, %zu track%s, %d key%s\n", a.file.c_str(), tracks, tracks == 1 ? "" : "s", keys,
-                keys == 1 ? "" : "s");
+    std::printf("%s: OK, %zu track%s, %d key%s\n", a.file.c_str(), tracks, tracks == 1 ? "" : "s",
+                keys, keys == 1 ? "" : "s");
     if (!out.note.empty()) std::printf("%s\n", out.note.c_str());
     return 0;
 }
@@ -68,18 +70,22 @@ int run_list(const ListArgs& a) {
     std::vector<std::string> from_file;
     if (!a.tracks.empty()) from_file = load_demo(a.tracks).from_file;
     int width = 5; // the longest name, for the columns
-    for (const TrackRequirement& r : demo_requirements()) width = std::max(width, static_cast<int>(r.name.size()));
+    for (const TrackRequirement& r : demo_requirements())
+        width = std::max(width, static_cast<int>(r.name.size()));
     std::string out;
     char line[512];
-    std::snprintf(line, sizeof line, "%-*s %4s  %-12s %-8s %4s%s\n", width, "track", "dims", "unit", "scene", "keys",
-                  a.tracks.empty() ? "" : "  from");
+    std::snprintf(line, sizeof line, "%-*s %4s  %-12s %-8s %4s%s\n", width, "track", "dims", "unit",
+                  "scene", "keys", a.tracks.empty() ? "" : "  from");
     out += line;
     for (const TrackRequirement& r : demo_requirements()) {
         const Track& t = set.tracks[static_cast<std::size_t>(set.find(r.name))];
         const bool mine = std::find(from_file.begin(), from_file.end(), r.name) != from_file.end();
-        std::snprintf(line, sizeof line, "%-*s %4d  %-12s %-8s %4zu%s\n", width, r.name.c_str(), r.dims,
-                      unit_name(r.unit), r.scene.empty() ? "(all)" : r.scene.c_str(), t.keys.size(),
-                      a.tracks.empty() ? "" : mine ? "  file" : "  built-in");
+        std::snprintf(line, sizeof line, "%-*s %4d  %-12s %-8s %4zu%s\n", width, r.name.c_str(),
+                      r.dims, unit_name(r.unit), r.scene.empty() ? "(all)" : r.scene.c_str(),
+                      t.keys.size(),
+                      a.tracks.empty() ? ""
+                      : mine           ? "  file"
+                                       : "  built-in");
         out += line;
     }
     write_file_atomic("-", out);
@@ -117,89 +123,110 @@ std::string csv_field(const std::string& s) {
     return out + "\"";
 }
 
+// The tracks named on the command line (checked against the demo before any
+// file is read), or every track when none is named.
+void check_names(const std::vector<std::string>& names) {
+    for (const std::string& n : names) {
+        bool known = false;
+        for (const TrackRequirement& r : demo_requirements())
+            known = known || r.name == n;
+        if (!known)
+            throw UsageError("unknown track '" + n +
+                             "' (knot tracks sample lists every track when none is named)");
+    }
+}
+
+std::vector<const Track*> chosen_tracks(const TrackSet& set,
+                                        const std::vector<std::string>& names) {
+    std::vector<const Track*> chosen;
+    if (names.empty())
+        for (const Track& t : set.tracks)
+            chosen.push_back(&t);
+    for (const std::string& n : names)
+        chosen.push_back(&set.tracks[static_cast<std::size_t>(set.find(n))]);
+    return chosen;
+}
+
+std::string sample_csv(const std::vector<const Track*>& chosen, Frame from, Frame to,
+                       EvalMode mode) {
+    std::string out = "frame";
+    for (const Track* t : chosen)
+        for (int d = 0; d < t->dims; ++d) {
+            out += ',';
+            out += csv_field(t->dims == 1 ? t->name : t->name + "[" + std::to_string(d) + "]");
+        }
+    out += "\n";
+    for (Frame f = from; f <= to; ++f) {
+        out += std::to_string(f);
+        for (const Track* t : chosen) {
+            const TrackValue v = sample(*t, f, mode);
+            for (int d = 0; d < t->dims; ++d) {
+                out += ',';
+                out += format_double(to_real(*t, v[static_cast<std::size_t>(d)]));
+            }
+        }
+        out += "\n";
+    }
+    return out;
+}
+
+// One track's JSON object: what it is, its keys, and its value at every frame.
+std::string track_json(const Track& t, Frame from, Frame to, EvalMode mode) {
+    std::string out = "{\"name\":" + json_string(t.name) + ",\"kind\":\"" + track_kind(t) + "\"" +
+                      ",\"dims\":" + std::to_string(t.dims) + ",\"q\":" + std::to_string(t.q) +
+                      ",\"keys\":[";
+    for (std::size_t k = 0; k < t.keys.size(); ++k) {
+        if (k) out += ',';
+        out += std::to_string(t.keys[k].frame);
+    }
+    out += "],\"modes\":[";
+    for (std::size_t k = 0; k < t.keys.size(); ++k) {
+        if (k) out += ',';
+        out += '"';
+        out += effective_interp(t.keys[k].interp, mode);
+        out += '"';
+    }
+    std::string raw = "],\"raw\":[", values = "],\"values\":[";
+    for (Frame f = from; f <= to; ++f) {
+        const TrackValue v = sample(t, f, mode);
+        raw += f == from ? "[" : ",[";
+        values += f == from ? "[" : ",[";
+        for (int d = 0; d < t.dims; ++d) {
+            const std::int32_t r = v[static_cast<std::size_t>(d)];
+            if (d) {
+                raw += ',';
+                values += ',';
+            }
+            raw += std::to_string(r);
+            values += format_double(to_real(t, r));
+        }
+        raw += "]";
+        values += "]";
+    }
+    return out + raw + values + "]}";
+}
+
+std::string sample_json(const std::vector<const Track*>& chosen, Frame from, Frame to,
+                        EvalMode mode) {
+    std::string out = "{\"fps\":" + std::to_string(kFramesPerSecond) + ",\"frames\":[" +
+                      std::to_string(from) + "," + std::to_string(to) + "],\"interp\":\"" +
+                      (mode == EvalMode::linear ? "linear" : "spline") + "\",\"tracks\":[";
+    for (std::size_t i = 0; i < chosen.size(); ++i) {
+        if (i) out += ',';
+        out += track_json(*chosen[i], from, to, mode);
+    }
+    return out + "]}\n";
+}
+
 int run_sample(const SampleArgs& a) {
     const Frame last = demo_frame_count() - 1;
     const FrameRange range = parse_frame_range(a.from, a.to, last);
-    const Frame from = range.from, to = range.to;
     const EvalMode mode = a.interp == "linear" ? EvalMode::linear : EvalMode::spline;
-    // Names are checked against the demo before any file is read.
-    for (const std::string& n : a.names) {
-        bool known = false;
-        for (const TrackRequirement& r : demo_requirements()) known = known || r.name == n;
-        if (!known) throw UsageError("unknown track '" + n + "' (knot tracks sample lists every track when none is named)");
-    }
+    check_names(a.names);
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
-    const TrackSet& set = *loaded.tracks;
-    std::vector<const Track*> chosen;
-    if (a.names.empty())
-        for (const Track& t : set.tracks) chosen.push_back(&t);
-    for (const std::string& n : a.names) chosen.push_back(&set.tracks[static_cast<std::size_t>(set.find(n))]);
-
-    std::string out;
-    if (a.csv) {
-        out = "frame";
-        for (const Track* t : chosen)
-            for (int d = 0; d < t->dims; ++d)
-            {
-                out += ',';
-                out += csv_field(t->dims == 1 ? t->name : t->name + "[" + std::to_string(d) + "]");
-            }
-        out += "\n";
-        for (Frame f = from; f <= to; ++f) {
-            out += std::to_string(f);
-            for (const Track* t : chosen) {
-                const TrackValue v = sample(*t, f, mode);
-                for (int d = 0; d < t->dims; ++d) {
-                    out += ',';
-                    out += format_double(to_real(*t, v[static_cast<std::size_t>(d)]));
-                }
-            }
-            out += "\n";
-        }
-    } else {
-        out = "{\"fps\":" + std::to_string(kFramesPerSecond) + ",\"frames\":[" + std::to_string(from) + "," +
-              std::to_string(to) + "],\"interp\":\"" + (mode == EvalMode::linear ? "linear" : "spline") +
-              "\",\"tracks\":[";
-        for (std::size_t i = 0; i < chosen.size(); ++i) {
-            const Track& t = *chosen[i];
-            if (i) out += ',';
-            out += "{\"name\":" + json_string(t.name) +
-                   ",\"kind\":\"" + track_kind(t) + "\"" +
-                   ",\"dims\":" + std::to_string(t.dims) + ",\"q\":" + std::to_string(t.q) +
-                   ",\"keys\":[";
-            for (std::size_t k = 0; k < t.keys.size(); ++k) {
-                if (k) out += ',';
-                out += std::to_string(t.keys[k].frame);
-            }
-            out += "],\"modes\":[";
-            for (std::size_t k = 0; k < t.keys.size(); ++k) {
-                if (k) out += ',';
-                out += '"';
-                out += effective_interp(t.keys[k].interp, mode);
-                out += '"';
-            }
-            std::string raw = "],\"raw\":[", values = "],\"values\":[";
-            for (Frame f = from; f <= to; ++f) {
-                const TrackValue v = sample(t, f, mode);
-                raw += f == from ? "[" : ",[";
-                values += f == from ? "[" : ",[";
-                for (int d = 0; d < t.dims; ++d) {
-                    const std::int32_t r = v[static_cast<std::size_t>(d)];
-                    if (d) {
-                        raw += ',';
-                        values += ',';
-                    }
-                    raw += std::to_string(r);
-                    values += format_double(to_real(t, r));
-                }
-                raw += "]";
-                values += "]";
-            }
-            out += raw + values + "]}";
-        }
-        out += "]}\n";
-    }
-    write_file_atomic("-", out);
+    const std::vector<const Track*> chosen = chosen_tracks(*loaded.tracks, a.names);
+    write_file_atomic("-", a.csv ? sample_csv(chosen, range.from, range.to, mode)
+                                 : sample_json(chosen, range.from, range.to, mode));
     return 0;
 }
 
@@ -207,35 +234,47 @@ int run_sample(const SampleArgs& a) {
 
 void add_tracks_command(CLI::App& app, Registry& registry) {
     CLI::App* tracks = app.add_subcommand(
-        "tracks", "The demo's tracks: list them, write them out, validate a file, sample them, Rocket files");
+        "tracks",
+        "The demo's tracks: list them, write them out, validate a file, sample them, Rocket files");
     tracks->require_subcommand(1);
 
     auto dump = std::make_shared<DumpArgs>();
-    CLI::App* d = tracks->add_subcommand("dump", "Write the built-in track file (to edit it and use it with --tracks)");
+    CLI::App* d = tracks->add_subcommand(
+        "dump", "Write the built-in track file (to edit it and use it with --tracks)");
     d->add_option("--out", dump->out, "write to FILE (atomically) instead of stdout");
     registry.add(d, [dump] { return run_dump(*dump); });
 
     auto list = std::make_shared<ListArgs>();
-    CLI::App* l = tracks->add_subcommand("list", "The tracks the demo reads: name, dimensions, unit, scene, key count");
+    CLI::App* l = tracks->add_subcommand(
+        "list", "The tracks the demo reads: name, dimensions, unit, scene, key count");
     l->add_option("--tracks", list->tracks, "a track file: also say which tracks come from it");
     registry.add(l, [list] { return run_list(*list); });
 
     auto check = std::make_shared<CheckArgs>();
-    CLI::App* c = tracks->add_subcommand(
-        "check", "Validate a track file against the demo: print every error (exit 1), or a one-line OK summary");
+    CLI::App* c = tracks->add_subcommand("check", "Validate a track file against the demo: print "
+                                                  "every error (exit 1), or a one-line OK summary");
     c->add_option("file", check->file, "the track file")->required();
     registry.add(c, [check] { return run_check(*check); });
 
     auto s = std::make_shared<SampleArgs>();
-    CLI::App* sm = tracks->add_subcommand("sample", "The value of tracks at every frame, as JSON (default) or CSV");
-    sm->footer("JSON: {\"fps\":50,\"frames\":[from,to],\"interp\":\"spline\",\"tracks\":[{\"name\",\"kind\" (plain, angle or orientation),\"dims\",\"q\",\n"
-               "\"keys\" (key frames),\"modes\" (interpolation leaving each key, as used in this mode),\n"
-               "\"raw\" (int values, one array per frame; orientation: [w,x,y,z] in Q14),\"values\" (raw / 2^q; angle tracks in turns)}]}.\n"
-               "CSV: a header row (frame, then each track, NAME[d] per dimension), one row per frame, real units.");
+    CLI::App* sm = tracks->add_subcommand(
+        "sample", "The value of tracks at every frame, as JSON (default) or CSV");
+    sm->footer(
+        "JSON: "
+        "{\"fps\":50,\"frames\":[from,to],\"interp\":\"spline\",\"tracks\":[{\"name\",\"kind\" "
+        "(plain, angle or orientation),\"dims\",\"q\",\n"
+        "\"keys\" (key frames),\"modes\" (interpolation leaving each key, as used in this mode),\n"
+        "\"raw\" (int values, one array per frame; orientation: [w,x,y,z] in Q14),\"values\" (raw "
+        "/ 2^q; angle tracks in turns)}]}.\n"
+        "CSV: a header row (frame, then each track, NAME[d] per dimension), one row per frame, "
+        "real units.");
     sm->add_option("names", s->names, "tracks to sample (default: every track)");
     sm->add_option("--from", s->from, "first frame (default 0)")->type_name("FRAME");
-    sm->add_option("--to", s->to, "last frame, inclusive (default: the demo's last frame)")->type_name("FRAME");
-    sm->add_option("--interp", s->interp, "spline or linear")->check(CLI::IsMember({"spline", "linear"}))->default_str("spline");
+    sm->add_option("--to", s->to, "last frame, inclusive (default: the demo's last frame)")
+        ->type_name("FRAME");
+    sm->add_option("--interp", s->interp, "spline or linear")
+        ->check(CLI::IsMember({"spline", "linear"}))
+        ->default_str("spline");
     sm->add_flag("--csv", s->csv, "one row per frame instead of JSON");
     sm->add_option("--tracks", s->tracks, "a track file to use instead of the built-in tracks");
     registry.add(sm, [s] { return run_sample(*s); });
