@@ -5,10 +5,10 @@ target_link_libraries(knot_reference INTERFACE glm::glm)
 
 # The pieces of the command that need no SDL and no command line (unit-tested
 # on their own): the y4m writer, the progress bar, the ordered job queue, the
-# plot canvas, loading the tracks, the player's state, and Rocket: the
+# plot canvas, loading the tracks, the player's state and audio clock, and Rocket: the
 # protocol codec, the client, live editing, the socket and .rocket files.
 set(KNOT_TOOLS_CORE_SOURCES y4m.cpp progress.cpp frame_pipeline.cpp plot_canvas.cpp track_source.cpp
-    player_state.cpp rocket_protocol.cpp rocket_xml.cpp rocket_client.cpp rocket_live.cpp
+    player_state.cpp audio_clock.cpp rocket_protocol.cpp rocket_xml.cpp rocket_client.cpp rocket_live.cpp
     rocket_socket.cpp rocket_player.cpp soundtrack.cpp)
 list(TRANSFORM KNOT_TOOLS_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 add_library(knot_tools_core STATIC ${KNOT_TOOLS_CORE_SOURCES})

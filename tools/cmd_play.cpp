@@ -30,10 +30,13 @@ void add_play_command(CLI::App& app, Registry& registry) {
     auto a = std::make_shared<PlayArgs>();
     auto scale = std::make_shared<std::string>("3");
     auto frames = std::make_shared<std::string>();
-    CLI::App* sub = app.add_subcommand("play", "Play the demo in a window (SDL2), 50 frames a second");
+    CLI::App* sub =
+        app.add_subcommand("play", "Play the demo and its sound in a window (SDL2), 50 frames a second");
     sub->footer("Keys: Space pause, Left/Right seek one second, comma/period step one frame, L linear/spline,\n"
                 "F Falcon look, S screenshot (out/screenshots/knot_NNNNN.png, or under --shots), R reload the\n"
                 "track file (also reloaded by itself when it changes on disk), H HUD, F11 fullscreen, Esc quit.\n"
+                "The audio device is the clock; with none (or SDL_AUDIODRIVER=dummy) it plays silently\n"
+                "at 50 Hz.\n"
                 "Without a display, use `knot render`.");
     sub->add_option("--interp", a->interp, "spline or linear at the start (L toggles)")
         ->check(CLI::IsMember({"spline", "linear"}))

@@ -1,15 +1,23 @@
-// `knot play`: the SDL2 window. The only file of knot that includes SDL, and
-// a thin one: it opens the window, turns key presses into Actions, and
-// presents the picture PlayerState composes (tools/player_state.hpp holds the
-// clock, seeking, reloading and messages). The frame comes from a 50 Hz
-// WallClock on SDL_GetPerformanceCounter, whatever the display's rate.
+// `knot play`: the SDL2 window and audio device. The only file of knot that
+// includes SDL, and a thin one: it opens the window and the device, turns key
+// presses into Actions, presents the picture PlayerState composes and hands
+// the device the samples the AudioClock queues (tools/player_state.hpp holds
+// seeking, reloading and messages, tools/audio_clock.hpp the clock). The frame
+// is the one the device is playing, whatever the display's rate; with no audio
+// device it comes from a 50 Hz WallClock on SDL_GetPerformanceCounter.
+#include "engine/synth.hpp"
+#include "tools/audio_clock.hpp"
 #include "tools/player.hpp"
 #include "tools/player_state.hpp"
 #include "tools/rocket_player.hpp"
 #include "tools/rocket_socket.hpp"
 
 #include <SDL.h>
+#include <fcntl.h>
+#include <unistd.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <optional>
@@ -110,6 +118,92 @@ struct Window {
     }
 };
 
+// Sends stderr to /dev/null while it lives: alsa-lib prints a screenful when
+// there is no sound card, and SDL_GetError already says what failed.
+struct QuietStderr {
+    int saved = ::dup(2);
+    QuietStderr() {
+        std::fflush(stderr);
+        const int null = ::open("/dev/null", O_WRONLY);
+        if (null >= 0) {
+            ::dup2(null, 2);
+            ::close(null);
+        }
+    }
+    ~QuietStderr() {
+        std::fflush(stderr);
+        if (saved >= 0) {
+            ::dup2(saved, 2);
+            ::close(saved);
+        }
+    }
+    QuietStderr(const QuietStderr&) = delete;
+    QuietStderr& operator=(const QuietStderr&) = delete;
+};
+
+// SDL's audio device as the AudioClock's: 48000 Hz, signed 16-bit stereo,
+// fed with SDL_QueueAudio from the main loop, so the synth runs on one thread.
+class SdlAudio final : public AudioDevice {
+  public:
+    // A device, or null with `why` saying why there is none. SDL's dummy
+    // driver plays into nothing at no rate of its own: it counts as none.
+    static std::unique_ptr<SdlAudio> open(std::string& why) {
+        const QuietStderr quiet;
+        if (SDL_InitSubSystem(SDL_INIT_AUDIO) != 0) {
+            why = SDL_GetError();
+            return nullptr;
+        }
+        const std::string driver = SDL_GetCurrentAudioDriver() ? SDL_GetCurrentAudioDriver() : "";
+        if (driver == "dummy") {
+            SDL_QuitSubSystem(SDL_INIT_AUDIO);
+            why = "SDL audio driver 'dummy'";
+            return nullptr;
+        }
+        SDL_AudioSpec want{};
+        want.freq = synth::kSampleRate;
+        want.format = AUDIO_S16SYS;
+        want.channels = 2;
+        want.samples = 512; // the device takes 10.7 ms at a time: the frame advances that evenly
+        SDL_AudioSpec have{};
+        const SDL_AudioDeviceID id = SDL_OpenAudioDevice(nullptr, 0, &want, &have, 0);
+        if (id == 0) {
+            why = SDL_GetError();
+            SDL_QuitSubSystem(SDL_INIT_AUDIO);
+            return nullptr;
+        }
+        return std::unique_ptr<SdlAudio>(new SdlAudio(id));
+    }
+    ~SdlAudio() override {
+        SDL_CloseAudioDevice(id_);
+        SDL_QuitSubSystem(SDL_INIT_AUDIO);
+    }
+    SdlAudio(const SdlAudio&) = delete;
+    SdlAudio& operator=(const SdlAudio&) = delete;
+
+    std::uint64_t played() override {
+        return queued_ - SDL_GetQueuedAudioSize(id_) / kBytesPerSample;
+    }
+    void queue(const std::int16_t* values, std::size_t count) override {
+        const std::size_t bytes = count * sizeof(std::int16_t);
+        if (SDL_QueueAudio(id_, values, static_cast<Uint32>(bytes)) == 0)
+            queued_ += bytes / kBytesPerSample;
+    }
+    void clear() override {
+        // Locked, so the device takes nothing between the count and the clear.
+        SDL_LockAudioDevice(id_);
+        queued_ -= SDL_GetQueuedAudioSize(id_) / kBytesPerSample;
+        SDL_ClearQueuedAudio(id_);
+        SDL_UnlockAudioDevice(id_);
+    }
+    void pause(bool paused) override { SDL_PauseAudioDevice(id_, paused ? 1 : 0); }
+
+  private:
+    static constexpr std::uint64_t kBytesPerSample = 2 * sizeof(std::int16_t); // one stereo sample
+    explicit SdlAudio(SDL_AudioDeviceID id) : id_(id) {}
+    SDL_AudioDeviceID id_;
+    std::uint64_t queued_ = 0; // stereo samples queued since the device opened, less those cleared
+};
+
 long long now_ms() { return static_cast<long long>(SDL_GetTicks64()); }
 
 } // namespace
@@ -118,7 +212,12 @@ int run_player(const PlayArgs& args) {
     // The tracks are loaded (and every error printed) before any window opens.
     PlayerState state = make_player_state(args);
     Window win(args.scale);
-    WallClock clock(SDL_GetPerformanceCounter, SDL_GetPerformanceFrequency());
+    std::string no_audio;
+    const std::unique_ptr<SdlAudio> audio = SdlAudio::open(no_audio);
+    const std::unique_ptr<ClockSource> clock_ptr =
+        player_clock(state, audio.get(), no_audio, SDL_GetPerformanceCounter,
+                     SDL_GetPerformanceFrequency(), now_ms());
+    ClockSource& clock = *clock_ptr;
     std::unique_ptr<RocketSession> rocket;
     if (!args.rocket.empty()) {
         RocketAddress address;

@@ -165,6 +165,7 @@ PlayerState make_player_state(const PlayArgs& args) {
     s.mode = args.interp == "linear" ? EvalMode::linear : EvalMode::spline;
     s.falcon = args.falcon;
     s.loaded = load_demo_or_fail(args.tracks);
+    s.sound = make_soundtrack(*s.loaded.demo, s.mode, args.music);
     if (!args.tracks.empty()) s.mtime_ns = file_mtime_ns(args.tracks);
     s.shots_dir = args.shots.empty() ? kDefaultShotsDir : args.shots;
     return s;
@@ -206,6 +207,7 @@ bool apply(PlayerState& s, Action a, ClockSource& clock, long long now_ms) {
     case Action::toggle_interp:
         s.mode = s.mode == EvalMode::spline ? EvalMode::linear : EvalMode::spline;
         post(s, s.mode == EvalMode::spline ? "spline" : "linear (L: back to spline)", false, now_ms);
+        remake_sound(s, now_ms); // the synth's music.* tracks are sampled in the mode too
         break;
     case Action::toggle_falcon:
         s.falcon = !s.falcon;
@@ -224,6 +226,10 @@ bool apply(PlayerState& s, Action a, ClockSource& clock, long long now_ms) {
 }
 
 void advance(PlayerState& s, ClockSource& clock) {
+    if (s.sound_remade) {
+        s.sound_remade = false;
+        clock.sound_changed(s.frame);
+    }
     const Frame f = clock.tick(s.frame, s.paused, s.frame_count);
     if (f != s.frame) {
         s.frame = f;
@@ -240,14 +246,39 @@ void watch_tracks(PlayerState& s, long long now_ms) {
     reload(s, now_ms);
 }
 
+void remake_sound(PlayerState& s, long long now_ms) {
+    if (!s.args.music.empty()) return;
+    try {
+        s.sound = make_soundtrack(*s.loaded.demo, s.mode, s.args.music);
+        s.sound_remade = true;
+    } catch (const std::exception& e) {
+        post(s, std::string(e.what()) + "; the sound keeps the last good tracks", true, now_ms);
+        std::fprintf(stderr, "knot play: %s\n", e.what());
+    }
+}
+
 void reload(PlayerState& s, long long now_ms) {
     if (s.args.tracks.empty()) {
         post(s, "R: no --tracks file to reload (the built-in tracks are playing)", true, now_ms);
         return;
     }
     LoadOutcome out = load_demo(s.args.tracks);
+    // The synth binds its music.* tracks: a file it refuses is refused whole.
+    std::unique_ptr<Soundtrack> sound;
+    if (out.loaded && s.args.music.empty()) {
+        try {
+            sound = make_soundtrack(*out.loaded->demo, s.mode, s.args.music);
+        } catch (const std::exception& e) {
+            out.errors.push_back(e.what());
+            out.loaded.reset();
+        }
+    }
     if (out.loaded) {
         s.loaded = std::move(*out.loaded);
+        if (sound) {
+            s.sound = std::move(sound);
+            s.sound_remade = true;
+        }
         // The old file's errors no longer apply.
         s.messages.erase(std::remove_if(s.messages.begin(), s.messages.end(), [](const Message& m) { return m.error; }),
                          s.messages.end());
@@ -297,6 +328,9 @@ std::vector<std::string> hud_lines(const PlayerState& s) {
     lines.push_back("frame " + std::to_string(s.frame) + "/" + std::to_string(s.frame_count - 1) +
                     (s.paused ? " paused" : ""));
     lines.push_back("scene " + (known ? current : std::string("?")));
+    const MusicPosition music = s.sound->position(s.frame);
+    lines.push_back("beat " + std::to_string(music.beat) + " row " + std::to_string(music.row) +
+                    (music.order >= 0 ? " order " + std::to_string(music.order) : ""));
     lines.push_back(std::string(s.mode == EvalMode::spline ? "spline" : "linear") + (s.falcon ? " falcon" : ""));
     lines.insert(lines.end(), s.hud_extra.begin(), s.hud_extra.end());
     // The demo-wide HUD tracks, and those of the scene on screen: its camera

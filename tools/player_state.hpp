@@ -1,17 +1,20 @@
-// The player without SDL: its clock, the actions its keys map to, seeking,
-// pausing, reloading the track file, screenshots, on-screen messages that fade
-// and the HUD. Pure apart from reading the track file and writing screenshots,
-// so it is unit-tested headless; tools/player_sdl.cpp only turns SDL events
-// into Actions and presents what compose() draws.
+// The player without SDL: its clocks, the actions its keys map to, seeking,
+// pausing, reloading the track file, its soundtrack, screenshots, on-screen
+// messages that fade and the HUD. Pure apart from reading the track file and
+// writing screenshots, so it is unit-tested headless; tools/player_sdl.cpp
+// only turns SDL events into Actions, feeds the audio device and presents
+// what compose() draws. The audio clock is in tools/audio_clock.hpp.
 #pragma once
 
 #include "effects/demo.hpp"
 #include "engine/framebuffer.hpp"
 #include "tools/player.hpp"
+#include "tools/soundtrack.hpp"
 #include "tools/track_source.hpp"
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +47,8 @@ struct ClockSource {
     // The user moved to `frame` (a seek or a step), or paused / resumed.
     virtual void seeked(Frame frame) { (void)frame; }
     virtual void pause_changed(bool paused) { (void)paused; }
+    // The soundtrack was re-made (a reload, L) while `frame` is on screen.
+    virtual void sound_changed(Frame frame) { (void)frame; }
 };
 
 // The 50 Hz wall clock: counter ticks (`frequency` per second, read through
@@ -105,6 +110,11 @@ struct PlayerState {
     std::vector<Message> messages;
     std::string shots_dir; // where S saves: args.shots, or out/screenshots
     std::vector<std::string> hud_extra; // lines a follower adds (the Rocket connection and row)
+    // The sound of the run (args.music, or the synth on the playing tracks in
+    // `mode`); the synth is re-made on a reload and on L, and then
+    // `sound_remade` tells advance() to tell the clock.
+    std::unique_ptr<Soundtrack> sound;
+    bool sound_remade = false;
 };
 
 // Loads the tracks (throwing TracksFailed, every error already on stderr).
@@ -114,13 +124,19 @@ PlayerState make_player_state(const PlayArgs& args);
 // only the window can do.
 bool apply(PlayerState& s, Action a, ClockSource& clock, long long now_ms);
 
-// Advances the frame from the clock.
+// Advances the frame from the clock (first passing on a re-made soundtrack).
 void advance(PlayerState& s, ClockSource& clock);
+
+// Re-makes the synth from the playing demo and mode (after L, or tracks
+// changed from outside, as a Rocket editor does). A music file depends on
+// neither and stays. On failure an error is posted and the old sound stays.
+void remake_sound(PlayerState& s, long long now_ms);
 
 // Every quarter second, reloads the track file when its modification time changed.
 void watch_tracks(PlayerState& s, long long now_ms);
 
-// Reloads args.tracks: on success a note (and a line on stdout); on errors
+// Reloads args.tracks: on success a note (and a line on stdout) and the
+// synth re-made; on errors (the file's, or the synth's with the new tracks)
 // the first kReloadErrorsShown and the count on screen (all on stderr), and
 // the last good tracks keep playing.
 void reload(PlayerState& s, long long now_ms);
@@ -138,8 +154,8 @@ bool expire_messages(PlayerState& s, long long now_ms);
 // True while a message is fading (the picture changes every frame).
 bool messages_fading(const PlayerState& s, long long now_ms);
 
-// The HUD's lines: frame, scene, mode, and the on-screen scene's tracks with
-// angles in degrees.
+// The HUD's lines: frame, scene, the music's beat and row (and a module's
+// order), mode, and the on-screen scene's tracks with angles in degrees.
 std::vector<std::string> hud_lines(const PlayerState& s);
 
 // The picture: the frame, the HUD when on, the messages (faded).

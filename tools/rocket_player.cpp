@@ -14,6 +14,7 @@ void push_tracks(PlayerState& s, const RocketApplied& a, long long now_ms) {
         set_demo_track(*s.loaded.demo, s.loaded.tracks->tracks[k]);
         s.dirty = true;
     }
+    if (!a.replaced.empty()) remake_sound(s, now_ms); // a music.* track may be among them
     for (const std::string& m : a.messages) {
         post(s, m, a.error, now_ms);
         std::fprintf(stderr, "knot play: %s\n", m.c_str());

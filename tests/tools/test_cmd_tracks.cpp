@@ -303,12 +303,13 @@ TEST_CASE("plot: a PNG of 960x540 per dimension, and one-line errors") {
 
 TEST_CASE("play: a few frames under SDL's dummy video driver, or a clear refusal without the player") {
     ::setenv("SDL_VIDEODRIVER", "dummy", 1);
+    ::setenv("SDL_AUDIODRIVER", "dummy", 1);
     const auto r = run_knot("play --frames 5", "play_dummy");
     // The binary says whether it has the player; the tests need no macro of their own.
     const bool has_player = run_knot("--version", "version").out.find("with the SDL2 player") != std::string::npos;
     if (has_player) {
     CHECK(r.status == 0);
-    CHECK(r.err == "");
+    CHECK(r.err == "knot play: no audio device (SDL audio driver 'dummy'): playing silently at 50 Hz\n");
     const auto bad = run_knot("play --scale 0", "play_bad_scale");
     CHECK(bad.status == 2);
     CHECK(bad.err == "knot: bad --scale '0': expected a whole number 1..16 (see knot play --help)\n");
@@ -330,6 +331,7 @@ TEST_CASE("play: a few frames under SDL's dummy video driver, or a clear refusal
     CHECK(r.err.find("knot render") != std::string::npos);
     }
     ::unsetenv("SDL_VIDEODRIVER");
+    ::unsetenv("SDL_AUDIODRIVER");
 }
 
 TEST_CASE("knot --help and every command's --help describe the commands") {

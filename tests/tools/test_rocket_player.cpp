@@ -5,6 +5,7 @@
 // playing tracks. The expected picture comes from a demo made from tracks
 // built by hand.
 #include "effects/demo.hpp"
+#include "engine/synth.hpp"
 #include "splines/track_file.hpp"
 #include "tests/support/rocket_editor.hpp"
 #include "tools/player_state.hpp"
@@ -153,6 +154,26 @@ TEST_CASE("knot play --rocket: the editor's keys, rows, pause and save drive the
     render_frame(*old, 1000, RenderOptions{}, *c);
     CHECK(same_pixels(*a, *b));
     CHECK_FALSE(same_pixels(*a, *c)); // the zoom does change the picture
+
+    // A key on a music track re-makes the synth: the player's sound is the
+    // sound of the tracks with that key (music.volume 0.25 from row 0 on).
+    editor.write(ScriptedEditor::set_key(index_of(names, "music.volume"), 0, 0.25f, 0));
+    REQUIRE(p.until([&] { return p.track("music.volume").keys.size() == 1; }));
+    TrackSet quiet = file;
+    Track& volume = quiet.tracks[static_cast<std::size_t>(quiet.find("music.volume"))];
+    Key v;
+    v.frame = 0;
+    v.value[0] = std::int32_t{1} << (volume.q - 2);
+    v.interp = Interp::step;
+    volume.keys = {v};
+    build_track(volume);
+    std::vector<std::int16_t> got(synth::kFrameValues), want_pcm(synth::kFrameValues),
+        old_pcm(synth::kFrameValues);
+    p.s.sound->render_frame(1000, got.data());
+    make_soundtrack(*make_demo(quiet), EvalMode::spline, "")->render_frame(1000, want_pcm.data());
+    make_soundtrack(*old, EvalMode::spline, "")->render_frame(1000, old_pcm.data());
+    CHECK(got == want_pcm);
+    CHECK(got != old_pcm);
 
     // SET_ROW: the player goes to row 300's frame; PAUSE holds it there.
     editor.write(ScriptedEditor::set_row(300));
