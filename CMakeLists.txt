@@ -40,7 +40,13 @@ find_package(EXPAT REQUIRED) # .rocket XML files
 find_package(Threads REQUIRED)
 if(KNOT_BUILD_PLAYER)
   find_package(SDL2 CONFIG REQUIRED)
+else()
+  # Without the player SDL2 is still used, when it is there, to read WAV music.
+  find_package(SDL2 CONFIG QUIET)
 endif()
+# Tracker modules (MOD, XM, S3M, IT) for --music: Debian's libxmp-dev.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XMP REQUIRED IMPORTED_TARGET libxmp)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 
 add_subdirectory(splines)

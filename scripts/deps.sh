@@ -3,7 +3,7 @@
 # Usage: scripts/deps.sh [extra packages...]   (sourced by scripts/test and scripts/demo)
 set -euo pipefail
 
-knot_packages=(cmake g++ ninja-build libsdl2-dev libglm-dev libstb-dev doctest-dev libcli11-dev zlib1g-dev libexpat1-dev)
+knot_packages=(cmake g++ ninja-build libsdl2-dev libglm-dev libstb-dev doctest-dev libcli11-dev zlib1g-dev libexpat1-dev libxmp-dev pkg-config)
 
 knot_install_missing() {
     local missing=()

@@ -1,6 +1,7 @@
 // `knot play`: the demo in an SDL2 window. The options live here so that
 // `knot play --help` works in builds without the player.
 #include "tools/commands.hpp"
+#include "tools/music_file.hpp"
 #include "tools/parse_args.hpp"
 #include "tools/player.hpp"
 #include "tools/rocket_client.hpp"
@@ -14,6 +15,9 @@ namespace knot::cli {
 namespace {
 
 int run_play(const PlayArgs& args) {
+    // A music file that cannot be played fails here, before any window opens;
+    // the player's own make_soundtrack then finds it already decoded.
+    if (!args.music.empty()) load_music(args.music);
 #if defined(KNOT_HAVE_PLAYER)
     return run_player(args);
 #else
@@ -45,6 +49,10 @@ void add_play_command(CLI::App& app, Registry& registry) {
     sub->add_option("--scale", *scale, "integer window scale 1..16 (default 3)")->type_name("K");
     sub->add_option("--tracks", a->tracks, "a track file to play (watched and reloaded when it changes)");
     sub->add_option("--shots", a->shots, "folder for S's screenshots (default out/screenshots, created on the first S)");
+    sub->add_option("--music", a->music,
+                    "play a music file instead of the demo's own synth: WAV, Ogg Vorbis, or a MOD/XM/S3M/IT "
+                    "module (checked before the window opens; docs/music.md)")
+        ->type_name("FILE");
     sub->add_option("--frames", *frames, "quit after showing N frames (for smoke tests)")->type_name("N");
     sub->add_option("--rocket", a->rocket,
                     "follow a GNU Rocket editor at [HOST:]PORT (default host 127.0.0.1, Rocket's port "

@@ -68,10 +68,8 @@ void make_output_dir(const std::string& dir) {
 
 // The soundtrack of frames from..to (every frame, whatever --step is), 960
 // stereo samples each, as the bytes of a WAV file.
-std::vector<std::uint8_t> soundtrack_wav(const Demo& demo, EvalMode mode, const std::string& music,
-                                         Frame from, Frame to) {
-    const std::unique_ptr<Soundtrack> sound = make_soundtrack(demo, mode, music);
-    return encode_wav(render_soundtrack(*sound, from, to), synth::kSampleRate);
+std::vector<std::uint8_t> soundtrack_wav(Soundtrack& sound, Frame from, Frame to) {
+    return encode_wav(render_soundtrack(sound, from, to), synth::kSampleRate);
 }
 
 // What a run writes, decided from the flags alone (nothing read or written yet).
@@ -164,6 +162,9 @@ int run_render(const RenderArgs& a) {
     const RenderPlan p = plan_render(a);
     // Everything that can fail before the first frame fails here, with nothing written.
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
+    // A --music file is decoded (and so checked) even when no sound is written.
+    std::unique_ptr<Soundtrack> sound;
+    if (!a.wav.empty() || !a.music.empty()) sound = make_soundtrack(*loaded.demo, p.options.mode, a.music);
     if (p.write_pngs) make_output_dir(a.out);
     if (!a.wav.empty()) check_output_path(a.wav);
     // The signals are watched before the video's temporary file exists, so
@@ -187,8 +188,7 @@ int run_render(const RenderArgs& a) {
                      stop.signal);
         return 128 + stop.signal;
     }
-    if (!a.wav.empty())
-        write_file_atomic(a.wav, soundtrack_wav(demo, p.options.mode, a.music, p.from, p.to));
+    if (!a.wav.empty()) write_file_atomic(a.wav, soundtrack_wav(*sound, p.from, p.to));
     if (video) video->commit();
     progress.finish();
     print_summary(a, p, video != nullptr);
@@ -234,6 +234,11 @@ void add_render_command(CLI::App& app, Registry& registry) {
                     "also write the soundtrack of frames --from..--to (960 samples a frame, "
                     "48000 Hz 16-bit stereo) to FILE.wav, atomically; with --wav and no --out "
                     "no PNG frames are written");
+    sub->add_option("--music", a->music,
+                    "the soundtrack from a music file instead of the demo's own synth: WAV, Ogg "
+                    "Vorbis, or a MOD/XM/S3M/IT module (decoded to 48000 Hz stereo; silence after "
+                    "its end; docs/music.md)")
+        ->type_name("FILE");
     sub->add_option(
            "--y4m-chroma", a->chroma,
            "chroma of the video: 420jpeg (C420jpeg, default: playable H.264 from ffmpeg) or 444")

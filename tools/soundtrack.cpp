@@ -1,9 +1,8 @@
-// The demo's synth as a Soundtrack; the file-backed kinds plug in beside it.
+// The demo's synth as a Soundtrack, or a music file (tools/music_file.cpp).
 #include "tools/soundtrack.hpp"
 
 #include "effects/demo_music.hpp"
-
-#include <stdexcept>
+#include "tools/music_file.hpp"
 
 namespace knot::cli {
 
@@ -27,7 +26,7 @@ class SynthSoundtrack final : public Soundtrack {
 
 std::unique_ptr<Soundtrack> make_soundtrack(const Demo& demo, EvalMode mode, const std::string& music_file) {
     if (music_file.empty()) return std::make_unique<SynthSoundtrack>(demo, mode);
-    throw std::runtime_error(music_file + ": music files are not supported yet");
+    return make_music_soundtrack(load_music(music_file));
 }
 
 std::vector<std::int16_t> render_soundtrack(Soundtrack& sound, Frame from, Frame to) {

@@ -15,12 +15,17 @@
 
 namespace knot::cli {
 
-// Where the music is at a frame. `order` is a module's order (pattern list
-// position); it stays -1 for music that has none (the synth, a WAV).
+// Where the music is at a frame. The synth: beat and row counted from frame
+// 0. A module: `order` (its pattern list position, else -1 for music that has
+// none: the synth, WAV, Ogg), `row` in the pattern, its tempo (`bpm` and
+// `speed`, ticks a row; 0 where there is none) and `beat`, the rows played
+// since the start / 4 (a tracker's beat). WAV and Ogg: all zero, order -1.
 struct MusicPosition {
     std::int64_t beat = 0;
     std::int64_t row = 0;
     int order = -1;
+    int bpm = 0;
+    int speed = 0;
 };
 
 class Soundtrack {
@@ -35,6 +40,9 @@ class Soundtrack {
 };
 
 // music_file empty: the demo's synth bound to the demo's tracks, in `mode`.
+// Otherwise the file (WAV, Ogg Vorbis or a tracker module, tools/music_file.hpp),
+// decoded whole here; a file that cannot be played throws std::runtime_error
+// with one line, "FILE: what is wrong".
 std::unique_ptr<Soundtrack> make_soundtrack(const Demo& demo, EvalMode mode, const std::string& music_file);
 
 // Frames from..to inclusive, synth::kFrameValues samples each, in order.

@@ -1,0 +1,216 @@
+// --music files decoded in process: WAVs and a MOD the test writes itself,
+// checked against values worked out here from the formats (a double model of
+// the resampler; rows of 6 ticks of 20 ms at speed 6 and 125 bpm).
+#include "splines/timeline.hpp"
+#include "tests/tools/music_test_files.hpp"
+#include "tests/tools/tools_test_util.hpp"
+#include "tools/music_file.hpp"
+#include "tools/pcm.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+using namespace knot;
+using namespace knot::cli;
+using namespace knot::test;
+
+namespace {
+
+constexpr int kValues = 1920; // one video frame: 960 stereo sample frames
+
+std::string write_music(const std::string& name, const std::string& bytes) {
+    const std::string path = fresh_dir("music_file_" + name) + "/" + name;
+    write_text(path, bytes);
+    return path;
+}
+
+std::vector<std::int16_t> frame_of(Soundtrack& s, Frame k) {
+    std::vector<std::int16_t> out(kValues, 12345);
+    s.render_frame(k, out.data());
+    return out;
+}
+
+bool silent(const std::vector<std::int16_t>& v) {
+    for (const std::int16_t s : v)
+        if (s != 0) return false;
+    return true;
+}
+
+// The resampler's definition in doubles: linear interpolation at i * rate /
+// 48000, the last source sample held, rounded half up.
+double model(const std::vector<int>& src, int rate, std::int64_t i) {
+    const double p = static_cast<double>(i) * rate / 48000.0;
+    const std::size_t n = static_cast<std::size_t>(std::floor(p));
+    const double f = p - std::floor(p);
+    const double a = src[n], b = src[std::min(n + 1, src.size() - 1)];
+    return a * (1 - f) + b * f;
+}
+
+} // namespace
+
+TEST_CASE("a 24000 Hz mono 16-bit WAV: both sides, the ramp interpolated, 960 samples a frame, "
+          "silence after") {
+    std::vector<int> ramp;
+    for (int n = 0; n < 4800; ++n)
+        ramp.push_back(5 * n - 12000);
+    const std::string path = write_music("ramp.wav", wav16(1, 24000, ramp));
+    const MusicFile music = load_music_file(path);
+    REQUIRE(music.pcm.size() == 9600 * 2); // 0.2 s at 48000 Hz: 10 frames
+    CHECK(music.frames.empty());
+    CHECK(music.summary == "ramp.wav: WAV, 24000 Hz mono, 0:00");
+    // Even outputs are the source samples, odd ones halfway (5 n - 12000 + 2.5, rounded up).
+    for (std::int64_t i = 0; i < 9599; ++i) {
+        CAPTURE(i);
+        const int expected = i % 2 == 0 ? 5 * static_cast<int>(i / 2) - 12000
+                                        : 5 * static_cast<int>(i / 2) - 12000 + 3;
+        REQUIRE(music.pcm[static_cast<std::size_t>(2 * i)] == expected);
+        REQUIRE(music.pcm[static_cast<std::size_t>(2 * i + 1)] == expected);
+    }
+    CHECK(music.pcm[2 * 9599] == 5 * 4799 - 12000); // past the last source sample it is held
+
+    const auto sound = make_music_soundtrack(std::make_shared<MusicFile>(music));
+    const auto f3 = frame_of(*sound, 3);
+    CHECK(f3[0] == 5 * 1440 - 12000);               // output 2880 is source 1440
+    CHECK(f3[kValues - 1] == 5 * 1919 - 12000 + 3); // output 3839 is halfway after source 1919
+    CHECK(!silent(frame_of(*sound, 9)));
+    CHECK(silent(frame_of(*sound, 10)));
+    CHECK(silent(frame_of(*sound, 100000)));
+    CHECK(silent(frame_of(*sound, -1)));
+    CHECK(sound->position(5).order == -1);
+    CHECK(sound->describe() == "ramp.wav: WAV, 24000 Hz mono, 0:00");
+}
+
+TEST_CASE("a 48000 Hz stereo WAV is kept sample for sample; a partial last frame ends in silence") {
+    std::vector<int> samples;
+    for (int n = 0; n < 1000; ++n) {
+        samples.push_back((n * 37) % 20000 - 10000);
+        samples.push_back(-(n * 11) % 30000);
+    }
+    const MusicFile music = load_music_file(write_music("stereo.wav", wav16(2, 48000, samples)));
+    REQUIRE(music.pcm.size() == samples.size());
+    for (std::size_t i = 0; i < samples.size(); ++i)
+        REQUIRE(music.pcm[i] == samples[i]);
+    const auto sound = make_music_soundtrack(std::make_shared<MusicFile>(music));
+    const auto f1 = frame_of(*sound, 1);
+    for (int i = 0; i < 80; ++i)
+        CHECK(f1[static_cast<std::size_t>(i)] == samples[static_cast<std::size_t>(1920 + i)]);
+    for (int i = 80; i < kValues; ++i)
+        REQUIRE(f1[static_cast<std::size_t>(i)] == 0);
+    CHECK(music.summary == "stereo.wav: WAV, 48000 Hz stereo, 0:00");
+}
+
+TEST_CASE("a 44100 Hz stereo WAV matches the resampler's double model") {
+    // Samples are multiples of 32 and the fraction a multiple of 300/48000
+    // (gcd(44100, 48000) = 300), so outputs land on fifths, never halfway.
+    std::vector<int> left, right, both;
+    for (int n = 0; n < 4410; ++n) {
+        left.push_back(32 * static_cast<int>(std::lround(625 * std::sin(n * 0.0627))));
+        right.push_back(32 * ((n * 7919) % 301 - 150));
+        both.push_back(left.back());
+        both.push_back(right.back());
+    }
+    const MusicFile music = load_music_file(write_music("cd.wav", wav16(2, 44100, both)));
+    REQUIRE(music.pcm.size() == 4800 * 2); // floor(4410 * 48000 / 44100)
+    for (std::int64_t i = 0; i < 4800; ++i) {
+        CAPTURE(i);
+        for (int side = 0; side < 2; ++side) {
+            const double v = model(side == 0 ? left : right, 44100, i);
+            REQUIRE(std::abs(v - std::floor(v) - 0.5) >
+                    1e-6); // no tie the double model could round either way
+            REQUIRE(music.pcm[static_cast<std::size_t>(2 * i + side)] ==
+                    static_cast<int>(std::floor(v + 0.5)));
+        }
+    }
+}
+
+TEST_CASE(
+    "8-bit and float WAVs become 16-bit: (u - 128) * 256, and f * 32768 rounded and clamped") {
+    const std::string u8 = wav_file(1, 1, 48000, 8, std::string{'\x00', '\x80', '\xc8', '\xff'});
+    const MusicFile a = load_music_file(write_music("u8.wav", u8));
+    REQUIRE(a.pcm.size() == 8);
+    CHECK(a.pcm == std::vector<std::int16_t>{-32768, -32768, 0, 0, 18432, 18432, 32512, 32512});
+
+    std::string data;
+    for (const float f : {0.5f, -1.0f, 2.0f, 0.25f, -0.00002f, 1.0f}) {
+        std::uint32_t bits = 0;
+        std::memcpy(&bits, &f, 4);
+        put_le(data, bits, 4);
+    }
+    const MusicFile b = load_music_file(write_music("float.wav", wav_file(3, 2, 48000, 32, data)));
+    // -0.00002 * 32768 = -0.655..., rounded to -1.
+    CHECK(b.pcm == std::vector<std::int16_t>{16384, -32768, 32767, 8192, -1, 32767});
+}
+
+TEST_CASE("to_soundtrack_pcm: a constant stays constant at any rate; max_frames cuts") {
+    for (const int rate : {8000, 11025, 22050, 32000, 44100, 96000}) {
+        CAPTURE(rate);
+        Pcm in{rate, 1, std::vector<std::int16_t>(static_cast<std::size_t>(rate), -1234)};
+        const auto out = to_soundtrack_pcm(in, 1000000);
+        REQUIRE(out.size() == 96000);
+        for (const std::int16_t s : out)
+            REQUIRE(s == -1234);
+        CHECK(to_soundtrack_pcm(in, 100).size() == 200);
+    }
+}
+
+TEST_CASE("a MOD the test builds: order and row at hand-computed frames, silence before the first "
+          "note and after the end") {
+    const std::string path = write_music("test.mod", test_mod());
+    const MusicFile music = load_music_file(path);
+    // 64 rows x 6 ticks + 16 rows x 3 ticks = 432 ticks of 20 ms (960 samples) = 432 video frames.
+    REQUIRE(music.pcm.size() == 432u * kValues);
+    CHECK(music.summary == "test.mod: MOD module 'knot test', 0:08");
+    const auto sound = make_music_soundtrack(std::make_shared<MusicFile>(music));
+    struct Case {
+        Frame frame;
+        int order, row, speed;
+        std::int64_t beat;
+    };
+    // Speed 6 at 125 bpm: 6 ticks x 20 ms = 120 ms = 6 frames a row; after F03, 3 frames a row.
+    for (const Case c :
+         {Case{0, 0, 0, 6, 0}, Case{5, 0, 0, 6, 0}, Case{6, 0, 1, 6, 0}, Case{47, 0, 7, 6, 1},
+          Case{48, 0, 8, 6, 2}, Case{383, 0, 63, 6, 15}, Case{384, 1, 0, 3, 16},
+          Case{401, 1, 5, 3, 17}, Case{431, 1, 15, 3, 19}, Case{5000, 1, 15, 3, 19}}) {
+        CAPTURE(c.frame);
+        const MusicPosition p = sound->position(c.frame);
+        CHECK(p.order == c.order);
+        CHECK(p.row == c.row);
+        CHECK(p.speed == c.speed);
+        CHECK(p.bpm == 125);
+        CHECK(p.beat == c.beat);
+    }
+    for (Frame k = 0; k < 48; ++k)
+        REQUIRE(silent(frame_of(*sound, k)));
+    CHECK(!silent(frame_of(*sound, 48)));
+    CHECK(!silent(frame_of(*sound, 431)));
+    CHECK(silent(frame_of(*sound, 432)));
+}
+
+TEST_CASE("docs/music.md's timeline for a module at speed 6, 125 bpm: rows_per_beat=4 bpm=125 puts "
+          "row r on the module's row r") {
+    const MusicFile music = load_music_file(write_music("timeline.mod", test_mod()));
+    const auto sound = make_music_soundtrack(std::make_shared<MusicFile>(music));
+    const Timeline tl{50, {125, 1}, {4, 1}};
+    for (std::int64_t r = 1; r < 64; ++r) {
+        CAPTURE(r);
+        const auto f = static_cast<Frame>(row_to_frame(tl, r));
+        REQUIRE(f == 6 * r);
+        REQUIRE(sound->position(f).row == r);
+        REQUIRE(sound->position(f - 1).row == r - 1);
+        REQUIRE(frame_to_row(tl, f) == r);
+    }
+}
+
+TEST_CASE("load_music remembers the last file until it changes") {
+    const std::string path = write_music("again.wav", wav16(1, 48000, {1, 2, 3}));
+    const auto a = load_music(path), b = load_music(path);
+    CHECK(a.get() == b.get());
+    write_text(path, wav16(1, 48000, {4, 5, 6, 7}));
+    const auto c = load_music(path);
+    CHECK(c->pcm.size() == 8);
+    CHECK(c->pcm[0] == 4);
+}

@@ -1,0 +1,136 @@
+// Ogg Vorbis music through stb_vorbis (tools/stb_vorbis.cpp holds its code).
+// Before stb_vorbis sees a byte, the Ogg pages are walked here: each must be
+// whole and its CRC right, and the last must end the stream, so a cut-off or
+// damaged file is one clear error rather than shorter music or a decoder
+// reading garbage.
+#include "tools/music_decoders.hpp"
+
+#define STB_VORBIS_HEADER_ONLY
+#include <stb_vorbis.h>
+
+#include <array>
+#include <memory>
+#include <stdexcept>
+
+namespace knot::cli {
+
+namespace {
+
+// Ogg's CRC-32: polynomial 0x04c11db7, not reflected, starting from 0.
+std::uint32_t ogg_crc(const unsigned char* p, std::size_t n) {
+    static const std::array<std::uint32_t, 256> table = [] {
+        std::array<std::uint32_t, 256> t{};
+        for (std::uint32_t i = 0; i < 256; ++i) {
+            std::uint32_t r = i << 24;
+            for (int k = 0; k < 8; ++k)
+                r = (r & 0x80000000u) ? (r << 1) ^ 0x04c11db7u : r << 1;
+            t[i] = r;
+        }
+        return t;
+    }();
+    std::uint32_t crc = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        crc = (crc << 8) ^ table[((crc >> 24) ^ p[i]) & 0xff];
+    return crc;
+}
+
+// Throws when the pages do not make one whole stream.
+void check_pages(const std::string& bytes) {
+    const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
+    const std::size_t size = bytes.size();
+    std::size_t at = 0;
+    int pages = 0;
+    bool ended = false;
+    while (at < size) {
+        const std::string where =
+            " (page " + std::to_string(pages + 1) + ", byte " + std::to_string(at) + ")";
+        if (size - at < 27) throw std::runtime_error("the Ogg file is cut short" + where);
+        if (bytes.compare(at, 4, "OggS") != 0)
+            throw std::runtime_error("not an Ogg page where one should start" + where);
+        if (b[at + 4] != 0) throw std::runtime_error("an Ogg page of an unknown version" + where);
+        const std::size_t segments = b[at + 26];
+        if (size - at < 27 + segments)
+            throw std::runtime_error("the Ogg file is cut short" + where);
+        std::size_t length = 27 + segments;
+        for (std::size_t s = 0; s < segments; ++s)
+            length += b[at + 27 + s];
+        if (size - at < length) throw std::runtime_error("the Ogg file is cut short" + where);
+        const std::uint32_t stored = static_cast<std::uint32_t>(b[at + 22]) |
+                                     static_cast<std::uint32_t>(b[at + 23]) << 8 |
+                                     static_cast<std::uint32_t>(b[at + 24]) << 16 |
+                                     static_cast<std::uint32_t>(b[at + 25]) << 24;
+        std::string page = bytes.substr(at, length);
+        for (int i = 22; i < 26; ++i)
+            page[static_cast<std::size_t>(i)] = 0;
+        if (ogg_crc(reinterpret_cast<const unsigned char*>(page.data()), page.size()) != stored)
+            throw std::runtime_error("an Ogg page is damaged (its checksum is wrong)" + where);
+        ended = (b[at + 5] & 4) != 0;
+        at += length;
+        ++pages;
+    }
+    if (!ended)
+        throw std::runtime_error(
+            "the Ogg file is cut short (its last page does not end the stream)");
+}
+
+std::string vorbis_error(int code) {
+    switch (code) {
+    case VORBIS_outofmem:
+        return "out of memory";
+    case VORBIS_feature_not_supported:
+        return "it uses a Vorbis feature stb_vorbis does not have (floor 0)";
+    case VORBIS_too_many_channels:
+        return "too many channels";
+    case VORBIS_unexpected_eof:
+        return "the stream ends early";
+    case VORBIS_invalid_first_page:
+    case VORBIS_bad_packet_type:
+        return "not Vorbis (Opus, FLAC and other codecs in Ogg are not read)";
+    case VORBIS_ogg_skeleton_not_supported:
+        return "an Ogg skeleton stream, not plain Vorbis";
+    default:
+        return "a broken Vorbis stream (stb_vorbis error " + std::to_string(code) + ")";
+    }
+}
+
+struct Closer {
+    void operator()(stb_vorbis* v) const { stb_vorbis_close(v); }
+};
+
+} // namespace
+
+bool looks_like_ogg(const std::string& bytes) {
+    return bytes.compare(0, 4, "OggS") == 0;
+}
+
+Pcm decode_ogg(const std::string& bytes, std::int64_t max_frames) {
+    check_pages(bytes);
+    int error = 0;
+    const std::unique_ptr<stb_vorbis, Closer> v(
+        stb_vorbis_open_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
+                               static_cast<int>(bytes.size()), &error, nullptr));
+    if (!v)
+        throw std::runtime_error("not an Ogg Vorbis file knot can read: " + vorbis_error(error));
+    const stb_vorbis_info info = stb_vorbis_get_info(v.get());
+    if (info.sample_rate == 0 || info.sample_rate > 1000000 || info.channels <= 0)
+        throw std::runtime_error(
+            "an Ogg Vorbis file with a rate or channel count knot does not play");
+    // Enough source frames for max_frames at 48000 Hz, and not many more.
+    const std::int64_t limit =
+        max_frames * static_cast<std::int64_t>(info.sample_rate) / kMusicRate + 2;
+    Pcm pcm{static_cast<int>(info.sample_rate), 2, {}};
+    std::vector<short> chunk(4096 * 2);
+    for (;;) {
+        const int n = stb_vorbis_get_samples_short_interleaved(v.get(), 2, chunk.data(),
+                                                               static_cast<int>(chunk.size()));
+        if (n <= 0) break;
+        pcm.samples.insert(pcm.samples.end(), chunk.begin(), chunk.begin() + 2 * n);
+        if (static_cast<std::int64_t>(pcm.samples.size()) / 2 >= limit) break;
+    }
+    const int late = stb_vorbis_get_error(v.get());
+    if (late != VORBIS__no_error && late != VORBIS_need_more_data)
+        throw std::runtime_error("the Ogg Vorbis stream is broken: " + vorbis_error(late));
+    return pcm;
+}
+
+} // namespace knot::cli
