@@ -41,6 +41,11 @@ class OutputFile {
     // Closes the file (and renames the temporary into place).
     void commit();
 
+    // The temporary file that commit() renames over the path, or "" when the
+    // path is written straight through (for a program that writes the file by
+    // its name, such as ffmpeg).
+    const std::string& temp_path() const { return temp_; }
+
     // Called about every 50 ms while a write waits for a slow reader (a full
     // pipe) or is interrupted by a signal; it may throw to abandon the write.
     std::function<void()> on_wait;

@@ -4,6 +4,10 @@
 set -euo pipefail
 
 knot_packages=(cmake g++ ninja-build libsdl2-dev libglm-dev libstb-dev doctest-dev libcli11-dev zlib1g-dev libexpat1-dev libxmp-dev pkg-config)
+# Not needed to build or test knot, only run by it: ffmpeg for `knot render
+# --video` (its tests say they skipped without it). CI installs these too
+# (.ci/run), so its run of the README test command includes those tests.
+knot_optional_packages=(ffmpeg)
 
 knot_install_missing() {
     local missing=()

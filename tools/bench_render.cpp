@@ -1,54 +1,48 @@
 // Whole-demo render speed and memory: runs `knot render` itself as a child
-// process (the very command a user runs), timing it and reading its peak
-// resident set from wait4's rusage.
+// process (the very command a user runs, started by tools/child_process.hpp),
+// timing it and reading its peak resident set.
 #include "tools/bench.hpp"
+#include "tools/child_process.hpp"
 
 #include <chrono>
-#include <fcntl.h>
+#include <cstdlib>
 #include <filesystem>
-#include <spawn.h>
 #include <stdexcept>
 #include <string>
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <vector>
-
-extern char** environ;
 
 namespace knot::bench {
 
 RenderRun bench_render_run(int jobs, int last_frame) {
     char pattern[] = "/tmp/knot-bench-XXXXXX";
-    if (mkdtemp(pattern) == nullptr) throw std::runtime_error("bench: cannot create a temporary folder");
+    if (mkdtemp(pattern) == nullptr)
+        throw std::runtime_error("bench: cannot create a temporary folder");
     const std::string dir = pattern;
-    std::vector<std::string> args = {"knot",   "render", "--out", dir, "--jobs", std::to_string(jobs),
-                                     "--to", std::to_string(last_frame)};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    const std::vector<std::string> args = {"knot",   "render",
+                                           "--out",  dir,
+                                           "--jobs", std::to_string(jobs),
+                                           "--to",   std::to_string(last_frame)};
     const auto start = std::chrono::steady_clock::now();
-    pid_t pid = 0;
-    const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) {
+    int status = 1;
+    long peak_kb = 0;
+    try {
+        // Its stdout and stderr are read into memory, so no progress bar is drawn.
+        cli::ChildProcess knot("/proc/self/exe", args, 0);
+        status = knot.wait([] {});
+        peak_kb = knot.peak_rss_kb();
+    } catch (const std::exception&) {
         std::filesystem::remove_all(dir);
         throw std::runtime_error("bench: cannot start knot render");
     }
-    int status = 0;
-    struct rusage usage {};
-    wait4(pid, &status, 0, &usage);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::filesystem::remove_all(dir);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        throw std::runtime_error("bench: knot render failed");
+    if (status != 0) throw std::runtime_error("bench: knot render failed");
     RenderRun out;
     out.frames = last_frame + 1;
     out.seconds = seconds;
     out.fps = out.frames / seconds;
-    out.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0; // ru_maxrss is in KiB
+    out.peak_rss_mb = static_cast<double>(peak_kb) / 1024.0; // ru_maxrss is in KiB
     return out;
 }
 

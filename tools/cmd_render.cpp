@@ -1,4 +1,5 @@
-// `knot render`: the demo to PNG frames (and/or a YUV4MPEG2 stream), headless.
+// `knot render`: the demo to PNG frames (and/or a YUV4MPEG2 stream, a WAV,
+// an MP4 through ffmpeg: tools/video_export.hpp), headless.
 // Worker threads render and encode frames; the main thread writes the video
 // stream in frame order. At most a few frames are in flight at any time, so
 // memory does not grow with the length of the demo.
@@ -13,12 +14,14 @@
 #include "tools/progress.hpp"
 #include "tools/soundtrack.hpp"
 #include "tools/track_source.hpp"
+#include "tools/video_export.hpp"
 #include "tools/y4m.hpp"
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <system_error>
@@ -37,6 +40,7 @@ struct RenderArgs {
     std::string tracks;
     std::string y4m;
     std::string wav;
+    std::string video; // --video FILE.mp4 (tools/video_export.hpp)
     std::string music; // --music FILE; empty: the demo's own synth (tools/soundtrack.hpp)
     std::string chroma = "420jpeg"; // what H.264 players expect
     bool compare = false;
@@ -99,18 +103,33 @@ RenderPlan plan_render(const RenderArgs& a) {
     p.to_stdout = a.y4m == "-";
     if (p.to_stdout && ::isatty(STDOUT_FILENO) == 1)
         throw UsageError("--y4m -: stdout is a terminal; redirect it to a file or a pipe");
-    // With only --y4m or --wav the PNG frames are not written unless --out asks for them.
-    p.write_pngs = (a.y4m.empty() && a.wav.empty()) || a.out_option->count() > 0;
-    p.pictures = p.write_pngs || !a.y4m.empty();
+    if (!a.video.empty() && p.step != 1)
+        throw UsageError("--video takes every frame: it cannot be used with --step");
+    if (a.video == "-" && (p.to_stdout || a.wav == "-"))
+        throw UsageError(std::string("--video - and ") + (p.to_stdout ? "--y4m -" : "--wav -") +
+                         " cannot both write to stdout");
+    if (a.video == "-" && ::isatty(STDOUT_FILENO) == 1)
+        throw UsageError("--video -: stdout is a terminal; redirect it to a file or a pipe");
+    // With only --y4m, --wav or --video the PNG frames are not written unless --out asks for them.
+    p.write_pngs = (a.y4m.empty() && a.wav.empty() && a.video.empty()) || a.out_option->count() > 0;
+    p.pictures = p.write_pngs || !a.y4m.empty() || !a.video.empty();
     p.chroma = a.chroma == "420jpeg" ? Chroma::c420jpeg : Chroma::c444;
     p.options = RenderOptions{a.interp == "linear" ? EvalMode::linear : EvalMode::spline, a.falcon};
     return p;
 }
 
+// While ffmpeg works: Ctrl-C still stops it, and the bar shows the frames it has encoded.
+std::function<void()> video_wait(VideoExport& mp4, InterruptGuard& interrupt, Progress& progress) {
+    return [m = &mp4, i = &interrupt, bar = &progress] {
+        i->check();
+        bar->update(m->frames_done());
+    };
+}
+
 // Renders every planned frame on p.jobs threads; writes the PNGs from the
-// workers and the video (if any) in frame order. Throws Interrupted on a signal.
+// workers and the videos (if any) in frame order. Throws Interrupted on a signal.
 void render_pictures(const RenderArgs& a, const RenderPlan& p, const Demo& demo, Y4mWriter* video,
-                     InterruptGuard& interrupt, Progress& progress) {
+                     VideoExport* mp4, InterruptGuard& interrupt, Progress& progress) {
     std::vector<std::unique_ptr<Framebuffer>> buffers;
     for (int i = 0; i < p.jobs; ++i)
         buffers.push_back(std::make_unique<Framebuffer>());
@@ -128,19 +147,20 @@ void render_pictures(const RenderArgs& a, const RenderPlan& p, const Demo& demo,
                 write_file_atomic(a.out + "/" + frame_name(f),
                                   encode_png(fb.color.data(), kScreenW, kScreenH, kScreenW));
             std::vector<std::uint8_t> yuv;
-            if (video)
+            if (video || mp4)
                 append_y4m_frame(fb.color.data(), kScreenW, kScreenH, kScreenW, p.chroma, yuv);
             return yuv;
         },
         [&](std::int64_t index, std::vector<std::uint8_t>& yuv) {
             if (video) video->write(yuv);
-            progress.update(index + 1);
+            if (mp4) mp4->write_frame(yuv, video_wait(*mp4, interrupt, progress));
+            progress.update(mp4 ? mp4->frames_done() : index + 1);
         });
 }
 
 // The summary lines on stdout (none when stdout is the video stream).
 void print_summary(const RenderArgs& a, const RenderPlan& p, bool video) {
-    if (p.to_stdout) return;
+    if (p.to_stdout || a.video == "-") return;
     const long long frames = static_cast<long long>(p.frames);
     const Frame end = p.frame(p.frames - 1);
     if (p.write_pngs && frames == 1)
@@ -151,6 +171,9 @@ void print_summary(const RenderArgs& a, const RenderPlan& p, bool video) {
     if (video)
         std::printf("knot render: %lld frame%s of video in %s\n", frames, frames == 1 ? "" : "s",
                     a.y4m.c_str());
+    if (!a.video.empty())
+        std::printf("knot render: %lld frame%s of video with sound (960x600 H.264, AAC) in %s\n", frames,
+                    frames == 1 ? "" : "s", a.video.c_str());
     if (!a.wav.empty()) {
         const long long sound = static_cast<long long>(p.to - p.from + 1);
         std::printf("knot render: %lld frame%s of sound (%lld samples at 48000 Hz) in %s\n", sound,
@@ -161,12 +184,15 @@ void print_summary(const RenderArgs& a, const RenderPlan& p, bool video) {
 int run_render(const RenderArgs& a) {
     const RenderPlan p = plan_render(a);
     // Everything that can fail before the first frame fails here, with nothing written.
+    const std::string ffmpeg = a.video.empty() ? "" : find_ffmpeg();
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
     // A --music file is decoded (and so checked) even when no sound is written.
     std::unique_ptr<Soundtrack> sound;
-    if (!a.wav.empty() || !a.music.empty()) sound = make_soundtrack(*loaded.demo, p.options.mode, a.music);
-    if (p.write_pngs) make_output_dir(a.out);
+    if (!a.wav.empty() || !a.music.empty() || !a.video.empty())
+        sound = make_soundtrack(*loaded.demo, p.options.mode, a.music);
+    if (!a.video.empty()) check_output_path(a.video);
     if (!a.wav.empty()) check_output_path(a.wav);
+    if (p.write_pngs) make_output_dir(a.out);
     // The signals are watched before the video's temporary file exists, so
     // none can end knot with the temporary left behind.
     InterruptGuard interrupt;
@@ -177,16 +203,27 @@ int run_render(const RenderArgs& a) {
         video->on_wait([&interrupt] { interrupt.check(); });
     }
     const Demo& demo = *loaded.demo;
+    std::unique_ptr<VideoExport> mp4; // --video: ffmpeg starts here, before the first frame
+    if (!a.video.empty()) {
+        mp4 = std::make_unique<VideoExport>(ffmpeg, a.video,
+                                            y4m_header(kScreenW, kScreenH, kFramesPerSecond, p.chroma), p.frames);
+        mp4->send_sound(soundtrack_wav(*sound, p.from, p.to));
+    }
 
     Progress progress(p.frames, stderr_is_terminal());
     try {
-        if (p.pictures) render_pictures(a, p, demo, video.get(), interrupt, progress);
+        if (p.pictures) render_pictures(a, p, demo, video.get(), mp4.get(), interrupt, progress);
+        if (mp4) mp4->finish(video_wait(*mp4, interrupt, progress));
     } catch (const Interrupted& stop) {
         progress.finish();
         video.reset(); // an unfinished video is removed, never left half-written
+        mp4.reset();   // ffmpeg is killed and its file removed
         std::fprintf(stderr, "knot render: interrupted (signal %d); the frames written are whole\n",
                      stop.signal);
         return 128 + stop.signal;
+    } catch (const std::exception&) {
+        progress.finish(); // the error goes on a line of its own
+        throw;
     }
     if (!a.wav.empty()) write_file_atomic(a.wav, soundtrack_wav(*sound, p.from, p.to));
     if (video) video->commit();
@@ -200,7 +237,7 @@ int run_render(const RenderArgs& a) {
 void add_render_command(CLI::App& app, Registry& registry) {
     auto a = std::make_shared<RenderArgs>();
     CLI::App* sub = app.add_subcommand(
-        "render", "Render the demo headless to PNG frames and/or a YUV4MPEG2 video");
+        "render", "Render the demo headless to PNG frames, a YUV4MPEG2 video, a WAV and/or an MP4");
     sub->footer("Writes DIR/frame_NNNNN.png (five digits: the frame number). Each file is written "
                 "whole or\n"
                 "not at all. Without --from/--to the whole demo (frames 0.." +
@@ -239,6 +276,11 @@ void add_render_command(CLI::App& app, Registry& registry) {
                     "Vorbis, or a MOD/XM/S3M/IT module (decoded to 48000 Hz stereo; silence after "
                     "its end; docs/music.md)")
         ->type_name("FILE");
+    sub->add_option("--video", a->video,
+                    "also write an MP4 (H.264 960x600, nearest-neighbour 3x, AAC, 50 fps) of frames "
+                    "--from..--to with their sound to FILE.mp4, atomically, through ffmpeg (Debian "
+                    "package ffmpeg); with --video and no --out no PNG frames are written")
+        ->type_name("FILE.mp4");
     sub->add_option(
            "--y4m-chroma", a->chroma,
            "chroma of the video: 420jpeg (C420jpeg, default: playable H.264 from ffmpeg) or 444")

@@ -1,0 +1,78 @@
+// Child processes: the one place in knot that forks, execs, makes pipes and
+// waits (ffmpeg behind `knot render --video`; knot itself in `knot bench`). The child's input
+// pipes are fed from queues and its stdout and stderr are read into memory, in
+// one poll loop, so neither side can block the other and nothing the child
+// prints reaches the terminal.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <sys/types.h>
+#include <vector>
+
+namespace knot::cli {
+
+// The full path of the executable `name` in a folder of $PATH, or "" when
+// there is none.
+std::string find_on_path(const std::string& name);
+
+class ChildProcess {
+  public:
+    // Starts `program` (a path) with argv `args` (args[0] is its name) and
+    // `inputs` input pipes: the child's stdin, then its descriptors 3, 4, ...
+    // The child runs in its own process group (a Ctrl-C in the terminal goes
+    // to knot, which decides what happens to it), with no signal blocked,
+    // SIGPIPE at its default, and dies with knot. Throws std::runtime_error
+    // "cannot run PROGRAM: reason" when it cannot be started.
+    ChildProcess(const std::string& program, const std::vector<std::string>& args, int inputs);
+    // A child still running is killed (SIGKILL) and waited for.
+    ~ChildProcess();
+    ChildProcess(const ChildProcess&) = delete;
+    ChildProcess& operator=(const ChildProcess&) = delete;
+
+    // Queues bytes for input i (0: stdin, 1: descriptor 3, ...).
+    void send(int input, const std::vector<std::uint8_t>& bytes);
+    std::size_t queued(int input) const;
+    // Closes input i as soon as its queue is written.
+    void close_input(int input);
+
+    // Moves bytes (queued input out, stdout and stderr in) until `until()` is
+    // true; returns false instead once the child has stopped reading an input
+    // that still has bytes queued (it exited or closed it). on_wait runs about
+    // every 50 ms while nothing moves, and may throw to give up.
+    bool pump(const std::function<bool()>& until, const std::function<void()>& on_wait);
+    // Closes every input, reads to the end and waits for the child: its exit
+    // status, or 128 + the signal that killed it.
+    int wait(const std::function<void()>& on_wait);
+
+    // The child's peak resident memory in KiB, once waited for.
+    long peak_rss_kb() const { return peak_rss_kb_; }
+
+    // What the child wrote so far (stderr: only its last 4 KiB are kept).
+    std::string& out() { return out_; }
+    const std::string& err() const { return err_; }
+
+  private:
+    struct Input {
+        int fd = -1;
+        std::vector<std::uint8_t> bytes;
+        std::size_t at = 0;
+        bool close_when_done = false;
+    };
+    bool run(const std::function<bool()>& until, const std::function<void()>& on_wait,
+             bool stop_when_broken);
+    void step(int timeout_ms);
+    void read_from(int& fd, std::string& into, std::size_t keep);
+    void close_fd(int& fd);
+
+    pid_t pid_ = -1;
+    std::vector<Input> inputs_;
+    int out_fd_ = -1, err_fd_ = -1;
+    std::string out_, err_;
+    bool broken_ = false; // an input's reader went away with bytes queued
+    int status_ = -1;     // set once waited for
+    long peak_rss_kb_ = 0;
+};
+
+} // namespace knot::cli

@@ -1,0 +1,135 @@
+// The MP4 export through ffmpeg (see video_export.hpp).
+#include "tools/video_export.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace knot::cli {
+
+namespace {
+
+// A queue of about two frames: enough to keep ffmpeg busy, and memory stays flat.
+constexpr std::size_t kMaxQueued = 256 * 1024;
+
+// A temporary file of our own (for targets written straight through), in the
+// system's temporary folder: the target's folder may be /dev.
+std::string make_own_temp() {
+    std::string name = (std::filesystem::temp_directory_path() / "knot-video-XXXXXX").string();
+    const int fd = ::mkstemp(name.data());
+    if (fd < 0) throw std::runtime_error("cannot write " + name + ": " + std::strerror(errno));
+    ::close(fd);
+    return name;
+}
+
+// The last line ffmpeg printed (its error), or "".
+std::string last_line(const std::string& text) {
+    std::size_t end = text.find_last_not_of(" \t\r\n");
+    if (end == std::string::npos) return "";
+    const std::size_t nl = text.find_last_of("\r\n", end);
+    const std::size_t start = nl == std::string::npos ? 0 : nl + 1;
+    return text.substr(start, end + 1 - start);
+}
+
+} // namespace
+
+std::string find_ffmpeg() {
+    std::string path = find_on_path(kFfmpeg);
+    if (path.empty()) throw std::runtime_error(kFfmpegMissing);
+    return path;
+}
+
+std::vector<std::string> ffmpeg_video_args(const std::string& target) {
+    return {// Quiet: only errors on stderr (read by knot), the frame count on stdout.
+            "-hide_banner", "-nostdin", "-loglevel", "error", "-nostats", "-progress", "pipe:1",
+            "-stats_period", "0.1",
+            // The picture: knot's y4m on stdin; the sound: a WAV on descriptor 3.
+            "-f", "yuv4mpegpipe", "-i", "pipe:0", "-f", "wav", "-i", "pipe:3", "-map", "0:v:0",
+            "-map", "1:a:0",
+            // 3x with nearest neighbour: each demo pixel is a sharp 3x3 block.
+            "-vf", "scale=iw*3:ih*3:flags=neighbor",
+            // ultrafast has no deblocking filter (which would blur the blocks) and
+            // keeps a whole-demo export well inside its time goal (docs/performance.md).
+            "-c:v", "libx264", "-preset", "ultrafast", "-crf", "18", "-pix_fmt", "yuv420p",
+            // knot's y4m is studio-swing BT.601 (tools/y4m.hpp): say so, or players guess BT.709.
+            "-colorspace", "smpte170m", "-color_primaries", "smpte170m", "-color_trc", "smpte170m",
+            "-color_range", "tv", "-c:a", "aac", "-b:a", "192k", "-movflags", "+faststart",
+            // The temporary's name ends in .tmp: the format cannot be guessed from it.
+            "-f", "mp4", "-y", target};
+}
+
+VideoExport::VideoExport(const std::string& ffmpeg, const std::string& path,
+                         const std::string& y4m_header, std::int64_t frames)
+    : out_(path), frames_(frames) {
+    target_ = out_.temp_path();
+    if (target_.empty()) target_ = own_temp_ = make_own_temp();
+    try {
+        std::vector<std::string> args = ffmpeg_video_args(target_);
+        args.insert(args.begin(), kFfmpeg);
+        ffmpeg_ = std::make_unique<ChildProcess>(ffmpeg, args, 2);
+    } catch (...) {
+        if (!own_temp_.empty()) ::unlink(own_temp_.c_str());
+        throw;
+    }
+    ffmpeg_->send(0, std::vector<std::uint8_t>(y4m_header.begin(), y4m_header.end()));
+}
+
+VideoExport::~VideoExport() {
+    ffmpeg_.reset(); // killed and waited for, before its file goes
+    if (!own_temp_.empty()) ::unlink(own_temp_.c_str());
+}
+
+void VideoExport::send_sound(const std::vector<std::uint8_t>& wav) {
+    ffmpeg_->send(1, wav);
+    ffmpeg_->close_input(1);
+}
+
+void VideoExport::fail(const std::function<void()>& on_wait) {
+    const int status = ffmpeg_->wait(on_wait); // it has stopped reading: let it finish its error
+    const std::string why = last_line(ffmpeg_->err());
+    throw std::runtime_error("ffmpeg failed: " +
+                             (why.empty() ? "exit status " + std::to_string(status) : why));
+}
+
+void VideoExport::write_frame(const std::vector<std::uint8_t>& frame,
+                              const std::function<void()>& on_wait) {
+    ffmpeg_->send(0, frame);
+    if (!ffmpeg_->pump([this] { return ffmpeg_->queued(0) < kMaxQueued; }, on_wait)) fail(on_wait);
+}
+
+void VideoExport::finish(const std::function<void()>& on_wait) {
+    if (ffmpeg_->wait(on_wait) != 0) fail(on_wait);
+    if (!own_temp_.empty()) {
+        // A device, FIFO or hard link: the finished file goes through as bytes.
+        std::FILE* in = std::fopen(own_temp_.c_str(), "rb");
+        if (in == nullptr)
+            throw std::runtime_error("cannot read " + own_temp_ + ": " + std::strerror(errno));
+        std::vector<char> buf(1 << 16);
+        std::size_t n;
+        while ((n = std::fread(buf.data(), 1, buf.size(), in)) > 0)
+            out_.write(buf.data(), n);
+        std::fclose(in);
+    }
+    out_.commit();
+    done_ = true;
+}
+
+std::int64_t VideoExport::frames_done() {
+    if (done_) return frames_;
+    // ffmpeg's -progress lines: "frame=123", "fps=...", ..., "progress=continue".
+    std::string& text = ffmpeg_->out();
+    const std::size_t end = text.rfind('\n');
+    if (end == std::string::npos) return encoded_;
+    std::size_t at = text.rfind("frame=", end);
+    while (at != std::string::npos && at > 0 && text[at - 1] != '\n')
+        at = text.rfind("frame=", at - 1);
+    if (at != std::string::npos) encoded_ = std::strtoll(text.c_str() + at + 6, nullptr, 10);
+    text.erase(0, end + 1);
+    return encoded_ < frames_ ? encoded_ : frames_ - 1;
+}
+
+} // namespace knot::cli
