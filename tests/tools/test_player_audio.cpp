@@ -11,7 +11,9 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -383,4 +385,21 @@ TEST_CASE("play: real samples reach SDL's disk audio driver, frame 0's first, in
                                     got.begin() + static_cast<std::ptrdiff_t>(g + n)) ==
           std::vector<std::int16_t>(want.begin() + static_cast<std::ptrdiff_t>(w),
                                     want.begin() + static_cast<std::ptrdiff_t>(w + n)));
+}
+
+TEST_CASE("player: the HUD adds a module's order when the music has one") {
+    // A stand-in for a module: order and row from the frame, as libxmp would say.
+    struct Module final : Soundtrack {
+        void render_frame(Frame, std::int16_t* out) override {
+            std::fill(out, out + synth::kFrameValues, 0);
+        }
+        MusicPosition position(Frame k) const override {
+            return {k / 24, k / 3, static_cast<int>(k / 192)};
+        }
+        std::string describe() const override { return "a module"; }
+    };
+    PlayerState s = make_player_state(PlayArgs{});
+    s.sound = std::make_unique<Module>();
+    s.frame = 1000;
+    CHECK(hud_lines(s)[2] == "beat 41 row 333 order 5");
 }
