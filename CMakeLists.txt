@@ -13,6 +13,9 @@ endif()
 option(KNOT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KNOT_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(KNOT_BUILD_PLAYER "Build the SDL2 player into knot" ON)
+# The llvmpipe reference program (bench/llvmpipe, needs EGL and OpenGL ES): off
+# by default and in CI; scripts/bench-llvmpipe turns it on in its own build.
+option(KNOT_LLVMPIPE_BENCH "Build bench/llvmpipe, the Mesa llvmpipe reference for knot bench" OFF)
 
 # Every frame must be bit-exact across compilers and optimisation levels:
 # no fused multiply-add contraction, never fast-math.
@@ -53,6 +56,9 @@ add_subdirectory(splines)
 add_subdirectory(engine)
 add_subdirectory(effects)
 add_subdirectory(tools)
+if(KNOT_LLVMPIPE_BENCH)
+  add_subdirectory(bench/llvmpipe)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

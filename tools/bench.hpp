@@ -64,8 +64,10 @@ struct SceneFigures {
     double avg_ms = 0;
     double worst_ms = 0;
 };
-// Every `stride`-th frame of every scene.
-std::vector<SceneFigures> bench_scenes(int stride);
+// Every `stride`-th frame of every scene, in CPU time of the rendering
+// thread; each frame's best of `passes` passes over the demo (a busy machine
+// only ever slows a frame, so the best pass is the frame's own cost).
+std::vector<SceneFigures> bench_scenes(int stride, int passes);
 
 struct PngFigures {
     double ms_per_frame = 0;

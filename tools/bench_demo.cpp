@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <time.h>
 
 namespace knot::bench {
 
@@ -20,6 +21,14 @@ using clock = std::chrono::steady_clock;
 
 double ms_since(clock::time_point start) {
     return std::chrono::duration<double, std::milli>(clock::now() - start).count();
+}
+
+// CPU time of the calling thread: time the scheduler gives other processes
+// (two cores shared by many builds) does not count against a frame.
+double thread_cpu_ms() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
 DemoPtr builtin_demo() {
@@ -58,24 +67,34 @@ TorusSet bench_torus(double seconds) {
     return {{r[0], 1000.0 / r[0]}, {r[1], 1000.0 / r[1]}, {r[2], 1000.0 / r[2]}};
 }
 
-std::vector<SceneFigures> bench_scenes(int stride) {
+std::vector<SceneFigures> bench_scenes(int stride, int passes) {
     const DemoPtr demo = builtin_demo();
     auto fb = std::make_unique<Framebuffer>();
+    const std::vector<SceneInfo> scenes = demo_scenes();
+    // best[s][k]: the k-th timed frame of scene s, its best pass. Whole passes
+    // over the demo, so that one frame's tries lie seconds apart.
+    std::vector<std::vector<double>> best(scenes.size());
+    for (int pass = 0; pass < passes; ++pass)
+        for (std::size_t s = 0; s < scenes.size(); ++s) {
+            std::size_t k = 0;
+            for (Frame i = scenes[s].first; i <= scenes[s].last; i += stride, ++k) {
+                const double start = thread_cpu_ms();
+                render_frame(*demo, i, {}, *fb);
+                const double ms = thread_cpu_ms() - start;
+                if (k == best[s].size()) best[s].push_back(ms);
+                best[s][k] = std::min(best[s][k], ms);
+            }
+        }
     std::vector<SceneFigures> out;
-    for (const SceneInfo& s : demo_scenes()) {
+    for (std::size_t s = 0; s < scenes.size(); ++s) {
         SceneFigures f;
-        f.name = s.name;
+        f.name = scenes[s].name;
         double total = 0;
-        int n = 0;
-        for (Frame i = s.first; i <= s.last; i += stride) {
-            const auto start = clock::now();
-            render_frame(*demo, i, {}, *fb);
-            const double ms = ms_since(start);
+        for (double ms : best[s]) {
             total += ms;
             f.worst_ms = std::max(f.worst_ms, ms);
-            ++n;
         }
-        f.avg_ms = n ? total / n : 0;
+        f.avg_ms = best[s].empty() ? 0 : total / static_cast<double>(best[s].size());
         out.push_back(f);
     }
     return out;
