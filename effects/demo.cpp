@@ -65,14 +65,16 @@ const std::vector<fx::SceneEntry>& table() {
           {"camera.pos", 3, W},
           {"camera.target", 3, W},
           {"camera.zoom", 1, F},
-          {"plasma", 2, A}}},
+          {"plasma", 2, A}},
+         {{"checks", "the morphing object's checkers, lit (a shademap), once across each cube face"}}},
         {"tunnel",
          700,
          fx::make_tunnel_scene,
          {{"camera.pos", 3, W, HUD},
           {"camera.target", 3, W},
           {"camera.roll", 1, A, HUD},
-          {"camera.zoom", 1, F}}},
+          {"camera.zoom", 1, F}},
+         {{"wall", "the tunnel's wall, unlit and fogged, twice around and once along its length"}}},
         {"chrome",
          600,
          fx::make_chrome_scene,
@@ -81,7 +83,8 @@ const std::vector<fx::SceneEntry>& table() {
           {"camera.zoom", 1, F},
           {"torus.rot", 3, A, HUD},
           {"ball.pos", 3, W},
-          {"blur", 1, Unit::fraction, HUD}}},
+          {"blur", 1, Unit::fraction, HUD}},
+         {{"map", "the chrome torus and ball's sphere map (its centre faces the viewer)"}}},
         {"finale",
          550,
          fx::make_finale_scene,
@@ -211,7 +214,22 @@ int scene_at(Frame frame) {
     return std::max(0, static_cast<int>(it - all.begin()) - 1);
 }
 
-DemoPtr make_demo(const TrackSet& tracks) {
+const std::vector<TextureSlot>& demo_texture_slots() {
+    static const std::vector<TextureSlot> slots = [] {
+        std::vector<TextureSlot> out;
+        for (const fx::SceneEntry& e : table())
+            for (const fx::TextureNeed& t : e.textures)
+                out.push_back({std::string(e.name) + "." + std::string(t.name), std::string(t.what)});
+        return out;
+    }();
+    return slots;
+}
+
+DemoPtr make_demo(const TrackSet& tracks, const UserTextures& textures) {
+    const std::vector<TextureSlot>& slots = demo_texture_slots();
+    for (const auto& [name, texture] : textures)
+        if (std::none_of(slots.begin(), slots.end(), [&](const TextureSlot& t) { return t.name == name; }))
+            throw std::invalid_argument("the demo has no texture '" + name + "'");
     DemoPtr demo(new Demo);
     demo->tracks = tracks;
     for (const TrackRequirement& r : demo_requirements()) {
@@ -231,7 +249,7 @@ DemoPtr make_demo(const TrackSet& tracks) {
     demo->fade = bind("fade");
     demo->light = bind("light.dir");
     for (const fx::SceneEntry& e : table())
-        demo->scenes.push_back(e.make(fx::Binder(demo->tracks, e)));
+        demo->scenes.push_back(e.make(fx::Binder(demo->tracks, e, textures)));
     return demo;
 }
 

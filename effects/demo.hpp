@@ -3,11 +3,14 @@
 #pragma once
 
 #include "engine/framebuffer.hpp"
+#include "engine/texture.hpp"
 #include "splines/fixed.hpp"
 #include "splines/track.hpp"
 #include "splines/track_file.hpp"
 
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -69,6 +72,16 @@ const std::vector<SceneInfo>& demo_scenes();
 Frame demo_frame_count();  // frames 0 .. demo_frame_count() - 1
 int scene_at(Frame frame); // index into demo_scenes()
 
+// A texture of a scene that the user may replace with a PNG (knot play and
+// render --texture NAME=FILE.png): "tunnel.wall" is the tunnel scene's wall.
+struct TextureSlot {
+    std::string name;
+    std::string what; // one line for --help
+};
+const std::vector<TextureSlot>& demo_texture_slots();
+// Replacements by slot name; the slots not named keep the demo's own.
+using UserTextures = std::map<std::string, Texture, std::less<>>;
+
 // The demo bound to one set of tracks (indices resolved once; meshes built once).
 struct Demo;
 struct DemoDeleter {
@@ -76,8 +89,9 @@ struct DemoDeleter {
 };
 using DemoPtr = std::unique_ptr<Demo, DemoDeleter>;
 
-// Throws std::runtime_error when a required track is missing or mismatched.
-DemoPtr make_demo(const TrackSet& tracks);
+// Throws std::runtime_error when a required track is missing or mismatched,
+// std::invalid_argument when `textures` names a slot the demo does not have.
+DemoPtr make_demo(const TrackSet& tracks, const UserTextures& textures = {});
 const TrackSet& demo_tracks(const Demo& demo);
 // Replaces the demo's track of the same name (live editing), which must have
 // the same dims and unit and be built; false (nothing changed) otherwise.

@@ -40,6 +40,18 @@ TrackRef Binder::operator()(std::string_view name) const {
     return {index, t.angle ? 0 : t.q, engine_q(need->unit)};
 }
 
+Texture Binder::texture(std::string_view name, Texture made) const {
+    const std::string full = std::string(prefix_) + "." + std::string(name);
+    const bool listed = texture_needs_ != nullptr &&
+                        std::any_of(texture_needs_->begin(), texture_needs_->end(),
+                                    [&](const TextureNeed& t) { return t.name == name; });
+    if (!listed)
+        throw std::logic_error("effects: scene '" + std::string(prefix_) + "' uses texture '" + full +
+                               "', which its entry in the scene table does not list");
+    const auto user = textures_->find(full);
+    return user == textures_->end() ? std::move(made) : user->second;
+}
+
 TrackValue Sampler::value(TrackRef track) const {
     TrackValue v = sample(tracks_.tracks[static_cast<std::size_t>(track.index)], frame_, mode_);
     if (track.q != track.engine_q)

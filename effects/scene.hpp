@@ -23,6 +23,14 @@ struct TrackNeed {
     bool hud = false; // the player's HUD shows it
 };
 
+// A texture a scene draws with that the user may replace (knot play and
+// render --texture SCENE.NAME=FILE.png): its name within the scene and what
+// it is, for --help and errors.
+struct TextureNeed {
+    std::string_view name;
+    std::string_view what;
+};
+
 class Scene;
 class Binder;
 
@@ -34,6 +42,7 @@ struct SceneEntry {
     Frame length = 0; // frames; the first frame follows from the entries before
     std::unique_ptr<Scene> (*make)(const Binder&);
     std::vector<TrackNeed> tracks;
+    std::vector<TextureNeed> textures = {};
 };
 const std::vector<SceneEntry>& scene_table();
 
@@ -58,14 +67,21 @@ class Binder {
   public:
     Binder(const TrackSet& tracks, std::string_view prefix, const std::vector<TrackNeed>& needs)
         : tracks_(tracks), prefix_(prefix), needs_(needs) {}
-    Binder(const TrackSet& tracks, const SceneEntry& scene)
-        : Binder(tracks, scene.name, scene.tracks) {}
+    Binder(const TrackSet& tracks, const SceneEntry& scene, const UserTextures& textures)
+        : tracks_(tracks), prefix_(scene.name), needs_(scene.tracks), texture_needs_(&scene.textures),
+          textures_(&textures) {}
     TrackRef operator()(std::string_view name) const;
+    // The user's texture for the scene's texture `name`, or `made` (the
+    // scene's own) when there is none. A name the entry does not list is
+    // std::logic_error, as for tracks.
+    Texture texture(std::string_view name, Texture made) const;
 
   private:
     const TrackSet& tracks_;
     std::string_view prefix_;
     const std::vector<TrackNeed>& needs_;
+    const std::vector<TextureNeed>* texture_needs_ = nullptr;
+    const UserTextures* textures_ = nullptr;
 };
 
 // One frame's view of the tracks, each value converted from its track's q

@@ -26,7 +26,7 @@ class ChromeScene final : public Scene {
   public:
     explicit ChromeScene(const Binder& bind)
         : torus_(make_torus(5 * kPosOne / 2, kPosOne, 48, 20)), ball_(make_sphere(kPosOne, 24, 12)),
-          map_(make_chrome_texture(8)) {
+          map_(bind.texture("map", make_chrome_texture(8))) {
         camera_.bind(bind);
         rot_ = bind("torus.rot");
         ball_pos_ = bind("ball.pos");

@@ -37,7 +37,8 @@ class MorphScene final : public Scene {
           lumpy_(make_lumpy(ball_, kRadius, kLumps)), palette_(make_palette()),
           // Eight checks across each cube face, carried onto the ball and the
           // lumps by the morph, which keeps the cube's texture coordinates.
-          checks_(make_checker_texture(8, 5, rgb(255, 226, 196), rgb(190, 80, 60))) {
+          checks_(bind.texture(
+              "checks", make_checker_texture(8, 5, rgb(255, 226, 196), rgb(190, 80, 60)))) {
         camera_.bind(bind);
         weight_ = bind("weight");
         rot_ = bind("rot");

@@ -20,7 +20,7 @@ class TunnelScene final : public Scene {
   public:
     explicit TunnelScene(const Binder& bind)
         : tube_(make_tunnel(2 * kPosOne, 130, 16)),
-          texture_(make_xor_texture(8, rgb(10, 20, 70), rgb(120, 230, 255))) {
+          texture_(bind.texture("wall", make_xor_texture(8, rgb(10, 20, 70), rgb(120, 230, 255)))) {
         camera_.bind(bind);
         camera_.roll = bind("camera.roll");
     }

@@ -5,6 +5,7 @@
 #include "tools/parse_args.hpp"
 #include "tools/player.hpp"
 #include "tools/rocket_client.hpp"
+#include "tools/user_textures.hpp"
 
 #include <cstdio>
 #include <memory>
@@ -57,6 +58,7 @@ void add_play_command(CLI::App& app, Registry& registry) {
     sub->add_option("--rocket", a->rocket,
                     "follow a GNU Rocket editor at [HOST:]PORT (default host 127.0.0.1, Rocket's port "
                     "1338): its keys, rows, pause and save (docs/rocket.md)");
+    add_texture_option(sub, a->texture_specs);
     registry.add(sub, [a, scale, frames] {
         a->scale = static_cast<int>(parse_int(*scale, 1, 16, "--scale"));
         RocketAddress address;
@@ -64,6 +66,7 @@ void add_play_command(CLI::App& app, Registry& registry) {
         if (!a->rocket.empty() && !parse_rocket_address(a->rocket, address, why))
             throw UsageError("--rocket: " + why);
         if (!frames->empty()) a->frames = parse_int(*frames, 1, 1000000000, "--frames");
+        a->textures = load_user_textures(a->texture_specs); // before the window opens
         return run_play(*a);
     });
 }

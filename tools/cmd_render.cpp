@@ -14,6 +14,7 @@
 #include "tools/progress.hpp"
 #include "tools/soundtrack.hpp"
 #include "tools/track_source.hpp"
+#include "tools/user_textures.hpp"
 #include "tools/video_export.hpp"
 #include "tools/y4m.hpp"
 
@@ -43,6 +44,7 @@ struct RenderArgs {
     std::string video; // --video FILE.mp4 (tools/video_export.hpp)
     std::string music; // --music FILE; empty: the demo's own synth (tools/soundtrack.hpp)
     std::string chroma = "420jpeg"; // what H.264 players expect
+    std::vector<std::string> textures; // --texture NAME=FILE.png
     bool compare = false;
     bool falcon = false;
     CLI::Option* out_option = nullptr;
@@ -185,7 +187,7 @@ int run_render(const RenderArgs& a) {
     const RenderPlan p = plan_render(a);
     // Everything that can fail before the first frame fails here, with nothing written.
     const std::string ffmpeg = a.video.empty() ? "" : find_ffmpeg();
-    const LoadedDemo loaded = load_demo_or_fail(a.tracks);
+    const LoadedDemo loaded = load_demo_or_fail(a.tracks, load_user_textures(a.textures));
     // A --music file is decoded (and so checked) even when no sound is written.
     std::unique_ptr<Soundtrack> sound;
     if (!a.wav.empty() || !a.music.empty() || !a.video.empty())
@@ -264,6 +266,7 @@ void add_render_command(CLI::App& app, Registry& registry) {
         ->type_name("N");
     sub->add_option("--tracks", a->tracks,
                     "a track file to use instead of the built-in tracks (see knot tracks dump)");
+    add_texture_option(sub, a->textures);
     sub->add_option("--y4m", a->y4m,
                     "also write a YUV4MPEG2 video to FILE (atomically), or to stdout for '-'; "
                     "with --y4m and no --out no PNG frames are written");

@@ -2,7 +2,10 @@
 // that includes SDL; built with KNOT_BUILD_PLAYER).
 #pragma once
 
+#include "effects/demo.hpp"
+
 #include <string>
+#include <vector>
 
 namespace knot::cli {
 
@@ -15,6 +18,8 @@ struct PlayArgs {
     std::string rocket; // [HOST:]PORT of a Rocket editor to follow; empty: none
     std::string music;  // --music FILE; empty: the demo's own synth (tools/soundtrack.hpp)
     long long frames = 0; // > 0: quit after showing this many frames (smoke tests)
+    std::vector<std::string> texture_specs; // --texture NAME=FILE.png, as given
+    UserTextures textures;                  // loaded from them before the window opens
 };
 
 // Returns the exit status; throws std::runtime_error when there is no display.

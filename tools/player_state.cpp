@@ -164,7 +164,7 @@ PlayerState make_player_state(const PlayArgs& args) {
     s.frame_count = demo_frame_count();
     s.mode = args.interp == "linear" ? EvalMode::linear : EvalMode::spline;
     s.falcon = args.falcon;
-    s.loaded = load_demo_or_fail(args.tracks);
+    s.loaded = load_demo_or_fail(args.tracks, args.textures);
     s.sound = make_soundtrack(*s.loaded.demo, s.mode, args.music);
     if (!args.tracks.empty()) s.mtime_ns = file_mtime_ns(args.tracks);
     s.shots_dir = args.shots.empty() ? kDefaultShotsDir : args.shots;
@@ -262,7 +262,7 @@ void reload(PlayerState& s, long long now_ms) {
         post(s, "R: no --tracks file to reload (the built-in tracks are playing)", true, now_ms);
         return;
     }
-    LoadOutcome out = load_demo(s.args.tracks);
+    LoadOutcome out = load_demo(s.args.tracks, s.args.textures);
     // The synth binds its music.* tracks: a file it refuses is refused whole.
     std::unique_ptr<Soundtrack> sound;
     if (out.loaded && s.args.music.empty()) {

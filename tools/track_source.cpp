@@ -36,7 +36,7 @@ bool read_track_text(const std::string& path, std::string& text, std::string& wh
     return read_input_file(path, kMaxTrackFileBytes, "track file", text, why);
 }
 
-LoadOutcome load_demo(const std::string& path) {
+LoadOutcome load_demo(const std::string& path, const UserTextures& textures) {
     LoadOutcome out;
     out.name = path.empty() ? std::string(kDefaultTracksName) : path;
     TrackSet set;
@@ -77,7 +77,7 @@ LoadOutcome load_demo(const std::string& path) {
     LoadedDemo loaded;
     loaded.tracks = std::make_unique<TrackSet>(std::move(set));
     try {
-        loaded.demo = make_demo(*loaded.tracks);
+        loaded.demo = make_demo(*loaded.tracks, textures);
     } catch (const std::exception& e) {
         out.errors.push_back(out.name + ": error: " + e.what());
         return out;
@@ -87,8 +87,8 @@ LoadOutcome load_demo(const std::string& path) {
     return out;
 }
 
-LoadedDemo load_demo_or_fail(const std::string& path) {
-    LoadOutcome out = load_demo(path);
+LoadedDemo load_demo_or_fail(const std::string& path, const UserTextures& textures) {
+    LoadOutcome out = load_demo(path, textures);
     if (out.loaded) {
         if (!out.note.empty()) std::fprintf(stderr, "%s\n", out.note.c_str());
         return std::move(*out.loaded);

@@ -37,7 +37,8 @@ struct LoadOutcome {
 // path empty: the built-in tracks. Otherwise the built-in tracks with those
 // the file gives in their place (a file need not give all of them). Never
 // throws for a bad or unreadable file: every problem is one line of errors.
-LoadOutcome load_demo(const std::string& path);
+// `textures` replace the demo's own in the slots they name.
+LoadOutcome load_demo(const std::string& path, const UserTextures& textures = {});
 
 // The text of a track file; false with a reason for a folder, a device, a
 // kernel file (/proc, /sys), a file over kMaxTrackFileBytes or a read error.
@@ -51,6 +52,6 @@ struct TracksFailed : std::runtime_error {
 
 // load_demo, printing the note (if any) or every error on stderr, and
 // throwing TracksFailed ("N errors in FILE; nothing was done") on errors.
-LoadedDemo load_demo_or_fail(const std::string& path);
+LoadedDemo load_demo_or_fail(const std::string& path, const UserTextures& textures = {});
 
 } // namespace knot::cli

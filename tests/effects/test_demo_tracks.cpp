@@ -89,11 +89,12 @@ TEST_CASE("the requirements are the demo-wide tracks, then every scene's tracks 
 
 TEST_CASE("a scene binds only the tracks its table entry lists") {
     const fx::SceneEntry entry{"title", 10, nullptr, {{"camera.pos", 3, Unit::world}}};
-    const fx::Binder bind(default_tracks(), entry);
+    const UserTextures none;
+    const fx::Binder bind(default_tracks(), entry, none);
     CHECK(bind("camera.pos").index == default_tracks().find("title.camera.pos"));
     CHECK_THROWS_AS(bind("camera.zoom"), std::logic_error); // in the file, not in the entry
     const fx::SceneEntry ghost{"ghost", 10, nullptr, {{"camera.pos", 3, Unit::world}}};
-    CHECK_THROWS_AS(fx::Binder(default_tracks(), ghost)("camera.pos"), std::logic_error);
+    CHECK_THROWS_AS(fx::Binder(default_tracks(), ghost, none)("camera.pos"), std::logic_error);
 }
 
 TEST_CASE("at frame 0 and every scene's first frame each track is on a key or held") {
@@ -152,4 +153,29 @@ TEST_CASE("the HUD tracks exist") {
         CAPTURE(name);
         CHECK(default_tracks().find(name) >= 0);
     }
+}
+
+TEST_CASE("a scene's texture is the user's when its slot is given, its own otherwise") {
+    const fx::SceneEntry entry{"tunnel", 10, nullptr, {}, {{"wall", "a wall"}}};
+    const Texture own = make_texture(1), user = make_checker_texture(2, 0, rgb(1, 2, 3), rgb(4, 5, 6));
+    const UserTextures none, given = {{"tunnel.wall", user}};
+    CHECK(fx::Binder(default_tracks(), entry, none).texture("wall", own).texels == own.texels);
+    CHECK(fx::Binder(default_tracks(), entry, given).texture("wall", own).texels == user.texels);
+    CHECK(fx::Binder(default_tracks(), entry, given).texture("wall", own).log2_size == 2);
+    // Not in the entry: a programming error, as for tracks.
+    CHECK_THROWS_AS(fx::Binder(default_tracks(), entry, given).texture("floor", own), std::logic_error);
+}
+
+TEST_CASE("the texture slots are the scene table's, named SCENE.NAME, and make_demo refuses others") {
+    std::vector<std::string> expected;
+    for (const fx::SceneEntry& e : fx::scene_table())
+        for (const fx::TextureNeed& t : e.textures) expected.push_back(std::string(e.name) + "." + std::string(t.name));
+    std::vector<std::string> names;
+    for (const TextureSlot& s : demo_texture_slots()) names.push_back(s.name);
+    CHECK(names == expected);
+    CHECK(names == std::vector<std::string>{"morph.checks", "tunnel.wall", "chrome.map"});
+    const UserTextures bogus = {{"tunnel.floor", make_texture(1)}};
+    CHECK_THROWS_AS(make_demo(default_tracks(), bogus), std::invalid_argument);
+    const UserTextures fine = {{"chrome.map", make_texture(1)}};
+    CHECK(make_demo(default_tracks(), fine) != nullptr);
 }

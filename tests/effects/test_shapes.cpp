@@ -124,7 +124,8 @@ TEST_CASE("Binder and Sampler: names resolved once, each track converted by its 
         10,
         nullptr,
         {{"pos8", 3, Unit::world}, {"pos4", 3, Unit::world}, {"pos13", 3, Unit::factor}}};
-    const Binder bind(set, entry);
+    const UserTextures no_textures;
+    const Binder bind(set, entry, no_textures);
     CHECK(bind("pos8").index == 0);
     CHECK(bind("pos8").q == 8);
     CHECK(bind("pos8").engine_q == 12);
