@@ -128,22 +128,31 @@ Mesh make_sphere(std::int32_t radius, int segments, int rings, Faces faces) {
         const Vec3 p{mul_q14(radius, d.x), mul_q14(radius, d.y), mul_q14(radius, d.z)};
         return add_vertex(m, p, {flip * d.x, flip * d.y, flip * d.z}, uv);
     };
-    const std::uint32_t south = add_point(-kAngleTurn / 4, 0, {0, 0});
+    // Each pole is `segments` vertices at one point, one per cap triangle,
+    // with u in the middle of its segment: a single pole vertex would have
+    // one u for triangles all the way round, and their texture would swirl.
+    const auto pole = [&](Angle lat, std::int32_t v) {
+        const std::uint32_t first = static_cast<std::uint32_t>(m.positions.size());
+        for (int i = 0; i < segments; ++i) add_point(lat, 0, {uv_step(2 * i + 1, 2 * segments), v});
+        return first;
+    };
+    const std::uint32_t south = pole(-kAngleTurn / 4, 0);
     for (int j = 1; j < rings; ++j) {
         const Angle lat = -kAngleTurn / 4 + step_angle(j, 2 * rings);
         for (int i = 0; i < segments; ++i)
             add_point(lat, step_angle(i, segments), {uv_step(i, segments), uv_step(j, rings)});
     }
-    const std::uint32_t north = add_point(kAngleTurn / 4, 0, {0, kUvOne});
+    const std::uint32_t north = pole(kAngleTurn / 4, kUvOne);
     m.uv_periodic = true;
     auto at = [&](int j, int i) { // ring j in 1..rings-1
-        return static_cast<std::uint32_t>(1 + (j - 1) * segments + (i % segments));
+        return static_cast<std::uint32_t>(segments + (j - 1) * segments + (i % segments));
     };
     for (int i = 0; i < segments; ++i) {
-        add_triangle(m, south, at(1, i), at(1, i + 1));
+        const auto cap = static_cast<std::uint32_t>(i);
+        add_triangle(m, south + cap, at(1, i), at(1, i + 1));
         for (int j = 1; j + 1 < rings; ++j)
             add_quad(m, at(j, i), at(j, i + 1), at(j + 1, i + 1), at(j + 1, i));
-        add_triangle(m, north, at(rings - 1, i + 1), at(rings - 1, i));
+        add_triangle(m, north + cap, at(rings - 1, i + 1), at(rings - 1, i));
     }
     compute_face_normals(m);
     return m;

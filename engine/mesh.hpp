@@ -52,7 +52,10 @@ Mesh make_torus(std::int32_t major, std::int32_t minor, int segments, int rings)
 
 // UV sphere with y as its axis: `segments` around, `rings` from pole to pole.
 // Faces::inside turns faces and normals inward, for flying inside it. u runs
-// once around (periodic), v from 0 at the south pole to 1 at the north.
+// once around (periodic), v from 0 at the south pole to 1 at the north. Each
+// pole is one vertex per segment (the first and the last `segments`
+// vertices), at u in the middle of its segment, so no triangle's u spans
+// more than one segment.
 Mesh make_sphere(std::int32_t radius, int segments, int rings, Faces faces = Faces::outside);
 
 // The same topology with every vertex pushed onto a sphere of `radius`

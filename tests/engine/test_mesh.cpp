@@ -4,6 +4,8 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -60,10 +62,12 @@ TEST_CASE("cube: a grid per face, sharp normals") {
 
 TEST_CASE("sphere: poles, rings, inside and outside faces") {
     const Mesh s = make_sphere(2 * kPosOne, 16, 8);
-    CHECK(s.positions.size() == 2 + 7 * 16);
+    CHECK(s.positions.size() == 16 + 7 * 16 + 16); // a pole vertex per segment at each end
     CHECK(s.triangles.size() == 16 * 2 + 16 * 6 * 2);
-    CHECK(s.positions[0] == Vec3{0, -2 * kPosOne, 0});
-    CHECK(s.positions.back() == Vec3{0, 2 * kPosOne, 0});
+    for (int i = 0; i < 16; ++i) {
+        CHECK(s.positions[static_cast<std::size_t>(i)] == Vec3{0, -2 * kPosOne, 0});
+        CHECK(s.positions[s.positions.size() - 1 - static_cast<std::size_t>(i)] == Vec3{0, 2 * kPosOne, 0});
+    }
     CHECK(misoriented(s) == 0);
     CHECK(not_unit(s) == 0);
     const Mesh in = make_sphere(2 * kPosOne, 16, 8, Faces::inside);
@@ -74,6 +78,42 @@ TEST_CASE("sphere: poles, rings, inside and outside faces") {
         outward += dot64(in.normals[i], in.positions[i]) >= 0;
     CHECK(outward == 0);
     CHECK(in.triangles[0] == Triangle{s.triangles[0].a, s.triangles[0].c, s.triangles[0].b});
+}
+
+TEST_CASE("sphere uvs: no triangle spans more than one segment in u, the poles' u mid-segment") {
+    for (const int segments : {3, 8, 24, 40}) {
+        CAPTURE(segments);
+        const Mesh s = make_sphere(kPosOne, segments, 6);
+        REQUIRE(s.uvs.size() == s.positions.size());
+        const double one_segment = 1.0 / segments;
+        int caps = 0;
+        for (const Triangle& t : s.triangles) {
+            // u in repeats, each corner brought to within half a turn of the
+            // first (the mesh is periodic in u), in double precision.
+            const double u0 = s.uvs[t.a].u / 65536.0;
+            double lo = u0, hi = u0;
+            double us[3];
+            int k = 0;
+            for (std::uint32_t i : {t.a, t.b, t.c}) {
+                double u = s.uvs[i].u / 65536.0;
+                u -= std::floor(u - u0 + 0.5);
+                us[k++] = u;
+                lo = std::min(lo, u);
+                hi = std::max(hi, u);
+            }
+            CHECK(hi - lo <= one_segment + 1.0 / 65536);
+            // A cap triangle: one corner at a pole (v 0 or 1), halfway in u
+            // between the other two.
+            for (int p = 0; p < 3; ++p) {
+                const std::uint32_t idx = p == 0 ? t.a : p == 1 ? t.b : t.c;
+                if (s.uvs[idx].v != 0 && s.uvs[idx].v != 65536) continue;
+                ++caps;
+                const double mid = (us[(p + 1) % 3] + us[(p + 2) % 3]) / 2;
+                CHECK(std::abs(us[p] - mid) <= 1.0 / 65536);
+            }
+        }
+        CHECK(caps == 2 * segments);
+    }
 }
 
 TEST_CASE("morph blends positions exactly and keeps normals unit") {

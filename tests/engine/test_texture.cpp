@@ -218,9 +218,9 @@ TEST_CASE("mesh builders give texture coordinates; morph keeps them") {
     CHECK(t.uvs[1 * 4 + 2] == TexCoord{kUvOne / 8, kUvOne / 2}); // segment 1 of 8, ring 2 of 4
     const Mesh s = make_sphere(kPosOne, 4, 4);
     REQUIRE(s.uvs.size() == s.positions.size());
-    CHECK(s.uvs.front() == TexCoord{0, 0});
-    CHECK(s.uvs.back() == TexCoord{0, kUvOne});
-    CHECK(s.uvs[1 + 4 + 3] == TexCoord{3 * kUvOne / 4, 2 * kUvOne / 4}); // ring 2, segment 3
+    CHECK(s.uvs.front() == TexCoord{kUvOne / 8, 0});         // the south pole of segment 0 of 4
+    CHECK(s.uvs.back() == TexCoord{7 * kUvOne / 8, kUvOne}); // the north pole of segment 3
+    CHECK(s.uvs[4 + 4 + 3] == TexCoord{3 * kUvOne / 4, 2 * kUvOne / 4}); // ring 2, segment 3
     const Mesh c = make_cube(kPosOne, 2);
     REQUIRE(c.uvs.size() == c.positions.size());
     CHECK_FALSE(c.uv_periodic);
