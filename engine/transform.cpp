@@ -3,34 +3,21 @@
 #include "engine/transform.hpp"
 
 #include "engine/raster.hpp"
+#include "splines/rotation.hpp"
 
 #include <algorithm>
 
 namespace knot {
 
 Mat3 rotation_xyz(Angle rx, Angle ry, Angle rz) {
-    const std::int32_t sx = sin_q14(rx), cx = cos_q14(rx);
-    const std::int32_t sy = sin_q14(ry), cy = cos_q14(ry);
-    const std::int32_t sz = sin_q14(rz), cz = cos_q14(rz);
-    Mat3 x, y, z;
-    x.m = {{{kUnit, 0, 0}, {0, cx, -sx}, {0, sx, cx}}};
-    y.m = {{{cy, 0, sy}, {0, kUnit, 0}, {-sy, 0, cy}}};
-    z.m = {{{cz, -sz, 0}, {sz, cz, 0}, {0, 0, kUnit}}};
-    return z * (y * x);
+    Mat3 m;
+    m.m = euler_rotation(rx, ry, rz);
+    return m;
 }
 
 Mat3 rotation_from_quat(const Quat& q) {
-    const std::int64_t w = q.w, x = q.x, y = q.y, z = q.z;
-    const std::int64_t n2 = w * w + x * x + y * y + z * z; // ~2^28
-    if (n2 == 0) return identity_mat3();
-    // entry = round(kUnit * num / n2), num the classic formula times |q|^2.
-    const auto e = [n2](std::int64_t num) {
-        return static_cast<std::int32_t>(floor_div(2 * num * kUnit + n2, 2 * n2));
-    };
     Mat3 m;
-    m.m = {{{e(n2 - 2 * (y * y + z * z)), e(2 * (x * y - w * z)), e(2 * (x * z + w * y))},
-            {e(2 * (x * y + w * z)), e(n2 - 2 * (x * x + z * z)), e(2 * (y * z - w * x))},
-            {e(2 * (x * z - w * y)), e(2 * (y * z + w * x)), e(n2 - 2 * (x * x + y * y))}}};
+    m.m = quat_rotation(q);
     return m;
 }
 

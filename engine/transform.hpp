@@ -56,12 +56,13 @@ struct View {
     Viewport viewport;
 };
 
-// Q14 rotation Rz * Ry * Rx.
+// Q14 rotation Rz * Ry * Rx, each entry within 0.5 LSB of exact
+// (splines/rotation.hpp, shared with the Euler keys of orientation tracks).
 Mat3 rotation_xyz(Angle rx, Angle ry, Angle rz);
 
 // The Q14 rotation matrix of a quaternion, directly (no Euler angles):
-// R = I + 2 [..] / |q|^2, each entry rounded once, so a quaternion a little
-// off unit length still gives a rotation. The zero quaternion gives I.
+// splines/rotation.hpp's quat_rotation (each entry rounded once; any length;
+// the zero quaternion gives I).
 Mat3 rotation_from_quat(const Quat& q);
 
 // The object's rotation: rotation_xyz or rotation_from_quat.

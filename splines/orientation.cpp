@@ -3,6 +3,8 @@
 // rounded to Q14 once, after a final normalisation.
 #include "splines/orientation.hpp"
 
+#include "splines/rotation.hpp"
+
 #include "splines/decimal.hpp"
 #include "splines/tangents.hpp"
 
@@ -84,7 +86,8 @@ class Builder {
     void resolve() {
         t_.resolved.assign(static_cast<std::size_t>(n_), TrackValue{});
         for (int i = 0; i < n_; ++i) {
-            Quat q = narrow(key_quaternion(key(i)));
+            Quat q = key(i).form == KeyForm::axis_angle ? narrow(key_quaternion(key(i)))
+                                                        : euler_key_quat(key(i).value[0], key(i).value[1], key(i).value[2]);
             if (i > 0) {
                 const TrackValue& p = t_.resolved[static_cast<std::size_t>(i - 1)];
                 const std::int64_t d = std::int64_t{p[0]} * q.w + std::int64_t{p[1]} * q.x +
@@ -172,12 +175,17 @@ class Builder {
     std::vector<TrackIssue> issues_;
 };
 
+// True where the track shows a key itself: at the key, held after it, or after the last.
+bool on_key(const Track& t, const Location& at) {
+    const Key& k = t.keys[at.key];
+    return at.key + 1 == t.keys.size() || k.interp == Interp::step || at.frame == k.frame;
+}
+
 // The orientation at a located frame, unit Q30; key frames give the key.
 WideQuat wide_at(const Track& t, const Location& at, EvalMode mode) {
     const std::size_t i = at.key;
     const Key& k = t.keys[i];
-    if (i + 1 == t.keys.size() || k.interp == Interp::step || at.frame == k.frame)
-        return normalize(key_wide(t, i));
+    if (on_key(t, at)) return normalize(key_wide(t, i));
     const SquadSegment& s = t.arcs[i];
     const std::int64_t num = at.frame - k.frame, den = std::int64_t{t.keys[i + 1].frame} - k.frame;
     const WideQuat p = arc_at(s.keys, num, den);
@@ -278,6 +286,13 @@ std::vector<TrackIssue> build_orientation(Track& track) {
 }
 
 void sample_orientation(const Track& t, const Location& at, EvalMode mode, std::int32_t* out) {
+    // A key's own Q14 quaternion as built (normalising it again could move it
+    // by an LSB, and Euler keys are chosen to match the engine's Euler matrix).
+    if (sampleable(t) && on_key(t, at)) {
+        const TrackValue& r = t.resolved[at.key];
+        out[0] = r[0], out[1] = r[1], out[2] = r[2], out[3] = r[3];
+        return;
+    }
     const Quat q = sampleable(t) ? narrow(wide_at(t, at, mode)) : Quat{};
     out[0] = q.w, out[1] = q.x, out[2] = q.y, out[3] = q.z;
 }

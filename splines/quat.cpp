@@ -104,10 +104,11 @@ WideQuat widen(const Quat& q) {
 
 Quat narrow(const WideQuat& q) {
     constexpr int s = kWideShift - kQuatShift;
-    return {static_cast<std::int32_t>(shift_round(q.w, s)),
-            static_cast<std::int32_t>(shift_round(q.x, s)),
-            static_cast<std::int32_t>(shift_round(q.y, s)),
-            static_cast<std::int32_t>(shift_round(q.z, s))};
+    // Halves away from zero, so that narrow(-q) == -narrow(q).
+    const auto r = [](std::int64_t v) {
+        return static_cast<std::int32_t>(v < 0 ? -shift_round(-v, s) : shift_round(v, s));
+    };
+    return {r(q.w), r(q.x), r(q.y), r(q.z)};
 }
 
 WideQuat operator*(const WideQuat& a, const WideQuat& b) {
@@ -171,12 +172,21 @@ WideQuat quat_from_axis_angle(std::int64_t ax, std::int64_t ay, std::int64_t az,
 }
 
 WideQuat quat_from_euler(std::int64_t yaw, std::int64_t pitch, std::int64_t roll) {
-    const auto half = [](std::int64_t a) {
-        return cordic_sincos(div_round(fine_from_binary(a), 2));
+    // A turn more on any angle is the same rotation with the quaternion
+    // negated: each angle is reduced to [-half a turn, half a turn) and the
+    // turns counted, so that a and a + 360 degrees give exactly q and -q.
+    std::int64_t turns = 0;
+    const auto half = [&turns](std::int64_t a) {
+        std::int64_t r = a % 65536;
+        if (r >= 32768) r -= 65536;
+        if (r < -32768) r += 65536;
+        turns += (a - r) / 65536;
+        return cordic_sincos(div_round(fine_from_binary(r), 2));
     };
     const SinCos x = half(pitch), y = half(yaw), z = half(roll);
     const WideQuat qx{x.cos, x.sin, 0, 0}, qy{y.cos, 0, y.sin, 0}, qz{z.cos, 0, 0, z.sin};
-    return normalize(qz * (qy * qx));
+    const WideQuat q = normalize(qz * (qy * qx));
+    return turns % 2 == 0 ? q : negate(q);
 }
 
 Arc make_arc(const WideQuat& q0, const WideQuat& q1) {

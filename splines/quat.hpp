@@ -63,7 +63,8 @@ FineAngle cordic_atan2(std::int64_t y, std::int64_t x);
 std::int64_t wide_length(std::int64_t sx, std::int64_t sy, std::int64_t sz);
 
 WideQuat widen(const Quat& q);
-// Rounded to Q14 (halves up); callers normalise first.
+// Rounded to Q14 (halves away from zero, so narrow(-q) == -narrow(q));
+// callers normalise first.
 Quat narrow(const WideQuat& q);
 
 WideQuat operator*(const WideQuat& a, const WideQuat& b); // Hamilton product, Q30

@@ -70,7 +70,19 @@ TEST_CASE("rotation_from_quat: exact matrices of exact quaternions") {
     CHECK(rotation_from_quat(Quat{5, 0, 5, 0}) == y90);
 }
 
-TEST_CASE("euler keys give the engine's euler rotation, both within the Q14 rounding of the exact matrix") {
+TEST_CASE("the same rotation written a turn apart gives the same key up to sign") {
+    Rng rng{7};
+    for (int i = 0; i < 2000; ++i) {
+        // Keys are limited to +-360 degrees: yaw in [-360, 0] and that plus a turn.
+        const std::int32_t yaw = rng.range(-65536, 0), pitch = rng.range(-65536, 65536),
+                           roll = rng.range(-65536, 65536);
+        const Quat a = key_quat(yaw, pitch, roll), b = key_quat(yaw + 65536, pitch, roll);
+        CHECK(b == Quat{-a.w, -a.x, -a.y, -a.z});
+        CHECK(rotation_from_quat(a) == rotation_from_quat(b));
+    }
+}
+
+TEST_CASE("euler keys give the engine's euler rotation to 1 LSB at every key") {
     Rng rng{42};
     int worst_pair = 0;
     double worst_quat = 0, worst_euler = 0;
@@ -92,11 +104,13 @@ TEST_CASE("euler keys give the engine's euler rotation, both within the Q14 roun
         within_one += pair <= 1;
         ++total;
     }
-    // The quaternion path rounds the Q14 quaternion (about 2 LSB in the matrix);
-    // the Euler path rounds a sine table and two matrix products (about 3 LSB).
-    CHECK(worst_quat <= 2.5);
-    CHECK(worst_euler <= 3.0);
-    CHECK(worst_pair <= 4);
+    // The Euler path rounds once from Q30 (0.5 LSB plus the CORDIC's 2^-25);
+    // an Euler key is the Q14 quaternion whose matrix is nearest it (1 LSB at
+    // most; rounding each component alone would give 2 at about 4% of keys).
+    CHECK(worst_euler <= 0.5 + 1.0 / 512);
+    CHECK(worst_quat <= 1.5 + 1.0 / 512);
+    CHECK(worst_pair <= 1);
+    CHECK(within_one == total);
     MESSAGE("euler keys: quaternion path within " << worst_quat << " LSB of exact, euler path within "
                                                   << worst_euler << ", the two within " << worst_pair
                                                   << " (1 LSB or less at " << within_one << " of "
