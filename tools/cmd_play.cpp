@@ -18,7 +18,7 @@ namespace {
 int run_play(const PlayArgs& args) {
     // A music file that cannot be played fails here, before any window opens;
     // the player's own make_soundtrack then finds it already decoded.
-    if (!args.music.empty()) load_music(args.music);
+    if (!args.music.empty()) std::fprintf(stderr, "knot play: music %s\n", load_music(args.music)->summary.c_str());
 #if defined(KNOT_HAVE_PLAYER)
     return run_player(args);
 #else

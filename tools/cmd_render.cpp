@@ -10,6 +10,7 @@
 #include "tools/commands.hpp"
 #include "tools/frame_pipeline.hpp"
 #include "tools/interrupt.hpp"
+#include "tools/music_file.hpp"
 #include "tools/parse_args.hpp"
 #include "tools/progress.hpp"
 #include "tools/soundtrack.hpp"
@@ -192,6 +193,8 @@ int run_render(const RenderArgs& a) {
     std::unique_ptr<Soundtrack> sound;
     if (!a.wav.empty() || !a.music.empty() || !a.video.empty())
         sound = make_soundtrack(*loaded.demo, p.options.mode, a.music);
+    if (!a.music.empty() && load_music(a.music)->cut)
+        std::fprintf(stderr, "knot render: music %s\n", sound->describe().c_str());
     if (!a.video.empty()) check_output_path(a.video);
     if (!a.wav.empty()) check_output_path(a.wav);
     if (p.write_pngs) make_output_dir(a.out);

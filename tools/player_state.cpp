@@ -328,9 +328,13 @@ std::vector<std::string> hud_lines(const PlayerState& s) {
     lines.push_back("frame " + std::to_string(s.frame) + "/" + std::to_string(s.frame_count - 1) +
                     (s.paused ? " paused" : ""));
     lines.push_back("scene " + (known ? current : std::string("?")));
+    // The synth's beat and row; a module's beat, row, order and tempo; a WAV
+    // or Ogg file has no position to show.
     const MusicPosition music = s.sound->position(s.frame);
-    lines.push_back("beat " + std::to_string(music.beat) + " row " + std::to_string(music.row) +
-                    (music.order >= 0 ? " order " + std::to_string(music.order) : ""));
+    if (music.order >= 0 || s.args.music.empty())
+        lines.push_back("beat " + std::to_string(music.beat) + " row " + std::to_string(music.row) +
+                        (music.order >= 0 ? " order " + std::to_string(music.order) : ""));
+    if (music.bpm > 0) lines.push_back(std::to_string(music.bpm) + " bpm speed " + std::to_string(music.speed));
     lines.push_back(std::string(s.mode == EvalMode::spline ? "spline" : "linear") + (s.falcon ? " falcon" : ""));
     lines.insert(lines.end(), s.hud_extra.begin(), s.hud_extra.end());
     // The demo-wide HUD tracks, and those of the scene on screen: its camera

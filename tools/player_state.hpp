@@ -155,7 +155,8 @@ bool expire_messages(PlayerState& s, long long now_ms);
 bool messages_fading(const PlayerState& s, long long now_ms);
 
 // The HUD's lines: frame, scene, the music's beat and row (and a module's
-// order), mode, and the on-screen scene's tracks with angles in degrees.
+// order, then its tempo; nothing for a WAV or Ogg file), mode, and the
+// on-screen scene's tracks with angles in degrees.
 std::vector<std::string> hud_lines(const PlayerState& s);
 
 // The picture: the frame, the HUD when on, the messages (faded).

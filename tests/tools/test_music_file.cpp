@@ -145,6 +145,63 @@ TEST_CASE(
     CHECK(b.pcm == std::vector<std::int16_t>{16384, -32768, 32767, 8192, -1, 32767});
 }
 
+TEST_CASE("a 4-channel WAV keeps its first two channels (front left, front right)") {
+    std::vector<int> samples;
+    for (int n = 0; n < 10; ++n)
+        for (const int c : {1000, -2000, 3000, -4000})
+            samples.push_back(c + n);
+    const MusicFile music = load_music_file(write_music("quad.wav", wav16(4, 48000, samples)));
+    REQUIRE(music.pcm.size() == 20);
+    for (int n = 0; n < 10; ++n) {
+        CHECK(music.pcm[static_cast<std::size_t>(2 * n)] == 1000 + n);
+        CHECK(music.pcm[static_cast<std::size_t>(2 * n + 1)] == -2000 + n);
+    }
+    CHECK(music.summary == "quad.wav: WAV, 48000 Hz 4 channels, 0:00");
+}
+
+TEST_CASE("damaged music files are refused with one line or played, never a crash") {
+    // Deterministic damage (a fixed-seed LCG): bytes flipped, files cut. Run
+    // under scripts/test --sanitize this is a small fuzz of the three decoders.
+    const std::string ogg = read_file(std::string(KNOT_TEST_DATA_DIR) + "/tools/data/tone.ogg");
+    std::vector<int> ramp;
+    for (int n = 0; n < 2000; ++n)
+        ramp.push_back(n * 13 - 13000);
+    const std::string files[] = {wav16(2, 22050, ramp), ogg, test_mod()};
+    std::uint32_t seed = 12345;
+    const auto next = [&seed](std::uint32_t n) {
+        seed = seed * 1664525u + 1013904223u;
+        return (seed >> 8) % n;
+    };
+    int refused = 0, played = 0;
+    for (const std::string& base : files) {
+        for (int round = 0; round < 150; ++round) {
+            std::string bytes = base;
+            if (round % 3 == 0) bytes.resize(next(static_cast<std::uint32_t>(bytes.size())) + 1);
+            const int flips = 1 + static_cast<int>(next(8));
+            for (int i = 0; i < flips; ++i) {
+                // Mostly the headers, where a decoder trusts what it reads.
+                const std::uint32_t span = static_cast<std::uint32_t>(
+                    std::min<std::size_t>(bytes.size(), round % 2 ? 1200 : bytes.size()));
+                bytes[next(span)] = static_cast<char>(next(256));
+            }
+            const std::string path = write_music("damaged", bytes);
+            try {
+                const MusicFile m = load_music_file(path);
+                CHECK(m.pcm.size() % 2 == 0);
+                CHECK(m.pcm.size() <= static_cast<std::size_t>(2 * kMaxMusicSeconds * 48000));
+                ++played;
+            } catch (const std::runtime_error& e) {
+                const std::string what = e.what();
+                CHECK(what.rfind(path + ": ", 0) == 0);
+                CHECK(what.find('\n') == std::string::npos);
+                ++refused;
+            }
+        }
+    }
+    CHECK(refused > 0);
+    CHECK(played + refused == 450);
+}
+
 TEST_CASE("to_soundtrack_pcm: a constant stays constant at any rate; max_frames cuts") {
     for (const int rate : {8000, 11025, 22050, 32000, 44100, 96000}) {
         CAPTURE(rate);
