@@ -289,33 +289,4 @@ void render_frame(const Demo& demo, Frame frame, const RenderOptions& options, F
     }
 }
 
-void render_compare(const Demo& demo, Frame frame, bool falcon, Framebuffer& fb) {
-    // Each version at full size, then halved (2x2 box filter) side by side.
-    const auto half = std::make_unique<Framebuffer>();
-    clear(fb, 0);
-    constexpr int kTop = (kScreenH - kScreenH / 2) / 2;
-    for (int side = 0; side < 2; ++side) {
-        const RenderOptions options{side == 0 ? EvalMode::linear : EvalMode::spline, falcon};
-        render_frame(demo, frame, options, *half);
-        const int x0 = side * (kScreenW / 2);
-        for (int y = 0; y < kScreenH / 2; ++y)
-            for (int x = 0; x < kScreenW / 2; ++x) {
-                const std::size_t i = static_cast<std::size_t>(2 * y * kScreenW + 2 * x);
-                const Pixel q[4] = {half->color[i], half->color[i + 1], half->color[i + kScreenW],
-                                    half->color[i + kScreenW + 1]};
-                auto avg = [&](int shift) {
-                    int sum = 2;
-                    for (Pixel p : q)
-                        sum += static_cast<int>((p >> shift) & 255u);
-                    return sum >> 2;
-                };
-                fb.color[static_cast<std::size_t>((kTop + y) * kScreenW + x0 + x)] =
-                    rgb(avg(16), avg(8), avg(0));
-            }
-        const std::string_view label = side == 0 ? "LINEAR" : "SPLINE";
-        draw_text(fb, x0 + (kScreenW / 2 - text_width(label)) / 2, kTop - 14, label,
-                  side == 0 ? rgb(255, 150, 120) : rgb(150, 255, 170));
-    }
-}
-
 } // namespace knot

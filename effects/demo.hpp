@@ -101,9 +101,6 @@ bool set_demo_track(Demo& demo, const Track& track);
 // different framebuffers.
 void render_frame(const Demo& demo, Frame frame, const RenderOptions& options, Framebuffer& fb);
 
-// Linear on the left half, spline on the right half, each labelled.
-void render_compare(const Demo& demo, Frame frame, bool falcon, Framebuffer& fb);
-
 // The names of the tracks a HUD shows (camera zoom, position, object rotation...),
 // marked in the scene table.
 const std::vector<std::string>& demo_hud_tracks();

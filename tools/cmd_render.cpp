@@ -4,6 +4,7 @@
 // stream in frame order. At most a few frames are in flight at any time, so
 // memory does not grow with the length of the demo.
 #include "effects/demo.hpp"
+#include "effects/stills.hpp"
 #include "engine/atomic_file.hpp"
 #include "engine/png.hpp"
 #include "engine/wav.hpp"
@@ -44,9 +45,11 @@ struct RenderArgs {
     std::string wav;
     std::string video; // --video FILE.mp4 (tools/video_export.hpp)
     std::string music; // --music FILE; empty: the demo's own synth (tools/soundtrack.hpp)
-    std::string chroma = "420jpeg"; // what H.264 players expect
+    std::string chroma = "420jpeg";    // what H.264 players expect
     std::vector<std::string> textures; // --texture NAME=FILE.png
+    std::string every = "10";          // --trail: every N-th frame
     bool compare = false;
+    bool trail = false;
     bool falcon = false;
     CLI::Option* out_option = nullptr;
 };
@@ -89,6 +92,7 @@ struct RenderPlan {
     bool pictures = false;   // frames rendered at all (PNG or video)
     Chroma chroma = Chroma::c420jpeg;
     RenderOptions options;
+    int width = kScreenW, height = kScreenH; // of each picture (--compare: both side by side)
 
     Frame frame(std::int64_t index) const { return static_cast<Frame>(from + index * step); }
 };
@@ -118,6 +122,10 @@ RenderPlan plan_render(const RenderArgs& a) {
     p.pictures = p.write_pngs || !a.y4m.empty() || !a.video.empty();
     p.chroma = a.chroma == "420jpeg" ? Chroma::c420jpeg : Chroma::c444;
     p.options = RenderOptions{a.interp == "linear" ? EvalMode::linear : EvalMode::spline, a.falcon};
+    if (a.compare) {
+        p.width = kStillWidth;
+        p.height = kStillHeight;
+    }
     return p;
 }
 
@@ -142,16 +150,19 @@ void render_pictures(const RenderArgs& a, const RenderPlan& p, const Demo& demo,
             interrupt.check(); // a frame already started is finished and written whole
             const Frame f = p.frame(index);
             Framebuffer& fb = *buffers[static_cast<std::size_t>(worker)];
-            if (a.compare)
-                render_compare(demo, f, a.falcon, fb);
-            else
+            Still still;
+            const Pixel* pixels = fb.color.data();
+            if (a.compare) {
+                still = compare_still(demo, f, a.falcon);
+                pixels = still.pixels.data();
+            } else {
                 render_frame(demo, f, p.options, fb);
+            }
             if (p.write_pngs)
                 write_file_atomic(a.out + "/" + frame_name(f),
-                                  encode_png(fb.color.data(), kScreenW, kScreenH, kScreenW));
+                                  encode_png(pixels, p.width, p.height, p.width));
             std::vector<std::uint8_t> yuv;
-            if (video || mp4)
-                append_y4m_frame(fb.color.data(), kScreenW, kScreenH, kScreenW, p.chroma, yuv);
+            if (video || mp4) append_y4m_frame(pixels, p.width, p.height, p.width, p.chroma, yuv);
             return yuv;
         },
         [&](std::int64_t index, std::vector<std::uint8_t>& yuv) {
@@ -175,8 +186,8 @@ void print_summary(const RenderArgs& a, const RenderPlan& p, bool video) {
         std::printf("knot render: %lld frame%s of video in %s\n", frames, frames == 1 ? "" : "s",
                     a.y4m.c_str());
     if (!a.video.empty())
-        std::printf("knot render: %lld frame%s of video with sound (960x600 H.264, AAC) in %s\n", frames,
-                    frames == 1 ? "" : "s", a.video.c_str());
+        std::printf("knot render: %lld frame%s of video with sound (%dx%d H.264, AAC) in %s\n",
+                    frames, frames == 1 ? "" : "s", 3 * p.width, 3 * p.height, a.video.c_str());
     if (!a.wav.empty()) {
         const long long sound = static_cast<long long>(p.to - p.from + 1);
         std::printf("knot render: %lld frame%s of sound (%lld samples at 48000 Hz) in %s\n", sound,
@@ -184,7 +195,41 @@ void print_summary(const RenderArgs& a, const RenderPlan& p, bool video) {
     }
 }
 
+// --trail: one PNG, DIR/trail_FROM_TO.png, linear and spline side by side.
+int run_trail(const RenderArgs& a) {
+    const FrameRange range = parse_frame_range(a.from, a.to, demo_frame_count() - 1);
+    const Frame every = static_cast<Frame>(parse_int(a.every, 1, demo_frame_count(), "--every"));
+    const std::size_t n = trail_frames(range.from, range.to, every).size();
+    if (n > static_cast<std::size_t>(kMaxTrailFrames))
+        throw UsageError("--trail: " + std::to_string(range.from) + ".." +
+                         std::to_string(range.to) + " every " + std::to_string(every) + " is " +
+                         std::to_string(n) + " frames; at most " + std::to_string(kMaxTrailFrames) +
+                         " overlay well (a shorter range or a larger --every)");
+    const LoadedDemo loaded = load_demo_or_fail(a.tracks, load_user_textures(a.textures));
+    make_output_dir(a.out);
+    char name[48];
+    std::snprintf(name, sizeof name, "trail_%05d_%05d.png", static_cast<int>(range.from),
+                  static_cast<int>(range.to));
+    const std::string path = a.out + "/" + name;
+    InterruptGuard interrupt;
+    try {
+        const Still still = trail_still(*loaded.demo, range.from, range.to, every, a.falcon,
+                                        [&interrupt] { interrupt.check(); });
+        write_file_atomic(path,
+                          encode_png(still.pixels.data(), still.width, still.height, still.width));
+    } catch (const Interrupted& stop) {
+        std::fprintf(stderr, "knot render: interrupted (signal %d); no trail written\n",
+                     stop.signal);
+        return 128 + stop.signal;
+    }
+    std::printf("knot render: trail of %zu frame%s (%d..%d every %d), linear | spline, in %s\n", n,
+                n == 1 ? "" : "s", static_cast<int>(range.from), static_cast<int>(range.to),
+                static_cast<int>(every), path.c_str());
+    return 0;
+}
+
 int run_render(const RenderArgs& a) {
+    if (a.trail) return run_trail(a);
     const RenderPlan p = plan_render(a);
     // Everything that can fail before the first frame fails here, with nothing written.
     const std::string ffmpeg = a.video.empty() ? "" : find_ffmpeg();
@@ -203,15 +248,15 @@ int run_render(const RenderArgs& a) {
     InterruptGuard interrupt;
     std::unique_ptr<Y4mWriter> video;
     if (!a.y4m.empty()) {
-        video = std::make_unique<Y4mWriter>(a.y4m, kScreenW, kScreenH, kFramesPerSecond, p.chroma);
+        video = std::make_unique<Y4mWriter>(a.y4m, p.width, p.height, kFramesPerSecond, p.chroma);
         // A reader that stopped reading must not keep Ctrl-C from working.
         video->on_wait([&interrupt] { interrupt.check(); });
     }
     const Demo& demo = *loaded.demo;
     std::unique_ptr<VideoExport> mp4; // --video: ffmpeg starts here, before the first frame
     if (!a.video.empty()) {
-        mp4 = std::make_unique<VideoExport>(ffmpeg, a.video,
-                                            y4m_header(kScreenW, kScreenH, kFramesPerSecond, p.chroma), p.frames);
+        mp4 = std::make_unique<VideoExport>(
+            ffmpeg, a.video, y4m_header(p.width, p.height, kFramesPerSecond, p.chroma), p.frames);
         mp4->send_sound(soundtrack_wav(*sound, p.from, p.to));
     }
 
@@ -258,10 +303,28 @@ void add_render_command(CLI::App& app, Registry& registry) {
         sub->add_option("--interp", a->interp, "spline (each key's own interpolation) or linear")
             ->check(CLI::IsMember({"spline", "linear"}))
             ->default_str("spline");
-    // --compare shows both paths: an --interp with it would be silently ignored.
-    sub->add_flag("--compare", a->compare,
-                  "linear on the left half, spline on the right half, labelled")
-        ->excludes(interp);
+    // --compare and --trail show both paths: an --interp with them would be silently ignored.
+    CLI::Option* compare =
+        sub->add_flag(
+               "--compare", a->compare,
+               "linear (left) and spline (right) side by side at full size, labelled: 640x212 "
+               "frames (PNG and --y4m)")
+            ->excludes(interp);
+    CLI::Option* step = sub->get_option("--step");
+    CLI::Option* every = sub->add_option("--every", a->every,
+                                         "with --trail: overlay every N-th frame "
+                                         "(default 10; the newest is --to)")
+                             ->type_name("N");
+    CLI::Option* trail =
+        sub->add_flag(
+               "--trail", a->trail,
+               "one PNG, DIR/trail_FROM_TO.png: an onion-skin trail of every N-th frame of "
+               "--from..--to (older ghosts fainter), linear and spline side by side; at most " +
+                   std::to_string(kMaxTrailFrames) + " frames")
+            ->excludes(interp)
+            ->excludes(compare)
+            ->excludes(step);
+    every->needs(trail);
     sub->add_flag("--falcon", a->falcon, "the Falcon look: RGB565, line-doubled half height");
     sub->add_option("--jobs", a->jobs,
                     "threads rendering and encoding frames, 1..256 (default: the cores, " +
@@ -283,7 +346,8 @@ void add_render_command(CLI::App& app, Registry& registry) {
                     "its end; docs/music.md)")
         ->type_name("FILE");
     sub->add_option("--video", a->video,
-                    "also write an MP4 (H.264 960x600, nearest-neighbour 3x, AAC, 50 fps) of frames "
+                    "also write an MP4 (H.264 960x600, or 1920x636 with --compare: "
+                    "nearest-neighbour 3x; AAC, 50 fps) of frames "
                     "--from..--to with their sound to FILE.mp4, atomically, through ffmpeg (Debian "
                     "package ffmpeg); with --video and no --out no PNG frames are written")
         ->type_name("FILE.mp4");
@@ -292,6 +356,9 @@ void add_render_command(CLI::App& app, Registry& registry) {
            "chroma of the video: 420jpeg (C420jpeg, default: playable H.264 from ffmpeg) or 444")
         ->check(CLI::IsMember({"444", "420jpeg"}))
         ->default_str("420jpeg");
+    // One still: no video, no sound, no frames to spread over threads.
+    for (const char* name : {"--y4m", "--wav", "--video", "--music", "--y4m-chroma", "--jobs"})
+        trail->excludes(sub->get_option(name));
     registry.add(sub, [a] { return run_render(*a); });
 }
 

@@ -121,39 +121,3 @@ TEST_CASE("the Falcon look: RGB565 colours, every line doubled") {
     CHECK(distinct_colors(*fb) > 50);
     CHECK(differing_pixels(*fb, *render(1000, EvalMode::spline)) > 10000);
 }
-
-TEST_CASE("render_compare: linear left, spline right, labelled") {
-    auto cmp = std::make_unique<Framebuffer>();
-    constexpr int kTop = 50, kRows = 100, kHalf = kScreenW / 2;
-    auto halves_differ = [&](Frame f) {
-        render_compare(test::default_demo(), f, false, *cmp);
-        int n = 0;
-        for (int y = kTop; y < kTop + kRows; ++y)
-            for (int x = 0; x < kHalf; ++x)
-                n += cmp->color[static_cast<std::size_t>(y * kScreenW + x)] !=
-                     cmp->color[static_cast<std::size_t>(y * kScreenW + x + kHalf)];
-        return n;
-    };
-    CHECK(halves_differ(700) == 0); // a key frame: the same picture twice
-    CHECK(halves_differ(775) > 500);
-    // The left picture is the linear frame halved: its pixel (x, y) is the
-    // rounded mean of the 2x2 block at (2x, 2y).
-    render_compare(test::default_demo(), 775, false, *cmp);
-    const auto lin = render(775, EvalMode::linear);
-    const auto at = [&](int x, int y) { return lin->color[static_cast<std::size_t>(y * kScreenW + x)]; };
-    const Pixel q[4] = {at(200, 120), at(201, 120), at(200, 121), at(201, 121)};
-    int g = 2;
-    for (Pixel p : q) g += static_cast<int>((p >> 8) & 255u);
-    CHECK(((cmp->color[static_cast<std::size_t>((kTop + 60) * kScreenW + 100)] >> 8) & 255u) ==
-          static_cast<Pixel>(g >> 2));
-    // Labels above the pictures, on black.
-    int label_left = 0, label_right = 0;
-    for (int y = kTop - 14; y < kTop - 6; ++y)
-        for (int x = 0; x < kHalf; ++x) {
-            label_left += cmp->color[static_cast<std::size_t>(y * kScreenW + x)] != 0;
-            label_right += cmp->color[static_cast<std::size_t>(y * kScreenW + x + kHalf)] != 0;
-        }
-    CHECK(label_left > 40);
-    CHECK(label_right > 40);
-    CHECK(cmp->color[5 * kScreenW + 5] == rgb(0, 0, 0));
-}

@@ -6,6 +6,7 @@
 #include "tests/golden/golden.hpp"
 
 #include "effects/demo.hpp"
+#include "effects/stills.hpp"
 #include "splines/track_file.hpp"
 
 #include <doctest/doctest.h>
@@ -73,12 +74,15 @@ TEST_CASE("golden frames of the demo match bit for bit") {
     auto fb = std::make_unique<knot::Framebuffer>();
     int failed = 0;
     for (const auto& c : list) {
-        if (c.compare)
-            knot::render_compare(*demo, c.frame, false, *fb);
-        else
+        knot::golden::Image image;
+        if (c.compare) {
+            const knot::Still still = knot::compare_still(*demo, c.frame, false);
+            image = {still.width, still.height, still.pixels};
+        } else {
             knot::render_frame(*demo, c.frame, c.options, *fb);
-        const auto outcome =
-            knot::golden::check(KNOT_GOLDEN_DIR, KNOT_GOLDEN_FAILURES_DIR, c.name, to_image(*fb));
+            image = to_image(*fb);
+        }
+        const auto outcome = knot::golden::check(KNOT_GOLDEN_DIR, KNOT_GOLDEN_FAILURES_DIR, c.name, image);
         if (!outcome.ok) {
             ++failed;
             FAIL_CHECK(outcome.message);

@@ -87,34 +87,76 @@ TEST_CASE("render: frame 0 is the same in linear and spline mode, a frame betwee
     CHECK(render_one(m, "", "render_defm") == render_one(m, "--interp spline", "render_splm"));
 }
 
-TEST_CASE("render --compare: the halves agree at frame 0 and differ between keys") {
-    // Rows where the left half (x) and the right half (x + 160) differ; column 0
-    // of the right half is skipped (the divider line).
-    auto differing_rows = [](const Image& img) {
-        std::set<int> rows;
-        for (int y = 0; y < img.h; ++y)
-            for (int x = 1; x < img.w / 2; ++x)
-                if (img.at(x, y) != img.at(x + img.w / 2, y)) rows.insert(y);
-        return rows;
-    };
-    const std::string d0 = fresh_dir("render_cmp0");
-    REQUIRE(run_knot("render --compare --out '" + d0 + "' --from 0 --to 0", "render_cmp0").status == 0);
-    const Image c0 = load_png(frame_path(d0, 0));
-    CHECK(png_size(read_file(frame_path(d0, 0))) == Size{320, 200});
-    const std::set<int> label_rows = differing_rows(c0); // only the LINEAR / SPLINE labels
-    CHECK(!label_rows.empty());
-    CHECK(label_rows.size() <= 8);
-
+TEST_CASE("render --compare: the linear and the spline frame side by side at full size, under labels") {
     const int m = mid_frame();
     const std::string dm = fresh_dir("render_cmpm");
     REQUIRE(run_knot("render --compare --out '" + dm + "' --from " + std::to_string(m) + " --to " + std::to_string(m),
                      "render_cmpm")
                 .status == 0);
-    int picture_rows = 0;
-    for (int y : differing_rows(load_png(frame_path(dm, m)))) picture_rows += label_rows.count(y) == 0;
-    CHECK(picture_rows > 0);
-    // --compare is its own picture: not the plain spline frame.
-    CHECK(read_file(frame_path(dm, m)) != render_one(m, "", "render_cmp_plain"));
+    CHECK(png_size(read_file(frame_path(dm, m))) == Size{640, 212});
+    const Image cmp = load_png(frame_path(dm, m));
+    const std::string dl = fresh_dir("render_cmp_lin"), ds = fresh_dir("render_cmp_spl");
+    const std::string one = " --from " + std::to_string(m) + " --to " + std::to_string(m);
+    REQUIRE(run_knot("render --interp linear --out '" + dl + "'" + one, "render_cmp_lin").status == 0);
+    REQUIRE(run_knot("render --interp spline --out '" + ds + "'" + one, "render_cmp_spl").status == 0);
+    const Image lin = load_png(frame_path(dl, m)), spl = load_png(frame_path(ds, m));
+    // Under the 12 label rows, the left half is the linear frame rendered
+    // alone and the right half the spline frame, pixel for pixel.
+    int left_wrong = 0, right_wrong = 0, halves_differ = 0, label = 0;
+    for (int y = 0; y < 200; ++y)
+        for (int x = 0; x < 320; ++x) {
+            left_wrong += cmp.at(x, 12 + y) != lin.at(x, y);
+            right_wrong += cmp.at(320 + x, 12 + y) != spl.at(x, y);
+            halves_differ += lin.at(x, y) != spl.at(x, y);
+        }
+    for (int y = 0; y < 12; ++y)
+        for (int x = 0; x < 640; ++x) label += cmp.at(x, y) != 0;
+    CHECK(left_wrong == 0);
+    CHECK(right_wrong == 0);
+    CHECK(halves_differ > 500); // a frame between keys
+    CHECK(label > 80);          // "linear" and "spline"
+
+    // The video of --compare is the same 640x212 picture.
+    const auto v = run_knot("render --compare --y4m - --y4m-chroma 444" + one, "render_cmp_y4m");
+    REQUIRE(v.status == 0);
+    const std::string header = "YUV4MPEG2 W640 H212 F50:1 Ip A1:1 C444\n";
+    CHECK(v.out.compare(0, header.size(), header) == 0);
+    CHECK(v.out.size() == header.size() + 6 + 3 * 640 * 212);
+}
+
+TEST_CASE("render --trail: one PNG, linear and spline side by side, the newest frame over fainter ghosts") {
+    const std::string dir = fresh_dir("render_trail");
+    const auto r = run_knot("render --trail --from 780 --to 920 --every 35 --out '" + dir + "'", "render_trail");
+    REQUIRE(r.status == 0);
+    CHECK(r.out == "knot render: trail of 5 frames (780..920 every 35), linear | spline, in " + dir +
+                       "/trail_00780_00920.png\n");
+    std::size_t files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
+    CHECK(files == 1);
+    const Image trail = load_png(dir + "/trail_00780_00920.png");
+    REQUIRE(trail.w == 640);
+    REQUIRE(trail.h == 212);
+    // The newest frame, rendered alone: where the trail differs from it, the
+    // trail is brighter in some channel (a ghost), never darker.
+    for (const char* mode : {"linear", "spline"}) {
+        CAPTURE(mode);
+        const std::string d = fresh_dir(std::string("render_trail_") + mode);
+        REQUIRE(run_knot("render --from 920 --to 920 --interp " + std::string(mode) + " --out '" + d + "'",
+                         "render_trail_one")
+                    .status == 0);
+        const Image newest = load_png(frame_path(d, 920));
+        const int x0 = std::string(mode) == "linear" ? 0 : 320;
+        int same = 0, darker = 0;
+        for (int y = 0; y < 200; ++y)
+            for (int x = 0; x < 320; ++x) {
+                const std::uint32_t t = trail.at(x0 + x, 12 + y), n = newest.at(x, y);
+                same += t == n;
+                for (int shift : {16, 8, 0}) darker += ((t >> shift) & 255u) < ((n >> shift) & 255u);
+            }
+        CHECK(darker == 0);
+        CHECK(same > 320 * 200 / 2);
+        CHECK(same < 320 * 200); // the ghosts show
+    }
 }
 
 TEST_CASE("render --falcon: a different, still 320x200 picture") {
@@ -195,6 +237,7 @@ TEST_CASE("render --y4m: header, frame layout and the PNG's own colours") {
 TEST_CASE("render: bad arguments exit 2 with one line") {
     const std::string last = std::to_string(knot::demo_frame_count() - 1);
     const std::string past = std::to_string(knot::demo_frame_count());
+    const std::string dir = fresh_dir("render_bad");
     struct Case {
         std::string args, err;
     };
@@ -210,8 +253,21 @@ TEST_CASE("render: bad arguments exit 2 with one line") {
         {"--interp cubic", ""},
         {"--y4m-chroma 422", ""},
         {"--bogus", "knot: The following argument was not expected: --bogus (see knot render --help)\n"},
+        // --trail makes one still: no video, no sound, no second way to show both paths.
+        {"--trail --from 780 --to 920 --y4m '" + dir + "/never.y4m'", "knot: --trail excludes --y4m (see knot render --help)\n"},
+        {"--trail --from 780 --to 920 --wav '" + dir + "/never.wav'", "knot: --trail excludes --wav (see knot render --help)\n"},
+        {"--trail --from 780 --to 920 --compare", ""},
+        {"--trail --from 780 --to 920 --interp linear", ""},
+        {"--trail --from 780 --to 920 --step 2", ""},
+        {"--every 5 --from 780 --to 920", "knot: --every requires --trail (see knot render --help)\n"},
+        {"--trail --from 920 --to 780", "knot: bad range: --from 920 is after --to 780 (see knot render --help)\n"},
+        {"--trail --from 0 --to 1000 --every 10",
+         "knot: --trail: 0..1000 every 10 is 101 frames; at most 64 overlay well (a shorter range or a larger "
+         "--every) (see knot render --help)\n"},
+        {"--trail", ""}, // the whole demo at every 10th frame
+        {"--trail --from 780 --to 920 --every 0", ""},
+        {"--trail --from 780 --to 920 --every ''", ""},
     };
-    const std::string dir = fresh_dir("render_bad");
     for (const auto& c : cases) {
         CAPTURE(c.args);
         const auto r = run_knot("render --out '" + dir + "/never' " + c.args, "render_bad");
@@ -221,6 +277,8 @@ TEST_CASE("render: bad arguments exit 2 with one line") {
         if (!c.err.empty()) CHECK(r.err == c.err);
         CHECK(r.out == "");
         CHECK(!exists(dir + "/never"));
+        CHECK(!exists(dir + "/never.y4m"));
+        CHECK(!exists(dir + "/never.wav"));
     }
 }
 
