@@ -2,6 +2,7 @@
 // stable object; --quick shortens every measurement for smoke tests.
 #include "tools/bench.hpp"
 #include "tools/commands.hpp"
+#include "tools/json_writer.hpp"
 #include "tools/parse_args.hpp"
 
 #include "effects/demo.hpp"
@@ -20,8 +21,6 @@ struct BenchArgs {
     bool quick = false;
 };
 
-std::string num(double v) { return format_double(v); }
-
 int run_bench(const BenchArgs& args) {
     const double slice = args.quick ? 0.05 : 0.5;
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -38,35 +37,56 @@ int run_bench(const BenchArgs& args) {
     const bench::AudioFigures audio = bench::bench_audio(args.quick ? 1 : 3);
 
     if (args.json) {
-        std::string s = "{\"cores\":" + std::to_string(cores);
-        s += ",\"spline\":{\"precise_evals_per_s\":" + num(sp.precise_evals_per_s) +
-             ",\"truncating_evals_per_s\":" + num(sp.truncating_evals_per_s) +
-             ",\"float_evals_per_s\":" + num(sp.float_evals_per_s) +
-             ",\"precise_vs_float\":" + num(sp.precise_vs_float) +
-             ",\"trackset_samples_per_s\":" + num(trackset) + "}";
-        const auto fig = [&](const char* name, const bench::TorusFigures& f) {
-            s += std::string(",\"") + name + "\":{\"fps\":" + num(f.fps) + ",\"ms_per_frame\":" +
-                 num(f.ms_per_frame) + "}";
+        JsonWriter j;
+        j.begin_object().member("cores", cores);
+        j.key("spline").begin_object();
+        j.member("precise_evals_per_s", sp.precise_evals_per_s)
+            .member("truncating_evals_per_s", sp.truncating_evals_per_s)
+            .member("float_evals_per_s", sp.float_evals_per_s)
+            .member("precise_vs_float", sp.precise_vs_float)
+            .member("trackset_samples_per_s", trackset)
+            .end_object();
+        const auto fig = [&j](const char* name, const bench::TorusFigures& f) {
+            j.key(name)
+                .begin_object()
+                .member("fps", f.fps)
+                .member("ms_per_frame", f.ms_per_frame)
+                .end_object();
         };
         fig("torus", torus);
         fig("textured_torus", tori.textured);
         fig("envmap_torus", tori.envmap);
-        s += ",\"textured_vs_untextured\":" + num(tori.textured.fps / torus.fps) +
-             ",\"envmap_vs_untextured\":" + num(tori.envmap.fps / torus.fps);
-        s += ",\"scenes\":[";
-        for (std::size_t i = 0; i < scenes.size(); ++i)
-            s += std::string(i ? "," : "") + "{\"name\":\"" + scenes[i].name + "\",\"avg_ms\":" +
-                 num(scenes[i].avg_ms) + ",\"worst_ms\":" + num(scenes[i].worst_ms) + "}";
-        s += "]";
-        s += ",\"png\":{\"ms_per_frame\":" + num(png.ms_per_frame) +
-             ",\"bytes_per_frame\":" + num(png.bytes_per_frame) + "}";
-        s += ",\"render\":{\"frames\":" + std::to_string(one.frames) + ",\"fps_jobs1\":" + num(one.fps) +
-             ",\"fps_jobsN\":" + num(many.fps) + ",\"jobs\":" + std::to_string(cores) +
-             ",\"speedup\":" + num(many.fps / one.fps) + ",\"seconds_jobsN\":" + num(many.seconds) + "}";
-        s += ",\"audio\":{\"seconds_per_demo\":" + num(audio.seconds_per_demo) +
-             ",\"realtime_factor\":" + num(audio.realtime_factor) + "}";
-        s += ",\"peak_rss_mb\":" + num(peak) + "}";
-        std::printf("%s\n", s.c_str());
+        j.member("textured_vs_untextured", tori.textured.fps / torus.fps)
+            .member("envmap_vs_untextured", tori.envmap.fps / torus.fps);
+        j.key("scenes").begin_array();
+        for (const bench::SceneFigures& sc : scenes)
+            j.begin_object()
+                .member("name", sc.name)
+                .member("avg_ms", sc.avg_ms)
+                .member("worst_ms", sc.worst_ms)
+                .end_object();
+        j.end_array();
+        j.key("png")
+            .begin_object()
+            .member("ms_per_frame", png.ms_per_frame)
+            .member("bytes_per_frame", png.bytes_per_frame)
+            .end_object();
+        j.key("render")
+            .begin_object()
+            .member("frames", one.frames)
+            .member("fps_jobs1", one.fps)
+            .member("fps_jobsN", many.fps)
+            .member("jobs", cores)
+            .member("speedup", many.fps / one.fps)
+            .member("seconds_jobsN", many.seconds)
+            .end_object();
+        j.key("audio")
+            .begin_object()
+            .member("seconds_per_demo", audio.seconds_per_demo)
+            .member("realtime_factor", audio.realtime_factor)
+            .end_object();
+        j.member("peak_rss_mb", peak).end_object();
+        std::printf("%s\n", j.text().c_str());
         return 0;
     }
     // Each goal met or not: a miss is marked on its line and counted at the end.
@@ -84,11 +104,12 @@ int run_bench(const BenchArgs& args) {
                 goal(sp.precise_vs_float >= 1.0));
     std::printf("  whole track set, 1 frame %11.0f /s\n\n", trackset);
     std::printf("rasterizer: 96x24 torus, 4608 Gouraud triangles, z-buffered, 1 thread\n");
-    std::printf("  %12.0f frames/s  %8.3f ms/frame      >= 2200 fps (3x llvmpipe's ~730)%s\n", torus.fps,
-                torus.ms_per_frame, goal(torus.fps >= 2200));
+    std::printf("  %12.0f frames/s  %8.3f ms/frame      >= 2200 fps (3x llvmpipe's ~730)%s\n",
+                torus.fps, torus.ms_per_frame, goal(torus.fps >= 2200));
     std::printf("  textured (256x256, 4x1 repeats, perspective, nearest)\n");
-    std::printf("  %12.0f frames/s  %8.3f ms/frame  %5.2fx untextured   >= 0.6x%s\n", tori.textured.fps,
-                tori.textured.ms_per_frame, tori.textured.fps / torus.fps, goal(tori.textured.fps >= 0.6 * torus.fps));
+    std::printf("  %12.0f frames/s  %8.3f ms/frame  %5.2fx untextured   >= 0.6x%s\n",
+                tori.textured.fps, tori.textured.ms_per_frame, tori.textured.fps / torus.fps,
+                goal(tori.textured.fps >= 0.6 * torus.fps));
     std::printf("  environment-mapped (256x256 chrome sphere map)\n");
     std::printf("  %12.0f frames/s  %8.3f ms/frame  %5.2fx untextured   >= 0.6x%s\n\n", tori.envmap.fps,
                 tori.envmap.ms_per_frame, tori.envmap.fps / torus.fps, goal(tori.envmap.fps >= 0.6 * torus.fps));
@@ -104,15 +125,21 @@ int run_bench(const BenchArgs& args) {
     std::printf("  --jobs 1   %8.1f frames/s\n", one.fps);
     // The speed-up goal needs a second core; the whole-demo time a full run.
     const bool whole = !args.quick;
-    std::printf("  --jobs %-3d %8.1f frames/s  (%.2fs)  speed-up %.2fx   >= 1.8x%s, whole demo < 10 s%s\n", cores,
-                many.fps, many.seconds, many.fps / one.fps, cores < 2 ? " (one core: not measured)" : goal(many.fps >= 1.8 * one.fps),
-                whole ? goal(many.seconds < 10.0) : " (not measured by --quick)");
-    std::printf("  peak memory %6.1f MB                          < 64 MB%s\n", peak, goal(peak < 64.0));
+    std::printf(
+        "  --jobs %-3d %8.1f frames/s  (%.2fs)  speed-up %.2fx   >= 1.8x%s, whole demo < 10 s%s\n",
+        cores, many.fps, many.seconds, many.fps / one.fps,
+        cores < 2 ? " (one core: not measured)" : goal(many.fps >= 1.8 * one.fps),
+        whole ? goal(many.seconds < 10.0) : " (not measured by --quick)");
+    std::printf("  peak memory %6.1f MB                          < 64 MB%s\n", peak,
+                goal(peak < 64.0));
     std::printf("\nsoundtrack (the whole demo's music, 48000 Hz stereo, 1 thread)\n");
     std::printf("  %8.3f s   %8.0fx real time                 >= 200x%s\n", audio.seconds_per_demo,
                 audio.realtime_factor, goal(audio.realtime_factor >= 200));
-    std::printf("\n%s\n", missed == 0 ? "every goal met" : (std::to_string(missed) + (missed == 1 ? " goal" : " goals") +
-                                                             " missed (marked MISSED)").c_str());
+    std::printf("\n%s\n", missed == 0
+                              ? "every goal met"
+                              : (std::to_string(missed) + (missed == 1 ? " goal" : " goals") +
+                                 " missed (marked MISSED)")
+                                    .c_str());
     return 0;
 }
 
@@ -120,7 +147,8 @@ int run_bench(const BenchArgs& args) {
 
 void add_bench_command(CLI::App& app, Registry& registry) {
     auto args = std::make_shared<BenchArgs>();
-    CLI::App* sub = app.add_subcommand("bench", "Measure spline, rasterizer, scene, PNG, render and synth speed");
+    CLI::App* sub = app.add_subcommand(
+        "bench", "Measure spline, rasterizer, scene, PNG, render and synth speed");
     sub->add_flag("--json", args->json, "print one JSON object with every figure");
     sub->add_flag("--quick", args->quick, "finish in a few seconds (for smoke tests)");
     registry.add(sub, [args] { return run_bench(*args); });

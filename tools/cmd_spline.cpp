@@ -3,6 +3,7 @@
 // samples it.
 #include "splines/segment.hpp"
 #include "tools/commands.hpp"
+#include "tools/json_writer.hpp"
 #include "tools/parse_args.hpp"
 
 #include <cstdio>
@@ -36,13 +37,6 @@ constexpr SplineKind kSplineKinds[] = {
     {"ramp", 2, [](int d, const Controls& c) { return make_ramp_segment(d, c[0], c[1]); }},
 };
 
-std::string join(const std::vector<std::string>& v) {
-    std::string out;
-    for (std::size_t i = 0; i < v.size(); ++i)
-        out += (i ? "," : "") + v[i];
-    return out;
-}
-
 const SplineKind& find_kind(const std::string& name) {
     for (const SplineKind& k : kSplineKinds)
         if (name == k.name) return k;
@@ -73,49 +67,72 @@ Controls parse_controls(const SplineKind& kind, const std::vector<std::string>& 
     return controls;
 }
 
-// One parameter evaluated three ways, each dimension as text.
-struct SampleText {
-    std::vector<std::string> precise, truncating, exact;
+// One parameter evaluated three ways, per dimension.
+struct Sample {
+    std::vector<std::int32_t> precise, truncating;
+    std::vector<double> exact;
 };
 
-SampleText sample_text(const Segment& seg, int dims, Param t) {
+Sample sample_at(const Segment& seg, int dims, Param t) {
     Value p[kMaxDims];
     std::int32_t tr[kMaxDims];
     eval_precise(seg, t, p);
     eval_truncating(seg, t, tr);
-    SampleText s;
+    Sample s;
     for (int d = 0; d < dims; ++d) {
-        s.precise.push_back(std::to_string(p[d]));
-        s.truncating.push_back(std::to_string(tr[d]));
-        s.exact.push_back(format_double(eval_exact(seg, d, t)));
+        s.precise.push_back(p[d]);
+        s.truncating.push_back(tr[d]);
+        s.exact.push_back(eval_exact(seg, d, t));
     }
     return s;
 }
 
-void print_json(const SplineKind& kind, const Segment& seg, int dims,
-                const std::vector<Param>& ts) {
-    std::vector<std::string> basis, samples;
-    for (int r = 0; r < 4; ++r) {
-        std::vector<std::string> v;
-        for (int d = 0; d < dims; ++d)
-            v.push_back(std::to_string(seg.basis[r][d]));
-        basis.push_back("[" + join(v) + "]");
-    }
-    for (Param t : ts) {
-        const SampleText s = sample_text(seg, dims, t);
-        samples.push_back(
-            "{\"t\":" + std::to_string(t) + ",\"precise\":[" + join(s.precise) +
-            "],\"truncating\":" + (t < kParamOne ? "[" + join(s.truncating) + "]" : "null") +
-            ",\"exact\":[" + join(s.exact) + "]}");
-    }
-    std::printf("{\"kind\":\"%s\",\"basis\":[%s],\"samples\":[%s]}\n", kind.name,
-                join(basis).c_str(), join(samples).c_str());
+template <class T> void json_array(JsonWriter& j, const std::vector<T>& v) {
+    j.begin_array();
+    for (const T& x : v)
+        j.value(x);
+    j.end_array();
 }
 
-std::string spaced(const std::vector<std::string>& v) {
+void print_json(const SplineKind& kind, const Segment& seg, int dims,
+                const std::vector<Param>& ts) {
+    JsonWriter j;
+    j.begin_object().member("kind", kind.name).key("basis").begin_array();
+    for (int r = 0; r < 4; ++r) {
+        j.begin_array();
+        for (int d = 0; d < dims; ++d)
+            j.value(seg.basis[r][d]);
+        j.end_array();
+    }
+    j.end_array().key("samples").begin_array();
+    for (Param t : ts) {
+        const Sample s = sample_at(seg, dims, t);
+        j.begin_object().member("t", t).key("precise");
+        json_array(j, s.precise);
+        j.key("truncating");
+        if (t < kParamOne)
+            json_array(j, s.truncating);
+        else
+            j.null(); // the truncating Horner stops at t = 32767
+        j.key("exact");
+        json_array(j, s.exact);
+        j.end_object();
+    }
+    j.end_array().end_object();
+    std::printf("%s\n", j.text().c_str());
+}
+
+std::string text(std::int32_t v) {
+    return std::to_string(v);
+}
+std::string text(double v) {
+    return format_double(v);
+}
+
+template <class T> std::string spaced(const std::vector<T>& v) {
     std::string out;
     for (std::size_t i = 0; i < v.size(); ++i)
-        out += (i ? " " : "") + v[i];
+        out += (i ? " " : "") + text(v[i]);
     return out;
 }
 
@@ -132,7 +149,7 @@ void print_table(const SplineKind& kind, const Segment& seg, int dims,
     }
     std::printf("%7s %-10s %-24s %-24s %s\n", "t", "tau", "precise", "truncating", "exact");
     for (Param t : ts) {
-        const SampleText s = sample_text(seg, dims, t);
+        const Sample s = sample_at(seg, dims, t);
         const std::string truncating =
             t == kParamOne ? "- (only t <= 32767)" : spaced(s.truncating);
         std::printf("%7d %-10s %-24s %-24s %s\n", t, format_double(t / 32768.0).c_str(),

@@ -4,6 +4,7 @@
 #include "engine/atomic_file.hpp"
 #include "splines/track.hpp"
 #include "tools/commands.hpp"
+#include "tools/json_writer.hpp"
 #include "tools/parse_args.hpp"
 #include "tools/track_source.hpp"
 
@@ -104,15 +105,6 @@ const char* track_kind(const Track& t) {
     return t.orientation ? "orientation" : t.angle ? "angle" : "plain";
 }
 
-std::string json_string(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
-    }
-    return out + "\"";
-}
-
 std::string csv_field(const std::string& s) {
     if (s.find_first_of(",\"") == std::string::npos) return s;
     std::string out = "\"";
@@ -171,51 +163,58 @@ std::string sample_csv(const std::vector<const Track*>& chosen, Frame from, Fram
 }
 
 // One track's JSON object: what it is, its keys, and its value at every frame.
-std::string track_json(const Track& t, Frame from, Frame to, EvalMode mode) {
-    std::string out = "{\"name\":" + json_string(t.name) + ",\"kind\":\"" + track_kind(t) + "\"" +
-                      ",\"dims\":" + std::to_string(t.dims) + ",\"q\":" + std::to_string(t.q) +
-                      ",\"keys\":[";
-    for (std::size_t k = 0; k < t.keys.size(); ++k) {
-        if (k) out += ',';
-        out += std::to_string(t.keys[k].frame);
-    }
-    out += "],\"modes\":[";
-    for (std::size_t k = 0; k < t.keys.size(); ++k) {
-        if (k) out += ',';
-        out += '"';
-        out += effective_interp(t.keys[k].interp, mode);
-        out += '"';
-    }
-    std::string raw = "],\"raw\":[", values = "],\"values\":[";
-    for (Frame f = from; f <= to; ++f) {
-        const TrackValue v = sample(t, f, mode);
-        raw += f == from ? "[" : ",[";
-        values += f == from ? "[" : ",[";
-        for (int d = 0; d < t.dims; ++d) {
-            const std::int32_t r = v[static_cast<std::size_t>(d)];
-            if (d) {
-                raw += ',';
-                values += ',';
+void track_json(JsonWriter& j, const Track& t, Frame from, Frame to, EvalMode mode) {
+    j.begin_object()
+        .member("name", t.name)
+        .member("kind", track_kind(t))
+        .member("dims", t.dims)
+        .member("q", t.q)
+        .key("keys")
+        .begin_array();
+    for (const Key& k : t.keys)
+        j.value(k.frame);
+    j.end_array().key("modes").begin_array();
+    for (const Key& k : t.keys)
+        j.value(effective_interp(k.interp, mode));
+    j.end_array();
+    std::vector<TrackValue> values;
+    for (Frame f = from; f <= to; ++f)
+        values.push_back(sample(t, f, mode));
+    for (const bool real : {false, true}) {
+        j.key(real ? "values" : "raw").begin_array();
+        for (const TrackValue& v : values) {
+            j.begin_array();
+            for (int d = 0; d < t.dims; ++d) {
+                const std::int32_t r = v[static_cast<std::size_t>(d)];
+                if (real)
+                    j.value(to_real(t, r));
+                else
+                    j.value(r);
             }
-            raw += std::to_string(r);
-            values += format_double(to_real(t, r));
+            j.end_array();
         }
-        raw += "]";
-        values += "]";
+        j.end_array();
     }
-    return out + raw + values + "]}";
+    j.end_object();
 }
 
 std::string sample_json(const std::vector<const Track*>& chosen, Frame from, Frame to,
                         EvalMode mode) {
-    std::string out = "{\"fps\":" + std::to_string(kFramesPerSecond) + ",\"frames\":[" +
-                      std::to_string(from) + "," + std::to_string(to) + "],\"interp\":\"" +
-                      (mode == EvalMode::linear ? "linear" : "spline") + "\",\"tracks\":[";
-    for (std::size_t i = 0; i < chosen.size(); ++i) {
-        if (i) out += ',';
-        out += track_json(*chosen[i], from, to, mode);
-    }
-    return out + "]}\n";
+    JsonWriter j;
+    j.begin_object()
+        .member("fps", kFramesPerSecond)
+        .key("frames")
+        .begin_array()
+        .value(from)
+        .value(to)
+        .end_array()
+        .member("interp", mode == EvalMode::linear ? "linear" : "spline")
+        .key("tracks")
+        .begin_array();
+    for (const Track* t : chosen)
+        track_json(j, *t, from, to, mode);
+    j.end_array().end_object();
+    return j.text() + "\n";
 }
 
 int run_sample(const SampleArgs& a) {

@@ -86,11 +86,4 @@ FrameRange parse_frame_range(const std::string& from, const std::string& to, Fra
     return r;
 }
 
-std::string format_double(double v) {
-    char buf[64];
-    auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v);
-    if (ec != std::errc{}) return "nan";
-    return std::string(buf, p);
-}
-
 } // namespace knot::cli

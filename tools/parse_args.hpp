@@ -27,7 +27,4 @@ struct FrameRange {
 };
 FrameRange parse_frame_range(const std::string& from, const std::string& to, Frame last);
 
-// Shortest round-trip form of a double ("24.375", "50").
-std::string format_double(double v);
-
 } // namespace knot::cli
