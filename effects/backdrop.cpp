@@ -11,8 +11,8 @@ namespace knot::fx {
 Pixel gradient_color(const GradientStop* stops, std::size_t count, std::int64_t num,
                      std::int64_t den) {
     if (count == 0) return 0;
-    // Compared in 1/256 of the whole, times den, so no rounding before the mix.
-    const std::int64_t pos = num * 256;
+    // Stops are Q8 fractions of the whole: compared times den, so no rounding before the mix.
+    const std::int64_t pos = num * kFactorOne;
     std::size_t k = 0;
     while (k + 1 < count && pos >= std::int64_t{stops[k + 1].at} * den)
         ++k;
@@ -20,7 +20,7 @@ Pixel gradient_color(const GradientStop* stops, std::size_t count, std::int64_t 
     const std::int64_t a = std::int64_t{stops[k].at} * den, b = std::int64_t{stops[k + 1].at} * den;
     if (b <= a) return stops[k].color;
     const auto w =
-        static_cast<std::uint32_t>(std::clamp<std::int64_t>((pos - a) * 256 / (b - a), 0, 256));
+        static_cast<std::uint32_t>(std::clamp<std::int64_t>((pos - a) * kFactorOne / (b - a), 0, kFactorOne));
     return mix_q8(stops[k].color, stops[k + 1].color, w);
 }
 
@@ -36,26 +36,26 @@ void fill_gradient(Framebuffer& fb, int rows, const GradientStop* stops, std::si
 
 void draw_starfield(Framebuffer& fb, const View& view, const Starfield& field, std::int32_t travel) {
     const int rows = std::clamp(view.viewport.height, 0, kScreenH);
-    const std::int64_t depth = std::max(field.depth, 4096);
+    const std::int64_t depth = std::max(field.depth, kPosOne);
     for (int i = 0; i < field.count; ++i) {
         const std::uint32_t h0 = hash32(field.seed * 0x9E3779B9u + static_cast<std::uint32_t>(i));
         const std::uint32_t h1 = hash32(h0), h2 = hash32(h1);
         // x in +-24 units, y in +-15, z along the field.
-        const auto x = static_cast<std::int32_t>((h0 % (48u * 4096u))) - 24 * 4096;
-        const auto y = static_cast<std::int32_t>((h1 % (30u * 4096u))) - 15 * 4096;
+        const auto x = static_cast<std::int32_t>((h0 % (48u * kPosOne))) - QPos::of(24);
+        const auto y = static_cast<std::int32_t>((h1 % (30u * kPosOne))) - QPos::of(15);
         const std::int64_t z0 = h2 % static_cast<std::uint32_t>(depth);
         std::int64_t z = (z0 - travel) % depth;
         if (z < 0) z += depth;
-        z += 4096; // never nearer than one unit
+        z += kPosOne; // never nearer than one unit
         const ScreenPoint p = project(view, Vec3{x, y, static_cast<std::int32_t>(z)});
         const int px = p.x >> 4, py = p.y >> 4;
         if (px < 0 || py < 0 || px >= kScreenW || py >= rows) continue;
         // Nearer is brighter; the nearest quarter is drawn two pixels wide.
-        const auto w = static_cast<std::int32_t>(256 - (z - 4096) * 224 / depth);
-        const Pixel c = mix_q8(0, field.tint, static_cast<std::uint32_t>(std::clamp(w, 0, 256)));
+        const auto w = static_cast<std::int32_t>(kFactorOne - (z - kPosOne) * 224 / depth);
+        const Pixel c = mix_q8(0, field.tint, static_cast<std::uint32_t>(std::clamp(w, 0, kFactorOne)));
         Pixel& dst = fb.color[static_cast<std::size_t>(py * kScreenW + px)];
         dst = std::max(dst, c);
-        if (z - 4096 < depth / 4 && px + 1 < kScreenW)
+        if (z - kPosOne < depth / 4 && px + 1 < kScreenW)
             fb.color[static_cast<std::size_t>(py * kScreenW + px + 1)] = c;
     }
 }
@@ -83,12 +83,13 @@ void draw_plasma(Framebuffer& fb, int rows, Angle p1, Angle p2, const Palette& p
 
 void apply_fade(Framebuffer& fb, int rows, std::int32_t fade) {
     rows = std::clamp(rows, 0, kScreenH);
-    const std::int32_t f = std::clamp(fade, 0, 512);
-    if (f == 256) return;
+    const std::int32_t f = std::clamp(fade, 0, 2 * kFactorOne);
+    if (f == kFactorOne) return;
     std::array<std::uint8_t, 256> lut{};
     for (int c = 0; c < 256; ++c)
         lut[static_cast<std::size_t>(c)] = static_cast<std::uint8_t>(
-            f <= 256 ? (c * f + 128) >> 8 : c + (((255 - c) * (f - 256) + 128) >> 8));
+            f <= kFactorOne ? (c * f + QFactor::half) >> kFactorShift
+                            : c + (((255 - c) * (f - kFactorOne) + QFactor::half) >> kFactorShift));
     for (int i = 0; i < rows * kScreenW; ++i) {
         const Pixel p = fb.color[static_cast<std::size_t>(i)];
         fb.color[static_cast<std::size_t>(i)] = rgb(lut[(p >> 16) & 255u], lut[(p >> 8) & 255u], lut[p & 255u]);

@@ -47,7 +47,7 @@ Pixel gradient_color(const Gradient<N>& g, std::int64_t num, std::int64_t den) {
 struct Starfield {
     std::uint32_t seed = 1;
     int count = 360;
-    std::int32_t depth = 48 * 4096; // Q12 length of the field
+    std::int32_t depth = QPos::of(48); // Q12 length of the field
     Pixel tint = rgb(200, 220, 255);
 };
 void draw_starfield(Framebuffer& fb, const View& view, const Starfield& field, std::int32_t travel);

@@ -35,7 +35,7 @@ class ChromeScene final : public Scene {
 
     void render(const Sampler& s, Canvas& canvas) const override {
         // The blur weight 0..1 as Q8 (the track is a fraction, Q12 here).
-        const std::int32_t w = std::clamp((s.scalar(blur_) + 8) >> 4, 0, 256);
+        const std::int32_t w = std::clamp((s.scalar(blur_) + 8) >> 4, 0, kFactorOne);
         if (w == 0) {
             draw(s, canvas);
             return;

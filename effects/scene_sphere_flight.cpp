@@ -12,26 +12,26 @@ namespace knot::fx {
 namespace {
 
 constexpr int kSegments = 32, kRings = 16;
-constexpr std::int32_t kRadius = 20 * 4096; // Q12
+constexpr std::int32_t kRadius = QPos::of(20); // Q12
 constexpr std::array<Pixel, 2> kWallColors = {rgb(80, 160, 255), rgb(24, 44, 130)};
 constexpr Pixel kRingColor = rgb(255, 206, 90);
 // The walls are 6 to 34 units from the camera along its path: those within
 // 12 stay crisp, the far side of the sphere is mostly haze. The rings share
 // the fog, so a far ring sinks into the haze with the wall behind it.
-constexpr Fog kHaze{12 * 4096, 40 * 4096, rgb(6, 10, 44)};
+constexpr Fog kHaze{QPos::of(12), QPos::of(40), rgb(6, 10, 44)};
 // Where the rings float (Q12); constants, like the sphere itself.
-constexpr std::array<Vec3, 6> kRingSpots = {{{7 * 4096, 1 * 4096, -9 * 4096},
-                                             {10 * 4096, -2 * 4096, 3 * 4096},
-                                             {2 * 4096, -6 * 4096, 11 * 4096},
-                                             {-9 * 4096, 3 * 4096, 7 * 4096},
-                                             {-11 * 4096, -2 * 4096, -2 * 4096},
-                                             {-3 * 4096, 2 * 4096, -12 * 4096}}};
+constexpr std::array<Vec3, 6> kRingSpots = {{{QPos::of(7), QPos::of(1), QPos::of(-9)},
+                                             {QPos::of(10), QPos::of(-2), QPos::of(3)},
+                                             {QPos::of(2), QPos::of(-6), QPos::of(11)},
+                                             {QPos::of(-9), QPos::of(3), QPos::of(7)},
+                                             {QPos::of(-11), QPos::of(-2), QPos::of(-2)},
+                                             {QPos::of(-3), QPos::of(2), QPos::of(-12)}}};
 
 class FlightScene final : public Scene {
   public:
     explicit FlightScene(const Binder& bind)
         : walls_(checker_split(make_sphere(kRadius, kSegments, kRings, Faces::inside), kSegments, kRings)),
-          ring_(make_torus(7 * 1024, 900, 24, 8)) {
+          ring_(make_torus(QPos::ratio(7, 4), 900, 24, 8)) {
         camera_.bind(bind);
         camera_.roll = bind("camera.roll");
         rings_rot_ = bind("rings.rot");

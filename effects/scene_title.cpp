@@ -42,13 +42,13 @@ class TitleScene final : public Scene {
         ObjectTransform word;
         s.rotation(rot_, word);
         const Vec3 centre = s.position(pos_);
-        const std::int64_t spread = std::int64_t{256} + s.scalar(spread_); // Q8 scale of the spacing
+        const std::int64_t spread = std::int64_t{kFactorOne} + s.scalar(spread_); // Q8 scale of the spacing
         const Angle twist = s.scalar(twist_);
         const Mat3 turn = rotation_xyz(word.rx, word.ry, word.rz);
         for (std::size_t i = 0; i < letters_.size(); ++i) {
             // Letter i sits (i - 1.5) spacings from the centre, in doubled units.
             const std::int64_t slot = 2 * static_cast<std::int64_t>(i) - 3;
-            const auto x = static_cast<std::int32_t>(slot * kSpacing * spread / 512);
+            const auto x = static_cast<std::int32_t>(slot * kSpacing * spread / (2 * kFactorOne));
             ObjectTransform letter = word;
             letter.position = centre + turn * Vec3{x, 0, 0};
             letter.ry = wrap_angle(std::int64_t{word.ry} + slot * twist / 2);

@@ -18,14 +18,14 @@ constexpr Pixel kZenith = rgb(6, 8, 34), kSkyLow = rgb(40, 28, 92), kGlow = rgb(
 // The torus: radii 1 and 0.4 units (Q12), 48 x 20 quads.
 constexpr std::int32_t kMajor = kPosOne, kMinor = 1638;
 constexpr int kTorusSegments = 48, kTorusRings = 20;
-constexpr std::int32_t kFloorY = -7 * 1024;  // Q12: 1.75 units below the torus
+constexpr std::int32_t kFloorY = QPos::ratio(-7, 4); // 1.75 units below the torus
 constexpr int kFloorCells = 16;              // per side
-constexpr std::int32_t kCell = 5 * 4096;     // Q12
+constexpr std::int32_t kCell = QPos::of(5);     // Q12
 constexpr std::array<Pixel, 2> kFloorColors = {rgb(70, 40, 120), rgb(24, 12, 48)};
 // The floor's far edge is about 45 units from the camera: from 8 units out
 // the checker fades toward the horizon's glow and has melted into it by 42,
 // so the floor has no hard edge against the sky.
-constexpr Fog kFloorFog{8 * 4096, 42 * 4096, kGlow};
+constexpr Fog kFloorFog{QPos::of(8), QPos::of(42), kGlow};
 
 // A floor of kFloorCells^2 squares facing up, split by checker parity.
 std::array<Mesh, 2> make_floor() {

@@ -3,6 +3,7 @@
 #include "effects/stills.hpp"
 
 #include "engine/draw2d.hpp"
+#include "engine/fixed_math.hpp"
 
 #include <algorithm>
 #include <memory>
@@ -15,8 +16,7 @@ namespace knot {
 namespace {
 
 constexpr EvalMode kSides[2] = {EvalMode::linear, EvalMode::spline};
-constexpr int kWeightOne = 256;               // Q8 1.0
-constexpr int kOldestWeight = kWeightOne / 4; // the oldest ghost of a trail
+constexpr int kOldestWeight = kFactorOne / 4; // the oldest ghost of a trail
 
 // A blank still with each side's label centred in the band above it.
 Still labelled_still(const std::string (&labels)[2]) {
@@ -48,7 +48,7 @@ int channel(Pixel p, int shift) {
 
 // A channel times a Q8 weight, rounded to nearest.
 int scaled(Pixel p, int shift, int weight_q8) {
-    return (channel(p, shift) * weight_q8 + kWeightOne / 2) >> 8;
+    return (channel(p, shift) * weight_q8 + QFactor::half) >> kFactorShift;
 }
 
 } // namespace
@@ -75,9 +75,9 @@ std::vector<Frame> trail_frames(Frame from, Frame to, Frame every) {
 }
 
 int trail_weight_q8(int age, int n) {
-    if (n <= 1) return kWeightOne;
-    const int span = kWeightOne - kOldestWeight;
-    return kWeightOne - (2 * span * age + (n - 1)) / (2 * (n - 1));
+    if (n <= 1) return kFactorOne;
+    const int span = kFactorOne - kOldestWeight;
+    return kFactorOne - (2 * span * age + (n - 1)) / (2 * (n - 1));
 }
 
 void trail_blend(Pixel* acc, const Pixel* frame, int count, int weight_q8) {

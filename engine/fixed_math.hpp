@@ -4,6 +4,7 @@
 #pragma once
 
 #include "splines/fixed.hpp"
+#include "splines/rounding.hpp" // floor_div
 
 #include <array>
 #include <cstdint>
@@ -11,30 +12,18 @@
 
 namespace knot {
 
-// Q14 is the format of unit quantities: sines, matrix entries, normals.
-inline constexpr int kUnitShift = 14;
-inline constexpr std::int32_t kUnit = 1 << kUnitShift;
-
-// Positions (mesh and world) are Q12 world units: 1/4096 of a unit is
-// 1/60 pixel for an object four units away, finer than the sub-pixel grid.
-inline constexpr int kPosShift = 12;
-inline constexpr std::int32_t kPosOne = 1 << kPosShift;
-
-// Plain factors (camera zoom, object scale, brightness, spacing) are Q8:
-// 256 is 1.0.
-inline constexpr int kFactorShift = 8;
-inline constexpr std::int32_t kFactorOne = 1 << kFactorShift;
+// The engine's formats (splines/fixed.hpp names them) under their short names:
+// Q14 unit quantities, Q12 positions, Q8 factors.
+inline constexpr int kUnitShift = QUnit::shift;
+inline constexpr std::int32_t kUnit = QUnit::one;
+inline constexpr int kPosShift = QPos::shift;
+inline constexpr std::int32_t kPosOne = QPos::one;
+inline constexpr int kFactorShift = QFactor::shift;
+inline constexpr std::int32_t kFactorOne = QFactor::one;
 
 inline constexpr int kSineBits = 12;
 inline constexpr int kSineEntries = 1 << kSineBits;  // one full turn
 inline constexpr int kSineFracBits = 16 - kSineBits; // angle bits interpolated between entries
-
-// floor(a / b) for b > 0; C++ division truncates toward zero instead.
-constexpr std::int64_t floor_div(std::int64_t a, std::int64_t b) {
-    std::int64_t q = a / b;
-    if (a % b < 0) --q;
-    return q;
-}
 
 // (v + 2^(s-1)) >> s: round to nearest, halves upward, for s >= 1.
 constexpr std::int64_t round_shift(std::int64_t v, int s) {

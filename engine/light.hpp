@@ -32,13 +32,13 @@ using ColorRamp = std::array<Pixel, 256>;
 
 // ramp[i] = color * i / 255 * fade / 256 per channel, rounded: intensity 255
 // at fade 256 is the material colour itself.
-constexpr ColorRamp make_ramp(Pixel color, std::int32_t fade = 256) {
+constexpr ColorRamp make_ramp(Pixel color, std::int32_t fade = kFactorOne) {
     ColorRamp r{};
-    const std::int64_t f = std::clamp(fade, 0, 256);
+    const std::int64_t f = std::clamp(fade, 0, kFactorOne);
     for (int i = 0; i < 256; ++i) {
         auto ch = [&](int shift) {
             const std::int64_t c = (color >> shift) & 255;
-            return static_cast<int>((c * i * f + 255 * 128) / (255 * 256));
+            return static_cast<int>((c * i * f + 255 * 128) / (255 * kFactorOne));
         };
         r[static_cast<std::size_t>(i)] = rgb(ch(16), ch(8), ch(0));
     }
@@ -50,7 +50,7 @@ static_assert(make_ramp(rgb(255, 255, 255), 128)[255] == rgb(128, 128, 128));
 
 // color * fade / 256 per channel, rounded: the same as make_ramp(color, fade)[255].
 constexpr Pixel fade_color(Pixel color, std::int32_t fade) {
-    const std::int64_t f = std::clamp(fade, 0, 256);
+    const std::int64_t f = std::clamp(fade, 0, kFactorOne);
     auto ch = [&](int shift) {
         return static_cast<int>((((color >> shift) & 255) * f + 128) >> 8);
     };
@@ -64,7 +64,7 @@ static_assert(fade_color(rgb(255, 255, 3), 128) == make_ramp(rgb(255, 255, 3), 1
 // pixel, so red and blue share one multiply: each 16-bit lane holds at most
 // 255 * 256 + 128 and cannot carry into the next.
 constexpr Pixel mix_q8(Pixel a, Pixel b, std::uint32_t w) {
-    const std::uint32_t v = 256 - w;
+    const std::uint32_t v = kFactorOne - w;
     const std::uint32_t rb = (((a & 0xFF00FFu) * v + (b & 0xFF00FFu) * w + 0x800080u) >> 8) & 0xFF00FFu;
     const std::uint32_t g = (((a & 0xFF00u) * v + (b & 0xFF00u) * w + 0x8000u) >> 8) & 0xFF00u;
     return rb | g;

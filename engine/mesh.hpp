@@ -17,7 +17,7 @@ struct Triangle {
 };
 
 // Texture coordinates in Q16 repeats of the texture: 65536 is once across it.
-inline constexpr std::int32_t kUvOne = 1 << 16;
+inline constexpr std::int32_t kUvOne = QUv::one;
 struct TexCoord {
     std::int32_t u = 0, v = 0;
     friend constexpr bool operator==(const TexCoord&, const TexCoord&) = default;
@@ -62,10 +62,10 @@ Mesh make_sphere(std::int32_t radius, int segments, int rings, Faces faces = Fac
 // about the origin: a morph target for `mesh` (a subdivided cube becomes a ball).
 Mesh spherify(const Mesh& mesh, std::int32_t radius);
 
-// out = a + (b - a) * weight / 4096, normals renormalised; texture
+// out = a + (b - a) * weight / kMorphOne (Q12), normals renormalised; texture
 // coordinates are a's. Throws std::invalid_argument unless a and b have the
 // same topology.
-inline constexpr std::int32_t kMorphOne = 4096;
+inline constexpr std::int32_t kMorphOne = QMorph::one;
 void morph(const Mesh& a, const Mesh& b, std::int32_t weight_q12, Mesh& out);
 
 // Appends triangle (a, b, c), swapping b and c if needed so that its

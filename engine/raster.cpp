@@ -103,7 +103,7 @@ constexpr i64 kLevelHalf = i64{1} << (kLevelFrac - 1);
 constexpr std::array<PlaneFormat, kRasterPlanes> kPlaneFormats = {{
     {0, kMaxDepth, kDepthFracBits, 0, i64{kMaxDepth} << kDepthFracBits},
     {0, 255, kLevelFrac, kLevelHalf, 0},
-    {0, 256, kLevelFrac, kLevelHalf, 0},
+    {0, kFactorOne, kLevelFrac, kLevelHalf, 0}, // fog: a Q8 weight
     // Texture coordinates come through texture_planes, never this table's conversion.
     {0, 0, 0, 0, 0},
     {0, 0, 0, 0, 0},
@@ -250,7 +250,7 @@ inline Pixel pixel_colour(const Paint& style, const i64* v, i64 tu, i64 tv) {
     }
     if constexpr ((M.planes & bit(plane_fog)) != 0) {
         // The clamp only guards mix_q8's lanes; levels stay in 0..256.
-        const auto w = static_cast<std::uint32_t>(std::clamp<i64>(v[plane_fog] >> kLevelFrac, 0, 256));
+        const auto w = static_cast<std::uint32_t>(std::clamp<i64>(v[plane_fog] >> kLevelFrac, 0, kFactorOne));
         colour = mix_q8(colour, style.fog, w);
     }
     return colour;

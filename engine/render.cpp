@@ -82,7 +82,7 @@ void texture_vertices(const View& view, const Mesh& mesh, const ObjectTransform&
 RasterFill raster_fill(const Style& style) {
     const bool gouraud = style.shading == Shading::gouraud;
     if (!style.texture) return gouraud ? RasterFill::gouraud : RasterFill::flat;
-    return gouraud || style.fade < 256 ? RasterFill::shademap : RasterFill::texture;
+    return gouraud || style.fade < kFactorOne ? RasterFill::shademap : RasterFill::texture;
 }
 
 // Every vertex once: camera-space position, outcode, and its raster vertex
@@ -93,7 +93,7 @@ void prepare_vertices(const View& view, const Mesh& mesh, const ObjectTransform&
     const bool gouraud = style.shading == Shading::gouraud;
     // A shademap's level is the light times the fade (the ramp does both for
     // plain Gouraud); an unlit faded texture is the fade alone.
-    const std::int32_t fade = std::clamp(style.fade, 0, 256);
+    const std::int32_t fade = std::clamp(style.fade, 0, kFactorOne);
     const bool textured = style.texture.has_value();
     const std::size_t n = std::min(mesh.positions.size(), mesh.normals.size());
     s.camera.resize(n);
@@ -114,7 +114,7 @@ void prepare_vertices(const View& view, const Mesh& mesh, const ObjectTransform&
         std::int32_t shade =
             gouraud ? light_intensity(mesh.normals[i], to_light, light.ambient, light.diffuse)
                     : 255;
-        if (textured) shade = (shade * fade + 128) >> 8;
+        if (textured) shade = (shade * fade + QFactor::half) >> kFactorShift;
         r.value[plane_shade] = gouraud || textured ? shade : 0;
         r.value[plane_fog] = 0;
     }

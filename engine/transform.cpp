@@ -62,7 +62,7 @@ View make_view(const Camera& camera, const Viewport& viewport) {
     View v;
     v.rotation = look_at(camera.position, camera.target, camera.roll);
     v.eye = camera.position;
-    const std::int64_t zoom = std::clamp(camera.zoom, 1, 1 << 15);
+    const std::int64_t zoom = std::clamp(camera.zoom, 1, QFactor::of(128));
     // The focal length is set by the 200-line screen: half-height mode keeps
     // square pixels on the doubled display by halving it vertically.
     v.kx = zoom * (kScreenH / 2) * kSubpixel;
@@ -80,14 +80,14 @@ ModelView make_model_view(const View& view, const ObjectTransform& object) {
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
             mv.linear.m[i][j] =
-                static_cast<std::int32_t>(round_shift(std::int64_t{m.m[i][j]} * object.scale, 8));
+                static_cast<std::int32_t>(round_shift(std::int64_t{m.m[i][j]} * object.scale, kFactorShift));
     mv.offset = view.rotation * (object.position - view.eye);
     return mv;
 }
 
 ScreenPoint project(const View& view, Vec3 p) {
     const std::int64_t z = std::max(p.z, view.near_plane);
-    const std::int64_t den = z * 256;
+    const std::int64_t den = z * kFactorOne; // the zoom is Q8
     ScreenPoint s;
     s.x = static_cast<std::int32_t>(view.cx + floor_div(p.x * view.kx + den / 2, den));
     s.y = static_cast<std::int32_t>(view.cy - floor_div(p.y * view.ky + den / 2, den));
@@ -96,7 +96,7 @@ ScreenPoint project(const View& view, Vec3 p) {
 }
 
 std::int64_t clip_distance(const View& view, Vec3 p, int plane) {
-    const std::int64_t band = kGuardBand * 256 * p.z;
+    const std::int64_t band = kGuardBand * kFactorOne * p.z;
     switch (plane) {
     case 0:
         return std::int64_t{p.z} - view.near_plane;
@@ -112,7 +112,7 @@ std::int64_t clip_distance(const View& view, Vec3 p, int plane) {
 }
 
 std::uint8_t outcode(const View& view, Vec3 p) {
-    const std::int64_t band = kGuardBand * 256 * p.z;
+    const std::int64_t band = kGuardBand * kFactorOne * p.z;
     const std::int64_t x = view.kx * p.x, y = view.ky * p.y;
     return static_cast<std::uint8_t>(
         (p.z < view.near_plane ? clip_near : 0) | (band - x < 0 ? clip_right : 0) |

@@ -19,7 +19,7 @@ struct Camera {
     Angle roll = 0;
     // Q8 zoom = 1 / tan(half the vertical field of view of a 200-line
     // screen): 2.0 (512) is 53 degrees, 2.414 (618) is 45.
-    std::int32_t zoom = 512;
+    std::int32_t zoom = 2 * kFactorOne;
     std::int32_t near_plane = kPosOne / 16; // Q12, at least kMinNear
 };
 
@@ -35,7 +35,7 @@ struct ObjectTransform {
     Angle rx = 0, ry = 0, rz = 0;
     bool oriented = false;
     Quat orientation{};
-    std::int32_t scale = 256;
+    std::int32_t scale = kFactorOne;
 };
 
 // The rows drawn into: 200, or 100 for the Falcon's line-doubled mode,

@@ -74,7 +74,7 @@ SplineFigures bench_splines(double seconds) {
         [&] {
         const auto k = static_cast<std::size_t>(i);
         const glm::vec3 v =
-            glm::hermite(f.p0[k], f.g0[k], f.p1[k], f.g1[k], static_cast<float>(t) / 32768.0f);
+            glm::hermite(f.p0[k], f.g0[k], f.p1[k], f.g1[k], static_cast<float>(t) / static_cast<float>(kParamOne));
         fsink = fsink + v.x + v.y + v.z;
         step();
         });

@@ -152,7 +152,7 @@ void print_table(const SplineKind& kind, const Segment& seg, int dims,
         const Sample s = sample_at(seg, dims, t);
         const std::string truncating =
             t == kParamOne ? "- (only t <= 32767)" : spaced(s.truncating);
-        std::printf("%7d %-10s %-24s %-24s %s\n", t, format_double(t / 32768.0).c_str(),
+        std::printf("%7d %-10s %-24s %-24s %s\n", t, format_double(QParam::to_double(t)).c_str(),
                     spaced(s.precise).c_str(), truncating.c_str(), spaced(s.exact).c_str());
     }
 }
@@ -164,7 +164,7 @@ int run_spline(const SplineArgs& args) {
     std::vector<Param> ts;
     for (const auto& t : args.ts)
         ts.push_back(parse_param(t));
-    if (ts.empty()) ts = {0, 8192, 16384, 24576, kParamOne};
+    if (ts.empty()) ts = {0, kParamOne / 4, kParamOne / 2, 3 * kParamOne / 4, kParamOne};
 
     Segment seg;
     try {

@@ -2,6 +2,7 @@
 #include "tools/player_state.hpp"
 
 #include "engine/draw2d.hpp"
+#include "engine/fixed_math.hpp"
 #include "engine/font8x8.hpp"
 #include "engine/png.hpp"
 
@@ -54,11 +55,11 @@ std::vector<std::string> wrap(const std::string& text, std::size_t width) {
     return lines;
 }
 
-// c over the frame's pixel with weight alpha/256.
+// c over the frame's pixel with weight alpha (Q8: kFactorOne is c itself).
 Pixel blend(Pixel under, Pixel c, int alpha) {
     auto ch = [&](int shift) {
         const int a = static_cast<int>((under >> shift) & 255u), b = static_cast<int>((c >> shift) & 255u);
-        return a + (((b - a) * alpha) >> 8);
+        return a + (((b - a) * alpha) >> kFactorShift);
     };
     return rgb(ch(16), ch(8), ch(0));
 }
@@ -153,9 +154,9 @@ Frame ExternalClock::tick(Frame current, bool, Frame frame_count) {
 
 int message_alpha(const Message& m, long long now_ms) {
     const long long age = now_ms - m.born_ms;
-    if (age < m.hold_ms) return 256;
+    if (age < m.hold_ms) return kFactorOne;
     if (age >= m.hold_ms + kFadeMs) return 0;
-    return static_cast<int>(256 - (age - m.hold_ms) * 256 / kFadeMs);
+    return static_cast<int>(kFactorOne - (age - m.hold_ms) * kFactorOne / kFadeMs);
 }
 
 PlayerState make_player_state(const PlayArgs& args) {
@@ -190,7 +191,7 @@ bool expire_messages(PlayerState& s, long long now_ms) {
 bool messages_fading(const PlayerState& s, long long now_ms) {
     for (const Message& m : s.messages) {
         const int a = message_alpha(m, now_ms);
-        if (a > 0 && a < 256) return true;
+        if (a > 0 && a < kFactorOne) return true;
     }
     return false;
 }
