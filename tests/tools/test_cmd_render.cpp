@@ -256,6 +256,8 @@ TEST_CASE("render: bad arguments exit 2 with one line") {
         // --trail makes one still: no video, no sound, no second way to show both paths.
         {"--trail --from 780 --to 920 --y4m '" + dir + "/never.y4m'", "knot: --trail excludes --y4m (see knot render --help)\n"},
         {"--trail --from 780 --to 920 --wav '" + dir + "/never.wav'", "knot: --trail excludes --wav (see knot render --help)\n"},
+        {"--trail --from 780 --to 920 --video '" + dir + "/never.mp4'",
+         "knot: --trail excludes --video (see knot render --help)\n"},
         {"--trail --from 780 --to 920 --compare", ""},
         {"--trail --from 780 --to 920 --interp linear", ""},
         {"--trail --from 780 --to 920 --step 2", ""},
