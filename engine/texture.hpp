@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace knot {
@@ -43,9 +44,11 @@ Texture make_plasma_texture(int log2_size);
 // direction straight back at the viewer.
 Texture make_chrome_texture(int log2_size);
 
-// A user texture from a PNG file (RGB; alpha is dropped). Throws
-// std::runtime_error with one line naming the file when it cannot be read or
-// is not square with a power-of-two side of 1..1024 texels.
-Texture load_texture_png(const std::string& path);
+// A user texture from the bytes of a PNG file named `name` (RGB; alpha is
+// dropped). Throws std::runtime_error with one line starting "NAME: " when
+// the bytes are empty, over kMaxTexturePngBytes, not a PNG, or not square
+// with a power-of-two side of 1..1024 texels.
+inline constexpr std::size_t kMaxTexturePngBytes = std::size_t{64} << 20;
+Texture decode_texture_png(std::string_view bytes, const std::string& name);
 
 } // namespace knot

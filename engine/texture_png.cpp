@@ -1,5 +1,6 @@
-// A user texture from an image file (PNG, or anything else stb_image reads),
-// for the rasterizer: square, a power of two a side, else one clear error.
+// A user texture from the bytes of a PNG file, for the rasterizer: square,
+// a power of two a side, else one clear error. (Reading the file is the
+// tools' business: tools/input_file.hpp.)
 #include "engine/texture.hpp"
 
 #include <stdexcept>
@@ -12,28 +13,25 @@
 #define STBI_NO_STDIO
 #include <stb_image.h>
 
-#include <fstream>
-#include <iterator>
-#include <vector>
-
 namespace knot {
 
-Texture load_texture_png(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::runtime_error(path + ": cannot open the texture file");
-    const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    constexpr std::size_t kMaxFile = std::size_t{64} << 20;
-    if (bytes.empty() || bytes.size() > kMaxFile)
-        throw std::runtime_error(path + ": not a PNG texture (empty or over 64 MiB)");
+Texture decode_texture_png(std::string_view bytes, const std::string& name) {
+    if (bytes.empty()) throw std::runtime_error(name + ": the texture file is empty");
+    if (bytes.size() > kMaxTexturePngBytes)
+        throw std::runtime_error(name + ": the texture file is larger than 64 MiB");
     int w = 0, h = 0, channels = 0;
-    stbi_uc* data = stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &w, &h, &channels, 3);
-    if (data == nullptr) throw std::runtime_error(path + ": not a readable PNG (" + stbi_failure_reason() + ")");
+    stbi_uc* data = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
+                                          static_cast<int>(bytes.size()), &w, &h, &channels, 3);
+    if (data == nullptr)
+        throw std::runtime_error(name + ": not a readable PNG (" + stbi_failure_reason() + ")");
     int log2 = 0;
-    while (log2 <= kMaxTextureLog2 && (1 << log2) < w) ++log2;
+    while (log2 <= kMaxTextureLog2 && (1 << log2) < w)
+        ++log2;
     if (w != h || (1 << log2) != w || log2 > kMaxTextureLog2) {
         stbi_image_free(data);
-        throw std::runtime_error(path + ": a texture must be square with a power-of-two side of 1 to 1024 texels, not " +
-                                 std::to_string(w) + "x" + std::to_string(h));
+        throw std::runtime_error(
+            name + ": a texture must be square with a power-of-two side of 1 to 1024 texels, not " +
+            std::to_string(w) + "x" + std::to_string(h));
     }
     Texture t = make_texture(log2);
     for (std::size_t i = 0; i < t.texels.size(); ++i)

@@ -3,6 +3,7 @@
 
 #include "engine/texture.hpp"
 #include "tools/commands.hpp"
+#include "tools/input_file.hpp"
 
 #include <algorithm>
 
@@ -50,8 +51,13 @@ UserTextures load_user_textures(const std::vector<std::string>& specs) {
             if (p.first == name) throw UsageError("--texture: '" + name + "' given twice");
         pairs.emplace_back(std::move(name), spec.substr(eq + 1));
     }
-    for (const auto& [name, file] : pairs)
-        out.emplace(name, load_texture_png(file));
+    for (const auto& [name, file] : pairs) {
+        std::string bytes, why;
+        if (!read_input_file(file, static_cast<long long>(kMaxTexturePngBytes), "texture file",
+                             bytes, why))
+            throw std::runtime_error(file + ": cannot read the texture file: " + why);
+        out.emplace(name, decode_texture_png(bytes, file));
+    }
     return out;
 }
 

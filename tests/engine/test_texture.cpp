@@ -248,35 +248,34 @@ TEST_CASE("feedback: one step of the recurrence, and how far back a trail must s
     CHECK(feedback_depth(192, 2) == 2);
 }
 
-TEST_CASE("a user PNG texture: exact texels, or one clear error naming the file") {
+TEST_CASE("a user PNG texture from its bytes: exact texels, or one clear error naming it") {
     const std::string dir = fresh_dir("texture_png");
     // A 4 x 4 image with distinct texels, written by the engine's own PNG writer.
     std::vector<Pixel> px(16);
     for (int i = 0; i < 16; ++i)
         px[static_cast<std::size_t>(i)] = rgb(16 * i, 255 - 16 * i, i);
     write_png(dir + "/four.png", px.data(), 4, 4, 4);
-    const Texture t = load_texture_png(dir + "/four.png");
+    const Texture t = decode_texture_png(read_file(dir + "/four.png"), "four.png");
     CHECK(t.size() == 4);
     CHECK(t.texels == px);
     CHECK(t.at(1, 2) == rgb(16 * 9, 255 - 16 * 9, 9));
 
-    auto error_of = [](const std::string& path) {
+    auto error_of = [](const std::string& bytes) {
         try {
-            load_texture_png(path);
+            decode_texture_png(bytes, "t.png");
         } catch (const std::runtime_error& e) {
             return std::string(e.what());
         }
         return std::string("no error");
     };
     write_png(dir + "/wide.png", px.data(), 4, 2, 4);
-    CHECK(error_of(dir + "/wide.png") ==
-          dir + "/wide.png: a texture must be square with a power-of-two side of 1 to 1024 texels, not 4x2");
+    CHECK(error_of(read_file(dir + "/wide.png")) ==
+          "t.png: a texture must be square with a power-of-two side of 1 to 1024 texels, not 4x2");
     write_png(dir + "/three.png", px.data(), 3, 3, 4);
-    CHECK(error_of(dir + "/three.png") ==
-          dir + "/three.png: a texture must be square with a power-of-two side of 1 to 1024 texels, not 3x3");
-    CHECK(error_of(dir + "/missing.png") == dir + "/missing.png: cannot open the texture file");
-    std::ofstream(dir + "/junk.png") << "not a png at all";
-    CHECK(error_of(dir + "/junk.png").rfind(dir + "/junk.png: not a readable PNG (", 0) == 0);
-    std::ofstream(dir + "/empty.png").close();
-    CHECK(error_of(dir + "/empty.png") == dir + "/empty.png: not a PNG texture (empty or over 64 MiB)");
+    CHECK(error_of(read_file(dir + "/three.png")) ==
+          "t.png: a texture must be square with a power-of-two side of 1 to 1024 texels, not 3x3");
+    CHECK(error_of("not a png at all").rfind("t.png: not a readable PNG (", 0) == 0);
+    CHECK(error_of("") == "t.png: the texture file is empty");
+    CHECK(error_of(std::string(kMaxTexturePngBytes + 1, 'x')) ==
+          "t.png: the texture file is larger than 64 MiB");
 }

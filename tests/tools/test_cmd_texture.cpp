@@ -100,6 +100,7 @@ TEST_CASE("--texture errors: one line, exit 2 for usage and 1 for files, nothing
     const std::string three = one_colour_png(dir + "/three.png", 3, 3, knot::rgb(1, 2, 3));
     const std::string wide = one_colour_png(dir + "/wide.png", 8, 4, knot::rgb(1, 2, 3));
     write_text(dir + "/text.png", "not a PNG at all\n");
+    write_text(dir + "/empty.png", "");
     const std::string out = dir + "/frames";
     struct Case {
         std::string value;
@@ -121,7 +122,15 @@ TEST_CASE("--texture errors: one line, exit 2 for usage and 1 for files, nothing
          "chrome.map) (see knot render --help)"},
         {"''", 2, "knot: empty value for --texture (see knot render --help)"},
         {"tunnel.wall='" + dir + "/missing.png'", 1,
-         "knot: " + dir + "/missing.png: cannot open the texture file"},
+         "knot: " + dir + "/missing.png: cannot read the texture file: No such file or directory"},
+        {"tunnel.wall='" + dir + "'", 1, "knot: " + dir + ": cannot read the texture file: it is a folder"},
+        {"tunnel.wall=/dev/zero", 1,
+         "knot: /dev/zero: cannot read the texture file: it is not a regular file"},
+        {"tunnel.wall=/proc/self/status", 1,
+         "knot: /proc/self/status: cannot read the texture file: it is a kernel file (/proc, /sys), "
+         "not a texture file"},
+        {"tunnel.wall='" + dir + "/empty.png'", 1,
+         "knot: " + dir + "/empty.png: the texture file is empty"},
         {"tunnel.wall='" + dir + "/text.png'", 1, "knot: " + dir + "/text.png: not a readable PNG"},
         {"tunnel.wall='" + three + "'", 1,
          "knot: " + three +
