@@ -85,15 +85,33 @@ const char* kind_name(SegmentKind kind);
 
 namespace detail {
 
-// Horner in exact integers: with tau = t / 2^15 the value is N / 2^45,
-// N = ((a t + b 2^15) t + c 2^30) t + d 2^45, and we want floor(N / 2^45 + 1/2).
-// |a|, |b|, |c| < 2^19, so acc2 = (a t + b 2^15) t + c 2^30 stays below 2^51;
-// only acc2 * t can need more than 64 bits.
-inline std::int64_t precise_one(const Segment& s, int d, std::int64_t t) {
+// With tau = t / 2^15 the value is N / 2^45, N = a t^3 + b 2^15 t^2 + c 2^30 t
+// + d 2^45, and we want floor(N / 2^45 + 1/2). |a|, |b|, |c| < 2^19.
+
+// t's powers, shared by every dimension of an evaluation.
+struct Powers {
+    std::int64_t t3, t2s, ts; // t^3, 2^15 t^2, 2^30 t (t <= 2^15: each <= 2^45)
+};
+inline Powers powers(std::int64_t t) {
+    return {t * t * t, (t * t) << 15, t << 30};
+}
+
+// A small segment (|a| + |b| + |c| < 2^18): |N - d 2^45| <= (2^18 - 1) 2^45, so
+// the sum plus 2^44 fits in int64. The three products are independent (no
+// Horner chain) and t's powers are shared: on the AMD EPYC where knot bench
+// measured the Horner form at 0.88x GLM's float, this form is as quick as it
+// (docs/performance.md).
+inline std::int64_t precise_small(const Segment& s, int d, const Powers& p) {
+    const std::int64_t n = std::int64_t{s.basis[0][d]} * p.t3 +
+                           std::int64_t{s.basis[1][d]} * p.t2s + std::int64_t{s.basis[2][d]} * p.ts;
+    return ((n + (std::int64_t{1} << 44)) >> 45) + s.basis[3][d];
+}
+
+// Any segment, by Horner: acc2 = (a t + b 2^15) t + c 2^30 stays below 2^51;
+// only acc2 * t can need more than 64 bits, so it is split.
+inline std::int64_t precise_wide(const Segment& s, int d, std::int64_t t) {
     const std::int64_t acc1 = std::int64_t{s.basis[0][d]} * t + std::int64_t{s.basis[1][d]} * 32768;
     const std::int64_t acc2 = acc1 * t + std::int64_t{s.basis[2][d]} * (std::int64_t{1} << 30);
-    if (s.small) // |acc2| < 2^48, so acc2 * t + 2^44 fits in int64.
-        return ((acc2 * t + (std::int64_t{1} << 44)) >> 45) + s.basis[3][d];
     // Split acc2 = h 2^16 + l (0 <= l < 2^16): acc2 t + 2^44 = 2^16 (h t + 2^28) + l t,
     // and floor of that over 2^45 is floor((h t + 2^28 + floor(l t / 2^16)) / 2^29).
     const std::int64_t h = acc2 >> 16;
@@ -102,20 +120,37 @@ inline std::int64_t precise_one(const Segment& s, int d, std::int64_t t) {
     return (x >> 29) + s.basis[3][d];
 }
 
+inline std::int64_t precise_one(const Segment& s, int d, std::int64_t t) {
+    return s.small ? precise_small(s, d, powers(t)) : precise_wide(s, d, t);
+}
+
+// The small/wide choice is made once per evaluation, not per dimension.
 template <int D> inline void eval_precise_n(const Segment& s, Param t, Value* out) {
-    for (int d = 0; d < D; ++d) out[d] = static_cast<Value>(precise_one(s, d, t));
+    if (s.small) {
+        const Powers p = powers(t);
+        for (int d = 0; d < D; ++d)
+            out[d] = static_cast<Value>(precise_small(s, d, p));
+    } else {
+        for (int d = 0; d < D; ++d)
+            out[d] = static_cast<Value>(precise_wide(s, d, t));
+    }
 }
 
 } // namespace detail
 
 inline void eval_precise(const Segment& s, Param t, Value* out) {
     switch (s.dims) {
-    case 1: return detail::eval_precise_n<1>(s, t, out);
-    case 2: return detail::eval_precise_n<2>(s, t, out);
-    case 3: return detail::eval_precise_n<3>(s, t, out);
-    case 4: return detail::eval_precise_n<4>(s, t, out);
+    case 1:
+        return detail::eval_precise_n<1>(s, t, out);
+    case 2:
+        return detail::eval_precise_n<2>(s, t, out);
+    case 3:
+        return detail::eval_precise_n<3>(s, t, out);
+    case 4:
+        return detail::eval_precise_n<4>(s, t, out);
     default:
-        for (int d = 0; d < s.dims; ++d) out[d] = static_cast<Value>(detail::precise_one(s, d, t));
+        for (int d = 0; d < s.dims; ++d)
+            out[d] = static_cast<Value>(detail::precise_one(s, d, t));
     }
 }
 

@@ -2,6 +2,7 @@
 // stable object; --quick shortens every measurement for smoke tests.
 #include "tools/bench.hpp"
 #include "tools/commands.hpp"
+#include "tools/cpu_model.hpp"
 #include "tools/json_writer.hpp"
 #include "tools/parse_args.hpp"
 
@@ -24,6 +25,7 @@ struct BenchArgs {
 int run_bench(const BenchArgs& args) {
     const double slice = args.quick ? 0.05 : 0.5;
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const std::string cpu = cpu_model();
     const bench::SplineFigures sp = bench::bench_splines(slice);
     const double trackset = bench::bench_trackset(slice);
     const bench::TorusSet tori = bench::bench_torus(args.quick ? 0.3 : 3.0);
@@ -38,7 +40,7 @@ int run_bench(const BenchArgs& args) {
 
     if (args.json) {
         JsonWriter j;
-        j.begin_object().member("cores", cores);
+        j.begin_object().member("cpu", cpu).member("cores", cores);
         j.key("spline").begin_object();
         j.member("precise_evals_per_s", sp.precise_evals_per_s)
             .member("truncating_evals_per_s", sp.truncating_evals_per_s)
@@ -95,7 +97,7 @@ int run_bench(const BenchArgs& args) {
         missed += met ? 0 : 1;
         return met ? "" : "  MISSED";
     };
-    std::printf("knot bench (%d cores)%s\n\n", cores, args.quick ? ", quick: short runs" : "");
+    std::printf("knot bench (%s, %d cores)%s\n\n", cpu.c_str(), cores, args.quick ? ", quick: short runs" : "");
     std::printf("spline evaluation (3D Hermite segments)          goal\n");
     std::printf("  precise fixed point     %12.0f evals/s\n", sp.precise_evals_per_s);
     std::printf("  truncating fixed point  %12.0f evals/s\n", sp.truncating_evals_per_s);

@@ -3,6 +3,7 @@
 #include "effects/demo.hpp"
 #include "tests/support/files.hpp"
 #include "tests/support/mini_json.hpp"
+#include "tools/cpu_model.hpp"
 
 #include <doctest/doctest.h>
 
@@ -27,6 +28,10 @@ TEST_CASE("knot bench --quick --json reports every figure, each positive") {
     CHECK(r.err.empty());
     const Json j = knot::test::parse_json(r.out);
     check_positive(j, "cores");
+    // The processor, as /proc/cpuinfo names it (cpu_model_from has its own tests).
+    REQUIRE(j.has("cpu"));
+    REQUIRE(j["cpu"].type == Json::Type::string);
+    CHECK(j["cpu"].str == knot::cli::cpu_model());
     for (const char* k : {"precise_evals_per_s", "truncating_evals_per_s", "float_evals_per_s",
                           "precise_vs_float", "trackset_samples_per_s"})
         check_positive(j["spline"], k);
