@@ -19,8 +19,8 @@ Pixel gradient_color(const GradientStop* stops, std::size_t count, std::int64_t 
     if (k + 1 == count) return stops[k].color;
     const std::int64_t a = std::int64_t{stops[k].at} * den, b = std::int64_t{stops[k + 1].at} * den;
     if (b <= a) return stops[k].color;
-    const auto w =
-        static_cast<std::uint32_t>(std::clamp<std::int64_t>((pos - a) * kFactorOne / (b - a), 0, kFactorOne));
+    const auto w = static_cast<std::uint32_t>(
+        std::clamp<std::int64_t>((pos - a) * kFactorOne / (b - a), 0, kFactorOne));
     return mix_q8(stops[k].color, stops[k + 1].color, w);
 }
 
@@ -34,7 +34,8 @@ void fill_gradient(Framebuffer& fb, int rows, const GradientStop* stops, std::si
     }
 }
 
-void draw_starfield(Framebuffer& fb, const View& view, const Starfield& field, std::int32_t travel) {
+void draw_starfield(Framebuffer& fb, const View& view, const Starfield& field,
+                    std::int32_t travel) {
     const int rows = std::clamp(view.viewport.height, 0, kScreenH);
     const std::int64_t depth = std::max(field.depth, kPosOne);
     for (int i = 0; i < field.count; ++i) {
@@ -52,7 +53,8 @@ void draw_starfield(Framebuffer& fb, const View& view, const Starfield& field, s
         if (px < 0 || py < 0 || px >= kScreenW || py >= rows) continue;
         // Nearer is brighter; the nearest quarter is drawn two pixels wide.
         const auto w = static_cast<std::int32_t>(kFactorOne - (z - kPosOne) * 224 / depth);
-        const Pixel c = mix_q8(0, field.tint, static_cast<std::uint32_t>(std::clamp(w, 0, kFactorOne)));
+        const Pixel c =
+            mix_q8(0, field.tint, static_cast<std::uint32_t>(std::clamp(w, 0, kFactorOne)));
         Pixel& dst = fb.color[static_cast<std::size_t>(py * kScreenW + px)];
         dst = std::max(dst, c);
         if (z - kPosOne < depth / 4 && px + 1 < kScreenW)
@@ -66,7 +68,8 @@ void draw_plasma(Framebuffer& fb, int rows, Angle p1, Angle p2, const Palette& p
     // to the rows in use so the half-height frame shows the same picture.
     std::array<std::int32_t, kScreenW> wx{};
     std::array<std::int32_t, kScreenW + kScreenH> wd{};
-    for (int x = 0; x < kScreenW; ++x) wx[static_cast<std::size_t>(x)] = sin_q14(p1 + x * 310);
+    for (int x = 0; x < kScreenW; ++x)
+        wx[static_cast<std::size_t>(x)] = sin_q14(p1 + x * 310);
     for (int d = 0; d < kScreenW + kScreenH; ++d)
         wd[static_cast<std::size_t>(d)] = sin_q14(p1 - p2 + d * 190);
     for (int y = 0; y < rows; ++y) {
@@ -92,7 +95,8 @@ void apply_fade(Framebuffer& fb, int rows, std::int32_t fade) {
                             : c + (((255 - c) * (f - kFactorOne) + QFactor::half) >> kFactorShift));
     for (int i = 0; i < rows * kScreenW; ++i) {
         const Pixel p = fb.color[static_cast<std::size_t>(i)];
-        fb.color[static_cast<std::size_t>(i)] = rgb(lut[(p >> 16) & 255u], lut[(p >> 8) & 255u], lut[p & 255u]);
+        fb.color[static_cast<std::size_t>(i)] =
+            rgb(lut[(p >> 16) & 255u], lut[(p >> 8) & 255u], lut[p & 255u]);
     }
 }
 

@@ -26,8 +26,7 @@ struct GradientStop {
     std::int32_t at = 0; // 0..256
     Pixel color = 0;
 };
-template <std::size_t N>
-using Gradient = std::array<GradientStop, N>;
+template <std::size_t N> using Gradient = std::array<GradientStop, N>;
 void fill_gradient(Framebuffer& fb, int rows, const GradientStop* stops, std::size_t count);
 template <std::size_t N> void fill_gradient(Framebuffer& fb, int rows, const Gradient<N>& g) {
     fill_gradient(fb, rows, g.data(), N);

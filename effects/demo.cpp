@@ -66,7 +66,8 @@ const std::vector<fx::SceneEntry>& table() {
           {"camera.target", 3, W},
           {"camera.zoom", 1, F},
           {"plasma", 2, A}},
-         {{"checks", "the morphing object's checkers, lit (a shademap), once across each cube face"}}},
+         {{"checks",
+           "the morphing object's checkers, lit (a shademap), once across each cube face"}}},
         {"tunnel",
          700,
          fx::make_tunnel_scene,
@@ -219,7 +220,8 @@ const std::vector<TextureSlot>& demo_texture_slots() {
         std::vector<TextureSlot> out;
         for (const fx::SceneEntry& e : table())
             for (const fx::TextureNeed& t : e.textures)
-                out.push_back({std::string(e.name) + "." + std::string(t.name), std::string(t.what)});
+                out.push_back(
+                    {std::string(e.name) + "." + std::string(t.name), std::string(t.what)});
         return out;
     }();
     return slots;
@@ -228,7 +230,8 @@ const std::vector<TextureSlot>& demo_texture_slots() {
 DemoPtr make_demo(const TrackSet& tracks, const UserTextures& textures) {
     const std::vector<TextureSlot>& slots = demo_texture_slots();
     for (const auto& [name, texture] : textures)
-        if (std::none_of(slots.begin(), slots.end(), [&](const TextureSlot& t) { return t.name == name; }))
+        if (std::none_of(slots.begin(), slots.end(),
+                         [&](const TextureSlot& t) { return t.name == name; }))
             throw std::invalid_argument("the demo has no texture '" + name + "'");
     DemoPtr demo(new Demo);
     demo->tracks = tracks;

@@ -7,13 +7,15 @@ namespace knot {
 
 std::vector<synth::SongSpan> demo_song_spans() {
     std::vector<synth::SongSpan> spans;
-    for (const SceneInfo& s : demo_scenes()) spans.push_back({s.name, s.first, s.last});
+    for (const SceneInfo& s : demo_scenes())
+        spans.push_back({s.name, s.first, s.last});
     return spans;
 }
 
 const synth::Song& demo_song() {
     static const synth::Song song = [] {
-        const synth::ParsedScore parsed = synth::parse_score(default_score_text(), kDefaultScoreName);
+        const synth::ParsedScore parsed =
+            synth::parse_score(default_score_text(), kDefaultScoreName);
         if (!parsed.ok()) throw std::runtime_error(parsed.diagnostics.front().text());
         return synth::compile_song(parsed.score, demo_song_spans());
     }();

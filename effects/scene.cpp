@@ -46,8 +46,8 @@ Texture Binder::texture(std::string_view name, Texture made) const {
                         std::any_of(texture_needs_->begin(), texture_needs_->end(),
                                     [&](const TextureNeed& t) { return t.name == name; });
     if (!listed)
-        throw std::logic_error("effects: scene '" + std::string(prefix_) + "' uses texture '" + full +
-                               "', which its entry in the scene table does not list");
+        throw std::logic_error("effects: scene '" + std::string(prefix_) + "' uses texture '" +
+                               full + "', which its entry in the scene table does not list");
     const auto user = textures_->find(full);
     return user == textures_->end() ? std::move(made) : user->second;
 }

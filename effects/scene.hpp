@@ -68,8 +68,8 @@ class Binder {
     Binder(const TrackSet& tracks, std::string_view prefix, const std::vector<TrackNeed>& needs)
         : tracks_(tracks), prefix_(prefix), needs_(needs) {}
     Binder(const TrackSet& tracks, const SceneEntry& scene, const UserTextures& textures)
-        : tracks_(tracks), prefix_(scene.name), needs_(scene.tracks), texture_needs_(&scene.textures),
-          textures_(&textures) {}
+        : tracks_(tracks), prefix_(scene.name), needs_(scene.tracks),
+          texture_needs_(&scene.textures), textures_(&textures) {}
     TrackRef operator()(std::string_view name) const;
     // The user's texture for the scene's texture `name`, or `made` (the
     // scene's own) when there is none. A name the entry does not list is
@@ -112,7 +112,7 @@ class Sampler {
 // The tracks every scene's camera is made of.
 struct CameraTracks {
     TrackRef pos, target, zoom, roll; // roll.index -1: no roll track
-    void bind(const Binder& bind); // the scene's camera.pos, camera.target, camera.zoom
+    void bind(const Binder& bind);    // the scene's camera.pos, camera.target, camera.zoom
     Camera camera(const Sampler& s) const;
 };
 

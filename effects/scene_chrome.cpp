@@ -76,6 +76,8 @@ class ChromeScene final : public Scene {
 
 } // namespace
 
-std::unique_ptr<Scene> make_chrome_scene(const Binder& bind) { return std::make_unique<ChromeScene>(bind); }
+std::unique_ptr<Scene> make_chrome_scene(const Binder& bind) {
+    return std::make_unique<ChromeScene>(bind);
+}
 
 } // namespace knot::fx

@@ -60,6 +60,8 @@ class FinaleScene final : public Scene {
 
 } // namespace
 
-std::unique_ptr<Scene> make_finale_scene(const Binder& bind) { return std::make_unique<FinaleScene>(bind); }
+std::unique_ptr<Scene> make_finale_scene(const Binder& bind) {
+    return std::make_unique<FinaleScene>(bind);
+}
 
 } // namespace knot::fx

@@ -13,10 +13,10 @@ namespace knot::fx {
 
 namespace {
 
-constexpr std::int32_t kHalf = 4710;    // Q12 half edge of the cube (1.15)
-constexpr std::int32_t kRadius = 6144;  // Q12 radius of the ball (1.5)
-constexpr std::int32_t kLumps = 2048;   // Q12 height of the lumps (0.5)
-constexpr int kGrid = 10;               // quads per cube face side
+constexpr std::int32_t kHalf = 4710;   // Q12 half edge of the cube (1.15)
+constexpr std::int32_t kRadius = 6144; // Q12 radius of the ball (1.5)
+constexpr std::int32_t kLumps = 2048;  // Q12 height of the lumps (0.5)
+constexpr int kGrid = 10;              // quads per cube face side
 
 Palette make_palette() {
     constexpr Gradient<5> stops = {{{0, rgb(6, 8, 26)},
@@ -37,8 +37,8 @@ class MorphScene final : public Scene {
           lumpy_(make_lumpy(ball_, kRadius, kLumps)), palette_(make_palette()),
           // Eight checks across each cube face, carried onto the ball and the
           // lumps by the morph, which keeps the cube's texture coordinates.
-          checks_(bind.texture(
-              "checks", make_checker_texture(8, 5, rgb(255, 226, 196), rgb(190, 80, 60)))) {
+          checks_(bind.texture("checks",
+                               make_checker_texture(8, 5, rgb(255, 226, 196), rgb(190, 80, 60)))) {
         camera_.bind(bind);
         weight_ = bind("weight");
         rot_ = bind("rot");
@@ -75,6 +75,8 @@ class MorphScene final : public Scene {
 
 } // namespace
 
-std::unique_ptr<Scene> make_morph_scene(const Binder& bind) { return std::make_unique<MorphScene>(bind); }
+std::unique_ptr<Scene> make_morph_scene(const Binder& bind) {
+    return std::make_unique<MorphScene>(bind);
+}
 
 } // namespace knot::fx

@@ -30,7 +30,8 @@ constexpr std::array<Vec3, 6> kRingSpots = {{{QPos::of(7), QPos::of(1), QPos::of
 class FlightScene final : public Scene {
   public:
     explicit FlightScene(const Binder& bind)
-        : walls_(checker_split(make_sphere(kRadius, kSegments, kRings, Faces::inside), kSegments, kRings)),
+        : walls_(checker_split(make_sphere(kRadius, kSegments, kRings, Faces::inside), kSegments,
+                               kRings)),
           ring_(make_torus(QPos::ratio(7, 4), 900, 24, 8)) {
         camera_.bind(bind);
         camera_.roll = bind("camera.roll");

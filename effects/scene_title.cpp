@@ -12,9 +12,9 @@ namespace knot::fx {
 
 namespace {
 
-constexpr std::int32_t kPixel = 1100;     // Q12 size of one font pixel: a letter is ~1.9 units wide
-constexpr std::int32_t kDepth = 3277;     // Q12: 0.8 units deep
-constexpr std::int32_t kSpacing = 9830;   // Q12: 2.4 units from letter to letter
+constexpr std::int32_t kPixel = 1100;   // Q12 size of one font pixel: a letter is ~1.9 units wide
+constexpr std::int32_t kDepth = 3277;   // Q12: 0.8 units deep
+constexpr std::int32_t kSpacing = 9830; // Q12: 2.4 units from letter to letter
 constexpr std::array<char, 4> kWord = {'K', 'N', 'O', 'T'};
 constexpr std::array<Pixel, 4> kColors = {rgb(255, 214, 120), rgb(255, 176, 96), rgb(250, 136, 112),
                                           rgb(228, 112, 160)};
@@ -42,7 +42,8 @@ class TitleScene final : public Scene {
         ObjectTransform word;
         s.rotation(rot_, word);
         const Vec3 centre = s.position(pos_);
-        const std::int64_t spread = std::int64_t{kFactorOne} + s.scalar(spread_); // Q8 scale of the spacing
+        const std::int64_t spread =
+            std::int64_t{kFactorOne} + s.scalar(spread_); // Q8 scale of the spacing
         const Angle twist = s.scalar(twist_);
         const Mat3 turn = rotation_xyz(word.rx, word.ry, word.rz);
         for (std::size_t i = 0; i < letters_.size(); ++i) {
@@ -67,6 +68,8 @@ class TitleScene final : public Scene {
 
 } // namespace
 
-std::unique_ptr<Scene> make_title_scene(const Binder& bind) { return std::make_unique<TitleScene>(bind); }
+std::unique_ptr<Scene> make_title_scene(const Binder& bind) {
+    return std::make_unique<TitleScene>(bind);
+}
 
 } // namespace knot::fx

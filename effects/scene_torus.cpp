@@ -19,8 +19,8 @@ constexpr Pixel kZenith = rgb(6, 8, 34), kSkyLow = rgb(40, 28, 92), kGlow = rgb(
 constexpr std::int32_t kMajor = kPosOne, kMinor = 1638;
 constexpr int kTorusSegments = 48, kTorusRings = 20;
 constexpr std::int32_t kFloorY = QPos::ratio(-7, 4); // 1.75 units below the torus
-constexpr int kFloorCells = 16;              // per side
-constexpr std::int32_t kCell = QPos::of(5);     // Q12
+constexpr int kFloorCells = 16;                      // per side
+constexpr std::int32_t kCell = QPos::of(5);          // Q12
 constexpr std::array<Pixel, 2> kFloorColors = {rgb(70, 40, 120), rgb(24, 12, 48)};
 // The floor's far edge is about 45 units from the camera: from 8 units out
 // the checker fades toward the horizon's glow and has melted into it by 42,
@@ -43,7 +43,8 @@ std::array<Mesh, 2> make_floor() {
             add_triangle(m, base, base + 1, base + 2);
             add_triangle(m, base, base + 2, base + 3);
         }
-    for (Mesh& m : floor) compute_face_normals(m);
+    for (Mesh& m : floor)
+        compute_face_normals(m);
     return floor;
 }
 
@@ -60,7 +61,8 @@ Gradient<6> sky(const View& view, const Camera& camera) {
         if (far.z > kMinNear) {
             const ScreenPoint p = project(view, far);
             at = static_cast<std::int32_t>(std::clamp<std::int64_t>(
-                std::int64_t{p.y} * 256 / (std::int64_t{view.viewport.height} * kSubpixel), 24, 232));
+                std::int64_t{p.y} * 256 / (std::int64_t{view.viewport.height} * kSubpixel), 24,
+                232));
         }
     }
     return {{{0, kZenith},
@@ -108,6 +110,8 @@ class TorusScene final : public Scene {
 
 } // namespace
 
-std::unique_ptr<Scene> make_torus_scene(const Binder& bind) { return std::make_unique<TorusScene>(bind); }
+std::unique_ptr<Scene> make_torus_scene(const Binder& bind) {
+    return std::make_unique<TorusScene>(bind);
+}
 
 } // namespace knot::fx

@@ -44,6 +44,8 @@ class TunnelScene final : public Scene {
 
 } // namespace
 
-std::unique_ptr<Scene> make_tunnel_scene(const Binder& bind) { return std::make_unique<TunnelScene>(bind); }
+std::unique_ptr<Scene> make_tunnel_scene(const Binder& bind) {
+    return std::make_unique<TunnelScene>(bind);
+}
 
 } // namespace knot::fx

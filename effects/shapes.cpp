@@ -10,7 +10,9 @@ namespace knot::fx {
 
 namespace {
 
-Vec3 scale_q14(Vec3 v, std::int32_t s) { return {mul_q14(v.x, s), mul_q14(v.y, s), mul_q14(v.z, s)}; }
+Vec3 scale_q14(Vec3 v, std::int32_t s) {
+    return {mul_q14(v.x, s), mul_q14(v.y, s), mul_q14(v.z, s)};
+}
 
 // The trefoil's centre line at step i of n, Q12.
 Vec3 trefoil_point(std::int64_t i, int n, std::int32_t scale) {
@@ -52,12 +54,14 @@ Mesh make_trefoil(std::int32_t scale, std::int32_t tube, int segments, int sides
         const Vec3 normal = normalize_q14(cross64(binormal, tangent));
         for (int j = 0; j < sides; ++j) {
             const Angle a = step_angle(j, sides);
-            const Vec3 dir = normalize_q14(scale_q14(normal, cos_q14(a)) + scale_q14(binormal, sin_q14(a)));
+            const Vec3 dir =
+                normalize_q14(scale_q14(normal, cos_q14(a)) + scale_q14(binormal, sin_q14(a)));
             m.positions.push_back(here + scale_q14(dir, tube));
             m.normals.push_back(dir);
             // Once along the knot and once around the tube, rounded to nearest.
-            m.uvs.push_back({static_cast<std::int32_t>((std::int64_t{i} * kUvOne + segments / 2) / segments),
-                             static_cast<std::int32_t>((std::int64_t{j} * kUvOne + sides / 2) / sides)});
+            m.uvs.push_back(
+                {static_cast<std::int32_t>((std::int64_t{i} * kUvOne + segments / 2) / segments),
+                 static_cast<std::int32_t>((std::int64_t{j} * kUvOne + sides / 2) / sides)});
         }
     }
     m.uv_periodic = true;
@@ -86,7 +90,8 @@ void smooth_normals(Mesh& m) {
     }
     std::vector<Vec3l> sum(n);
     for (const Triangle& t : m.triangles) {
-        const Vec3l c = cross64(m.positions[t.b] - m.positions[t.a], m.positions[t.c] - m.positions[t.a]);
+        const Vec3l c =
+            cross64(m.positions[t.b] - m.positions[t.a], m.positions[t.c] - m.positions[t.a]);
         for (std::uint32_t v : {t.a, t.b, t.c}) {
             Vec3l& s = sum[group[v]];
             s.x += c.x;
@@ -137,8 +142,9 @@ Mesh make_tunnel(std::int32_t radius, int length, int sides) {
             const Vec3 out{cos_q14(a), sin_q14(a), 0};
             m.positions.push_back(c + scale_q14(out, radius));
             m.normals.push_back(-out);
-            m.uvs.push_back({static_cast<std::int32_t>((std::int64_t{j} * kUvOne + sides / 2) / sides),
-                             i * kUvOne / 4});
+            m.uvs.push_back(
+                {static_cast<std::int32_t>((std::int64_t{j} * kUvOne + sides / 2) / sides),
+                 i * kUvOne / 4});
         }
     }
     m.uv_periodic = true;
@@ -149,7 +155,8 @@ Mesh make_tunnel(std::int32_t radius, int length, int sides) {
 
 std::array<Mesh, 2> checker_split(const Mesh& sphere, int segments, int rings) {
     const std::size_t per_column = static_cast<std::size_t>(2 * (rings - 1));
-    if (segments < 2 || rings < 2 || sphere.triangles.size() != per_column * static_cast<std::size_t>(segments))
+    if (segments < 2 || rings < 2 ||
+        sphere.triangles.size() != per_column * static_cast<std::size_t>(segments))
         throw std::invalid_argument("checker_split: not a make_sphere(segments, rings) mesh");
     std::array<Mesh, 2> out;
     for (Mesh& o : out) {
@@ -161,7 +168,9 @@ std::array<Mesh, 2> checker_split(const Mesh& sphere, int segments, int rings) {
     for (std::size_t t = 0; t < sphere.triangles.size(); ++t) {
         const std::size_t column = t / per_column, k = t % per_column;
         // Per column: the south cap, two triangles per ring band, the north cap.
-        const std::size_t band = k == 0 ? 0 : k + 1 == per_column ? static_cast<std::size_t>(rings - 1) : (k - 1) / 2 + 1;
+        const std::size_t band = k == 0                ? 0
+                                 : k + 1 == per_column ? static_cast<std::size_t>(rings - 1)
+                                                       : (k - 1) / 2 + 1;
         Mesh& o = out[(column + band) & 1u];
         o.triangles.push_back(sphere.triangles[t]);
         o.face_normals.push_back(sphere.face_normals[t]);

@@ -65,7 +65,8 @@ static_assert(fade_color(rgb(255, 255, 3), 128) == make_ramp(rgb(255, 255, 3), 1
 // 255 * 256 + 128 and cannot carry into the next.
 constexpr Pixel mix_q8(Pixel a, Pixel b, std::uint32_t w) {
     const std::uint32_t v = kFactorOne - w;
-    const std::uint32_t rb = (((a & 0xFF00FFu) * v + (b & 0xFF00FFu) * w + 0x800080u) >> 8) & 0xFF00FFu;
+    const std::uint32_t rb =
+        (((a & 0xFF00FFu) * v + (b & 0xFF00FFu) * w + 0x800080u) >> 8) & 0xFF00FFu;
     const std::uint32_t g = (((a & 0xFF00u) * v + (b & 0xFF00u) * w + 0x8000u) >> 8) & 0xFF00u;
     return rb | g;
 }

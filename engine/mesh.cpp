@@ -40,7 +40,8 @@ void add_triangle(Mesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
 }
 
 void append_quad(Mesh& m, Vec3 p0, Vec3 p1, Vec3 p2, Vec3 p3, Vec3 normal) {
-    const std::uint32_t a = add_vertex(m, p0, normal, {0, 0}), b = add_vertex(m, p1, normal, {kUvOne, 0});
+    const std::uint32_t a = add_vertex(m, p0, normal, {0, 0}),
+                        b = add_vertex(m, p1, normal, {kUvOne, 0});
     const std::uint32_t c = add_vertex(m, p2, normal, {kUvOne, kUvOne});
     const std::uint32_t d = add_vertex(m, p3, normal, {0, kUvOne});
     add_quad(m, a, b, c, d);
@@ -133,7 +134,8 @@ Mesh make_sphere(std::int32_t radius, int segments, int rings, Faces faces) {
     // one u for triangles all the way round, and their texture would swirl.
     const auto pole = [&](Angle lat, std::int32_t v) {
         const std::uint32_t first = static_cast<std::uint32_t>(m.positions.size());
-        for (int i = 0; i < segments; ++i) add_point(lat, 0, {uv_step(2 * i + 1, 2 * segments), v});
+        for (int i = 0; i < segments; ++i)
+            add_point(lat, 0, {uv_step(2 * i + 1, 2 * segments), v});
         return first;
     };
     const std::uint32_t south = pole(-kAngleTurn / 4, 0);

@@ -124,8 +124,10 @@ struct Corners {
     const i64 a1 = v1 - v0, a2 = v2 - v0;
     Plane p;
     p.v0 = v0;
-    p.gx = std::clamp(floor_div((a1 * k.d2y - a2 * k.d1y) * kS, k.det), -kMaxGradient, kMaxGradient);
-    p.gy = std::clamp(floor_div((a2 * k.d1x - a1 * k.d2x) * kS, k.det), -kMaxGradient, kMaxGradient);
+    p.gx =
+        std::clamp(floor_div((a1 * k.d2y - a2 * k.d1y) * kS, k.det), -kMaxGradient, kMaxGradient);
+    p.gy =
+        std::clamp(floor_div((a2 * k.d1x - a1 * k.d2x) * kS, k.det), -kMaxGradient, kMaxGradient);
     return p;
 }
 
@@ -149,7 +151,6 @@ template <int P> [[gnu::always_inline]] inline Plane make_plane(const Corners& k
 constexpr i64 kMaxUvSpread = i64{1} << 21;
 constexpr int kPerspectiveShift = 10;
 
-
 // Calls f(std::integral_constant<int, k>) for every plane k in Mask, with k
 // known at compile time, so the span loop's value array lives in registers.
 template <unsigned Mask, class F, int... K>
@@ -160,7 +161,9 @@ template <unsigned Mask, class F> inline void each_plane(F&& f) {
     each_plane<Mask>(f, std::make_integer_sequence<int, kRasterPlanes>{});
 }
 
-constexpr unsigned bit(int plane) { return 1u << plane; }
+constexpr unsigned bit(int plane) {
+    return 1u << plane;
+}
 
 // ---- Rows and spans -------------------------------------------------------
 
@@ -187,7 +190,8 @@ void texture_planes(const RasterStyle& style, const Corners& k, Setup& s) {
         }
         if (style.perspective) {
             for (int i = 0; i < 3; ++i)
-                c[i] = c[i] * std::clamp(k.v[i]->value[plane_depth], 0, kMaxDepth) >> kPerspectiveShift;
+                c[i] = c[i] * std::clamp(k.v[i]->value[plane_depth], 0, kMaxDepth) >>
+                       kPerspectiveShift;
         } else {
             for (int i = 0; i < 3; ++i)
                 c[i] *= 256;
@@ -211,7 +215,8 @@ constexpr bool textured(RasterFill f) {
 
 // c * level / 256 per channel (level 0..256), truncated.
 inline Pixel modulate(Pixel c, std::uint32_t level) {
-    return ((((c & 0xFF00FFu) * level) >> 8) & 0xFF00FFu) | ((((c & 0xFF00u) * level) >> 8) & 0xFF00u);
+    return ((((c & 0xFF00FFu) * level) >> 8) & 0xFF00FFu) |
+           ((((c & 0xFF00u) * level) >> 8) & 0xFF00u);
 }
 
 // What the span loop reads of the style, copied into locals: the target's
@@ -236,13 +241,13 @@ inline Paint make_paint(const RasterStyle& style) {
 
 // The colour of one pixel from the planes' values at it; (tu, tv) are the
 // texture coordinates in Q16 texels.
-template <Mode M>
-inline Pixel pixel_colour(const Paint& style, const i64* v, i64 tu, i64 tv) {
+template <Mode M> inline Pixel pixel_colour(const Paint& style, const i64* v, i64 tu, i64 tv) {
     Pixel colour = style.flat;
     if constexpr (M.fill == RasterFill::gouraud)
         colour = style.ramp[(v[plane_shade] >> kLevelFrac) & 255];
     if constexpr (textured(M.fill)) {
-        colour = style.texels[(((tv >> 16) & style.mask) << style.log2) | ((tu >> 16) & style.mask)];
+        colour =
+            style.texels[(((tv >> 16) & style.mask) << style.log2) | ((tu >> 16) & style.mask)];
         if constexpr (M.fill == RasterFill::shademap) {
             const auto level = static_cast<std::uint32_t>((v[plane_shade] >> kLevelFrac) & 255);
             colour = modulate(colour, level + (level >> 7));
@@ -250,7 +255,8 @@ inline Pixel pixel_colour(const Paint& style, const i64* v, i64 tu, i64 tv) {
     }
     if constexpr ((M.planes & bit(plane_fog)) != 0) {
         // The clamp only guards mix_q8's lanes; levels stay in 0..256.
-        const auto w = static_cast<std::uint32_t>(std::clamp<i64>(v[plane_fog] >> kLevelFrac, 0, kFactorOne));
+        const auto w =
+            static_cast<std::uint32_t>(std::clamp<i64>(v[plane_fog] >> kLevelFrac, 0, kFactorOne));
         colour = mix_q8(colour, style.fog, w);
     }
     return colour;
@@ -288,7 +294,8 @@ inline void fill_span(const RasterTarget& t, const Paint& style, const Setup& s,
     each_plane<M.planes>([&](auto k) {
         const Plane& p = s.plane[k];
         v[k] = p.v0 + ((p.gx * ox + p.gy * oy) >> kSubpixelBits);
-        if constexpr (kPlaneFormats[k].span_hi > 0) v[k] = std::clamp<i64>(v[k], 0, kPlaneFormats[k].span_hi);
+        if constexpr (kPlaneFormats[k].span_hi > 0)
+            v[k] = std::clamp<i64>(v[k], 0, kPlaneFormats[k].span_hi);
         g[k] = p.gx;
     });
     auto pixel = [&](int x, i64 tu, i64 tv) {
@@ -475,8 +482,8 @@ void draw_rows(const RasterTarget& t, const RasterStyle& style, const Setup& s, 
         dispatch<RasterFill::count>(two_left, style.depth_test, t, style, s);
         break;
     case RasterFill::texture:
-        dispatch_textured<RasterFill::texture>(two_left, style.depth_test, fog, style.perspective, t,
-                                               style, s);
+        dispatch_textured<RasterFill::texture>(two_left, style.depth_test, fog, style.perspective,
+                                               t, style, s);
         break;
     case RasterFill::shademap:
         dispatch_textured<RasterFill::shademap>(two_left, style.depth_test, fog, style.perspective,
@@ -516,7 +523,8 @@ bool raster_triangle(const RasterTarget& t, const RasterStyle& style, const Rast
     k.d2y = i64{k.v[2]->y} - a.y;
     const bool fog = style.fog && style.fill != RasterFill::count;
     const bool tex = textured(style.fill);
-    if (style.depth_test || (tex && style.perspective)) s.plane[plane_depth] = make_plane<plane_depth>(k);
+    if (style.depth_test || (tex && style.perspective))
+        s.plane[plane_depth] = make_plane<plane_depth>(k);
     if (style.fill == RasterFill::gouraud || style.fill == RasterFill::shademap)
         s.plane[plane_shade] = make_plane<plane_shade>(k);
     if (fog) s.plane[plane_fog] = make_plane<plane_fog>(k);

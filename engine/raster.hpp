@@ -45,9 +45,9 @@ struct RasterVertex {
 };
 
 enum class RasterFill : std::uint8_t {
-    flat,    // every pixel is RasterStyle::flat_color
-    gouraud, // interpolated shade looks up RasterStyle::ramp
-    count,   // adds 1 to the colour word: counts how often a pixel is written
+    flat,     // every pixel is RasterStyle::flat_color
+    gouraud,  // interpolated shade looks up RasterStyle::ramp
+    count,    // adds 1 to the colour word: counts how often a pixel is written
     texture,  // the texel at (u, v), nearest, wrapped
     shademap, // the texel modulated by the interpolated shade (255: the texel itself)
 };

@@ -39,7 +39,8 @@ constexpr std::int32_t fog_weight(const Fog& fog, std::int32_t z) {
     if (z <= fog.near_q12) return 0;
     if (z >= fog.far_q12) return kFactorOne;
     const std::int64_t span = std::int64_t{fog.far_q12} - fog.near_q12;
-    return static_cast<std::int32_t>(((std::int64_t{z} - fog.near_q12) * kFactorOne + span / 2) / span);
+    return static_cast<std::int32_t>(((std::int64_t{z} - fog.near_q12) * kFactorOne + span / 2) /
+                                     span);
 }
 static_assert(fog_weight({4096, 8192, 0}, 4096) == 0);
 static_assert(fog_weight({4096, 8192, 0}, 6144) == 128);
@@ -66,8 +67,8 @@ struct Style {
     Shading shading = Shading::gouraud;
     Visibility visibility = Visibility::depth_buffer;
     bool cull_back = true;
-    std::int32_t fade = kFactorOne; // Q8 brightness, for fades between scenes
-    std::optional<Fog> fog;  // none: no depth cueing; the fog colour is faded too
+    std::int32_t fade = kFactorOne;    // Q8 brightness, for fades between scenes
+    std::optional<Fog> fog;            // none: no depth cueing; the fog colour is faded too
     std::optional<TextureMap> texture; // replaces `color`; faded like it
 };
 

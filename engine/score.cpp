@@ -25,11 +25,13 @@ std::vector<Token> split(std::string_view line) {
     std::vector<Token> out;
     std::size_t i = 0;
     while (i < line.size()) {
-        while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+        while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
+            ++i;
         if (i >= line.size() || line[i] == '#') break;
         const std::size_t start = i;
         // '#' starts a comment only at the start of a token: f#3 is a note.
-        while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
+        while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r')
+            ++i;
         out.push_back({line.substr(start, i - start), static_cast<int>(start) + 1});
     }
     return out;
@@ -37,7 +39,9 @@ std::vector<Token> split(std::string_view line) {
 
 bool valid_name(std::string_view s) {
     if (s.empty() || s.size() > 64) return false;
-    const auto alpha = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
+    const auto alpha = [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+    };
     if (!alpha(s[0])) return false;
     return std::all_of(s.begin(), s.end(), [&](char c) {
         return alpha(c) || (c >= '0' && c <= '9') || c == '.' || c == '-';
@@ -97,15 +101,22 @@ class Parser {
             head == "section") {
             finish_pattern();
             block_ = Block::none;
-            if (head == "song") parse_attributes(t, 1, [this](const Token& k, const Token& v, std::string_view key) {
-                    return song_attribute(k, v, key);
-                });
-            else if (head == "echo") parse_attributes(t, 1, [this](const Token& k, const Token& v, std::string_view key) {
-                    return echo_attribute(k, v, key);
-                });
-            else if (head == "instrument") start_instrument(t);
-            else if (head == "pattern") start_pattern(t);
-            else start_section(t);
+            if (head == "song")
+                parse_attributes(t, 1,
+                                 [this](const Token& k, const Token& v, std::string_view key) {
+                                     return song_attribute(k, v, key);
+                                 });
+            else if (head == "echo")
+                parse_attributes(t, 1,
+                                 [this](const Token& k, const Token& v, std::string_view key) {
+                                     return echo_attribute(k, v, key);
+                                 });
+            else if (head == "instrument")
+                start_instrument(t);
+            else if (head == "pattern")
+                start_pattern(t);
+            else
+                start_section(t);
             return;
         }
         switch (block_) {
@@ -114,8 +125,12 @@ class Parser {
                 return instrument_attribute(k, v, key);
             });
             break;
-        case Block::pattern: parse_notes(t); break;
-        case Block::section: parse_lane(t); break;
+        case Block::pattern:
+            parse_notes(t);
+            break;
+        case Block::section:
+            parse_lane(t);
+            break;
         case Block::none:
             error(t[0].column, "unknown line start '" + std::string(head) + "'",
                   "song, echo, instrument, pattern or section");
@@ -123,11 +138,13 @@ class Parser {
     }
 
     // KEY=VALUE or a bare flag (value empty) for tokens first..end.
-    template <class Fn> void parse_attributes(const std::vector<Token>& t, std::size_t first, Fn&& fn) {
+    template <class Fn>
+    void parse_attributes(const std::vector<Token>& t, std::size_t first, Fn&& fn) {
         for (std::size_t i = first; i < t.size(); ++i) {
             const std::size_t eq = t[i].text.find('=');
             const std::string_view key = t[i].text.substr(0, eq);
-            Token value{eq == std::string_view::npos ? std::string_view{} : t[i].text.substr(eq + 1),
+            Token value{eq == std::string_view::npos ? std::string_view{}
+                                                     : t[i].text.substr(eq + 1),
                         t[i].column + static_cast<int>(eq == std::string_view::npos ? 0 : eq + 1)};
             if (!fn(t[i], value, key))
                 error(t[i].column, "unknown attribute '" + std::string(key) + "'", expected_);
@@ -150,8 +167,10 @@ class Parser {
     void set_param(const Token& v, const NumberKind& kind, Param& p) {
         p.line = line_;
         p.column = v.column;
-        if (!v.text.empty() && ((v.text[0] >= 'a' && v.text[0] <= 'z') || (v.text[0] >= 'A' && v.text[0] <= 'Z'))) {
-            if (!valid_name(v.text)) error(v.column, "bad track name '" + std::string(v.text) + "'", "a track name");
+        if (!v.text.empty() &&
+            ((v.text[0] >= 'a' && v.text[0] <= 'z') || (v.text[0] >= 'A' && v.text[0] <= 'Z'))) {
+            if (!valid_name(v.text))
+                error(v.column, "bad track name '" + std::string(v.text) + "'", "a track name");
             p.track = std::string(v.text);
             return;
         }
@@ -159,7 +178,8 @@ class Parser {
         set_number(v, kind, p.value);
     }
     template <std::size_t N>
-    void set_enum(const Token& v, const std::array<const char*, N>& names, auto& field, const char* expected) {
+    void set_enum(const Token& v, const std::array<const char*, N>& names, auto& field,
+                  const char* expected) {
         for (std::size_t i = 0; i < N; ++i)
             if (v.text == names[i]) {
                 field = static_cast<std::remove_reference_t<decltype(field)>>(i);
@@ -170,44 +190,74 @@ class Parser {
 
     bool song_attribute(const Token&, const Token& v, std::string_view key) {
         expected_ = "bpm=, rows_per_beat= or volume=";
-        if (key == "bpm") set_number(v, {1000, 20000, 999000, "a tempo 20..999 (beats per minute)"}, out_.score.bpm_milli);
-        else if (key == "rows_per_beat") set_number(v, {1000, 1000, 64000, "a number 1..64"}, out_.score.rows_per_beat_milli);
-        else if (key == "volume") set_param(v, {kQ15, 0, 2 * kQ15, "a number 0..2"}, out_.score.volume);
-        else return false;
+        if (key == "bpm")
+            set_number(v, {1000, 20000, 999000, "a tempo 20..999 (beats per minute)"},
+                       out_.score.bpm_milli);
+        else if (key == "rows_per_beat")
+            set_number(v, {1000, 1000, 64000, "a number 1..64"}, out_.score.rows_per_beat_milli);
+        else if (key == "volume")
+            set_param(v, {kQ15, 0, 2 * kQ15, "a number 0..2"}, out_.score.volume);
+        else
+            return false;
         return true;
     }
     bool echo_attribute(const Token&, const Token& v, std::string_view key) {
         expected_ = "rows=, feedback= or taps=";
-        if (key == "rows") set_number(v, {1, 0, 256, "a whole number of rows 0..256"}, out_.score.echo_rows);
-        else if (key == "feedback") set_number(v, {kQ15, 0, kQ15 * 9 / 10, "a number 0..0.9"}, out_.score.echo_feedback);
-        else if (key == "taps") set_number(v, {1, 1, kMaxEchoTaps, "a whole number 1..8"}, out_.score.echo_taps);
-        else return false;
+        if (key == "rows")
+            set_number(v, {1, 0, 256, "a whole number of rows 0..256"}, out_.score.echo_rows);
+        else if (key == "feedback")
+            set_number(v, {kQ15, 0, kQ15 * 9 / 10, "a number 0..0.9"}, out_.score.echo_feedback);
+        else if (key == "taps")
+            set_number(v, {1, 1, kMaxEchoTaps, "a whole number 1..8"}, out_.score.echo_taps);
+        else
+            return false;
         return true;
     }
     bool instrument_attribute(const Token& k, const Token& v, std::string_view key) {
         Instrument& in = out_.score.instruments.back();
         expected_ = "an instrument attribute (docs/score.md)";
-        if (key == "wave") set_enum(v, kWaveNames, in.wave, "saw, square, triangle, sine or noise");
-        else if (key == "filter") set_enum(v, kFilterNames, in.filter, "off, low, band or high");
-        else if (key == "pw") set_param(v, kLevel, in.pulse_width);
-        else if (key == "cutoff") set_param(v, kHz, in.cutoff);
-        else if (key == "resonance") set_param(v, kLevel, in.resonance);
-        else if (key == "volume") set_param(v, kLevel, in.volume);
-        else if (key == "env_cutoff") set_number(v, kEnvHz, in.env_cutoff);
-        else if (key == "detune") set_number(v, kDetune, in.detune);
-        else if (key == "noise") set_number(v, kLevel, in.noise);
-        else if (key == "attack") set_number(v, kMs, in.attack_ms);
-        else if (key == "decay") set_number(v, kMs, in.decay_ms);
-        else if (key == "sustain") set_number(v, kLevel, in.sustain);
-        else if (key == "release") set_number(v, kMs, in.release_ms);
-        else if (key == "sweep") set_number(v, kSweep, in.sweep);
-        else if (key == "sweep_ms") set_number(v, kMs, in.sweep_ms);
-        else if (key == "pan") set_number(v, kPan, in.pan);
-        else if (key == "echo") set_number(v, kLevel, in.echo);
-        else if (key == "arp_ms") set_number(v, {1, 1, 1000, "milliseconds 1..1000"}, in.arp_ms);
-        else if (key == "arp") parse_arp(v, in);
-        else if (key == "oneshot" && v.text.empty() && k.text.find('=') == std::string_view::npos) in.oneshot = true;
-        else return false;
+        if (key == "wave")
+            set_enum(v, kWaveNames, in.wave, "saw, square, triangle, sine or noise");
+        else if (key == "filter")
+            set_enum(v, kFilterNames, in.filter, "off, low, band or high");
+        else if (key == "pw")
+            set_param(v, kLevel, in.pulse_width);
+        else if (key == "cutoff")
+            set_param(v, kHz, in.cutoff);
+        else if (key == "resonance")
+            set_param(v, kLevel, in.resonance);
+        else if (key == "volume")
+            set_param(v, kLevel, in.volume);
+        else if (key == "env_cutoff")
+            set_number(v, kEnvHz, in.env_cutoff);
+        else if (key == "detune")
+            set_number(v, kDetune, in.detune);
+        else if (key == "noise")
+            set_number(v, kLevel, in.noise);
+        else if (key == "attack")
+            set_number(v, kMs, in.attack_ms);
+        else if (key == "decay")
+            set_number(v, kMs, in.decay_ms);
+        else if (key == "sustain")
+            set_number(v, kLevel, in.sustain);
+        else if (key == "release")
+            set_number(v, kMs, in.release_ms);
+        else if (key == "sweep")
+            set_number(v, kSweep, in.sweep);
+        else if (key == "sweep_ms")
+            set_number(v, kMs, in.sweep_ms);
+        else if (key == "pan")
+            set_number(v, kPan, in.pan);
+        else if (key == "echo")
+            set_number(v, kLevel, in.echo);
+        else if (key == "arp_ms")
+            set_number(v, {1, 1, 1000, "milliseconds 1..1000"}, in.arp_ms);
+        else if (key == "arp")
+            parse_arp(v, in);
+        else if (key == "oneshot" && v.text.empty() && k.text.find('=') == std::string_view::npos)
+            in.oneshot = true;
+        else
+            return false;
         return true;
     }
     void parse_arp(const Token& v, Instrument& in) {
@@ -236,7 +286,8 @@ class Parser {
         }
         for (const auto& x : list)
             if (x.name == t.text) {
-                error(t.column, std::string(what) + " '" + std::string(t.text) + "' is defined twice",
+                error(t.column,
+                      std::string(what) + " '" + std::string(t.text) + "' is defined twice",
                       "a new name (the first is on line " + std::to_string(x.line) + ")");
                 return false;
             }
@@ -244,10 +295,13 @@ class Parser {
     }
 
     void start_instrument(const std::vector<Token>& t) {
-        if (t.size() < 2) return error(t[0].column + 9, "instrument without a name", "instrument NAME ATTRIBUTES...");
+        if (t.size() < 2)
+            return error(t[0].column + 9, "instrument without a name",
+                         "instrument NAME ATTRIBUTES...");
         if (!new_name(t[1], "instrument", out_.score.instruments)) return;
         if (out_.score.instruments.size() >= kMaxInstruments)
-            return error(t[1].column, "too many instruments", "at most " + std::to_string(kMaxInstruments));
+            return error(t[1].column, "too many instruments",
+                         "at most " + std::to_string(kMaxInstruments));
         Instrument in;
         in.name = std::string(t[1].text);
         in.line = line_;
@@ -267,14 +321,16 @@ class Parser {
 
     void start_pattern(const std::vector<Token>& t) {
         if (t.size() < 3)
-            return error(t[0].column, "pattern needs a name and an instrument", "pattern NAME INSTRUMENT [step=ROWS]");
+            return error(t[0].column, "pattern needs a name and an instrument",
+                         "pattern NAME INSTRUMENT [step=ROWS]");
         if (!new_name(t[1], "pattern", out_.score.patterns)) return;
         const int instrument = find(t[2].text, out_.score.instruments);
         if (instrument < 0)
             return error(t[2].column, "unknown instrument '" + std::string(t[2].text) + "'",
                          "an instrument defined above");
         if (out_.score.patterns.size() >= kMaxPatterns)
-            return error(t[1].column, "too many patterns", "at most " + std::to_string(kMaxPatterns));
+            return error(t[1].column, "too many patterns",
+                         "at most " + std::to_string(kMaxPatterns));
         Pattern p;
         p.name = std::string(t[1].text);
         p.instrument = instrument;
@@ -282,11 +338,13 @@ class Parser {
         p.column = t[1].column;
         for (std::size_t i = 3; i < t.size(); ++i) {
             if (t[i].text.substr(0, 5) != "step=") {
-                error(t[i].column, "unknown attribute '" + std::string(t[i].text) + "'", "step=ROWS");
+                error(t[i].column, "unknown attribute '" + std::string(t[i].text) + "'",
+                      "step=ROWS");
                 continue;
             }
             std::int64_t step = 1;
-            if (number({t[i].text.substr(5), t[i].column + 5}, {1, 1, 64, "a whole number of rows 1..64"}, step))
+            if (number({t[i].text.substr(5), t[i].column + 5},
+                       {1, 1, 64, "a whole number of rows 1..64"}, step))
                 p.step = static_cast<int>(step);
         }
         out_.score.patterns.push_back(std::move(p));
@@ -302,8 +360,10 @@ class Parser {
         if (s[0] < 'a' || s[0] > 'g') return false;
         int pc = kPitch[s[0] - 'a'];
         std::size_t i = 1;
-        if (s[i] == '#') ++pc, ++i;
-        else if (s[i] == 'b' && s.size() > 2) --pc, ++i;
+        if (s[i] == '#')
+            ++pc, ++i;
+        else if (s[i] == 'b' && s.size() > 2)
+            --pc, ++i;
         if (i + 1 != s.size() || s[i] < '0' || s[i] > '9') return false;
         midi = 12 * (s[i] - '0' + 1) + pc;
         return midi >= 0 && midi <= 131;
@@ -313,8 +373,8 @@ class Parser {
         Pattern& p = out_.score.patterns.back();
         for (const Token& tok : t) {
             if (tokens_ >= kMaxPatternTokens) {
-                error(tok.column, "pattern '" + p.name + "' is too long", "at most " +
-                      std::to_string(kMaxPatternTokens) + " steps");
+                error(tok.column, "pattern '" + p.name + "' is too long",
+                      "at most " + std::to_string(kMaxPatternTokens) + " steps");
                 return;
             }
             ++tokens_;
@@ -334,7 +394,8 @@ class Parser {
             if (at != std::string_view::npos) {
                 const std::string_view v = body.substr(at + 1);
                 if (v.size() != 1 || v[0] < '1' || v[0] > '9') {
-                    error(tok.column + static_cast<int>(at) + 1, "bad velocity '" + std::string(v) + "'", "1..9");
+                    error(tok.column + static_cast<int>(at) + 1,
+                          "bad velocity '" + std::string(v) + "'", "1..9");
                     continue;
                 }
                 n.velocity = kQ15 * (v[0] - '0') / 9;
@@ -348,10 +409,12 @@ class Parser {
                 if (!note(body.substr(pos, plus - pos), midi)) {
                     error(tok.column + static_cast<int>(pos),
                           "bad note '" + std::string(body.substr(pos, plus - pos)) + "'",
-                          "a note such as c4, f#3 or eb5, a chord c4+e4+g4, '-' (hold) or '.' (rest)");
+                          "a note such as c4, f#3 or eb5, a chord c4+e4+g4, '-' (hold) or '.' "
+                          "(rest)");
                     good = false;
                 } else if (n.count >= kMaxChord) {
-                    error(tok.column + static_cast<int>(pos), "chord of more than 8 notes", "at most 8");
+                    error(tok.column + static_cast<int>(pos), "chord of more than 8 notes",
+                          "at most 8");
                     good = false;
                 } else {
                     n.midi[static_cast<std::size_t>(n.count++)] = static_cast<std::uint8_t>(midi);
@@ -368,7 +431,8 @@ class Parser {
     void finish_pattern() {
         if (block_ == Block::pattern && out_.score.patterns.back().rows == 0) {
             const Pattern& p = out_.score.patterns.back();
-            out_.diagnostics.push_back({file_, p.line, p.column, "pattern '" + p.name + "' has no steps",
+            out_.diagnostics.push_back({file_, p.line, p.column,
+                                        "pattern '" + p.name + "' has no steps",
                                         "notes, '-' or '.' on the lines after it"});
         }
         if (block_ == Block::pattern) block_ = Block::none;
@@ -376,9 +440,11 @@ class Parser {
 
     void start_section(const std::vector<Token>& t) {
         if (t.size() != 2)
-            return error(t[0].column, "section needs exactly one scene name", "section SCENE (or section default)");
+            return error(t[0].column, "section needs exactly one scene name",
+                         "section SCENE (or section default)");
         if (!valid_name(t[1].text))
-            return error(t[1].column, "bad scene name '" + std::string(t[1].text) + "'", "a scene name");
+            return error(t[1].column, "bad scene name '" + std::string(t[1].text) + "'",
+                         "a scene name");
         for (const Section& s : out_.score.sections)
             if (s.scene == t[1].text)
                 return error(t[1].column, "section '" + s.scene + "' is defined twice",
@@ -389,13 +455,15 @@ class Parser {
 
     void parse_lane(const std::vector<Token>& t) {
         if (t.size() > kMaxLanePatterns)
-            return error(t[kMaxLanePatterns].column, "lane of more than " + std::to_string(kMaxLanePatterns) + " patterns",
+            return error(t[kMaxLanePatterns].column,
+                         "lane of more than " + std::to_string(kMaxLanePatterns) + " patterns",
                          "a shorter lane");
         std::vector<int> lane;
         for (const Token& tok : t) {
             const int p = find(tok.text, out_.score.patterns);
             if (p < 0) {
-                error(tok.column, "unknown pattern '" + std::string(tok.text) + "'", "a pattern defined above");
+                error(tok.column, "unknown pattern '" + std::string(tok.text) + "'",
+                      "a pattern defined above");
                 return;
             }
             lane.push_back(p);

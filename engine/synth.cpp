@@ -18,10 +18,13 @@ constexpr int kBlockShift = 5; // 32-sample blocks (two thirds of a millisecond)
 constexpr std::int64_t kMaxRowsPerSpan = std::int64_t{1} << 20;
 constexpr std::size_t kMaxEvents = std::size_t{1} << 22;
 
-std::int64_t ms_to_samples(std::int32_t ms) { return std::int64_t{ms} * (kSampleRate / 1000); }
+std::int64_t ms_to_samples(std::int32_t ms) {
+    return std::int64_t{ms} * (kSampleRate / 1000);
+}
 
 Adsr envelope_of(const Instrument& in) {
-    return {ms_to_samples(in.attack_ms), ms_to_samples(in.decay_ms), in.sustain, ms_to_samples(in.release_ms)};
+    return {ms_to_samples(in.attack_ms), ms_to_samples(in.decay_ms), in.sustain,
+            ms_to_samples(in.release_ms)};
 }
 
 std::uint32_t mix_seed(std::uint32_t x) {
@@ -52,7 +55,8 @@ Song compile_song(const Score& score, const std::vector<SongSpan>& spans) {
         const std::int64_t finish = (std::int64_t{span.last} + 1) * kSamplesPerFrame;
         for (const std::vector<int>& lane : section->lanes) {
             std::int64_t row = 0;
-            for (std::size_t i = 0; row < kMaxRowsPerSpan && begin + row_sample(score, row) < finish;
+            for (std::size_t i = 0;
+                 row < kMaxRowsPerSpan && begin + row_sample(score, row) < finish;
                  i = (i + 1) % lane.size()) {
                 const Pattern& p = score.patterns[static_cast<std::size_t>(lane[i])];
                 const Instrument& in = score.instruments[static_cast<std::size_t>(p.instrument)];
@@ -61,7 +65,9 @@ Song compile_song(const Score& score, const std::vector<SongSpan>& spans) {
                     if (row + n.row >= kMaxRowsPerSpan) break;
                     const std::int64_t start = begin + row_sample(score, row + n.row);
                     if (start >= finish) break;
-                    std::int64_t gate = begin + row_sample(score, std::min(row + n.row + n.rows, kMaxRowsPerSpan)) - start;
+                    std::int64_t gate =
+                        begin + row_sample(score, std::min(row + n.row + n.rows, kMaxRowsPerSpan)) -
+                        start;
                     gate = std::min(gate, finish - start);
                     if (in.oneshot) gate = env.attack + env.decay;
                     if (song.events.size() >= kMaxEvents) break;
@@ -93,42 +99,54 @@ BeatRow beat_row_at(const Score& score, Frame frame) {
     std::int64_t lo = 0, hi = kMaxRowsPerSpan; // the last row starting at or before `sample`
     while (lo < hi) {
         const std::int64_t mid = (lo + hi + 1) / 2;
-        if (row_sample(score, mid) <= sample) lo = mid;
-        else hi = mid - 1;
+        if (row_sample(score, mid) <= sample)
+            lo = mid;
+        else
+            hi = mid - 1;
     }
     return {lo * 1000 / score.rows_per_beat_milli, lo};
 }
 
 std::int32_t Renderer::Curve::at(Frame f) const {
     if (per_frame.empty()) return constant;
-    const std::size_t i = static_cast<std::size_t>(std::clamp<std::int64_t>(f, 0, static_cast<std::int64_t>(per_frame.size()) - 1));
+    const std::size_t i = static_cast<std::size_t>(
+        std::clamp<std::int64_t>(f, 0, static_cast<std::int64_t>(per_frame.size()) - 1));
     return per_frame[i];
 }
 
-Renderer::Renderer(const Song& song, const TrackSet* tracks, EvalMode mode, const std::string& score_name)
+Renderer::Renderer(const Song& song, const TrackSet* tracks, EvalMode mode,
+                   const std::string& score_name)
     : song_(song), dry_(kFrameValues, 0) {
     const Score& score = song.score;
     const auto bind = [&](const Param& p, bool hz, std::int32_t lo, std::int32_t hi) {
         Curve c;
         c.constant = p.value;
         if (p.track.empty()) return c;
-        const std::string where = score_name + ":" + std::to_string(p.line) + ":" + std::to_string(p.column) + ": error: ";
+        const std::string where = score_name + ":" + std::to_string(p.line) + ":" +
+                                  std::to_string(p.column) + ": error: ";
         const int index = tracks ? tracks->find(p.track) : -1;
-        if (index < 0) throw std::runtime_error(where + "unknown track '" + p.track + "' (expected a track of the track file)");
+        if (index < 0)
+            throw std::runtime_error(where + "unknown track '" + p.track +
+                                     "' (expected a track of the track file)");
         const Track& t = tracks->tracks[static_cast<std::size_t>(index)];
         if (t.dims != 1 || t.angle)
-            throw std::runtime_error(where + "track '" + p.track + "' is not a plain 1-dimensional track (expected dims=1, no angle)");
+            throw std::runtime_error(
+                where + "track '" + p.track +
+                "' is not a plain 1-dimensional track (expected dims=1, no angle)");
         c.per_frame.resize(static_cast<std::size_t>(song.frames) + 2);
         for (std::size_t f = 0; f < c.per_frame.size(); ++f) {
             const std::int64_t raw = sample(t, static_cast<Frame>(f), mode)[0];
             // Through the track's own Q format: Hz are whole units, levels Q15.
-            const std::int64_t v = !hz ? raw * (std::int64_t{1} << (15 - t.q)) : t.q > 0 ? round_shift(raw, t.q) : raw;
+            const std::int64_t v = !hz       ? raw * (std::int64_t{1} << (15 - t.q))
+                                   : t.q > 0 ? round_shift(raw, t.q)
+                                             : raw;
             c.per_frame[f] = static_cast<std::int32_t>(std::clamp<std::int64_t>(v, lo, hi));
         }
         return c;
     };
     for (const Instrument& in : score.instruments)
-        bound_.push_back({bind(in.pulse_width, false, 0, kQ15), bind(in.cutoff, true, kMinCutoffHz, kMaxCutoffHz),
+        bound_.push_back({bind(in.pulse_width, false, 0, kQ15),
+                          bind(in.cutoff, true, kMinCutoffHz, kMaxCutoffHz),
                           bind(in.resonance, false, 0, kQ15), bind(in.volume, false, 0, kQ15)});
     volume_ = bind(score.volume, false, 0, 2 * kQ15);
     if (score.echo_rows > 0) {
@@ -145,24 +163,31 @@ struct BlockParams {
     std::array<std::uint32_t, kMaxChord> inc{}, inc2{};
     std::uint32_t width = 0;
     std::int32_t f_q30 = 0, q_q30 = 0;
-    std::int32_t env0 = 0, env_step = 0; // level at the block's start, and its change over the block
+    std::int32_t env0 = 0,
+                 env_step = 0; // level at the block's start, and its change over the block
     std::int64_t left = 0, right = 0, send = 0; // amplitude x pan (x echo send), Q15
     bool detune = false;
     std::int32_t noise = 0;
 };
 
 template <Wave W> std::int32_t oscillate(std::uint32_t phase, std::uint32_t width, Lfsr& noise) {
-    if constexpr (W == Wave::saw) return osc_saw(phase);
-    else if constexpr (W == Wave::square) return osc_square(phase, width);
-    else if constexpr (W == Wave::triangle) return osc_triangle(phase);
-    else if constexpr (W == Wave::sine) return osc_sine(phase);
-    else return noise.next();
+    if constexpr (W == Wave::saw)
+        return osc_saw(phase);
+    else if constexpr (W == Wave::square)
+        return osc_square(phase, width);
+    else if constexpr (W == Wave::triangle)
+        return osc_triangle(phase);
+    else if constexpr (W == Wave::sine)
+        return osc_sine(phase);
+    else
+        return noise.next();
 }
 
 // Samples k0..k1-1 of a block (k counts from the block's start): oscillator(s),
 // noise, filter, DC blocker, envelope and the mix. dry/send null: state only.
 template <Wave W, FilterMode F>
-void run_block(Voice& voice, const BlockParams& b, int k0, int k1, std::int32_t* dry, std::int32_t* send) {
+void run_block(Voice& voice, const BlockParams& b, int k0, int k1, std::int32_t* dry,
+               std::int32_t* send) {
     // The state in locals: the stores to dry and send could alias it otherwise.
     Voice v = voice;
     for (int k = k0; k < k1; ++k) {
@@ -183,10 +208,13 @@ void run_block(Voice& voice, const BlockParams& b, int k0, int k1, std::int32_t*
                 o = (o + o2) >> 1;
             }
         }
-        if (W != Wave::noise && b.noise > 0) o += static_cast<std::int32_t>((std::int64_t{v.noise.next() - o} * b.noise) >> 15);
+        if (W != Wave::noise && b.noise > 0)
+            o += static_cast<std::int32_t>((std::int64_t{v.noise.next() - o} * b.noise) >> 15);
         if constexpr (F != FilterMode::off) {
             svf_step(v.svf, o, b.f_q30, b.q_q30);
-            o = svf_out(F == FilterMode::low ? v.svf.low : F == FilterMode::band ? v.svf.band : v.svf.high);
+            o = svf_out(F == FilterMode::low    ? v.svf.low
+                        : F == FilterMode::band ? v.svf.band
+                                                : v.svf.high);
         }
         o = dc_block(v.dc, o);
         if (!dry) continue;
@@ -202,17 +230,18 @@ void run_block(Voice& voice, const BlockParams& b, int k0, int k1, std::int32_t*
 
 using BlockFn = void (*)(Voice&, const BlockParams&, int, int, std::int32_t*, std::int32_t*);
 template <Wave W> constexpr std::array<BlockFn, kFilterModeCount> block_row() {
-    return {run_block<W, FilterMode::off>, run_block<W, FilterMode::low>, run_block<W, FilterMode::band>,
-            run_block<W, FilterMode::high>};
+    return {run_block<W, FilterMode::off>, run_block<W, FilterMode::low>,
+            run_block<W, FilterMode::band>, run_block<W, FilterMode::high>};
 }
 // One inner loop per (wave, filter): the choice is made once a block, not a sample.
 constexpr std::array<std::array<BlockFn, kFilterModeCount>, kWaveCount> kBlockFns = {
-    block_row<Wave::saw>(), block_row<Wave::square>(), block_row<Wave::triangle>(), block_row<Wave::sine>(),
-    block_row<Wave::noise>()};
+    block_row<Wave::saw>(), block_row<Wave::square>(), block_row<Wave::triangle>(),
+    block_row<Wave::sine>(), block_row<Wave::noise>()};
 
 } // namespace
 
-void Renderer::run_voice(Voice& v, std::int64_t from, std::int64_t to, std::int32_t* dry, std::int32_t* send) {
+void Renderer::run_voice(Voice& v, std::int64_t from, std::int64_t to, std::int32_t* dry,
+                         std::int32_t* send) {
     const NoteEvent& e = song_.events[v.event];
     const Instrument& in = song_.score.instruments[static_cast<std::size_t>(e.instrument)];
     const Bound& bound = bound_[static_cast<std::size_t>(e.instrument)];
@@ -220,7 +249,8 @@ void Renderer::run_voice(Voice& v, std::int64_t from, std::int64_t to, std::int3
     const PanGains pan = pan_gains(in.pan);
     const std::int64_t sweep_len = ms_to_samples(in.sweep_ms);
     const std::int64_t arp_len = ms_to_samples(in.arp_ms);
-    const BlockFn fn = kBlockFns[static_cast<std::size_t>(in.wave)][static_cast<std::size_t>(in.filter)];
+    const BlockFn fn =
+        kBlockFns[static_cast<std::size_t>(in.wave)][static_cast<std::size_t>(in.filter)];
     // A parameter at an absolute sample: linear between the frame's two values
     // (frame f, `into` samples into it).
     Frame f = 0;
@@ -243,7 +273,10 @@ void Renderer::run_voice(Voice& v, std::int64_t from, std::int64_t to, std::int3
         BlockParams b;
         b.env0 = adsr_level(env, p0, e.gate);
         b.env_step = adsr_level(env, p0 + kBlock, e.gate) - b.env0;
-        const int shift = in.arp.empty() ? 0 : in.arp[static_cast<std::size_t>((p0 / arp_len) % static_cast<std::int64_t>(in.arp.size()))];
+        const int shift = in.arp.empty()
+                              ? 0
+                              : in.arp[static_cast<std::size_t>(
+                                    (p0 / arp_len) % static_cast<std::int64_t>(in.arp.size()))];
         // The pitch sweep of drums: a multiple of the pitch falling to 1 (Q8).
         std::int64_t sweep = 256;
         if (p0 < sweep_len) {
@@ -252,15 +285,20 @@ void Renderer::run_voice(Voice& v, std::int64_t from, std::int64_t to, std::int3
         }
         b.count = e.count;
         for (std::size_t c = 0; c < static_cast<std::size_t>(e.count); ++c) {
-            const std::int64_t i = (std::int64_t{note_increment(std::clamp(e.midi[c] + shift, 0, 131))} * sweep) >> 8;
+            const std::int64_t i =
+                (std::int64_t{note_increment(std::clamp(e.midi[c] + shift, 0, 131))} * sweep) >> 8;
             b.inc[c] = static_cast<std::uint32_t>(std::min<std::int64_t>(i, 0x7FFFFFFF));
-            b.inc2[c] = static_cast<std::uint32_t>(std::min<std::int64_t>(i + ((i * in.detune) >> 15), 0x7FFFFFFF));
+            b.inc2[c] = static_cast<std::uint32_t>(
+                std::min<std::int64_t>(i + ((i * in.detune) >> 15), 0x7FFFFFFF));
         }
         b.detune = in.detune > 0;
         b.noise = in.noise;
-        b.width = static_cast<std::uint32_t>(std::min<std::int64_t>(std::int64_t{param(bound.pulse_width)} << 17, 0xFFFFFFFF));
+        b.width = static_cast<std::uint32_t>(
+            std::min<std::int64_t>(std::int64_t{param(bound.pulse_width)} << 17, 0xFFFFFFFF));
         if (in.filter != FilterMode::off) {
-            b.f_q30 = svf_frequency_q30(param(bound.cutoff) + static_cast<std::int32_t>((std::int64_t{in.env_cutoff} * b.env0) >> 15));
+            b.f_q30 = svf_frequency_q30(
+                param(bound.cutoff) +
+                static_cast<std::int32_t>((std::int64_t{in.env_cutoff} * b.env0) >> 15));
             b.q_q30 = svf_damping_q30(param(bound.resonance));
         }
         if (dry) {
@@ -288,7 +326,8 @@ void Renderer::mix_frame(Frame j) {
     for (; e != ev.end() && e->start < fe; ++e) {
         if (e->end <= fs) continue;
         const std::size_t index = static_cast<std::size_t>(e - ev.begin());
-        while (ai < active_.size() && active_[ai].event < index) ++ai;
+        while (ai < active_.size() && active_[ai].event < index)
+            ++ai;
         Voice v;
         if (ai < active_.size() && active_[ai].event == index) {
             v = active_[ai];
@@ -317,8 +356,10 @@ void Renderer::render_frame(Frame k, std::int16_t* out) {
         // Seek: forget every voice, refill the echo's memory from the frames before.
         active_.clear();
         std::fill(send_.begin(), send_.end(), 0);
-        const std::int64_t memory = (echo_delay_ * score.echo_taps + kSamplesPerFrame - 1) / kSamplesPerFrame;
-        for (std::int64_t j = std::max<std::int64_t>(0, k - memory); j < k; ++j) mix_frame(static_cast<Frame>(j));
+        const std::int64_t memory =
+            (echo_delay_ * score.echo_taps + kSamplesPerFrame - 1) / kSamplesPerFrame;
+        for (std::int64_t j = std::max<std::int64_t>(0, k - memory); j < k; ++j)
+            mix_frame(static_cast<Frame>(j));
     }
     mix_frame(k);
     next_ = k + 1;
@@ -327,7 +368,8 @@ void Renderer::render_frame(Frame k, std::int16_t* out) {
     const std::int64_t v0 = volume_.at(k), v1 = volume_.at(k + 1);
     for (std::int64_t i = 0; i < kSamplesPerFrame; ++i) {
         const std::int64_t volume = v0 + (v1 - v0) * i / kSamplesPerFrame;
-        std::int64_t left = dry_[static_cast<std::size_t>(2 * i)], right = dry_[static_cast<std::size_t>(2 * i + 1)];
+        std::int64_t left = dry_[static_cast<std::size_t>(2 * i)],
+                     right = dry_[static_cast<std::size_t>(2 * i + 1)];
         std::int64_t gain = kQ15;
         for (int t = 1; t <= score.echo_taps && ring > 0; ++t) {
             gain = (gain * score.echo_feedback) >> 15;

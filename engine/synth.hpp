@@ -69,7 +69,8 @@ class Renderer {
     // Binds the instruments' track parameters (throws std::runtime_error
     // naming the score position when a track is missing or not 1-dimensional).
     // `tracks` may be null when the score names no track.
-    Renderer(const Song& song, const TrackSet* tracks, EvalMode mode, const std::string& score_name);
+    Renderer(const Song& song, const TrackSet* tracks, EvalMode mode,
+             const std::string& score_name);
 
     // Frame k's 960 stereo samples (interleaved L R) into out[kFrameValues].
     // Frames in order are cheapest; any other frame first re-renders the echo's
@@ -86,7 +87,8 @@ class Renderer {
         Curve pulse_width, cutoff, resonance, volume;
     };
     void mix_frame(Frame j);
-    void run_voice(Voice& v, std::int64_t from, std::int64_t to, std::int32_t* dry, std::int32_t* send);
+    void run_voice(Voice& v, std::int64_t from, std::int64_t to, std::int32_t* dry,
+                   std::int32_t* send);
 
     const Song& song_;
     std::vector<Bound> bound_;

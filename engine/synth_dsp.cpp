@@ -7,7 +7,7 @@ namespace knot::synth {
 namespace {
 // round(f * 2^32 / 48000) for MIDI notes 120..131 (C9..B9), f = 440 * 2^((m-69)/12).
 constexpr std::array<std::uint32_t, 12> kTopOctave = {
-    749115498u, 793660223u, 840853716u, 890853480u, 943826385u, 999949222u,
+    749115498u,  793660223u,  840853716u,  890853480u,  943826385u,  999949222u,
     1059409297u, 1122405052u, 1189146729u, 1259857073u, 1334772074u, 1414141751u};
 
 std::int32_t clamp32(std::int64_t v, std::int64_t lo, std::int64_t hi) {
@@ -57,7 +57,7 @@ std::int32_t svf_damping_q30(std::int32_t resonance_q15) {
 }
 
 PanGains pan_gains(std::int32_t pan_q15) {
-    const std::int64_t p = clamp32(pan_q15, -kQ15, kQ15) + kQ15; // 0..65536
+    const std::int64_t p = clamp32(pan_q15, -kQ15, kQ15) + kQ15;     // 0..65536
     const std::uint32_t angle = static_cast<std::uint32_t>(p << 14); // a quarter turn at 65536
     return {osc_sine(angle + 0x40000000u), osc_sine(angle)};
 }

@@ -85,8 +85,8 @@ struct Lfsr {
 
 // ---- ADSR: times in samples, levels in Q15 (32768 = full) ----
 struct Adsr {
-    std::int64_t attack = 0;  // 0 -> full in `attack` samples (0: at once)
-    std::int64_t decay = 0;   // full -> sustain in `decay` samples
+    std::int64_t attack = 0; // 0 -> full in `attack` samples (0: at once)
+    std::int64_t decay = 0;  // full -> sustain in `decay` samples
     std::int32_t sustain = kQ15;
     std::int64_t release = 0; // from the level at gate-off to 0
 };
@@ -94,7 +94,9 @@ struct Adsr {
 // Straight lines between the corners, each rounded down.
 std::int32_t adsr_level(const Adsr& env, std::int64_t n, std::int64_t gate);
 // Samples after which the level stays 0.
-constexpr std::int64_t adsr_length(const Adsr& env, std::int64_t gate) { return gate + env.release; }
+constexpr std::int64_t adsr_length(const Adsr& env, std::int64_t gate) {
+    return gate + env.release;
+}
 
 // ---- state-variable filter (Chamberlin), Q30 coefficients ----
 // f = 2 sin(pi fc / fs), fc clamped to 20..8000 Hz where the filter is stable.
@@ -124,7 +126,9 @@ inline void svf_step(Svf& s, std::int32_t in, std::int32_t f_q30, std::int32_t q
     s.band = clamp(s.band + ((f_q30 * s.high + kHalf) >> 30));
 }
 // A filter output (Q8 state) as a sample, rounded.
-constexpr std::int32_t svf_out(std::int64_t q8) { return static_cast<std::int32_t>((q8 + 128) >> 8); }
+constexpr std::int32_t svf_out(std::int64_t q8) {
+    return static_cast<std::int32_t>((q8 + 128) >> 8);
+}
 
 // A DC blocker, y[n] = x[n] - x[n-1] + R y[n-1] with R = 32735/32768 (a pole
 // at about 7.7 Hz): pulses, sweeps and decaying drums leave no offset in the mix.

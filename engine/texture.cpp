@@ -48,7 +48,8 @@ Texture make_xor_texture(int log2_size, Pixel dark, Pixel light) {
 }
 
 Texture make_checker_texture(int log2_size, int log2_cell, Pixel a, Pixel b) {
-    return fill(log2_size, [&](int x, int y) { return ((x >> log2_cell) ^ (y >> log2_cell)) & 1 ? b : a; });
+    return fill(log2_size,
+                [&](int x, int y) { return ((x >> log2_cell) ^ (y >> log2_cell)) & 1 ? b : a; });
 }
 
 Texture make_plasma_texture(int log2_size) {
@@ -84,12 +85,14 @@ Texture make_chrome_texture(int log2_size) {
             c = mix_q8(rgb(40, 70, 160), rgb(230, 240, 255), weight(t));
         } else {
             const int band = static_cast<int>((dy * 16 / n) & 1);
-            c = mix_q8(rgb(60, 40, 30), band ? rgb(150, 110, 60) : rgb(120, 85, 45), weight(255 - t));
+            c = mix_q8(rgb(60, 40, 30), band ? rgb(150, 110, 60) : rgb(120, 85, 45),
+                       weight(255 - t));
         }
         // A highlight up and to the left, where the light would be.
         const std::int64_t hx = dx + n / 2, hy = dy + n / 2;
         const std::int64_t h2 = hx * hx + hy * hy, hr2 = std::int64_t{n} * n / 16;
-        if (h2 < hr2) c = mix_q8(c, rgb(255, 255, 255), weight(static_cast<int>(255 - h2 * 255 / hr2)));
+        if (h2 < hr2)
+            c = mix_q8(c, rgb(255, 255, 255), weight(static_cast<int>(255 - h2 * 255 / hr2)));
         return c;
     });
 }

@@ -79,8 +79,8 @@ ModelView make_model_view(const View& view, const ObjectTransform& object) {
     ModelView mv;
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
-            mv.linear.m[i][j] =
-                static_cast<std::int32_t>(round_shift(std::int64_t{m.m[i][j]} * object.scale, kFactorShift));
+            mv.linear.m[i][j] = static_cast<std::int32_t>(
+                round_shift(std::int64_t{m.m[i][j]} * object.scale, kFactorShift));
     mv.offset = view.rotation * (object.position - view.eye);
     return mv;
 }

@@ -1,7 +1,6 @@
 // WAV output (see wav.hpp): the 44-byte canonical header, then little-endian samples.
 #include "engine/wav.hpp"
 
-
 namespace knot {
 
 std::vector<std::uint8_t> encode_wav(const std::vector<std::int16_t>& pcm, int rate) {
@@ -9,10 +8,12 @@ std::vector<std::uint8_t> encode_wav(const std::vector<std::int16_t>& pcm, int r
     std::vector<std::uint8_t> out(44 + std::size_t{bytes});
     std::size_t at = 0;
     const auto put = [&out, &at](std::uint32_t v, int n) {
-        for (int i = 0; i < n; ++i) out[at++] = static_cast<std::uint8_t>(v >> (8 * i));
+        for (int i = 0; i < n; ++i)
+            out[at++] = static_cast<std::uint8_t>(v >> (8 * i));
     };
     const auto tag = [&out, &at](const char* t) {
-        for (int i = 0; i < 4; ++i) out[at++] = static_cast<std::uint8_t>(t[i]);
+        for (int i = 0; i < 4; ++i)
+            out[at++] = static_cast<std::uint8_t>(t[i]);
     };
     const std::uint32_t r = static_cast<std::uint32_t>(rate);
     tag("RIFF");
@@ -28,7 +29,8 @@ std::vector<std::uint8_t> encode_wav(const std::vector<std::int16_t>& pcm, int r
     put(16, 2);    // bits
     tag("data");
     put(bytes, 4);
-    for (std::int16_t s : pcm) put(static_cast<std::uint16_t>(s), 2);
+    for (std::int16_t s : pcm)
+        put(static_cast<std::uint16_t>(s), 2);
     return out;
 }
 

@@ -5,13 +5,14 @@ namespace knot {
 
 namespace {
 
-constexpr InterpInfo kUnknown{Interp::count, "unknown", "not a kind", SegmentShape::hold,
+constexpr InterpInfo kUnknown{Interp::count,     "unknown",        "not a kind", SegmentShape::hold,
                               TangentRule::none, KeyNumbers::none, false};
 
 // "a, b or c" of the names of the rows that pass `keep`.
 template <class Keep> std::string name_list(Keep keep) {
     int total = 0;
-    for (const InterpInfo& k : kInterps) total += keep(k) ? 1 : 0;
+    for (const InterpInfo& k : kInterps)
+        total += keep(k) ? 1 : 0;
     std::string s;
     int n = 0;
     for (const InterpInfo& k : kInterps) {

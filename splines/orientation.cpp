@@ -86,8 +86,9 @@ class Builder {
     void resolve() {
         t_.resolved.assign(static_cast<std::size_t>(n_), TrackValue{});
         for (int i = 0; i < n_; ++i) {
-            Quat q = key(i).form == KeyForm::axis_angle ? narrow(key_quaternion(key(i)))
-                                                        : euler_key_quat(key(i).value[0], key(i).value[1], key(i).value[2]);
+            Quat q = key(i).form == KeyForm::axis_angle
+                         ? narrow(key_quaternion(key(i)))
+                         : euler_key_quat(key(i).value[0], key(i).value[1], key(i).value[2]);
             if (i > 0) {
                 const TrackValue& p = t_.resolved[static_cast<std::size_t>(i - 1)];
                 const std::int64_t d = std::int64_t{p[0]} * q.w + std::int64_t{p[1]} * q.x +

@@ -93,8 +93,8 @@ WideQuat quat_from_euler(std::int64_t yaw, std::int64_t pitch, std::int64_t roll
 // A slerp from q0 prepared once: q(u) = q0 exp(u * log(q0^-1 q1)).
 struct Arc {
     WideQuat from;
-    WideVec axis;           // unit axis of the log, Q30 (zero when angle is 0)
-    FineAngle angle = 0;    // |log(q0^-1 q1)|: half the rotation angle
+    WideVec axis;        // unit axis of the log, Q30 (zero when angle is 0)
+    FineAngle angle = 0; // |log(q0^-1 q1)|: half the rotation angle
 };
 // No hemisphere flip: the arc goes the way q0 and q1 are given.
 Arc make_arc(const WideQuat& q0, const WideQuat& q1);

@@ -189,13 +189,15 @@ RocketExport export_rocket(const TrackSet& set, const Timeline& clock) {
     RocketExport out;
     for (const Track& t : set.tracks) {
         if (t.orientation) {
-            out.notes.push_back("track '" + t.name +
-                                "' is an orientation track: not exported (Rocket has no rotation keys)");
+            out.notes.push_back(
+                "track '" + t.name +
+                "' is an orientation track: not exported (Rocket has no rotation keys)");
             continue;
         }
         const std::vector<std::string> names = rocket_names(t);
         const std::size_t first = out.tracks.size();
-        for (const std::string& n : names) out.tracks.push_back({n, {}});
+        for (const std::string& n : names)
+            out.tracks.push_back({n, {}});
         const bool resolved = t.built && t.resolved.size() == t.keys.size();
         std::vector<Frame> tangents, changed, params, inexact;
         std::int64_t last_row = std::numeric_limits<std::int64_t>::min();
@@ -215,9 +217,8 @@ RocketExport export_rocket(const TrackSet& set, const Timeline& clock) {
             }
             if (row == last_row) {
                 out.notes.push_back("track '" + t.name + "' keys at frames " +
-                                    std::to_string(last_frame) + " and " +
-                                    std::to_string(k.frame) + " land on one row " +
-                                    std::to_string(row) + ": only frame " +
+                                    std::to_string(last_frame) + " and " + std::to_string(k.frame) +
+                                    " land on one row " + std::to_string(row) + ": only frame " +
                                     std::to_string(last_frame) + " is exported");
                 continue;
             }
@@ -266,7 +267,8 @@ RocketImport track_from_rocket(const Track& base, std::span<const RocketTrack* c
     std::vector<std::int64_t> rows;
     for (std::size_t d = 0; d < dims && d < components.size(); ++d)
         if (components[d] != nullptr)
-            for (const RocketKey& k : components[d]->keys) rows.push_back(k.row);
+            for (const RocketKey& k : components[d]->keys)
+                rows.push_back(k.row);
     if (rows.empty()) return out;
     std::sort(rows.begin(), rows.end());
     rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
@@ -319,11 +321,10 @@ RocketImport track_from_rocket(const Track& base, std::span<const RocketTrack* c
             const float v = k != nullptr ? k->value : static_cast<float>(rocket_value_at(*c, row));
             const RawFromRocket r = raw_from_rocket(base, v);
             if (r.clamped)
-                out.notes.push_back(prefix + "row " + std::to_string(row) + ": value " +
-                                    float_text(v) + " in '" + c->name + "' out of range (" +
-                                    real_text(base, value_lo(base)) + " .. " +
-                                    real_text(base, value_hi(base)) + "), clamped to " +
-                                    real_text(base, r.raw));
+                out.notes.push_back(
+                    prefix + "row " + std::to_string(row) + ": value " + float_text(v) + " in '" +
+                    c->name + "' out of range (" + real_text(base, value_lo(base)) + " .. " +
+                    real_text(base, value_hi(base)) + "), clamped to " + real_text(base, r.raw));
             key.value[d] = static_cast<std::int32_t>(r.raw);
         }
         key.interp = interp_of_rocket_type(base, type);
@@ -342,9 +343,11 @@ Track track_for_unknown(const std::string& name, std::span<const RocketTrack* co
     float biggest = 0;
     for (const RocketTrack* c : components)
         if (c != nullptr)
-            for (const RocketKey& k : c->keys) biggest = std::max(biggest, std::fabs(k.value));
+            for (const RocketKey& k : c->keys)
+                biggest = std::max(biggest, std::fabs(k.value));
     t.q = 15;
-    while (t.q > 0 && raw_from_rocket(t, biggest).clamped) --t.q;
+    while (t.q > 0 && raw_from_rocket(t, biggest).clamped)
+        --t.q;
     return t;
 }
 
@@ -377,7 +380,8 @@ RocketImportSet import_rocket(const TrackSet& known, const std::vector<RocketTra
             continue;
         }
         std::vector<const RocketTrack*> comps;
-        for (const std::string& n : rocket_names(base)) comps.push_back(find(n));
+        for (const std::string& n : rocket_names(base))
+            comps.push_back(find(n));
         RocketImport imp = track_from_rocket(base, comps, clock);
         kept += imp.replaced ? 0 : 1;
         finish(std::move(imp));
@@ -411,7 +415,8 @@ RocketImportSet import_rocket(const TrackSet& known, const std::vector<RocketTra
             comps.push_back(&rocket[i]);
             group = rocket[i].name;
         }
-        for (const RocketTrack* c : comps) used[static_cast<std::size_t>(c - rocket.data())] = true;
+        for (const RocketTrack* c : comps)
+            used[static_cast<std::size_t>(c - rocket.data())] = true;
         if (!valid_track_name(group)) {
             out.errors.push_back("Rocket track '" + group +
                                  "' has no valid knot name (expected letters, digits, '_', '.' "
@@ -419,11 +424,10 @@ RocketImportSet import_rocket(const TrackSet& known, const std::vector<RocketTra
             continue;
         }
         if (known.find(group) >= 0) {
-            out.errors.push_back("Rocket tracks of '" + group +
-                                 "' do not match its dimensions (expected " +
-                                 std::to_string(known.tracks[static_cast<std::size_t>(
-                                     known.find(group))].dims) +
-                                 ")");
+            out.errors.push_back(
+                "Rocket tracks of '" + group + "' do not match its dimensions (expected " +
+                std::to_string(known.tracks[static_cast<std::size_t>(known.find(group))].dims) +
+                ")");
             continue;
         }
         Track base = track_for_unknown(group, comps);

@@ -13,8 +13,8 @@ constexpr std::size_t kKeyBytes = 4 + 4 + 1;
 constexpr const char* kHex = "0123456789ABCDEF";
 
 bool plain_byte(unsigned char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-           c == '.' || c == '_' || c == '/';
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+           c == '_' || c == '/';
 }
 
 void encode(std::string_view s, std::string& out) {
@@ -37,7 +37,8 @@ int hex_digit(char c) {
 }
 
 void put_u32(std::uint32_t v, std::vector<std::uint8_t>& out) {
-    for (int shift = 0; shift < 32; shift += 8) out.push_back(static_cast<std::uint8_t>(v >> shift));
+    for (int shift = 0; shift < 32; shift += 8)
+        out.push_back(static_cast<std::uint8_t>(v >> shift));
 }
 
 std::uint32_t get_u32(std::span<const std::uint8_t> b, std::size_t at) {
@@ -101,7 +102,8 @@ std::vector<std::uint8_t> write_rocket_track(const RocketTrack& track) {
 bool read_rocket_track(std::span<const std::uint8_t> b, RocketTrack& track, std::string& why) {
     track.keys.clear();
     if (b.size() < 4) {
-        why = "truncated: " + std::to_string(b.size()) + " bytes (expected at least the 4-byte key count)";
+        why = "truncated: " + std::to_string(b.size()) +
+              " bytes (expected at least the 4-byte key count)";
         return false;
     }
     const auto count = static_cast<std::int32_t>(get_u32(b, 0));
@@ -113,8 +115,8 @@ bool read_rocket_track(std::span<const std::uint8_t> b, RocketTrack& track, std:
     const std::size_t want = 4 + static_cast<std::size_t>(count) * kKeyBytes;
     if (b.size() != want) {
         why = std::string(b.size() < want ? "truncated" : "oversized") + ": " +
-              std::to_string(b.size()) + " bytes for " + std::to_string(count) + " keys (expected " +
-              std::to_string(want) + ")";
+              std::to_string(b.size()) + " bytes for " + std::to_string(count) +
+              " keys (expected " + std::to_string(want) + ")";
         return false;
     }
     for (std::int32_t i = 0; i < count; ++i) {

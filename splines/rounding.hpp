@@ -44,12 +44,14 @@ constexpr Wide floor_div_wide(Wide a, Wide b) {
 // 10^k: k <= 18 for int64, k <= 38 for Wide.
 constexpr std::int64_t pow10(int k) {
     std::int64_t p = 1;
-    for (int i = 0; i < k; ++i) p *= 10;
+    for (int i = 0; i < k; ++i)
+        p *= 10;
     return p;
 }
 constexpr Wide pow10_wide(int k) {
     Wide p = 1;
-    for (int i = 0; i < k; ++i) p *= 10;
+    for (int i = 0; i < k; ++i)
+        p *= 10;
     return p;
 }
 

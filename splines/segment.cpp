@@ -28,9 +28,12 @@ SegmentRangeError::SegmentRangeError(int dim_, std::int64_t worst_, std::int64_t
 
 const char* kind_name(SegmentKind kind) {
     switch (kind) {
-    case SegmentKind::hermite: return "hermite";
-    case SegmentKind::bezier: return "bezier";
-    case SegmentKind::basis: return "basis";
+    case SegmentKind::hermite:
+        return "hermite";
+    case SegmentKind::bezier:
+        return "bezier";
+    case SegmentKind::basis:
+        return "basis";
     }
     return "unknown";
 }
@@ -73,7 +76,8 @@ Segment compute_basis(SegmentKind kind, int dims, const Controls& rows) {
     for (int r = 0; r < 4; ++r)
         for (int d = 0; d < dims; ++d) {
             Coeff sum = 0;
-            for (int k = 0; k < 4; ++k) sum += m[r][k] * Coeff{rows[k][d]};
+            for (int k = 0; k < 4; ++k)
+                sum += m[r][k] * Coeff{rows[k][d]};
             s.basis[r][d] = sum;
         }
     s.small = small_basis(s);
@@ -103,7 +107,8 @@ double eval_exact(const Segment& s, int dim, Param t) {
     // rounded, to the nearest double (exact when the value needs at most 53
     // significant bits, as the article's 24.375 does).
     const std::int64_t tt = t;
-    const std::int64_t acc1 = std::int64_t{s.basis[0][dim]} * tt + std::int64_t{s.basis[1][dim]} * 32768;
+    const std::int64_t acc1 =
+        std::int64_t{s.basis[0][dim]} * tt + std::int64_t{s.basis[1][dim]} * 32768;
     const std::int64_t acc2 = acc1 * tt + std::int64_t{s.basis[2][dim]} * (std::int64_t{1} << 30);
     const std::int64_t q = acc2 >> 15;
     const std::int64_t r = acc2 - q * 32768;
@@ -111,8 +116,8 @@ double eval_exact(const Segment& s, int dim, Param t) {
     const std::int64_t qt = q * tt;
     const std::int64_t whole = qt >> 30;
     const std::int64_t frac = qt - whole * (std::int64_t{1} << 30); // 0..2^30-1
-    const double f = static_cast<double>(frac) / 1073741824.0 +
-                     static_cast<double>(r * tt) / 35184372088832.0;
+    const double f =
+        static_cast<double>(frac) / 1073741824.0 + static_cast<double>(r * tt) / 35184372088832.0;
     return static_cast<double>(whole + s.basis[3][dim]) + f;
 }
 
@@ -176,7 +181,8 @@ Segment make_basis_segment(int dims, const Basis& basis) {
     s.kind = SegmentKind::basis;
     s.dims = dims;
     for (int r = 0; r < 4; ++r)
-        for (int d = 0; d < dims; ++d) s.basis[r][d] = basis[r][d];
+        for (int d = 0; d < dims; ++d)
+            s.basis[r][d] = basis[r][d];
     s.small = small_basis(s);
     return range_checked(s);
 }

@@ -35,8 +35,10 @@ std::string exact_decimal(Wide num, Wide den) {
     const Ratio r = reduce(num, den);
     std::int64_t d = r.den;
     int twos = 0, fives = 0;
-    while (d % 2 == 0) d /= 2, ++twos;
-    while (d % 5 == 0) d /= 5, ++fives;
+    while (d % 2 == 0)
+        d /= 2, ++twos;
+    while (d % 5 == 0)
+        d /= 5, ++fives;
     const int k = std::max(twos, fives);
     if (d != 1 || k > kMaxDecimalDigits) return "";
     const Wide scaled = Wide{r.num} * (pow10(k) / r.den); // exact: den divides 10^k
@@ -76,11 +78,13 @@ Ratio frames_per_row(const Timeline& tl) {
 std::int64_t row_to_frame(const Timeline& tl, std::int64_t row) {
     const Ratio q = frames_per_row(tl);
     // floor(row q + 1/2)
-    return static_cast<std::int64_t>(floor_div_wide(Wide{2} * row * q.num + q.den, Wide{2} * q.den));
+    return static_cast<std::int64_t>(
+        floor_div_wide(Wide{2} * row * q.num + q.den, Wide{2} * q.den));
 }
 
 std::int64_t frame_to_row(const Timeline& tl, std::int64_t frame) {
-    // floor(r q + 1/2) <= f  <=>  2 r num < (2 f + 1) den  <=>  r <= floor(((2f+1) den - 1) / (2 num))
+    // floor(r q + 1/2) <= f  <=>  2 r num < (2 f + 1) den  <=>  r <= floor(((2f+1) den - 1) / (2
+    // num))
     const Ratio q = frames_per_row(tl);
     return static_cast<std::int64_t>(
         floor_div_wide((Wide{2} * frame + 1) * q.den - 1, Wide{2} * q.num));

@@ -52,10 +52,16 @@ enum class TimeUnit : std::uint8_t { frames, seconds, beats, rows };
 // A key time token: `150` (frames), `3.5s` (seconds), `b12.5` (beats), `r96`
 // (rows). Each must land exactly on a whole frame.
 struct TimeResult {
-    enum class Status { ok, malformed, too_long, off_grid, out_of_range } status = Status::malformed;
-    std::int64_t frame = 0;                 // ok (within +-2^25 is checked by the caller)
-    TimeUnit unit = TimeUnit::frames;       // ok, off_grid
-    std::int64_t below = 0, above = 0;      // off_grid: the two nearest frames
+    enum class Status {
+        ok,
+        malformed,
+        too_long,
+        off_grid,
+        out_of_range
+    } status = Status::malformed;
+    std::int64_t frame = 0;            // ok (within +-2^25 is checked by the caller)
+    TimeUnit unit = TimeUnit::frames;  // ok, off_grid
+    std::int64_t below = 0, above = 0; // off_grid: the two nearest frames
 };
 TimeResult parse_time(std::string_view text, const Timeline& tl);
 

@@ -116,13 +116,12 @@ class Builder {
                 if (numbers != KeyNumbers::none)
                     for (const TrackValue* g : {&k.tangent_out, &k.tangent_in})
                         if (!fits_int16((*g)[static_cast<std::size_t>(d)]))
-                            issue(
-                                i,
-                                std::string(numbers == KeyNumbers::tangents ? "tangent "
-                                                                            : "handle ") +
-                                    real_text(t_, (*g)[static_cast<std::size_t>(d)]) +
-                                    " out of the 16-bit range",
-                                int16_range_text(t_));
+                            issue(i,
+                                  std::string(numbers == KeyNumbers::tangents ? "tangent "
+                                                                              : "handle ") +
+                                      real_text(t_, (*g)[static_cast<std::size_t>(d)]) +
+                                      " out of the 16-bit range",
+                                  int16_range_text(t_));
             }
             for (std::int32_t p : {k.tcb.tension, k.tcb.continuity, k.tcb.bias})
                 if (p < -kTcbOne || p > kTcbOne)
@@ -373,7 +372,7 @@ void sample(const Track& t, Frame frame, EvalMode mode, std::int32_t* out) {
         return;
     }
     const TrackValue& p1 = t.resolved[i + 1];
-    const std::int64_t along = f - t.keys[i].frame;          // 0 .. len - 1
+    const std::int64_t along = f - t.keys[i].frame;                 // 0 .. len - 1
     const std::int64_t len = t.keys[i + 1].frame - t.keys[i].frame; // 1 .. 2^26
     if (mode == EvalMode::linear || shape == SegmentShape::line) {
         // The straight line itself, rounded once (halves up):
@@ -381,8 +380,7 @@ void sample(const Track& t, Frame frame, EvalMode mode, std::int32_t* out) {
         for (int d = 0; d < dims; ++d) {
             const auto du = static_cast<std::size_t>(d);
             const std::int64_t span = std::int64_t{p1[du]} - p0[du];
-            out[d] = static_cast<std::int32_t>(p0[du] +
-                                               floor_div(2 * span * along + len, 2 * len));
+            out[d] = static_cast<std::int32_t>(p0[du] + floor_div(2 * span * along + len, 2 * len));
         }
         return;
     }

@@ -17,7 +17,8 @@ template <class Fn> double rate(double seconds, long long batch, Fn&& fn) {
     long long calls = 0;
     double elapsed = 0;
     do {
-        for (long long i = 0; i < batch; ++i) fn();
+        for (long long i = 0; i < batch; ++i)
+            fn();
         calls += batch;
         elapsed = std::chrono::duration<double>(clock::now() - start).count();
     } while (elapsed < seconds);
@@ -27,8 +28,8 @@ template <class Fn> double rate(double seconds, long long batch, Fn&& fn) {
 // Measures several functions in alternating short rounds and keeps each one's
 // best round: a busy machine slows a round, never speeds it up, so the best
 // rounds of the contenders are the fairest ratio one run can give.
-template <class... Fns> std::vector<double> best_rates(double seconds, int rounds, long long batch,
-                                                      Fns&&... fns) {
+template <class... Fns>
+std::vector<double> best_rates(double seconds, int rounds, long long batch, Fns&&... fns) {
     std::vector<double> best(sizeof...(Fns), 0.0);
     for (int r = 0; r < rounds; ++r) {
         std::size_t i = 0;

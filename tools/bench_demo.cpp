@@ -63,7 +63,8 @@ TorusSet bench_torus(double seconds) {
     // Best of several rounds, as for the splines: noise only ever slows a round.
     const std::vector<double> r = best_rates(
         seconds, 5, 20, [&] { render_torus_bench(plain, a++, *fb); },
-        [&] { render_torus_bench(textured, b++, *fb); }, [&] { render_torus_bench(envmap, c++, *fb); });
+        [&] { render_torus_bench(textured, b++, *fb); },
+        [&] { render_torus_bench(envmap, c++, *fb); });
     return {{r[0], 1000.0 / r[0]}, {r[1], 1000.0 / r[1]}, {r[2], 1000.0 / r[2]}};
 }
 
@@ -106,7 +107,8 @@ PngFigures bench_png(int frames) {
     const Frame count = demo_frame_count();
     double total_ms = 0, total_bytes = 0;
     for (int i = 0; i < frames; ++i) {
-        render_frame(*demo, static_cast<Frame>(static_cast<long long>(count) * i / frames), {}, *fb);
+        render_frame(*demo, static_cast<Frame>(static_cast<long long>(count) * i / frames), {},
+                     *fb);
         const auto start = clock::now();
         const auto bytes = encode_png(fb->color.data(), kScreenW, kScreenH, kScreenW);
         total_ms += ms_since(start);

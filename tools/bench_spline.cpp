@@ -31,7 +31,8 @@ Fixture make_fixture() {
     while (static_cast<int>(f.segs.size()) < kSegments) {
         Controls c{};
         for (int r = 0; r < 4; ++r)
-            for (int d = 0; d < kDims; ++d) c[r][d] = static_cast<Value>(next());
+            for (int d = 0; d < kDims; ++d)
+                c[r][d] = static_cast<Value>(next());
         f.segs.push_back(make_segment(SegmentKind::hermite, kDims, c));
         f.rows.push_back(c);
         auto v = [&](int r) { return glm::vec3(c[r][0], c[r][1], c[r][2]); };
@@ -60,23 +61,23 @@ SplineFigures bench_splines(double seconds) {
     const std::vector<double> r = best_rates(
         3 * seconds, 10, 4096,
         [&] {
-        Value v[kMaxDims]{};
-        eval_precise(f.segs[static_cast<std::size_t>(i)], t, v);
-        sink = sink + v[0] + v[1] + v[2];
-        step();
+            Value v[kMaxDims]{};
+            eval_precise(f.segs[static_cast<std::size_t>(i)], t, v);
+            sink = sink + v[0] + v[1] + v[2];
+            step();
         },
         [&] {
-        std::int32_t v[kMaxDims]{};
-        eval_truncating(f.segs[static_cast<std::size_t>(i)], t, v);
-        sink = sink + v[0] + v[1] + v[2];
-        step();
+            std::int32_t v[kMaxDims]{};
+            eval_truncating(f.segs[static_cast<std::size_t>(i)], t, v);
+            sink = sink + v[0] + v[1] + v[2];
+            step();
         },
         [&] {
-        const auto k = static_cast<std::size_t>(i);
-        const glm::vec3 v =
-            glm::hermite(f.p0[k], f.g0[k], f.p1[k], f.g1[k], static_cast<float>(t) / static_cast<float>(kParamOne));
-        fsink = fsink + v.x + v.y + v.z;
-        step();
+            const auto k = static_cast<std::size_t>(i);
+            const glm::vec3 v = glm::hermite(f.p0[k], f.g0[k], f.p1[k], f.g1[k],
+                                             static_cast<float>(t) / static_cast<float>(kParamOne));
+            fsink = fsink + v.x + v.y + v.z;
+            step();
         });
     out.precise_evals_per_s = r[0];
     out.truncating_evals_per_s = r[1];

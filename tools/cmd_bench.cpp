@@ -30,7 +30,8 @@ int run_bench(const BenchArgs& args) {
     const double trackset = bench::bench_trackset(slice);
     const bench::TorusSet tori = bench::bench_torus(args.quick ? 0.3 : 3.0);
     const bench::TorusFigures& torus = tori.gouraud;
-    const std::vector<bench::SceneFigures> scenes = bench::bench_scenes(args.quick ? 25 : 1, args.quick ? 1 : 3);
+    const std::vector<bench::SceneFigures> scenes =
+        bench::bench_scenes(args.quick ? 25 : 1, args.quick ? 1 : 3);
     const bench::PngFigures png = bench::bench_png(args.quick ? 8 : 64);
     const int last = args.quick ? 99 : demo_frame_count() - 1;
     const bench::RenderRun one = bench::bench_render_run(1, last);
@@ -97,7 +98,8 @@ int run_bench(const BenchArgs& args) {
         missed += met ? 0 : 1;
         return met ? "" : "  MISSED";
     };
-    std::printf("knot bench (%s, %d cores)%s\n\n", cpu.c_str(), cores, args.quick ? ", quick: short runs" : "");
+    std::printf("knot bench (%s, %d cores)%s\n\n", cpu.c_str(), cores,
+                args.quick ? ", quick: short runs" : "");
     std::printf("spline evaluation (3D Hermite segments)          goal\n");
     std::printf("  precise fixed point     %12.0f evals/s\n", sp.precise_evals_per_s);
     std::printf("  truncating fixed point  %12.0f evals/s\n", sp.truncating_evals_per_s);
@@ -113,16 +115,17 @@ int run_bench(const BenchArgs& args) {
                 tori.textured.fps, tori.textured.ms_per_frame, tori.textured.fps / torus.fps,
                 goal(tori.textured.fps >= 0.6 * torus.fps));
     std::printf("  environment-mapped (256x256 chrome sphere map)\n");
-    std::printf("  %12.0f frames/s  %8.3f ms/frame  %5.2fx untextured   >= 0.6x%s\n\n", tori.envmap.fps,
-                tori.envmap.ms_per_frame, tori.envmap.fps / torus.fps, goal(tori.envmap.fps >= 0.6 * torus.fps));
+    std::printf("  %12.0f frames/s  %8.3f ms/frame  %5.2fx untextured   >= 0.6x%s\n\n",
+                tori.envmap.fps, tori.envmap.ms_per_frame, tori.envmap.fps / torus.fps,
+                goal(tori.envmap.fps >= 0.6 * torus.fps));
     std::printf("demo scenes (CPU ms of the drawing thread, %s)\n",
                 args.quick ? "every 25th frame, one pass" : "each frame's best of 3 passes");
     std::printf("  %-22s %8s   %8s\n", "", "avg ms", "worst ms");
     for (const auto& sc : scenes)
-        std::printf("  %-22s %8.3f   %8.3f       worst <= 2 ms%s\n", sc.name.c_str(), sc.avg_ms, sc.worst_ms,
-                    goal(sc.worst_ms <= 2.0));
-    std::printf("\nPNG encoding\n  %8.3f ms/frame   %8.0f bytes/frame     <= 1.5 ms%s\n\n", png.ms_per_frame,
-                png.bytes_per_frame, goal(png.ms_per_frame <= 1.5));
+        std::printf("  %-22s %8.3f   %8.3f       worst <= 2 ms%s\n", sc.name.c_str(), sc.avg_ms,
+                    sc.worst_ms, goal(sc.worst_ms <= 2.0));
+    std::printf("\nPNG encoding\n  %8.3f ms/frame   %8.0f bytes/frame     <= 1.5 ms%s\n\n",
+                png.ms_per_frame, png.bytes_per_frame, goal(png.ms_per_frame <= 1.5));
     std::printf("render to PNG (%d frames, knot render)\n", one.frames);
     std::printf("  --jobs 1   %8.1f frames/s\n", one.fps);
     // The speed-up goal needs a second core; the whole-demo time a full run.

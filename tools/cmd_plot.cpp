@@ -59,7 +59,8 @@ double nice_step(double range, int target) {
 std::string tick_label(double v, double step) {
     if (std::fabs(v) < step * 1e-6) v = 0;
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.*f", step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step))), v);
+    std::snprintf(buf, sizeof buf, "%.*f",
+                  step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step))), v);
     return buf;
 }
 
@@ -77,7 +78,8 @@ class Panel {
         return b_.x + static_cast<int>((std::int64_t{f - from_} * (b_.w - 1) + span / 2) / span);
     }
     int y_of(double v) const {
-        return b_.y + b_.h - 1 - static_cast<int>(std::lround((v - lo_) / (hi_ - lo_) * (b_.h - 1)));
+        return b_.y + b_.h - 1 -
+               static_cast<int>(std::lround((v - lo_) / (hi_ - lo_) * (b_.h - 1)));
     }
 
     void frame_and_axes(const std::string& y_title) {
@@ -173,8 +175,8 @@ struct PairText {
 void draw_panels(Canvas& c, int top, const PairText& text, const Series& val, const Series& vel,
                  const std::vector<Frame>& keys, const std::vector<double>& key_values, Frame from,
                  Frame to) {
-    c.text(80, top + 8, text.title + "   frames " + std::to_string(from) + ".." + std::to_string(to),
-           kText, 2);
+    c.text(80, top + 8,
+           text.title + "   frames " + std::to_string(from) + ".." + std::to_string(to), kText, 2);
     legend(c, kPlotW - 260, top + 12);
 
     const Box value_box{80, top + 40, kPlotW - 100, 280};
@@ -232,8 +234,10 @@ void draw_pair(Canvas& c, int top, const Track& t, int dim, Frame from, Frame to
     double buf[kMaxDims];
     const double unit = to_real(t, 1); // real units per raw unit
     for (Frame f = from; f <= to; ++f) {
-        val.linear.push_back(to_real(t, sample(t, f, EvalMode::linear)[static_cast<std::size_t>(dim)]));
-        val.spline.push_back(to_real(t, sample(t, f, EvalMode::spline)[static_cast<std::size_t>(dim)]));
+        val.linear.push_back(
+            to_real(t, sample(t, f, EvalMode::linear)[static_cast<std::size_t>(dim)]));
+        val.spline.push_back(
+            to_real(t, sample(t, f, EvalMode::spline)[static_cast<std::size_t>(dim)]));
         sample_derivative(t, f, EvalMode::linear, buf);
         vel.linear.push_back(buf[dim] * unit);
         sample_derivative(t, f, EvalMode::spline, buf);
@@ -243,7 +247,8 @@ void draw_pair(Canvas& c, int top, const Track& t, int dim, Frame from, Frame to
     std::vector<double> key_values;
     for (const Key& k : t.keys) {
         keys.push_back(k.frame);
-        key_values.push_back(to_real(t, sample(t, k.frame, EvalMode::spline)[static_cast<std::size_t>(dim)]));
+        key_values.push_back(
+            to_real(t, sample(t, k.frame, EvalMode::spline)[static_cast<std::size_t>(dim)]));
     }
 
     std::string title = t.name;
@@ -274,7 +279,8 @@ KeyRange key_range(const TrackSet& set, const std::vector<std::string>& names, F
 void check_png_name(const std::string& out) {
     const std::string ext = std::filesystem::path(out).extension().string();
     std::string lower;
-    for (char c : ext) lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+    for (char c : ext)
+        lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
     if (!ext.empty() && lower != ".png")
         throw UsageError("--out " + out + ": knot plot writes PNG only (name the file .png)");
 }
@@ -289,7 +295,8 @@ int run_plot(const PlotArgs& a) {
         const TrackRequirement* req = nullptr;
         for (const TrackRequirement& r : demo_requirements())
             if (r.name == n) req = &r;
-        if (!req) throw UsageError("unknown track '" + n + "' (knot tracks sample lists the tracks)");
+        if (!req)
+            throw UsageError("unknown track '" + n + "' (knot tracks sample lists the tracks)");
         pairs += req->orientation ? 1 : req->dims; // an orientation is one angular-speed pair
     }
     if (pairs > kMaxPairs)
@@ -315,11 +322,12 @@ int run_plot(const PlotArgs& a) {
             top += kPairH;
             continue;
         }
-        for (int d = 0; d < t.dims; ++d, top += kPairH) draw_pair(canvas, top, t, d, from, to);
+        for (int d = 0; d < t.dims; ++d, top += kPairH)
+            draw_pair(canvas, top, t, d, from, to);
     }
     write_png(a.out, canvas.pixels(), canvas.width(), canvas.height(), canvas.width());
-    std::printf("knot plot: %s (%dx%d, frames %d..%d)\n", a.out.c_str(), canvas.width(), canvas.height(),
-                static_cast<int>(from), static_cast<int>(to));
+    std::printf("knot plot: %s (%dx%d, frames %d..%d)\n", a.out.c_str(), canvas.width(),
+                canvas.height(), static_cast<int>(from), static_cast<int>(to));
     return 0;
 }
 
@@ -327,15 +335,24 @@ int run_plot(const PlotArgs& a) {
 
 void add_plot_command(CLI::App& app, Registry& registry) {
     auto a = std::make_shared<PlotArgs>();
-    CLI::App* sub = app.add_subcommand("plot", "Plot tracks over time: linear and spline paths, keys, velocity");
-    sub->footer("One 960x540 panel pair per dimension: the value (linear orange, spline blue, keys as squares)\n"
-                "and under it the velocity in units per frame, where the linear path jumps at every key.\n"
-                "An orientation track is one pair: its angular speed in degrees per frame (slerp and squad),\n"
-                "and under it the change of its angular velocity from frame to frame.");
-    sub->add_option("names", a->names, "the tracks to plot (knot tracks sample lists them)")->required();
+    CLI::App* sub = app.add_subcommand(
+        "plot", "Plot tracks over time: linear and spline paths, keys, velocity");
+    sub->footer(
+        "One 960x540 panel pair per dimension: the value (linear orange, spline blue, keys as "
+        "squares)\n"
+        "and under it the velocity in units per frame, where the linear path jumps at every key.\n"
+        "An orientation track is one pair: its angular speed in degrees per frame (slerp and "
+        "squad),\n"
+        "and under it the change of its angular velocity from frame to frame.");
+    sub->add_option("names", a->names, "the tracks to plot (knot tracks sample lists them)")
+        ->required();
     sub->add_option("--out", a->out, "the PNG to write (atomically)")->default_str("plot.png");
-    sub->add_option("--from", a->from, "first frame (default: the tracks' first key, less a margin)")->type_name("FRAME");
-    sub->add_option("--to", a->to, "last frame, inclusive (default: the tracks' last key, plus a margin)")->type_name("FRAME");
+    sub->add_option("--from", a->from,
+                    "first frame (default: the tracks' first key, less a margin)")
+        ->type_name("FRAME");
+    sub->add_option("--to", a->to,
+                    "last frame, inclusive (default: the tracks' last key, plus a margin)")
+        ->type_name("FRAME");
     sub->add_option("--tracks", a->tracks, "a track file to use instead of the built-in tracks");
     registry.add(sub, [a] { return run_plot(*a); });
 }

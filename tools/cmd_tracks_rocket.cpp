@@ -38,7 +38,8 @@ std::vector<std::uint8_t> bytes_of(const std::string& s) {
 }
 
 void print_notes(const std::vector<std::string>& notes) {
-    for (const std::string& n : notes) std::fprintf(stderr, "knot: note: %s\n", n.c_str());
+    for (const std::string& n : notes)
+        std::fprintf(stderr, "knot: note: %s\n", n.c_str());
 }
 
 std::string ends(const std::string& s, std::size_t n) {
@@ -55,9 +56,9 @@ int run_export(const ExportArgs& a) {
     const RocketExport e = export_rocket(*loaded.tracks, clock);
     print_notes(e.notes);
     std::size_t keys = 0;
-    for (const RocketTrack& t : e.tracks) keys += t.keys.size();
-    const std::int64_t rows =
-        std::max(e.rows, frame_to_row(clock, demo_frame_count() - 1) + 1);
+    for (const RocketTrack& t : e.tracks)
+        keys += t.keys.size();
+    const std::int64_t rows = std::max(e.rows, frame_to_row(clock, demo_frame_count() - 1) + 1);
     if (!a.file.empty()) {
         write_file_atomic(a.file, bytes_of(write_rocket_xml(e.tracks, rows)));
         std::printf("wrote %s: %zu Rocket tracks, %zu keys, %lld rows\n", a.file.c_str(),
@@ -66,7 +67,8 @@ int run_export(const ExportArgs& a) {
     if (!a.track_files.empty()) {
         namespace fs = std::filesystem;
         for (const RocketTrack& t : e.tracks) {
-            const fs::path path = fs::path(a.track_files) / rocket_track_file_name(a.prefix, t.name);
+            const fs::path path =
+                fs::path(a.track_files) / rocket_track_file_name(a.prefix, t.name);
             std::error_code ec;
             fs::create_directories(path.parent_path(), ec);
             if (ec)
@@ -83,19 +85,22 @@ int run_export(const ExportArgs& a) {
 void read_input(const std::string& path, const std::string& prefix, const Timeline& c,
                 std::vector<RocketTrack>& all) {
     std::string bytes, why;
-    if (!read_track_text(path, bytes, why)) throw std::runtime_error("cannot read " + path + ": " + why);
+    if (!read_track_text(path, bytes, why))
+        throw std::runtime_error("cannot read " + path + ": " + why);
     std::vector<RocketTrack> got;
     if (ends(path, 7) == ".rocket") {
         RocketProject project;
         if (!read_rocket_xml(bytes, path, project, why)) throw std::runtime_error(why);
         const bool bpm_differs = project.bpm && Ratio{*project.bpm, 1} != c.bpm;
-        const bool rpb_differs = project.rows_per_beat && Ratio{*project.rows_per_beat, 1} != c.rows_per_beat;
+        const bool rpb_differs =
+            project.rows_per_beat && Ratio{*project.rows_per_beat, 1} != c.rows_per_beat;
         if (bpm_differs || rpb_differs)
             std::fprintf(stderr,
                          "knot: note: %s is set to %s bpm, %s rows a beat; its rows are read with "
                          "the timeline's, %s bpm and %s rows a beat\n",
                          path.c_str(),
-                         project.bpm ? std::to_string(*project.bpm).c_str() : format_ratio(c.bpm).c_str(),
+                         project.bpm ? std::to_string(*project.bpm).c_str()
+                                     : format_ratio(c.bpm).c_str(),
                          project.rows_per_beat ? std::to_string(*project.rows_per_beat).c_str()
                                                : format_ratio(c.rows_per_beat).c_str(),
                          format_ratio(c.bpm).c_str(), format_ratio(c.rows_per_beat).c_str());
@@ -125,18 +130,21 @@ int run_import(const ImportArgs& a) {
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
     const Timeline& timeline = loaded.tracks->timeline;
     std::vector<RocketTrack> rocket;
-    for (const std::string& f : a.files) read_input(f, a.prefix, timeline, rocket);
+    for (const std::string& f : a.files)
+        read_input(f, a.prefix, timeline, rocket);
     const RocketImportSet s = import_rocket(*loaded.tracks, rocket, timeline);
     print_notes(s.notes);
     if (!s.errors.empty()) {
-        for (const std::string& e : s.errors) std::fprintf(stderr, "knot: error: %s\n", e.c_str());
+        for (const std::string& e : s.errors)
+            std::fprintf(stderr, "knot: error: %s\n", e.c_str());
         throw std::runtime_error(std::to_string(s.errors.size()) + " track" +
                                  (s.errors.size() == 1 ? "" : "s") +
                                  " could not be imported; nothing was written");
     }
     const std::string text = write_track_file(s.set);
     if (a.out.empty()) {
-        if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
+        if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() ||
+            std::fflush(stdout) != 0)
             throw std::runtime_error("cannot write the tracks to stdout");
         return 0;
     }
@@ -152,13 +160,16 @@ void add_tracks_rocket_commands(CLI::App& tracks, Registry& registry) {
     auto e = std::make_shared<ExportArgs>();
     CLI::App* ex = tracks.add_subcommand(
         "export-rocket", "Write the tracks as a GNU Rocket project (.rocket) and/or .track files");
-    ex->footer("A track of n dimensions is n Rocket tracks NAME.x .. NAME.w (NAME.0 .. NAME.7 above 4);\n"
-               "rows are frames through the timeline line (default 125 bpm, 8 rows a beat: 3 frames a row);\n"
-               "what Rocket cannot carry (tangents, keys off the rows) is reported on stderr.");
+    ex->footer(
+        "A track of n dimensions is n Rocket tracks NAME.x .. NAME.w (NAME.0 .. NAME.7 above 4);\n"
+        "rows are frames through the timeline line (default 125 bpm, 8 rows a beat: 3 frames a "
+        "row);\n"
+        "what Rocket cannot carry (tangents, keys off the rows) is reported on stderr.");
     ex->add_option("file", e->file, "the Qt editor project to write (FILE.rocket)");
     ex->add_option("--track-files", e->track_files,
                    "also (or instead) write Rocket's binary PREFIX_NAME.track files into DIR");
-    ex->add_option("--prefix", e->prefix, "the .track files' prefix (the demo's sync_create_device base)")
+    ex->add_option("--prefix", e->prefix,
+                   "the .track files' prefix (the demo's sync_create_device base)")
         ->default_str("sync");
     ex->add_option("--tracks", e->tracks, "a track file to export instead of the built-in tracks");
     registry.add(ex, [e] { return run_export(*e); });
@@ -166,14 +177,17 @@ void add_tracks_rocket_commands(CLI::App& tracks, Registry& registry) {
     auto i = std::make_shared<ImportArgs>();
     CLI::App* im = tracks.add_subcommand(
         "import-rocket", "Read a .rocket project or .track files back into a knot track file");
-    im->footer("Tracks the demo knows keep their attributes (q, angle, dims, rocket=) and take the\n"
-               "Rocket keys; demo tracks with no Rocket keys keep their own keys; other Rocket tracks\n"
-               "become new tracks.");
-    im->add_option("files", i->files, "FILE.rocket (Qt editor or RocketEditor) or PREFIX_NAME.track files")
+    im->footer(
+        "Tracks the demo knows keep their attributes (q, angle, dims, rocket=) and take the\n"
+        "Rocket keys; demo tracks with no Rocket keys keep their own keys; other Rocket tracks\n"
+        "become new tracks.");
+    im->add_option("files", i->files,
+                   "FILE.rocket (Qt editor or RocketEditor) or PREFIX_NAME.track files")
         ->required();
     im->add_option("--out", i->out, "write the track file here (atomically) instead of stdout");
     im->add_option("--prefix", i->prefix, "the .track files' prefix")->default_str("sync");
-    im->add_option("--tracks", i->tracks, "the track file whose tracks the demo knows (default: built-in)");
+    im->add_option("--tracks", i->tracks,
+                   "the track file whose tracks the demo knows (default: built-in)");
     registry.add(im, [i] { return run_import(*i); });
 }
 

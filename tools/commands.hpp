@@ -18,7 +18,9 @@ struct UsageError : std::runtime_error {
 
 class Registry {
   public:
-    void add(CLI::App* sub, std::function<int()> run) { entries_.emplace_back(sub, std::move(run)); }
+    void add(CLI::App* sub, std::function<int()> run) {
+        entries_.emplace_back(sub, std::move(run));
+    }
     int run() const {
         for (const auto& [sub, fn] : entries_)
             if (sub->parsed()) return fn();

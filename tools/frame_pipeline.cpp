@@ -46,7 +46,9 @@ void run_ordered(int jobs, std::int64_t count, int window, const PipelineWork& w
             std::int64_t index = 0;
             {
                 std::unique_lock lock(sh.mutex);
-                sh.room.wait(lock, [&] { return sh.stop || sh.next >= count || sh.next < sh.consumed + window; });
+                sh.room.wait(lock, [&] {
+                    return sh.stop || sh.next >= count || sh.next < sh.consumed + window;
+                });
                 if (sh.stop || sh.next >= count) return;
                 index = sh.next++;
             }
@@ -65,7 +67,8 @@ void run_ordered(int jobs, std::int64_t count, int window, const PipelineWork& w
 
     std::vector<std::thread> threads;
     threads.reserve(static_cast<std::size_t>(jobs));
-    for (int i = 0; i < jobs; ++i) threads.emplace_back(worker, i);
+    for (int i = 0; i < jobs; ++i)
+        threads.emplace_back(worker, i);
 
     for (std::int64_t index = 0; index < count; ++index) {
         std::vector<std::uint8_t> bytes;
@@ -87,7 +90,8 @@ void run_ordered(int jobs, std::int64_t count, int window, const PipelineWork& w
         ++sh.consumed;
         sh.room.notify_all();
     }
-    for (auto& t : threads) t.join();
+    for (auto& t : threads)
+        t.join();
     if (sh.error) std::rethrow_exception(sh.error);
 }
 

@@ -65,7 +65,8 @@ void refuse_empty_values(const CLI::App& app) {
         for (const std::string& value : opt->results())
             if (value.empty()) {
                 const std::string name = opt->get_name(false, true);
-                throw knot::cli::UsageError("empty value for " + (opt->nonpositional() ? name : "<" + name + ">"));
+                throw knot::cli::UsageError("empty value for " +
+                                            (opt->nonpositional() ? name : "<" + name + ">"));
             }
     }
 }

@@ -46,7 +46,8 @@ std::vector<int> parse_row(const std::string& text) {
 
 Param parse_param(const std::string& text) {
     long long v = 0;
-    const std::string bad = "bad t '" + text + "': expected 0..32768, a hex word like 0x4000 "
+    const std::string bad = "bad t '" + text +
+                            "': expected 0..32768, a hex word like 0x4000 "
                             "or a fraction like 0.5";
     if (text.size() > 2 && (text[0] == '0') && (text[1] == 'x' || text[1] == 'X')) {
         if (!parse_whole(text.substr(2), 16, v)) throw UsageError(bad);
@@ -62,7 +63,8 @@ Param parse_param(const std::string& text) {
         throw UsageError(bad);
     } else if (v == 1) {
         // 1 reads as 1.0 to a person and as 1/32768 to the parser: neither is guessed.
-        throw UsageError("ambiguous t '1': write 1.0 for the end of the segment (32768) or 0x1 for raw 1/32768");
+        throw UsageError(
+            "ambiguous t '1': write 1.0 for the end of the segment (32768) or 0x1 for raw 1/32768");
     }
     if (v < 0 || v > kParamOne) throw UsageError(bad);
     return static_cast<Param>(v);

@@ -14,9 +14,9 @@ struct PlayArgs {
     bool falcon = false;
     int scale = 3;
     std::string tracks;
-    std::string shots; // where S saves screenshots; empty: out/screenshots
-    std::string rocket; // [HOST:]PORT of a Rocket editor to follow; empty: none
-    std::string music;  // --music FILE; empty: the demo's own synth (tools/soundtrack.hpp)
+    std::string shots;    // where S saves screenshots; empty: out/screenshots
+    std::string rocket;   // [HOST:]PORT of a Rocket editor to follow; empty: none
+    std::string music;    // --music FILE; empty: the demo's own synth (tools/soundtrack.hpp)
     long long frames = 0; // > 0: quit after showing this many frames (smoke tests)
     std::vector<std::string> texture_specs; // --texture NAME=FILE.png, as given
     UserTextures textures;                  // loaded from them before the window opens

@@ -43,11 +43,13 @@ struct SdlSession {
         // probes (its Wayland probe prints noise of its own). A console user
         // can still ask for a driver, e.g. SDL_VIDEODRIVER=kmsdrm.
         const bool asked = std::getenv("SDL_VIDEODRIVER") != nullptr;
-        if (!asked && std::getenv("DISPLAY") == nullptr && std::getenv("WAYLAND_DISPLAY") == nullptr)
+        if (!asked && std::getenv("DISPLAY") == nullptr &&
+            std::getenv("WAYLAND_DISPLAY") == nullptr)
             throw std::runtime_error(kNoDisplay);
         if (SDL_Init(SDL_INIT_VIDEO) != 0)
-            throw std::runtime_error(std::string("cannot open a window (") + SDL_GetError() +
-                                     "); without a display, `knot render` writes the frames to PNG");
+            throw std::runtime_error(
+                std::string("cannot open a window (") + SDL_GetError() +
+                "); without a display, `knot render` writes the frames to PNG");
         // With no display SDL quietly falls back to its offscreen driver and
         // would "play" into nothing; only a user who asks for such a driver
         // (SDL_VIDEODRIVER=dummy, as the smoke test does) gets one.
@@ -64,19 +66,32 @@ struct SdlSession {
 
 std::optional<Action> action_for(SDL_Keycode key) {
     switch (key) {
-    case SDLK_ESCAPE: return Action::quit;
-    case SDLK_SPACE: return Action::toggle_pause;
-    case SDLK_LEFT: return Action::back_second;
-    case SDLK_RIGHT: return Action::forward_second;
-    case SDLK_COMMA: return Action::step_back;
-    case SDLK_PERIOD: return Action::step_forward;
-    case SDLK_l: return Action::toggle_interp;
-    case SDLK_f: return Action::toggle_falcon;
-    case SDLK_h: return Action::toggle_hud;
-    case SDLK_s: return Action::screenshot;
-    case SDLK_r: return Action::reload;
-    case SDLK_F11: return Action::toggle_fullscreen;
-    default: return std::nullopt;
+    case SDLK_ESCAPE:
+        return Action::quit;
+    case SDLK_SPACE:
+        return Action::toggle_pause;
+    case SDLK_LEFT:
+        return Action::back_second;
+    case SDLK_RIGHT:
+        return Action::forward_second;
+    case SDLK_COMMA:
+        return Action::step_back;
+    case SDLK_PERIOD:
+        return Action::step_forward;
+    case SDLK_l:
+        return Action::toggle_interp;
+    case SDLK_f:
+        return Action::toggle_falcon;
+    case SDLK_h:
+        return Action::toggle_hud;
+    case SDLK_s:
+        return Action::screenshot;
+    case SDLK_r:
+        return Action::reload;
+    case SDLK_F11:
+        return Action::toggle_fullscreen;
+    default:
+        return std::nullopt;
     }
 }
 
@@ -88,20 +103,24 @@ struct Window {
     std::unique_ptr<SDL_Texture, SdlDeleter> texture;
 
     explicit Window(int scale) {
-        window.reset(SDL_CreateWindow("knot", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, kScreenW * scale,
-                                      kScreenH * scale, SDL_WINDOW_RESIZABLE));
+        window.reset(SDL_CreateWindow("knot", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
+                                      kScreenW * scale, kScreenH * scale, SDL_WINDOW_RESIZABLE));
         if (!window)
             throw std::runtime_error(std::string("cannot open a window: ") + SDL_GetError() +
                                      "; without a display, `knot render` writes the frames to PNG");
         renderer.reset(SDL_CreateRenderer(window.get(), -1, SDL_RENDERER_PRESENTVSYNC));
         if (!renderer) renderer.reset(SDL_CreateRenderer(window.get(), -1, 0));
-        if (!renderer) throw std::runtime_error(std::string("cannot create an SDL renderer: ") + SDL_GetError());
+        if (!renderer)
+            throw std::runtime_error(std::string("cannot create an SDL renderer: ") +
+                                     SDL_GetError());
         // Letterboxed integer scaling of the 320x200 picture at any window size.
         SDL_RenderSetLogicalSize(renderer.get(), kScreenW, kScreenH);
         SDL_RenderSetIntegerScale(renderer.get(), SDL_TRUE);
-        texture.reset(SDL_CreateTexture(renderer.get(), SDL_PIXELFORMAT_RGB888, SDL_TEXTUREACCESS_STREAMING,
-                                        kScreenW, kScreenH));
-        if (!texture) throw std::runtime_error(std::string("cannot create an SDL texture: ") + SDL_GetError());
+        texture.reset(SDL_CreateTexture(renderer.get(), SDL_PIXELFORMAT_RGB888,
+                                        SDL_TEXTUREACCESS_STREAMING, kScreenW, kScreenH));
+        if (!texture)
+            throw std::runtime_error(std::string("cannot create an SDL texture: ") +
+                                     SDL_GetError());
     }
 
     void toggle_fullscreen() {
@@ -110,7 +129,8 @@ struct Window {
     }
 
     void present(const Framebuffer& fb) {
-        SDL_UpdateTexture(texture.get(), nullptr, fb.color.data(), kScreenW * static_cast<int>(sizeof(Pixel)));
+        SDL_UpdateTexture(texture.get(), nullptr, fb.color.data(),
+                          kScreenW * static_cast<int>(sizeof(Pixel)));
         SDL_SetRenderDrawColor(renderer.get(), 0, 0, 0, 255);
         SDL_RenderClear(renderer.get());
         SDL_RenderCopy(renderer.get(), texture.get(), nullptr, nullptr);
@@ -204,7 +224,9 @@ class SdlAudio final : public AudioDevice {
     std::uint64_t queued_ = 0; // stereo samples queued since the device opened, less those cleared
 };
 
-long long now_ms() { return static_cast<long long>(SDL_GetTicks64()); }
+long long now_ms() {
+    return static_cast<long long>(SDL_GetTicks64());
+}
 
 } // namespace
 
@@ -222,7 +244,8 @@ int run_player(const PlayArgs& args) {
     if (!args.rocket.empty()) {
         RocketAddress address;
         std::string why;
-        if (!parse_rocket_address(args.rocket, address, why)) throw std::runtime_error("--rocket: " + why);
+        if (!parse_rocket_address(args.rocket, address, why))
+            throw std::runtime_error("--rocket: " + why);
         rocket = std::make_unique<RocketSession>(state, address, make_tcp_transport(address));
         state.hud = true; // the connection state and row are on the HUD
     }

@@ -50,7 +50,8 @@ void set_paused(PlayerState& s, bool paused, ClockSource& clock) {
 // Lines of at most `width` characters.
 std::vector<std::string> wrap(const std::string& text, std::size_t width) {
     std::vector<std::string> lines;
-    for (std::size_t i = 0; i < text.size(); i += width) lines.push_back(text.substr(i, width));
+    for (std::size_t i = 0; i < text.size(); i += width)
+        lines.push_back(text.substr(i, width));
     if (lines.empty()) lines.emplace_back();
     return lines;
 }
@@ -58,7 +59,8 @@ std::vector<std::string> wrap(const std::string& text, std::size_t width) {
 // c over the frame's pixel with weight alpha (Q8: kFactorOne is c itself).
 Pixel blend(Pixel under, Pixel c, int alpha) {
     auto ch = [&](int shift) {
-        const int a = static_cast<int>((under >> shift) & 255u), b = static_cast<int>((c >> shift) & 255u);
+        const int a = static_cast<int>((under >> shift) & 255u),
+                  b = static_cast<int>((c >> shift) & 255u);
         return a + (((b - a) * alpha) >> kFactorShift);
     };
     return rgb(ch(16), ch(8), ch(0));
@@ -79,8 +81,8 @@ void blend_text(Framebuffer& fb, int x0, int y0, const std::string& text, Pixel 
         for (int row = 0; row < kGlyphSize; ++row)
             for (int col = 0; col < kGlyphSize; ++col) {
                 const int x = x0 + static_cast<int>(i) * kGlyphSize + col, y = y0 + row;
-                if ((g[static_cast<std::size_t>(row)] & (0x80 >> col)) == 0 || x < 0 || y < 0 || x >= kScreenW ||
-                    y >= kScreenH)
+                if ((g[static_cast<std::size_t>(row)] & (0x80 >> col)) == 0 || x < 0 || y < 0 ||
+                    x >= kScreenW || y >= kScreenH)
                     continue;
                 Pixel& p = fb.color[static_cast<std::size_t>(y * kScreenW + x)];
                 p = blend(p, ink, alpha);
@@ -95,7 +97,8 @@ void draw_messages(const PlayerState& s, long long now_ms, Framebuffer& fb) {
     };
     std::vector<Row> rows;
     for (const Message& m : s.messages)
-        for (std::string& line : wrap(m.text, kScreenW / kGlyphSize)) rows.push_back({std::move(line), &m});
+        for (std::string& line : wrap(m.text, kScreenW / kGlyphSize))
+            rows.push_back({std::move(line), &m});
     int y = kScreenH - static_cast<int>(rows.size()) * kRowH - 2;
     for (const Row& r : rows) {
         const int alpha = message_alpha(*r.m, now_ms);
@@ -112,7 +115,8 @@ void draw_messages(const PlayerState& s, long long now_ms, Framebuffer& fb) {
 void draw_hud(const PlayerState& s, Framebuffer& fb) {
     const std::vector<std::string> lines = hud_lines(s);
     int w = 0;
-    for (const std::string& l : lines) w = std::max(w, text_width(l));
+    for (const std::string& l : lines)
+        w = std::max(w, text_width(l));
     fill_rect(fb, 0, 0, w + 4, static_cast<int>(lines.size()) * kRowH + 3, rgb(0, 0, 0));
     for (std::size_t i = 0; i < lines.size(); ++i)
         draw_text(fb, 2, 2 + static_cast<int>(i) * kRowH, lines[i], rgb(255, 255, 160));
@@ -139,7 +143,9 @@ Frame WallClock::tick(Frame current, bool paused, Frame frame_count) {
     return f;
 }
 
-void WallClock::seeked(Frame) { pending = 0; }
+void WallClock::seeked(Frame) {
+    pending = 0;
+}
 
 void WallClock::pause_changed(bool paused) {
     last = counter();
@@ -180,8 +186,9 @@ void post(PlayerState& s, std::string text, bool error, long long now_ms) {
 }
 
 bool expire_messages(PlayerState& s, long long now_ms) {
-    const auto gone = std::remove_if(s.messages.begin(), s.messages.end(),
-                                     [&](const Message& m) { return message_alpha(m, now_ms) == 0; });
+    const auto gone = std::remove_if(s.messages.begin(), s.messages.end(), [&](const Message& m) {
+        return message_alpha(m, now_ms) == 0;
+    });
     const bool changed = gone != s.messages.end();
     s.messages.erase(gone, s.messages.end());
     s.dirty |= changed;
@@ -199,29 +206,49 @@ bool messages_fading(const PlayerState& s, long long now_ms) {
 bool apply(PlayerState& s, Action a, ClockSource& clock, long long now_ms) {
     s.dirty = true;
     switch (a) {
-    case Action::quit: s.quit = true; break;
-    case Action::toggle_pause: set_paused(s, !s.paused, clock); break;
-    case Action::back_second: seek(s, -kFramesPerSecond, clock); break;
-    case Action::forward_second: seek(s, kFramesPerSecond, clock); break;
-    case Action::step_back: set_paused(s, true, clock); seek(s, -1, clock); break;
-    case Action::step_forward: set_paused(s, true, clock); seek(s, 1, clock); break;
+    case Action::quit:
+        s.quit = true;
+        break;
+    case Action::toggle_pause:
+        set_paused(s, !s.paused, clock);
+        break;
+    case Action::back_second:
+        seek(s, -kFramesPerSecond, clock);
+        break;
+    case Action::forward_second:
+        seek(s, kFramesPerSecond, clock);
+        break;
+    case Action::step_back:
+        set_paused(s, true, clock);
+        seek(s, -1, clock);
+        break;
+    case Action::step_forward:
+        set_paused(s, true, clock);
+        seek(s, 1, clock);
+        break;
     case Action::toggle_interp:
         s.mode = s.mode == EvalMode::spline ? EvalMode::linear : EvalMode::spline;
-        post(s, s.mode == EvalMode::spline ? "spline" : "linear (L: back to spline)", false, now_ms);
+        post(s, s.mode == EvalMode::spline ? "spline" : "linear (L: back to spline)", false,
+             now_ms);
         remake_sound(s, now_ms); // the synth's music.* tracks are sampled in the mode too
         break;
     case Action::toggle_falcon:
         s.falcon = !s.falcon;
         post(s, s.falcon ? "falcon look on" : "falcon look off", false, now_ms);
         break;
-    case Action::toggle_hud: s.hud = !s.hud; break;
+    case Action::toggle_hud:
+        s.hud = !s.hud;
+        break;
     case Action::screenshot: {
         auto fb = std::make_unique<Framebuffer>(); // 512 KiB: not on the stack
         screenshot(s, *fb, now_ms);
         break;
     }
-    case Action::reload: reload(s, now_ms); break;
-    case Action::toggle_fullscreen: return true;
+    case Action::reload:
+        reload(s, now_ms);
+        break;
+    case Action::toggle_fullscreen:
+        return true;
     }
     return false;
 }
@@ -281,7 +308,8 @@ void reload(PlayerState& s, long long now_ms) {
             s.sound_remade = true;
         }
         // The old file's errors no longer apply.
-        s.messages.erase(std::remove_if(s.messages.begin(), s.messages.end(), [](const Message& m) { return m.error; }),
+        s.messages.erase(std::remove_if(s.messages.begin(), s.messages.end(),
+                                        [](const Message& m) { return m.error; }),
                          s.messages.end());
         post(s, "reloaded " + s.args.tracks, false, now_ms);
         if (!out.note.empty()) post(s, out.note, false, now_ms);
@@ -290,12 +318,15 @@ void reload(PlayerState& s, long long now_ms) {
         return;
     }
     // Keep the last good tracks; show the first errors and how many there are.
-    for (const std::string& e : out.errors) std::fprintf(stderr, "%s\n", e.c_str());
+    for (const std::string& e : out.errors)
+        std::fprintf(stderr, "%s\n", e.c_str());
     const std::size_t n = out.errors.size();
     const std::size_t shown = std::min(n, static_cast<std::size_t>(kReloadErrorsShown));
-    for (std::size_t i = 0; i < shown; ++i) post(s, out.errors[i], true, now_ms);
+    for (std::size_t i = 0; i < shown; ++i)
+        post(s, out.errors[i], true, now_ms);
     post(s,
-         std::to_string(n) + (n == 1 ? " error" : " errors") + (n > shown ? " (" + std::to_string(n - shown) + " more on stderr)" : "") +
+         std::to_string(n) + (n == 1 ? " error" : " errors") +
+             (n > shown ? " (" + std::to_string(n - shown) + " more on stderr)" : "") +
              "; still playing the last good tracks",
          true, now_ms);
 }
@@ -325,7 +356,8 @@ std::vector<std::string> hud_lines(const PlayerState& s) {
     const std::vector<SceneInfo>& scenes = demo_scenes();
     const int scene = scene_at(s.frame);
     const bool known = scene >= 0 && scene < static_cast<int>(scenes.size());
-    const std::string current = known ? scenes[static_cast<std::size_t>(scene)].name : std::string();
+    const std::string current =
+        known ? scenes[static_cast<std::size_t>(scene)].name : std::string();
     lines.push_back("frame " + std::to_string(s.frame) + "/" + std::to_string(s.frame_count - 1) +
                     (s.paused ? " paused" : ""));
     lines.push_back("scene " + (known ? current : std::string("?")));
@@ -335,8 +367,10 @@ std::vector<std::string> hud_lines(const PlayerState& s) {
     if (music.order >= 0 || s.args.music.empty())
         lines.push_back("beat " + std::to_string(music.beat) + " row " + std::to_string(music.row) +
                         (music.order >= 0 ? " order " + std::to_string(music.order) : ""));
-    if (music.bpm > 0) lines.push_back(std::to_string(music.bpm) + " bpm speed " + std::to_string(music.speed));
-    lines.push_back(std::string(s.mode == EvalMode::spline ? "spline" : "linear") + (s.falcon ? " falcon" : ""));
+    if (music.bpm > 0)
+        lines.push_back(std::to_string(music.bpm) + " bpm speed " + std::to_string(music.speed));
+    lines.push_back(std::string(s.mode == EvalMode::spline ? "spline" : "linear") +
+                    (s.falcon ? " falcon" : ""));
     lines.insert(lines.end(), s.hud_extra.begin(), s.hud_extra.end());
     // The demo-wide HUD tracks, and those of the scene on screen: its camera
     // first, then the rest of its main tracks.
@@ -348,7 +382,8 @@ std::vector<std::string> hud_lines(const PlayerState& s) {
     std::vector<std::string> names = {current + ".camera.zoom", current + ".camera.pos"};
     for (const std::string& name : demo_hud_tracks()) {
         const std::string owner = scene_of(name);
-        if ((owner.empty() || owner == current) && std::find(names.begin(), names.end(), name) == names.end())
+        if ((owner.empty() || owner == current) &&
+            std::find(names.begin(), names.end(), name) == names.end())
             names.push_back(name);
     }
     const TrackSet& set = *s.loaded.tracks;

@@ -108,7 +108,7 @@ struct PlayerState {
     bool quit = false;
     bool dirty = true; // the picture changed since it was last presented
     std::vector<Message> messages;
-    std::string shots_dir; // where S saves: args.shots, or out/screenshots
+    std::string shots_dir;              // where S saves: args.shots, or out/screenshots
     std::vector<std::string> hud_extra; // lines a follower adds (the Rocket connection and row)
     // The sound of the run (args.music, or the synth on the playing tracks in
     // `mode`); the synth is re-made on a reload and on L, and then

@@ -14,7 +14,8 @@ Canvas::Canvas(int w, int h, Pixel background)
 
 void Canvas::set(int x, int y, Pixel c) {
     if (x < 0 || y < 0 || x >= w_ || y >= h_) return;
-    px_[static_cast<std::size_t>(y) * static_cast<std::size_t>(w_) + static_cast<std::size_t>(x)] = c;
+    px_[static_cast<std::size_t>(y) * static_cast<std::size_t>(w_) + static_cast<std::size_t>(x)] =
+        c;
 }
 
 void Canvas::fill_rect(int x, int y, int w, int h, Pixel c) {
@@ -22,7 +23,8 @@ void Canvas::fill_rect(int x, int y, int w, int h, Pixel c) {
     const int x1 = x + w > w_ ? w_ : x + w, y1 = y + h > h_ ? h_ : y + h;
     for (int yy = y0; yy < y1; ++yy)
         for (int xx = x0; xx < x1; ++xx)
-            px_[static_cast<std::size_t>(yy) * static_cast<std::size_t>(w_) + static_cast<std::size_t>(xx)] = c;
+            px_[static_cast<std::size_t>(yy) * static_cast<std::size_t>(w_) +
+                static_cast<std::size_t>(xx)] = c;
 }
 
 void Canvas::rect_outline(int x, int y, int w, int h, Pixel c) {
@@ -34,9 +36,8 @@ void Canvas::rect_outline(int x, int y, int w, int h, Pixel c) {
 }
 
 void Canvas::line(int x0, int y0, int x1, int y1, Pixel c) {
-    walk_line(x0, y0, x1, y1, [&](long long x, long long y) {
-        set(static_cast<int>(x), static_cast<int>(y), c);
-    });
+    walk_line(x0, y0, x1, y1,
+              [&](long long x, long long y) { set(static_cast<int>(x), static_cast<int>(y), c); });
 }
 
 namespace {
@@ -62,8 +63,10 @@ std::vector<FontVertex> font_quads(const std::string& s) {
 void Canvas::text(int x, int y, const std::string& s, Pixel c, int scale) {
     const std::vector<FontVertex> v = font_quads(s);
     for (std::size_t q = 0; q + 3 < v.size(); q += 4) {
-        const int qx0 = static_cast<int>(std::lround(v[q].x)), qy0 = static_cast<int>(std::lround(v[q].y));
-        const int qx1 = static_cast<int>(std::lround(v[q + 2].x)), qy1 = static_cast<int>(std::lround(v[q + 2].y));
+        const int qx0 = static_cast<int>(std::lround(v[q].x)),
+                  qy0 = static_cast<int>(std::lround(v[q].y));
+        const int qx1 = static_cast<int>(std::lround(v[q + 2].x)),
+                  qy1 = static_cast<int>(std::lround(v[q + 2].y));
         fill_rect(x + qx0 * scale, y + qy0 * scale, (qx1 - qx0) * scale, (qy1 - qy0) * scale, c);
     }
 }

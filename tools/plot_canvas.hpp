@@ -16,7 +16,10 @@ class Canvas {
     int width() const { return w_; }
     int height() const { return h_; }
     const Pixel* pixels() const { return px_.data(); }
-    Pixel at(int x, int y) const { return px_[static_cast<std::size_t>(y) * static_cast<std::size_t>(w_) + static_cast<std::size_t>(x)]; }
+    Pixel at(int x, int y) const {
+        return px_[static_cast<std::size_t>(y) * static_cast<std::size_t>(w_) +
+                   static_cast<std::size_t>(x)];
+    }
 
     // Everything clips to the canvas.
     void set(int x, int y, Pixel c);

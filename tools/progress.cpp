@@ -9,7 +9,8 @@ std::string progress_line(std::int64_t done, std::int64_t total, int bar_width, 
     const std::int64_t safe_total = total > 0 ? total : 1;
     const std::int64_t filled = done * bar_width / safe_total;
     std::string line = "[";
-    for (int i = 0; i < bar_width; ++i) line += i < filled ? '#' : ' ';
+    for (int i = 0; i < bar_width; ++i)
+        line += i < filled ? '#' : ' ';
     line += "] ";
     const std::string t = std::to_string(total);
     std::string d = std::to_string(done);
@@ -22,10 +23,13 @@ std::string progress_line(std::int64_t done, std::int64_t total, int bar_width, 
     return line;
 }
 
-bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
+bool stderr_is_terminal() {
+    return ::isatty(STDERR_FILENO) == 1;
+}
 
 Progress::Progress(std::int64_t total, bool enabled, std::FILE* out)
-    : total_(total), enabled_(enabled), out_(out), start_(std::chrono::steady_clock::now()), last_(start_) {}
+    : total_(total), enabled_(enabled), out_(out), start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
 
 void Progress::update(std::int64_t done) {
     if (!enabled_) return;

@@ -34,7 +34,8 @@ bool parse_rocket_address(const std::string& text, RocketAddress& out, std::stri
 RocketClient::RocketClient(RocketTransport& transport, RocketAddress address,
                            std::vector<std::string> names)
     : transport_(transport), address_(std::move(address)) {
-    for (std::string& n : names) tracks_.push_back({std::move(n), {}});
+    for (std::string& n : names)
+        tracks_.push_back({std::move(n), {}});
 }
 
 std::string RocketClient::status() const {
@@ -111,8 +112,8 @@ RocketEvents RocketClient::update(long long now_ms) {
     }
     if (phase_ == Phase::greeting || phase_ == Phase::connected) read(now_ms, ev);
     if (phase_ == Phase::greeting && now_ms - phase_since_ms_ >= kRocketGreetMs)
-        drop("the editor at " + address_.text() + " did not greet within 5 seconds; dropped", now_ms,
-             ev, true);
+        drop("the editor at " + address_.text() + " did not greet within 5 seconds; dropped",
+             now_ms, ev, true);
     std::sort(ev.changed.begin(), ev.changed.end());
     ev.changed.erase(std::unique(ev.changed.begin(), ev.changed.end()), ev.changed.end());
     return ev;
@@ -126,22 +127,26 @@ void RocketClient::read(long long now_ms, RocketEvents& ev) {
     if (phase_ == Phase::greeting) {
         switch (rocket::check_greeting(bytes())) {
         case rocket::GreetingStatus::wrong:
-            drop("the program at " + address_.text() + " is not a Rocket editor (its greeting is "
-                 "not 'hello, demo!'); dropped",
+            drop("the program at " + address_.text() +
+                     " is not a Rocket editor (its greeting is "
+                     "not 'hello, demo!'); dropped",
                  now_ms, ev, true);
             return;
         case rocket::GreetingStatus::need_more:
-            if (!alive) drop("connection to " + address_.text() + " lost (" + why + ")", now_ms, ev, false);
+            if (!alive)
+                drop("connection to " + address_.text() + " lost (" + why + ")", now_ms, ev, false);
             return;
         case rocket::GreetingStatus::ok:
             break;
         }
         used += rocket::kServerGreeting.size();
         std::vector<std::uint8_t> requests;
-        for (const RocketTrack& t : tracks_) rocket::append_get_track(t.name, requests);
+        for (const RocketTrack& t : tracks_)
+            rocket::append_get_track(t.name, requests);
         // The editor sends every key again: what it had before a loss is kept
         // until then, but rows it no longer has must not linger.
-        for (RocketTrack& t : tracks_) t.keys.clear();
+        for (RocketTrack& t : tracks_)
+            t.keys.clear();
         phase_ = Phase::connected;
         was_connected_ = true;
         told_waiting_ = false;

@@ -41,17 +41,17 @@ struct RocketAddress {
 };
 bool parse_rocket_address(const std::string& text, RocketAddress& out, std::string& why);
 
-inline constexpr long long kRocketRetryMs = 1000;   // between connection attempts
-inline constexpr long long kRocketGreetMs = 5000;   // for the editor's greeting
+inline constexpr long long kRocketRetryMs = 1000; // between connection attempts
+inline constexpr long long kRocketGreetMs = 5000; // for the editor's greeting
 
 // What one update brought.
 struct RocketEvents {
-    std::vector<std::size_t> changed;     // Rocket tracks (GET_TRACK order) whose keys changed
+    std::vector<std::size_t> changed;      // Rocket tracks (GET_TRACK order) whose keys changed
     std::optional<std::uint32_t> seek_row; // the editor moved its cursor (the last one)
-    std::optional<bool> paused;           // the editor paused or resumed (the last one)
-    bool save = false;                    // SAVE_TRACKS
-    std::vector<std::string> messages;    // connection news and garbage, one line each
-    bool error = false;                   // a message reports a dropped connection
+    std::optional<bool> paused;            // the editor paused or resumed (the last one)
+    bool save = false;                     // SAVE_TRACKS
+    std::vector<std::string> messages;     // connection news and garbage, one line each
+    bool error = false;                    // a message reports a dropped connection
 };
 
 class RocketClient {

@@ -36,7 +36,8 @@ RocketApplied RocketLive::apply(const std::vector<RocketTrack>& editor,
             comps.push_back(r < editor.size() ? &editor[r] : nullptr);
         }
         RocketImport imp = track_from_rocket(base, comps, clock_);
-        for (const std::string& n : imp.notes) out.messages.push_back("rocket: " + n);
+        for (const std::string& n : imp.notes)
+            out.messages.push_back("rocket: " + n);
         const std::vector<TrackIssue> issues = try_build_track(imp.track);
         if (!issues.empty()) {
             const TrackIssue& is = issues.front();

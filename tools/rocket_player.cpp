@@ -75,7 +75,8 @@ void rocket_update(PlayerState& s, RocketSession& r, ClockSource& clock, long lo
     const std::int64_t row = frame_to_row(r.live.clock(), s.frame);
     if (!s.paused) {
         RocketEvents sent;
-        r.client.playing_row(static_cast<std::uint32_t>(std::max<std::int64_t>(row, 0)), now_ms, sent);
+        r.client.playing_row(static_cast<std::uint32_t>(std::max<std::int64_t>(row, 0)), now_ms,
+                             sent);
         post_events(s, sent, now_ms);
     }
     const std::string hud = r.client.status() + ", row " + std::to_string(row);

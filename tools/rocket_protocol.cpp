@@ -100,8 +100,7 @@ Decoded decode_command(std::span<const std::uint8_t> b, std::uint32_t track_coun
                 return garbage("key type " + std::to_string(c.type) + " at row " +
                                std::to_string(c.row) + " (types are 0 .. 3)");
             if (!std::isfinite(c.value))
-                return garbage("key value is not a finite number at row " +
-                               std::to_string(c.row));
+                return garbage("key value is not a finite number at row " + std::to_string(c.row));
         }
         break;
     case Command::set_row:

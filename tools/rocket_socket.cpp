@@ -115,7 +115,8 @@ class TcpTransport final : public RocketTransport {
     bool flush(std::string& why) {
         std::size_t sent = 0;
         while (sent < outbox_.size()) {
-            const ssize_t n = ::send(fd_, outbox_.data() + sent, outbox_.size() - sent, MSG_NOSIGNAL);
+            const ssize_t n =
+                ::send(fd_, outbox_.data() + sent, outbox_.size() - sent, MSG_NOSIGNAL);
             if (n > 0) {
                 sent += static_cast<std::size_t>(n);
                 continue;

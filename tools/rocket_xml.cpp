@@ -18,14 +18,29 @@ namespace {
 void escape_attr(std::string_view s, std::string& out) {
     for (const char c : s) {
         switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        case '\n': out += "&#10;"; break;
-        case '\r': out += "&#13;"; break;
-        case '\t': out += "&#9;"; break;
-        default: out += c;
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
+        case '\n':
+            out += "&#10;";
+            break;
+        case '\r':
+            out += "&#13;";
+            break;
+        case '\t':
+            out += "&#9;";
+            break;
+        default:
+            out += c;
         }
     }
 }
@@ -61,8 +76,8 @@ struct Reader {
         return r.ec == std::errc{} && r.ptr == end && end != text && v >= lo && v <= hi;
     }
 
-    bool required_int(const XML_Char** atts, const char* element, const char* name,
-                      std::int64_t lo, std::int64_t hi, std::int64_t& v) {
+    bool required_int(const XML_Char** atts, const char* element, const char* name, std::int64_t lo,
+                      std::int64_t hi, std::int64_t& v) {
         const char* text = attr(atts, name);
         if (text == nullptr) {
             fail(std::string("<") + element + "> without " + name + "=",
@@ -79,8 +94,8 @@ struct Reader {
         return true;
     }
 
-    bool optional_int(const XML_Char** atts, const char* element, const char* name,
-                      std::int64_t lo, std::int64_t hi, std::optional<std::int64_t>& v) {
+    bool optional_int(const XML_Char** atts, const char* element, const char* name, std::int64_t lo,
+                      std::int64_t hi, std::optional<std::int64_t>& v) {
         if (attr(atts, name) == nullptr) return true;
         std::int64_t x = 0;
         if (!required_int(atts, element, name, lo, hi, x)) return false;
@@ -90,7 +105,8 @@ struct Reader {
 
     static std::string clip(std::string_view s) {
         std::string o;
-        for (char c : s.substr(0, 40)) o += (static_cast<unsigned char>(c) >= 32 && c != 127) ? c : '?';
+        for (char c : s.substr(0, 40))
+            o += (static_cast<unsigned char>(c) >= 32 && c != 127) ? c : '?';
         return s.size() > 40 ? o + "..." : o;
     }
 
@@ -109,7 +125,9 @@ struct Reader {
             }
             if (root == Root::sync) {
                 std::optional<std::int64_t> rows;
-                if (!optional_int(atts, "sync", "rows", 0, std::numeric_limits<std::int32_t>::max(), rows)) return;
+                if (!optional_int(atts, "sync", "rows", 0, std::numeric_limits<std::int32_t>::max(),
+                                  rows))
+                    return;
                 out->rows = rows.value_or(0);
             }
             return;
@@ -126,7 +144,8 @@ struct Reader {
             }
             for (const RocketTrack& t : out->tracks)
                 if (t.name == track_name) {
-                    fail(std::string("duplicate track '") + clip(track_name) + "'", "each track once");
+                    fail(std::string("duplicate track '") + clip(track_name) + "'",
+                         "each track once");
                     return;
                 }
             out->tracks.push_back({track_name, {}});
@@ -176,8 +195,9 @@ struct Reader {
                  "at most " + std::to_string(kMaxRocketXmlKeys));
             return;
         }
-        const auto it = std::lower_bound(t.keys.begin(), t.keys.end(), row,
-                                         [](const RocketKey& k, std::int64_t x) { return k.row < x; });
+        const auto it =
+            std::lower_bound(t.keys.begin(), t.keys.end(), row,
+                             [](const RocketKey& k, std::int64_t x) { return k.row < x; });
         if (it != t.keys.end() && it->row == row) {
             fail("track '" + clip(t.name) + "' has two keys on row " + std::to_string(row),
                  "one key a row");
@@ -252,7 +272,8 @@ bool read_rocket_xml(std::string_view text, const std::string& file, RocketProje
                   " (expected a Rocket project file)";
     }
     if (r.error.empty() && !r.in_tracks && r.tracks_depth == 0)
-        r.error = file + ":1:1: error: no <tracks> element (expected <sync><tracks>...</tracks></sync>)";
+        r.error =
+            file + ":1:1: error: no <tracks> element (expected <sync><tracks>...</tracks></sync>)";
     XML_ParserFree(r.parser);
     if (!r.error.empty()) {
         error = r.error;

@@ -17,8 +17,8 @@
 namespace knot::cli {
 
 struct RocketProject {
-    std::vector<RocketTrack> tracks; // in file order, keys sorted by row
-    std::int64_t rows = 0;           // the rows= attribute (0 when absent)
+    std::vector<RocketTrack> tracks;  // in file order, keys sorted by row
+    std::int64_t rows = 0;            // the rows= attribute (0 when absent)
     std::optional<int> rows_per_beat; // RocketEditor only
     std::optional<int> bpm;           // RocketEditor only
 };

@@ -24,7 +24,8 @@ class SynthSoundtrack final : public Soundtrack {
 
 } // namespace
 
-std::unique_ptr<Soundtrack> make_soundtrack(const Demo& demo, EvalMode mode, const std::string& music_file) {
+std::unique_ptr<Soundtrack> make_soundtrack(const Demo& demo, EvalMode mode,
+                                            const std::string& music_file) {
     if (music_file.empty()) return std::make_unique<SynthSoundtrack>(demo, mode);
     return make_music_soundtrack(load_music(music_file));
 }
@@ -32,7 +33,8 @@ std::unique_ptr<Soundtrack> make_soundtrack(const Demo& demo, EvalMode mode, con
 std::vector<std::int16_t> render_soundtrack(Soundtrack& sound, Frame from, Frame to) {
     std::vector<std::int16_t> pcm(static_cast<std::size_t>(to - from + 1) * synth::kFrameValues);
     for (Frame f = from; f <= to; ++f)
-        sound.render_frame(f, pcm.data() + static_cast<std::size_t>(f - from) * synth::kFrameValues);
+        sound.render_frame(f,
+                           pcm.data() + static_cast<std::size_t>(f - from) * synth::kFrameValues);
     return pcm;
 }
 

@@ -43,7 +43,8 @@ class Soundtrack {
 // Otherwise the file (WAV, Ogg Vorbis or a tracker module, tools/music_file.hpp),
 // decoded whole here; a file that cannot be played throws std::runtime_error
 // with one line, "FILE: what is wrong".
-std::unique_ptr<Soundtrack> make_soundtrack(const Demo& demo, EvalMode mode, const std::string& music_file);
+std::unique_ptr<Soundtrack> make_soundtrack(const Demo& demo, EvalMode mode,
+                                            const std::string& music_file);
 
 // Frames from..to inclusive, synth::kFrameValues samples each, in order.
 std::vector<std::int16_t> render_soundtrack(Soundtrack& sound, Frame from, Frame to);

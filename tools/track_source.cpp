@@ -14,7 +14,8 @@ namespace {
 std::string some_names(const std::vector<std::string>& names) {
     std::string out;
     const std::size_t shown = names.size() <= 6 ? names.size() : 4;
-    for (std::size_t i = 0; i < shown; ++i) out += (i == 0 ? "" : ", ") + names[i];
+    for (std::size_t i = 0; i < shown; ++i)
+        out += (i == 0 ? "" : ", ") + names[i];
     if (shown < names.size()) out += " and " + std::to_string(names.size() - shown) + " more";
     return out;
 }
@@ -24,7 +25,9 @@ const TrackSet& builtin_tracks() {
     static const TrackSet set = [] {
         const std::vector<TrackSpec> schema = demo_schema();
         ParsedTracks parsed = parse_track_file(default_tracks_text(), kDefaultTracksName, &schema);
-        if (!parsed.ok()) throw std::logic_error("the built-in tracks do not parse: " + parsed.diagnostics[0].text());
+        if (!parsed.ok())
+            throw std::logic_error("the built-in tracks do not parse: " +
+                                   parsed.diagnostics[0].text());
         return std::move(parsed.set);
     }();
     return set;
@@ -56,7 +59,8 @@ LoadOutcome load_demo(const std::string& path, const UserTextures& textures) {
         // The file gives any of the demo's tracks; the others stay the demo's own.
         const std::vector<TrackSpec> schema = demo_schema();
         ParsedTracks parsed = parse_track_file(text, out.name, &schema, MissingTracks::allowed);
-        for (const Diagnostic& d : parsed.diagnostics) out.errors.push_back(d.text());
+        for (const Diagnostic& d : parsed.diagnostics)
+            out.errors.push_back(d.text());
         if (!out.errors.empty()) return out;
         for (Track& t : parsed.set.tracks) {
             out.from_file.push_back(t.name);
@@ -66,11 +70,13 @@ LoadOutcome load_demo(const std::string& path, const UserTextures& textures) {
         if (static_cast<int>(out.from_file.size()) < out.total_tracks) {
             const std::size_t n = out.from_file.size();
             const int rest = out.total_tracks - static_cast<int>(n);
-            out.note = n == 0 ? path + ": note: no tracks in this file; all " + std::to_string(rest) +
-                                    " are the built-in ones"
-                              : path + ": note: " + std::to_string(n) + " of " + std::to_string(out.total_tracks) +
-                                    " tracks from this file (" + some_names(out.from_file) + "), the other " +
-                                    std::to_string(rest) + " built in (knot tracks list shows them all)";
+            out.note = n == 0 ? path + ": note: no tracks in this file; all " +
+                                    std::to_string(rest) + " are the built-in ones"
+                              : path + ": note: " + std::to_string(n) + " of " +
+                                    std::to_string(out.total_tracks) + " tracks from this file (" +
+                                    some_names(out.from_file) + "), the other " +
+                                    std::to_string(rest) +
+                                    " built in (knot tracks list shows them all)";
         }
     }
 
@@ -82,7 +88,8 @@ LoadOutcome load_demo(const std::string& path, const UserTextures& textures) {
         out.errors.push_back(out.name + ": error: " + e.what());
         return out;
     }
-    for (const Track& t : loaded.tracks->tracks) out.key_count += static_cast<int>(t.keys.size());
+    for (const Track& t : loaded.tracks->tracks)
+        out.key_count += static_cast<int>(t.keys.size());
     out.loaded = std::move(loaded);
     return out;
 }
@@ -93,7 +100,8 @@ LoadedDemo load_demo_or_fail(const std::string& path, const UserTextures& textur
         if (!out.note.empty()) std::fprintf(stderr, "%s\n", out.note.c_str());
         return std::move(*out.loaded);
     }
-    for (const std::string& e : out.errors) std::fprintf(stderr, "%s\n", e.c_str());
+    for (const std::string& e : out.errors)
+        std::fprintf(stderr, "%s\n", e.c_str());
     const std::size_t n = out.errors.size();
     throw TracksFailed(std::to_string(n) + (n == 1 ? " error" : " errors") + " in " + out.name +
                        "; nothing was done");

@@ -31,7 +31,7 @@ struct LoadOutcome {
     // A file gives any of the demo's tracks; the rest are the built-in ones.
     std::vector<std::string> from_file; // the tracks the file gave, in file order
     int total_tracks = 0;               // the demo's
-    std::string note;                   // "FILE: note: 3 of 32 tracks from this file (...)": when not all
+    std::string note; // "FILE: note: 3 of 32 tracks from this file (...)": when not all
 };
 
 // path empty: the built-in tracks. Otherwise the built-in tracks with those

@@ -10,23 +10,40 @@ namespace knot::cli {
 
 namespace {
 
-std::uint8_t clamp8(int v) { return static_cast<std::uint8_t>(v < 0 ? 0 : v > 255 ? 255 : v); }
+std::uint8_t clamp8(int v) {
+    return static_cast<std::uint8_t>(v < 0 ? 0 : v > 255 ? 255 : v);
+}
 
-int red(Pixel p) { return static_cast<int>((p >> 16) & 255); }
-int green(Pixel p) { return static_cast<int>((p >> 8) & 255); }
-int blue(Pixel p) { return static_cast<int>(p & 255); }
+int red(Pixel p) {
+    return static_cast<int>((p >> 16) & 255);
+}
+int green(Pixel p) {
+    return static_cast<int>((p >> 8) & 255);
+}
+int blue(Pixel p) {
+    return static_cast<int>(p & 255);
+}
 
-std::uint8_t luma(int r, int g, int b) { return clamp8(((66 * r + 129 * g + 25 * b + 128) >> 8) + 16); }
-std::uint8_t chroma_u(int r, int g, int b) { return clamp8(((-38 * r - 74 * g + 112 * b + 128) >> 8) + 128); }
-std::uint8_t chroma_v(int r, int g, int b) { return clamp8(((112 * r - 94 * g - 18 * b + 128) >> 8) + 128); }
+std::uint8_t luma(int r, int g, int b) {
+    return clamp8(((66 * r + 129 * g + 25 * b + 128) >> 8) + 16);
+}
+std::uint8_t chroma_u(int r, int g, int b) {
+    return clamp8(((-38 * r - 74 * g + 112 * b + 128) >> 8) + 128);
+}
+std::uint8_t chroma_v(int r, int g, int b) {
+    return clamp8(((112 * r - 94 * g - 18 * b + 128) >> 8) + 128);
+}
 
 } // namespace
 
-Yuv rgb_to_yuv601(int r, int g, int b) { return {luma(r, g, b), chroma_u(r, g, b), chroma_v(r, g, b)}; }
+Yuv rgb_to_yuv601(int r, int g, int b) {
+    return {luma(r, g, b), chroma_u(r, g, b), chroma_v(r, g, b)};
+}
 
 std::string y4m_header(int w, int h, int fps, Chroma chroma) {
-    return "YUV4MPEG2 W" + std::to_string(w) + " H" + std::to_string(h) + " F" + std::to_string(fps) +
-           ":1 Ip A1:1 " + (chroma == Chroma::c444 ? "C444" : "C420jpeg") + "\n";
+    return "YUV4MPEG2 W" + std::to_string(w) + " H" + std::to_string(h) + " F" +
+           std::to_string(fps) + ":1 Ip A1:1 " + (chroma == Chroma::c444 ? "C444" : "C420jpeg") +
+           "\n";
 }
 
 std::size_t y4m_frame_size(int w, int h, Chroma chroma) {
@@ -67,7 +84,8 @@ void append_y4m_frame(const Pixel* xrgb, int w, int h, int stride, Chroma chroma
     std::uint8_t* pv = pu + cn;
     for (int y = 0; y < h; ++y) {
         const Pixel* row = xrgb + static_cast<std::ptrdiff_t>(y) * stride;
-        for (int x = 0; x < w; ++x) *py++ = luma(red(row[x]), green(row[x]), blue(row[x]));
+        for (int x = 0; x < w; ++x)
+            *py++ = luma(red(row[x]), green(row[x]), blue(row[x]));
     }
     // Each chroma sample is the rounded mean of its 2x2 block (edge pixels repeat).
     for (int cy = 0; cy < ch; ++cy) {

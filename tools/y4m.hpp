@@ -43,7 +43,9 @@ class Y4mWriter {
   public:
     Y4mWriter(const std::string& path, int w, int h, int fps, Chroma chroma);
 
-    void write(const std::vector<std::uint8_t>& frame_bytes) { file_.write(frame_bytes.data(), frame_bytes.size()); }
+    void write(const std::vector<std::uint8_t>& frame_bytes) {
+        file_.write(frame_bytes.data(), frame_bytes.size());
+    }
     void commit() { file_.commit(); }
     // See OutputFile::on_wait: lets a signal stop a write to a reader that stopped reading.
     void on_wait(std::function<void()> f) { file_.on_wait = std::move(f); }

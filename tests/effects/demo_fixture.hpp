@@ -39,7 +39,8 @@ inline std::size_t distinct_colors(const Framebuffer& fb) {
 
 inline int differing_pixels(const Framebuffer& a, const Framebuffer& b) {
     int n = 0;
-    for (std::size_t i = 0; i < a.color.size(); ++i) n += a.color[i] != b.color[i];
+    for (std::size_t i = 0; i < a.color.size(); ++i)
+        n += a.color[i] != b.color[i];
     return n;
 }
 

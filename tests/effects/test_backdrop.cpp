@@ -63,7 +63,8 @@ TEST_CASE("apply_fade darkens toward black below 256 and brightens toward white 
 
 TEST_CASE("draw_plasma maps the sum of three waves onto the palette") {
     Palette p{};
-    for (int i = 0; i < 256; ++i) p[static_cast<std::size_t>(i)] = rgb(0, 0, i);
+    for (int i = 0; i < 256; ++i)
+        p[static_cast<std::size_t>(i)] = rgb(0, 0, i);
     auto fb = std::make_unique<Framebuffer>();
     draw_plasma(*fb, kScreenH, 0, 0, p);
     CHECK(fb->color[0] == rgb(0, 0, 127)); // sin 0 three times
@@ -84,7 +85,8 @@ TEST_CASE("the starfield wraps after one field length and keeps to the screen") 
     draw_starfield(*b, view, field, 12345 + field.depth);
     CHECK(a->color == b->color);
     int lit = 0;
-    for (Pixel p : a->color) lit += p != 0;
+    for (Pixel p : a->color)
+        lit += p != 0;
     CHECK(lit > 50);
     CHECK(lit <= 2 * field.count);
     clear(*b, 0);
@@ -95,6 +97,7 @@ TEST_CASE("the starfield wraps after one field length and keeps to the screen") 
     clear(*b, 0);
     draw_starfield(*b, make_view(cam, half), field, 0);
     int below = 0;
-    for (int i = 100 * kScreenW; i < kScreenPixels; ++i) below += b->color[static_cast<std::size_t>(i)] != 0;
+    for (int i = 100 * kScreenW; i < kScreenPixels; ++i)
+        below += b->color[static_cast<std::size_t>(i)] != 0;
     CHECK(below == 0);
 }

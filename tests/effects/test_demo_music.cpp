@@ -11,11 +11,15 @@
 #include <vector>
 
 TEST_CASE("demo music: the built-in score parses and names every scene of the demo") {
-    const knot::synth::ParsedScore parsed = knot::synth::parse_score(knot::default_score_text(), knot::kDefaultScoreName);
-    for (const auto& d : parsed.diagnostics) FAIL(d.text());
-    for (const char* scene : {"title", "torus", "flight", "morph", "tunnel", "chrome", "finale", "default"}) {
+    const knot::synth::ParsedScore parsed =
+        knot::synth::parse_score(knot::default_score_text(), knot::kDefaultScoreName);
+    for (const auto& d : parsed.diagnostics)
+        FAIL(d.text());
+    for (const char* scene :
+         {"title", "torus", "flight", "morph", "tunnel", "chrome", "finale", "default"}) {
         bool found = false;
-        for (const auto& s : parsed.score.sections) found = found || s.scene == scene;
+        for (const auto& s : parsed.score.sections)
+            found = found || s.scene == scene;
         CHECK_MESSAGE(found, scene);
     }
     CHECK(parsed.score.bpm_milli == 125000);
@@ -33,7 +37,8 @@ TEST_CASE("demo music: notes in every scene, to the end of the demo") {
         CAPTURE(s.name);
         int notes = 0;
         for (const auto& e : song.events)
-            notes += e.start >= std::int64_t{s.first} * 960 && e.start <= std::int64_t{s.last} * 960;
+            notes +=
+                e.start >= std::int64_t{s.first} * 960 && e.start <= std::int64_t{s.last} * 960;
         CHECK(notes > 100);
     }
     CHECK(song.events.back().start > (std::int64_t{knot::demo_frame_count()} - 50) * 960);

@@ -13,13 +13,15 @@ using namespace knot;
 namespace {
 
 double jump(const Track& t, Frame key, EvalMode mode) {
-    const std::array<double, 3> a = angular_velocity(t, key - 1, mode), b = angular_velocity(t, key, mode);
+    const std::array<double, 3> a = angular_velocity(t, key - 1, mode),
+                                b = angular_velocity(t, key, mode);
     return std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
 }
 
 } // namespace
 
-TEST_CASE("the demo tumbles an object through several orientations, smooth at every key in spline mode") {
+TEST_CASE(
+    "the demo tumbles an object through several orientations, smooth at every key in spline mode") {
     const TrackSet& set = test::default_tracks();
     int orientation_tracks = 0;
     for (const TrackRequirement& r : demo_requirements()) {
@@ -33,7 +35,8 @@ TEST_CASE("the demo tumbles an object through several orientations, smooth at ev
             CAPTURE(t.keys[i].frame);
             const double lin = jump(t, t.keys[i].frame, EvalMode::linear);
             const double spl = jump(t, t.keys[i].frame, EvalMode::spline);
-            CHECK(lin > 0.1); // slerp visibly snaps to a new axis or speed: a tenth of a degree per frame
+            CHECK(lin >
+                  0.1); // slerp visibly snaps to a new axis or speed: a tenth of a degree per frame
             CHECK(spl <= lin / 4);
         }
     }

@@ -15,7 +15,8 @@ using knot::test::default_tracks;
 
 TEST_CASE("the default tracks parse with no diagnostics against the demo's requirements") {
     const std::vector<TrackSpec> schema = demo_schema();
-    const ParsedTracks parsed = parse_track_file(default_tracks_text(), kDefaultTracksName, &schema);
+    const ParsedTracks parsed =
+        parse_track_file(default_tracks_text(), kDefaultTracksName, &schema);
     CHECK(parsed.diagnostics.empty());
     CHECK(parsed.set.tracks.size() == demo_requirements().size());
     for (const TrackRequirement& r : demo_requirements()) {
@@ -30,7 +31,8 @@ TEST_CASE("the default tracks parse with no diagnostics against the demo's requi
 }
 
 TEST_CASE("the compiled-in tracks are exactly effects/demo.tracks") {
-    const std::string file = test::read_file(std::string(KNOT_TEST_DATA_DIR) + "/../effects/demo.tracks");
+    const std::string file =
+        test::read_file(std::string(KNOT_TEST_DATA_DIR) + "/../effects/demo.tracks");
     CHECK(default_tracks_text() == file);
 }
 
@@ -58,8 +60,8 @@ TEST_CASE("the scenes tile the timeline in the order and lengths of the scene ta
 TEST_CASE("the requirements are the demo-wide tracks, then every scene's tracks named after it") {
     const std::vector<TrackRequirement>& req = demo_requirements();
     std::size_t i = 0;
-    for (const char* name : {"fade", "light.dir", "music.volume", "music.bass.cutoff", "music.pad.cutoff",
-                             "music.lead.cutoff", "music.arp.pw"}) {
+    for (const char* name : {"fade", "light.dir", "music.volume", "music.bass.cutoff",
+                             "music.pad.cutoff", "music.lead.cutoff", "music.arp.pw"}) {
         REQUIRE(i < req.size());
         CHECK(req[i].name == name);
         CHECK(req[i].scene.empty());
@@ -100,12 +102,14 @@ TEST_CASE("a scene binds only the tracks its table entry lists") {
 TEST_CASE("at frame 0 and every scene's first frame each track is on a key or held") {
     const TrackSet& set = default_tracks();
     std::vector<Frame> frames;
-    for (const SceneInfo& s : demo_scenes()) frames.push_back(s.first);
+    for (const SceneInfo& s : demo_scenes())
+        frames.push_back(s.first);
     for (const Track& t : set.tracks) {
         CAPTURE(t.name);
         for (Frame f : frames) {
             CAPTURE(f);
-            const bool on_key = std::any_of(t.keys.begin(), t.keys.end(), [&](const Key& k) { return k.frame == f; });
+            const bool on_key = std::any_of(t.keys.begin(), t.keys.end(),
+                                            [&](const Key& k) { return k.frame == f; });
             const bool held = f <= t.keys.front().frame || f >= t.keys.back().frame;
             CHECK((on_key || held));
             CHECK(sample(t, f, EvalMode::linear) == sample(t, f, EvalMode::spline));
@@ -123,11 +127,12 @@ TEST_CASE("each scene's own tracks start on its first frame and end on its last"
             CHECK(t.keys.back().frame == s.last);
         }
     // The demo-wide tracks have a key on every scene's first frame.
-    for (const char* name : {"fade", "light.dir", "music.volume", "music.bass.cutoff", "music.pad.cutoff",
-                             "music.lead.cutoff", "music.arp.pw"}) {
+    for (const char* name : {"fade", "light.dir", "music.volume", "music.bass.cutoff",
+                             "music.pad.cutoff", "music.lead.cutoff", "music.arp.pw"}) {
         const Track& t = set.tracks[static_cast<std::size_t>(set.find(name))];
         for (const SceneInfo& s : demo_scenes())
-            CHECK(std::any_of(t.keys.begin(), t.keys.end(), [&](const Key& k) { return k.frame == s.first; }));
+            CHECK(std::any_of(t.keys.begin(), t.keys.end(),
+                              [&](const Key& k) { return k.frame == s.first; }));
     }
 }
 
@@ -157,21 +162,26 @@ TEST_CASE("the HUD tracks exist") {
 
 TEST_CASE("a scene's texture is the user's when its slot is given, its own otherwise") {
     const fx::SceneEntry entry{"tunnel", 10, nullptr, {}, {{"wall", "a wall"}}};
-    const Texture own = make_texture(1), user = make_checker_texture(2, 0, rgb(1, 2, 3), rgb(4, 5, 6));
+    const Texture own = make_texture(1),
+                  user = make_checker_texture(2, 0, rgb(1, 2, 3), rgb(4, 5, 6));
     const UserTextures none, given = {{"tunnel.wall", user}};
     CHECK(fx::Binder(default_tracks(), entry, none).texture("wall", own).texels == own.texels);
     CHECK(fx::Binder(default_tracks(), entry, given).texture("wall", own).texels == user.texels);
     CHECK(fx::Binder(default_tracks(), entry, given).texture("wall", own).log2_size == 2);
     // Not in the entry: a programming error, as for tracks.
-    CHECK_THROWS_AS(fx::Binder(default_tracks(), entry, given).texture("floor", own), std::logic_error);
+    CHECK_THROWS_AS(fx::Binder(default_tracks(), entry, given).texture("floor", own),
+                    std::logic_error);
 }
 
-TEST_CASE("the texture slots are the scene table's, named SCENE.NAME, and make_demo refuses others") {
+TEST_CASE(
+    "the texture slots are the scene table's, named SCENE.NAME, and make_demo refuses others") {
     std::vector<std::string> expected;
     for (const fx::SceneEntry& e : fx::scene_table())
-        for (const fx::TextureNeed& t : e.textures) expected.push_back(std::string(e.name) + "." + std::string(t.name));
+        for (const fx::TextureNeed& t : e.textures)
+            expected.push_back(std::string(e.name) + "." + std::string(t.name));
     std::vector<std::string> names;
-    for (const TextureSlot& s : demo_texture_slots()) names.push_back(s.name);
+    for (const TextureSlot& s : demo_texture_slots())
+        names.push_back(s.name);
     CHECK(names == expected);
     CHECK(names == std::vector<std::string>{"morph.checks", "tunnel.wall", "chrome.map"});
     const UserTextures bogus = {{"tunnel.floor", make_texture(1)}};

@@ -51,7 +51,8 @@ TEST_CASE("a frame in the middle of every scene differs visibly between linear a
 TEST_CASE("render_frame is deterministic, in any order") {
     const std::vector<Frame> frames = {2510, 120, 3400, 775, 1600, 2510, 0};
     std::vector<std::unique_ptr<Framebuffer>> first;
-    for (Frame f : frames) first.push_back(render(f, EvalMode::spline));
+    for (Frame f : frames)
+        first.push_back(render(f, EvalMode::spline));
     // Again in reverse order, and the same frame twice in a row.
     for (std::size_t i = frames.size(); i-- > 0;) {
         CAPTURE(frames[i]);
@@ -65,13 +66,16 @@ TEST_CASE("render_frame is deterministic, in any order") {
 TEST_CASE("render_frame gives the same bits on two threads at once") {
     const std::vector<Frame> frames = {300, 1000, 1800, 2600, 3100};
     std::vector<std::unique_ptr<Framebuffer>> serial;
-    for (Frame f : frames) serial.push_back(render(f, EvalMode::spline));
+    for (Frame f : frames)
+        serial.push_back(render(f, EvalMode::spline));
     std::vector<std::unique_ptr<Framebuffer>> a(frames.size()), b(frames.size());
     std::thread ta([&] {
-        for (std::size_t i = 0; i < frames.size(); ++i) a[i] = render(frames[i], EvalMode::spline);
+        for (std::size_t i = 0; i < frames.size(); ++i)
+            a[i] = render(frames[i], EvalMode::spline);
     });
     std::thread tb([&] {
-        for (std::size_t i = frames.size(); i-- > 0;) b[i] = render(frames[i], EvalMode::spline);
+        for (std::size_t i = frames.size(); i-- > 0;)
+            b[i] = render(frames[i], EvalMode::spline);
     });
     ta.join();
     tb.join();
@@ -114,7 +118,8 @@ TEST_CASE("the Falcon look: RGB565 colours, every line doubled") {
             const Pixel p = fb->color[static_cast<std::size_t>(y * kScreenW + x)];
             quantized = quantized && falcon_quantize(p) == p;
             if (y % 2 == 1)
-                doubled = doubled && p == fb->color[static_cast<std::size_t>((y - 1) * kScreenW + x)];
+                doubled =
+                    doubled && p == fb->color[static_cast<std::size_t>((y - 1) * kScreenW + x)];
         }
     CHECK(quantized);
     CHECK(doubled);

@@ -12,12 +12,15 @@ using namespace knot::fx;
 
 namespace {
 
-std::int64_t length(Vec3 v) { return static_cast<std::int64_t>(isqrt64(static_cast<std::uint64_t>(dot64(v, v)))); }
+std::int64_t length(Vec3 v) {
+    return static_cast<std::int64_t>(isqrt64(static_cast<std::uint64_t>(dot64(v, v))));
+}
 
 // Every triangle's geometric normal agrees with its vertices' normals.
 bool consistently_wound(const Mesh& m) {
     for (const Triangle& t : m.triangles) {
-        const Vec3 g = normalize_q14(cross64(m.positions[t.b] - m.positions[t.a], m.positions[t.c] - m.positions[t.a]));
+        const Vec3 g = normalize_q14(
+            cross64(m.positions[t.b] - m.positions[t.a], m.positions[t.c] - m.positions[t.a]));
         if (dot64(g, m.normals[t.a] + m.normals[t.b] + m.normals[t.c]) <= 0) return false;
     }
     return true;

@@ -31,7 +31,8 @@ Track held(const TrackRequirement& r, Pattern p) {
         Track t = make_orientation_track(r.name);
         const auto at = [p](int d) {
             const bool high = p == Pattern::max || (p == Pattern::alternate && d % 2 == 1);
-            return static_cast<std::int32_t>(high ? kOrientationAngleLimit : -kOrientationAngleLimit);
+            return static_cast<std::int32_t>(high ? kOrientationAngleLimit
+                                                  : -kOrientationAngleLimit);
         };
         t.keys = {make_euler_key(0, at(0), at(1), at(2))};
         build_track(t);

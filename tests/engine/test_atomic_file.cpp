@@ -24,13 +24,21 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path empty_dir(const std::string& name) { return knot::test::fresh_dir("engine_atomic/" + name); }
+fs::path empty_dir(const std::string& name) {
+    return knot::test::fresh_dir("engine_atomic/" + name);
+}
 
-std::string read_all(const fs::path& p) { return knot::test::read_file(p.string()); }
+std::string read_all(const fs::path& p) {
+    return knot::test::read_file(p.string());
+}
 
-void put(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+void put(const fs::path& p, const std::string& text) {
+    std::ofstream(p, std::ios::binary) << text;
+}
 
-long entries(const fs::path& d) { return std::distance(fs::directory_iterator(d), fs::directory_iterator()); }
+long entries(const fs::path& d) {
+    return std::distance(fs::directory_iterator(d), fs::directory_iterator());
+}
 
 std::string error_of(const std::string& path, const std::string& text) {
     try {
@@ -97,7 +105,8 @@ TEST_CASE("a file with two hard links is written in place, so both names see it"
 TEST_CASE("devices are written, never replaced, and every write error fails") {
     write_file_atomic("/dev/null", "gone");
     CHECK(S_ISCHR(mode_of("/dev/null")));
-    CHECK(error_of("/dev/full", "x") == "cannot write /dev/full: write failed: No space left on device");
+    CHECK(error_of("/dev/full", "x") ==
+          "cannot write /dev/full: write failed: No space left on device");
     CHECK(S_ISCHR(mode_of("/dev/full")));
 }
 
@@ -117,10 +126,12 @@ TEST_CASE("a FIFO is written directly for its reader") {
 TEST_CASE("folders, missing folders and empty names are refused before anything is created") {
     const fs::path d = empty_dir("refused");
     CHECK(error_of(d.string(), "x") == "cannot write " + d.string() + ": Is a directory");
-    CHECK_THROWS_WITH_AS(check_output_path(d.string()), ("cannot write " + d.string() + ": Is a directory").c_str(),
+    CHECK_THROWS_WITH_AS(check_output_path(d.string()),
+                         ("cannot write " + d.string() + ": Is a directory").c_str(),
                          std::runtime_error);
     const std::string missing = (d / "no/such/x.png").string();
-    CHECK_THROWS_WITH_AS(check_output_path(missing), ("cannot write " + missing + ": No such file or directory").c_str(),
+    CHECK_THROWS_WITH_AS(check_output_path(missing),
+                         ("cannot write " + missing + ": No such file or directory").c_str(),
                          std::runtime_error);
     CHECK(error_of("", "x") == "cannot write '': an empty file name");
     check_output_path((d / "fine.png").string());
@@ -171,7 +182,8 @@ TEST_CASE("a pipe without a reader is a write error naming the broken pipe") {
     REQUIRE(::pipe(fds) == 0);
     ::close(fds[0]);
     // SIGPIPE ignored, as knot's main does.
-    struct sigaction ign {}, old {};
+    struct sigaction ign {
+    }, old{};
     ign.sa_handler = SIG_IGN;
     ::sigaction(SIGPIPE, &ign, &old);
     const std::string path = "/dev/fd/" + std::to_string(fds[1]);
@@ -185,7 +197,8 @@ TEST_CASE("a folder in the way is refused, untouched, with no temporary left") {
     const fs::path target = d / "busy";
     fs::create_directory(target);
     put(target / "keep.txt", "keep");
-    CHECK(error_of(target.string(), "abc") == "cannot write " + target.string() + ": Is a directory");
+    CHECK(error_of(target.string(), "abc") ==
+          "cannot write " + target.string() + ": Is a directory");
     CHECK(entries(d) == 1);
     CHECK(read_all(target / "keep.txt") == "keep");
 }

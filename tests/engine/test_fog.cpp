@@ -51,7 +51,8 @@ Style style(Shading shading, std::optional<Fog> fog) {
 
 } // namespace
 
-TEST_CASE("a fogged square at depth 4: unfogged before near, fog colour beyond far, the mix between") {
+TEST_CASE(
+    "a fogged square at depth 4: unfogged before near, fog colour beyond far, the mix between") {
     const Mesh m = square(kPosOne);
     for (Shading shading : {Shading::flat, Shading::gouraud}) {
         CAPTURE(static_cast<int>(shading));

@@ -66,7 +66,8 @@ TEST_CASE("sphere: poles, rings, inside and outside faces") {
     CHECK(s.triangles.size() == 16 * 2 + 16 * 6 * 2);
     for (int i = 0; i < 16; ++i) {
         CHECK(s.positions[static_cast<std::size_t>(i)] == Vec3{0, -2 * kPosOne, 0});
-        CHECK(s.positions[s.positions.size() - 1 - static_cast<std::size_t>(i)] == Vec3{0, 2 * kPosOne, 0});
+        CHECK(s.positions[s.positions.size() - 1 - static_cast<std::size_t>(i)] ==
+              Vec3{0, 2 * kPosOne, 0});
     }
     CHECK(misoriented(s) == 0);
     CHECK(not_unit(s) == 0);

@@ -28,7 +28,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) { return knot::test::fresh_dir("engine_png/" + name); }
+fs::path fresh_dir(const std::string& name) {
+    return knot::test::fresh_dir("engine_png/" + name);
+}
 
 std::vector<std::uint8_t> read_all(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);

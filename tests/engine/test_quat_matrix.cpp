@@ -33,10 +33,12 @@ std::array<std::array<double, 3>, 3> exact(double pitch, double yaw, double roll
     std::array<std::array<double, 3>, 3> out{};
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
-            for (int m = 0; m < 3; ++m) yx[i][j] += y[i][m] * x[m][j];
+            for (int m = 0; m < 3; ++m)
+                yx[i][j] += y[i][m] * x[m][j];
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {
-            for (int m = 0; m < 3; ++m) out[i][j] += z[i][m] * yx[m][j];
+            for (int m = 0; m < 3; ++m)
+                out[i][j] += z[i][m] * yx[m][j];
             out[i][j] *= 16384;
         }
     return out;
@@ -111,8 +113,8 @@ TEST_CASE("euler keys give the engine's euler rotation to 1 LSB at every key") {
     CHECK(worst_quat <= 1.5 + 1.0 / 512);
     CHECK(worst_pair <= 1);
     CHECK(within_one == total);
-    MESSAGE("euler keys: quaternion path within " << worst_quat << " LSB of exact, euler path within "
-                                                  << worst_euler << ", the two within " << worst_pair
-                                                  << " (1 LSB or less at " << within_one << " of "
-                                                  << total << " keys)");
+    MESSAGE("euler keys: quaternion path within "
+            << worst_quat << " LSB of exact, euler path within " << worst_euler
+            << ", the two within " << worst_pair << " (1 LSB or less at " << within_one << " of "
+            << total << " keys)");
 }

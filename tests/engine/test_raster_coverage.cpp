@@ -166,10 +166,14 @@ TEST_CASE("a mesh sharing edges of every orientation covers its rectangle exactl
         for (int col = 0; col < kCols; ++col) {
             const int cx = x0 + col * kCell, cy = y0 + row * kCell;
             std::vector<RasterVertex> ring;
-            for (int k = 0; k < 3; ++k) ring.push_back(sv(cx + k * kCell / 3, cy));
-            for (int k = 0; k < 3; ++k) ring.push_back(sv(cx + kCell, cy + k * kCell / 3));
-            for (int k = 0; k < 3; ++k) ring.push_back(sv(cx + kCell - k * kCell / 3, cy + kCell));
-            for (int k = 0; k < 3; ++k) ring.push_back(sv(cx, cy + kCell - k * kCell / 3));
+            for (int k = 0; k < 3; ++k)
+                ring.push_back(sv(cx + k * kCell / 3, cy));
+            for (int k = 0; k < 3; ++k)
+                ring.push_back(sv(cx + kCell, cy + k * kCell / 3));
+            for (int k = 0; k < 3; ++k)
+                ring.push_back(sv(cx + kCell - k * kCell / 3, cy + kCell));
+            for (int k = 0; k < 3; ++k)
+                ring.push_back(sv(cx, cy + kCell - k * kCell / 3));
             const bool odd = (row + col) % 2 == 1;
             const RasterVertex centre =
                 sv(cx + kCell / 2 + (odd ? 5 : 0), cy + kCell / 2 - (odd ? 3 : 0));
@@ -200,7 +204,8 @@ TEST_CASE("a mesh sharing edges of every orientation covers its rectangle exactl
     CHECK(c.total() == kCols * 6 * kRows * 6);
 }
 
-TEST_CASE("horizontal edges through pixel centres: a top edge keeps its row, a bottom edge does not") {
+TEST_CASE(
+    "horizontal edges through pixel centres: a top edge keeps its row, a bottom edge does not") {
     // Triangles with one horizontal edge along row 4's centres, above and below it.
     CountCanvas below(16, 16), above(16, 16);
     const RasterVertex l = sv(16 * 2 + 8, 16 * 4 + 8), r = sv(16 * 10 + 8, 16 * 4 + 8);

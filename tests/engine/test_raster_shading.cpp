@@ -57,7 +57,8 @@ TEST_CASE("depth is interpolated linearly across the screen") {
 TEST_CASE("flat and Gouraud shading of a known triangle") {
     const ColorRamp grey = make_ramp(rgb(255, 255, 255));
     // Shade 0 at the left corners, 200 at (100.5, 0.5): 2 levels a pixel along x.
-    const RasterVertex a{8, 8, {100, 0}}, b{16 * 100 + 8, 8, {100, 200}}, c{8, 16 * 100 + 8, {100, 0}};
+    const RasterVertex a{8, 8, {100, 0}}, b{16 * 100 + 8, 8, {100, 200}},
+        c{8, 16 * 100 + 8, {100, 0}};
     auto g = std::make_unique<Framebuffer>();
     clear(*g, rgb(1, 2, 3));
     RasterStyle gs;
@@ -89,7 +90,8 @@ TEST_CASE("painter's mode neither reads nor writes depth") {
     fb->depth.fill(1 << 30);
     RasterStyle s = flat(rgb(5, 5, 5));
     s.depth_test = false;
-    CHECK(raster_triangle(raster_target(*fb), s, {8, 8, {10, 0}}, {808, 8, {10, 0}}, {8, 808, {10, 0}}));
+    CHECK(raster_triangle(raster_target(*fb), s, {8, 8, {10, 0}}, {808, 8, {10, 0}},
+                          {8, 808, {10, 0}}));
     CHECK(at(*fb, 10, 10) == rgb(5, 5, 5));
     CHECK(fb->depth[10 * kScreenW + 10] == 1 << 30);
 }

@@ -66,7 +66,7 @@ section title
     CHECK(pat.notes[2].midi[0] == 54); // f#3
     CHECK(pat.notes[2].midi[1] == 57); // a3
     CHECK(pat.notes[2].velocity == 32768);
-    CHECK(pat.notes[3].midi[0] == 75); // eb5
+    CHECK(pat.notes[3].midi[0] == 75);     // eb5
     CHECK(pat.notes[3].velocity == 10922); // 3/9
     REQUIRE(s.sections.size() == 1);
     CHECK(s.sections[0].scene == "title");
@@ -85,27 +85,49 @@ TEST_CASE("score: rows in samples") {
 }
 
 TEST_CASE("score: errors name the file, line and column") {
-    CHECK(first_error("song bpm=5\n") == "t.score:1:10: error: bad value '5' (expected a tempo 20..999 (beats per minute))");
-    CHECK(first_error("\n  tempo 3\n") == "t.score:2:3: error: unknown line start 'tempo' (expected song, echo, instrument, pattern or section)");
-    CHECK(first_error("instrument a wave=sawtooth\n") == "t.score:1:19: error: bad value 'sawtooth' (expected saw, square, triangle, sine or noise)");
-    CHECK(first_error("instrument a colour=3\n") == "t.score:1:14: error: unknown attribute 'colour' (expected an instrument attribute (docs/score.md))");
-    CHECK(first_error("instrument a cutoff=9000\n") == "t.score:1:21: error: bad value '9000' (expected a frequency 20..8000 (Hz))");
-    CHECK(first_error("instrument a\ninstrument a\n") == "t.score:2:12: error: instrument 'a' is defined twice (expected a new name (the first is on line 1))");
-    CHECK(first_error("pattern p nobody\n") == "t.score:1:11: error: unknown instrument 'nobody' (expected an instrument defined above)");
-    CHECK(first_error("instrument a\npattern p a\n  c4 h4\n") == "t.score:3:6: error: bad note 'h4' (expected a note such as c4, f#3 or eb5, a chord c4+e4+g4, '-' (hold) or '.' (rest))");
-    CHECK(first_error("instrument a\npattern p a\n  c4@0\n") == "t.score:3:6: error: bad velocity '0' (expected 1..9)");
-    CHECK(first_error("instrument a\npattern p a\n  c4+e4+x\n") == "t.score:3:9: error: bad note 'x' (expected a note such as c4, f#3 or eb5, a chord c4+e4+g4, '-' (hold) or '.' (rest))");
-    CHECK(first_error("instrument a\npattern p a\nsection x\n") == "t.score:2:9: error: pattern 'p' has no steps (expected notes, '-' or '.' on the lines after it)");
-    CHECK(first_error("section x\n  nothing\n") == "t.score:2:3: error: unknown pattern 'nothing' (expected a pattern defined above)");
-    CHECK(first_error("instrument a arp=1,99\n") == "t.score:1:20: error: bad value '99' (expected semitones -24..24, comma-separated)");
-    CHECK(first_error(std::string(5000, ' ') + "\n") == "t.score:1:1: error: line is 5000 characters long (expected at most 4096)");
+    CHECK(first_error("song bpm=5\n") ==
+          "t.score:1:10: error: bad value '5' (expected a tempo 20..999 (beats per minute))");
+    CHECK(first_error("\n  tempo 3\n") == "t.score:2:3: error: unknown line start 'tempo' "
+                                          "(expected song, echo, instrument, pattern or section)");
+    CHECK(first_error("instrument a wave=sawtooth\n") ==
+          "t.score:1:19: error: bad value 'sawtooth' (expected saw, square, triangle, sine or "
+          "noise)");
+    CHECK(first_error("instrument a colour=3\n") ==
+          "t.score:1:14: error: unknown attribute 'colour' (expected an instrument attribute "
+          "(docs/score.md))");
+    CHECK(first_error("instrument a cutoff=9000\n") ==
+          "t.score:1:21: error: bad value '9000' (expected a frequency 20..8000 (Hz))");
+    CHECK(first_error("instrument a\ninstrument a\n") ==
+          "t.score:2:12: error: instrument 'a' is defined twice (expected a new name (the first is "
+          "on line 1))");
+    CHECK(
+        first_error("pattern p nobody\n") ==
+        "t.score:1:11: error: unknown instrument 'nobody' (expected an instrument defined above)");
+    CHECK(first_error("instrument a\npattern p a\n  c4 h4\n") ==
+          "t.score:3:6: error: bad note 'h4' (expected a note such as c4, f#3 or eb5, a chord "
+          "c4+e4+g4, '-' (hold) or '.' (rest))");
+    CHECK(first_error("instrument a\npattern p a\n  c4@0\n") ==
+          "t.score:3:6: error: bad velocity '0' (expected 1..9)");
+    CHECK(first_error("instrument a\npattern p a\n  c4+e4+x\n") ==
+          "t.score:3:9: error: bad note 'x' (expected a note such as c4, f#3 or eb5, a chord "
+          "c4+e4+g4, '-' (hold) or '.' (rest))");
+    CHECK(first_error("instrument a\npattern p a\nsection x\n") ==
+          "t.score:2:9: error: pattern 'p' has no steps (expected notes, '-' or '.' on the lines "
+          "after it)");
+    CHECK(first_error("section x\n  nothing\n") ==
+          "t.score:2:3: error: unknown pattern 'nothing' (expected a pattern defined above)");
+    CHECK(first_error("instrument a arp=1,99\n") ==
+          "t.score:1:20: error: bad value '99' (expected semitones -24..24, comma-separated)");
+    CHECK(first_error(std::string(5000, ' ') + "\n") ==
+          "t.score:1:1: error: line is 5000 characters long (expected at most 4096)");
     CHECK(first_error("instrument a\npattern p a\n  b#9\n") != ""); // above MIDI 131
     CHECK(first_error("instrument a\npattern p a\n  b9 c0 cb1\n") == "");
 }
 
 TEST_CASE("score: every error is reported, up to the cap") {
     std::string text;
-    for (int i = 0; i < 150; ++i) text += "nonsense\n";
+    for (int i = 0; i < 150; ++i)
+        text += "nonsense\n";
     const ParsedScore p = parse_score(text, "t.score");
     CHECK(p.diagnostics.size() == 100);
     CHECK(p.diagnostics[99].line == 100);

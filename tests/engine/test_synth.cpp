@@ -18,19 +18,22 @@ namespace {
 
 Score score_of(const std::string& text) {
     const ParsedScore p = parse_score(text, "t.score");
-    for (const auto& d : p.diagnostics) FAIL(d.text());
+    for (const auto& d : p.diagnostics)
+        FAIL(d.text());
     return p.score;
 }
 
 knot::TrackSet tracks_of(const std::string& text) {
     const knot::ParsedTracks p = knot::parse_track_file(text, "t.tracks");
-    for (const auto& d : p.diagnostics) FAIL(d.text());
+    for (const auto& d : p.diagnostics)
+        FAIL(d.text());
     return p.set;
 }
 
 std::vector<std::int16_t> render(Renderer& r, knot::Frame from, knot::Frame to) {
     std::vector<std::int16_t> out(static_cast<std::size_t>(to - from + 1) * kFrameValues);
-    for (knot::Frame f = from; f <= to; ++f) r.render_frame(f, out.data() + (f - from) * kFrameValues);
+    for (knot::Frame f = from; f <= to; ++f)
+        r.render_frame(f, out.data() + (f - from) * kFrameValues);
     return out;
 }
 
@@ -65,9 +68,11 @@ section default
             starts_a.push_back(e.start);
             gates_a.push_back(e.gate);
         }
-    CHECK(starts_a == std::vector<std::int64_t>{0, 11520, 23040, 34560, 46080, 57600, 69120, 80640, 92160});
+    CHECK(starts_a ==
+          std::vector<std::int64_t>{0, 11520, 23040, 34560, 46080, 57600, 69120, 80640, 92160});
     // c4 2 rows (5760), e4 held 4 rows (11520) but the last c4 ... the span ends at 96000.
-    CHECK(gates_a == std::vector<std::int64_t>{5760, 11520, 5760, 11520, 5760, 11520, 5760, 11520, 3840});
+    CHECK(gates_a ==
+          std::vector<std::int64_t>{5760, 11520, 5760, 11520, 5760, 11520, 5760, 11520, 3840});
     // Span b has no section of its own: "default", from its own first frame.
     std::vector<std::int64_t> starts_b;
     for (const NoteEvent& e : song.events)
@@ -85,7 +90,8 @@ TEST_CASE("renderer: a square voice's first sample and its pitch") {
     CHECK(pcm[0] == 23169);
     CHECK(pcm[1] == 23169);
     int crossings = 0;
-    for (std::size_t i = 2; i < pcm.size(); i += 2) crossings += (pcm[i] >= 0) != (pcm[i - 2] >= 0);
+    for (std::size_t i = 2; i < pcm.size(); i += 2)
+        crossings += (pcm[i] >= 0) != (pcm[i - 2] >= 0);
     // 440 Hz: 880 sign changes a second.
     CHECK(crossings >= 879);
     CHECK(crossings <= 881);
@@ -122,7 +128,8 @@ section a
 }
 
 TEST_CASE("renderer: a track drives the volume, sampled per frame and ramped inside it") {
-    const knot::TrackSet tracks = tracks_of("track vol dims=1 q=14 interp=linear\n  0 0\n  100 1\n");
+    const knot::TrackSet tracks =
+        tracks_of("track vol dims=1 q=14 interp=linear\n  0 0\n  100 1\n");
     const Song song = compile_song(score_of(R"(
 song volume=1
 instrument sq wave=square filter=off attack=0 decay=0 sustain=1 release=0 volume=vol
@@ -136,20 +143,22 @@ section a
     const std::vector<std::int16_t> pcm = render(r, 0, 149);
     const auto peak = [&](knot::Frame f) {
         int p = 0;
-        for (int i = 0; i < kFrameValues; ++i) p = std::max(p, std::abs(int{pcm[static_cast<std::size_t>(f * kFrameValues + i)]}));
+        for (int i = 0; i < kFrameValues; ++i)
+            p = std::max(p, std::abs(int{pcm[static_cast<std::size_t>(f * kFrameValues + i)]}));
         return p;
     };
     // The square's level after the voice's DC blocker overshoots a little at
     // each edge, so levels are compared with frame 120's (volume 1 held).
     const double full = peak(120);
     CHECK(full == doctest::Approx(23169).epsilon(0.04));
-    CHECK(peak(0) / full < 0.011);                              // volume 0 .. 0.01 in frame 0
+    CHECK(peak(0) / full < 0.011);                                 // volume 0 .. 0.01 in frame 0
     CHECK(peak(50) / full == doctest::Approx(0.51).epsilon(0.01)); // 0.5 .. 0.51 in frame 50
     CHECK(peak(99) / full == doctest::Approx(1.0).epsilon(0.01));
 }
 
 TEST_CASE("renderer: linear and spline tracks sound different between keys") {
-    const knot::TrackSet tracks = tracks_of("track cut dims=1 interp=catmull-rom\n  0 200\n  50 3000\n  100 400\n  150 5000\n");
+    const knot::TrackSet tracks = tracks_of(
+        "track cut dims=1 interp=catmull-rom\n  0 200\n  50 3000\n  100 400\n  150 5000\n");
     const Song song = compile_song(score_of(R"(
 instrument bass wave=saw cutoff=cut resonance=0.5
 pattern long bass step=64
@@ -167,15 +176,18 @@ section a
 TEST_CASE("renderer: a missing or unfit track is an error at its score position") {
     const Song song = compile_song(score_of("instrument i cutoff=nope\n"), {{"a", 0, 9}});
     const knot::TrackSet tracks = tracks_of("track pos dims=2\n  0 1 2\n");
-    CHECK_THROWS_WITH(Renderer(song, &tracks, knot::EvalMode::spline, "t.score"),
-                      "t.score:1:21: error: unknown track 'nope' (expected a track of the track file)");
+    CHECK_THROWS_WITH(
+        Renderer(song, &tracks, knot::EvalMode::spline, "t.score"),
+        "t.score:1:21: error: unknown track 'nope' (expected a track of the track file)");
     const Song two = compile_song(score_of("instrument i cutoff=pos\n"), {{"a", 0, 9}});
     CHECK_THROWS_WITH(Renderer(two, &tracks, knot::EvalMode::spline, "t.score"),
-                      "t.score:1:21: error: track 'pos' is not a plain 1-dimensional track (expected dims=1, no angle)");
+                      "t.score:1:21: error: track 'pos' is not a plain 1-dimensional track "
+                      "(expected dims=1, no angle)");
 }
 
 TEST_CASE("renderer: any frame after any seek is the frame played in order") {
-    const knot::TrackSet tracks = tracks_of("track cut dims=1 interp=catmull-rom\n  0 300\n  100 4000\n  300 500\n");
+    const knot::TrackSet tracks =
+        tracks_of("track cut dims=1 interp=catmull-rom\n  0 300\n  100 4000\n  300 500\n");
     const Song song = compile_song(score_of(R"(
 echo rows=4 feedback=0.6 taps=4
 instrument pad wave=saw detune=0.01 cutoff=cut resonance=0.7 attack=300 release=900 echo=0.5
@@ -192,7 +204,8 @@ section a
     Renderer ordered(song, &tracks, knot::EvalMode::spline, "t.score");
     const std::vector<std::int16_t> all = render(ordered, 0, 320);
     const auto frame = [&](knot::Frame f) {
-        return std::vector<std::int16_t>(all.begin() + f * kFrameValues, all.begin() + (f + 1) * kFrameValues);
+        return std::vector<std::int16_t>(all.begin() + f * kFrameValues,
+                                         all.begin() + (f + 1) * kFrameValues);
     };
     Renderer jumping(song, &tracks, knot::EvalMode::spline, "t.score");
     std::vector<std::int16_t> one(kFrameValues);
@@ -202,6 +215,7 @@ section a
         CHECK(one == frame(f));
     }
     long long energy = 0;
-    for (std::int16_t v : frame(250)) energy += std::abs(v);
+    for (std::int16_t v : frame(250))
+        energy += std::abs(v);
     CHECK(energy > 100000); // not silence: the check above compares music
 }

@@ -15,7 +15,9 @@ using namespace knot::synth;
 
 namespace {
 constexpr double kTwoPi = 6.283185307179586476925;
-double phase_turns(std::uint32_t p) { return static_cast<double>(p) / 4294967296.0; }
+double phase_turns(std::uint32_t p) {
+    return static_cast<double>(p) / 4294967296.0;
+}
 } // namespace
 
 TEST_CASE("note_increment: A 440 exactly, every note within 1 of f * 2^32 / 48000") {
@@ -59,8 +61,8 @@ TEST_CASE("saw and triangle: values at the corners of a turn") {
     CHECK(osc_saw(0x80000000u) == 0);
     CHECK(osc_saw(0xFFFFFFFFu) == 32767);
     CHECK(osc_triangle(0) == 0);
-    CHECK(osc_triangle(0x40000000u) == 32767);   // a quarter: the top
-    CHECK(osc_triangle(0xC0000000u) == -32768);  // three quarters: the bottom
+    CHECK(osc_triangle(0x40000000u) == 32767);  // a quarter: the top
+    CHECK(osc_triangle(0xC0000000u) == -32768); // three quarters: the bottom
     // Between the corners it follows the ideal triangle within 1.
     for (std::uint32_t p = 0; p < 0xFFF00000u; p += 0x00100001u) {
         const double t = phase_turns(p);
@@ -104,12 +106,12 @@ TEST_CASE("noise LFSR: never stuck, no repeat in a million steps, balanced") {
 TEST_CASE("ADSR: levels at given samples (hand-computed)") {
     const Adsr env{100, 100, 16384, 200};
     CHECK(adsr_level(env, 0, 300) == 0);
-    CHECK(adsr_level(env, 50, 300) == 16384);   // half way up
-    CHECK(adsr_level(env, 100, 300) == 32768);  // the top
-    CHECK(adsr_level(env, 150, 300) == 24576);  // half way down to sustain
-    CHECK(adsr_level(env, 250, 300) == 16384);  // sustain
-    CHECK(adsr_level(env, 300, 300) == 16384);  // gate off: release starts here
-    CHECK(adsr_level(env, 400, 300) == 8192);   // half released
+    CHECK(adsr_level(env, 50, 300) == 16384);  // half way up
+    CHECK(adsr_level(env, 100, 300) == 32768); // the top
+    CHECK(adsr_level(env, 150, 300) == 24576); // half way down to sustain
+    CHECK(adsr_level(env, 250, 300) == 16384); // sustain
+    CHECK(adsr_level(env, 300, 300) == 16384); // gate off: release starts here
+    CHECK(adsr_level(env, 400, 300) == 8192);  // half released
     CHECK(adsr_level(env, 500, 300) == 0);
     CHECK(adsr_level(env, 100000, 300) == 0);
     // A gate closed during the attack releases from where the attack got to.
@@ -128,7 +130,7 @@ TEST_CASE("filter coefficients: 2 sin(pi fc / fs) and the damping range") {
     }
     CHECK(svf_frequency_q30(5) == svf_frequency_q30(20));
     CHECK(svf_frequency_q30(20000) == svf_frequency_q30(8000));
-    CHECK(svf_damping_q30(0) == 1518500247);  // sqrt 2
+    CHECK(svf_damping_q30(0) == 1518500247);   // sqrt 2
     CHECK(svf_damping_q30(kQ15) == 107374182); // 0.1
 }
 
@@ -145,7 +147,8 @@ struct SvfModel {
 } // namespace
 
 TEST_CASE("filter: step response follows a double-precision model") {
-    for (auto [hz, res] : {std::pair{200, 0}, std::pair{1000, 16384}, std::pair{3000, 29000}, std::pair{8000, 0}}) {
+    for (auto [hz, res] :
+         {std::pair{200, 0}, std::pair{1000, 16384}, std::pair{3000, 29000}, std::pair{8000, 0}}) {
         CAPTURE(hz);
         CAPTURE(res);
         const double f = 2.0 * std::sin(3.14159265358979323846 * hz / 48000.0);
@@ -160,7 +163,7 @@ TEST_CASE("filter: step response follows a double-precision model") {
             peak = std::max(peak, m.low);
         }
         CHECK(worst <= 0.005 * peak + 3); // coefficient rounding and truncation only
-        CHECK(svf_out(s.low) == 10000); // unity gain at DC, exactly
+        CHECK(svf_out(s.low) == 10000);   // unity gain at DC, exactly
     }
 }
 
@@ -178,11 +181,13 @@ TEST_CASE("DC blocker: a step decays with the pole's time constant") {
     DcBlock d;
     CHECK(dc_block(d, 10000) == 10000);
     int y = 0;
-    for (int n = 1; n <= 4800; ++n) y = dc_block(d, 10000);
+    for (int n = 1; n <= 4800; ++n)
+        y = dc_block(d, 10000);
     // 10000 * R^4800, R = 32735/32768 (about 79.5); truncating R y loses under
     // one Q8 step a sample, at most 1 / (1 - R) = 993 steps = 3.9 in all.
     CHECK(std::abs(y - 10000.0 * std::pow(32735.0 / 32768.0, 4800)) <= 3.9);
-    for (int n = 0; n < 96000; ++n) y = dc_block(d, 10000);
+    for (int n = 0; n < 96000; ++n)
+        y = dc_block(d, 10000);
     CHECK(y == 0);
 }
 

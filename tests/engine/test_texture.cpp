@@ -6,18 +6,18 @@
 #include "engine/draw2d.hpp"
 #include "engine/feedback.hpp"
 #include "engine/png.hpp"
-#include "tests/support/files.hpp"
 #include "engine/render.hpp"
 #include "engine/texture.hpp"
+#include "tests/support/files.hpp"
 
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <fstream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
-#include <stdexcept>
 
 using namespace knot;
 using namespace knot::test;
@@ -45,10 +45,8 @@ struct QuadCorner {
 
 // The steep floor quad: 4 units wide, from 1.2 to 12 units deep, one unit
 // below the eye; 4 repeats across and 16 along.
-constexpr QuadCorner kQuad[4] = {{-2, -1, 1.2, 0, 0},
-                                 {2, -1, 1.2, 1024, 0},
-                                 {2, -1, 12, 1024, 4096},
-                                 {-2, -1, 12, 0, 4096}};
+constexpr QuadCorner kQuad[4] = {
+    {-2, -1, 1.2, 0, 0}, {2, -1, 1.2, 1024, 0}, {2, -1, 12, 1024, 4096}, {-2, -1, 12, 0, 4096}};
 
 // Projected as the engine would (focal 256 pixels, centre (160, 100)),
 // snapped to sub-pixels, depth 2^32 / (z in Q12), u and v in Q8 texels.
@@ -74,11 +72,14 @@ void reference_uv(const RasterVertex* t, int i, int j, double& u, double& v) {
     const double l0 = area(px, py, t[1].x, t[1].y, t[2].x, t[2].y) / total;
     const double l1 = area(t[0].x, t[0].y, px, py, t[2].x, t[2].y) / total;
     const double l2 = 1 - l0 - l1;
-    const double w0 = t[0].value[plane_depth], w1 = t[1].value[plane_depth], w2 = t[2].value[plane_depth];
+    const double w0 = t[0].value[plane_depth], w1 = t[1].value[plane_depth],
+                 w2 = t[2].value[plane_depth];
     const double w = l0 * w0 + l1 * w1 + l2 * w2;
-    u = (l0 * w0 * t[0].value[plane_u] + l1 * w1 * t[1].value[plane_u] + l2 * w2 * t[2].value[plane_u]) /
+    u = (l0 * w0 * t[0].value[plane_u] + l1 * w1 * t[1].value[plane_u] +
+         l2 * w2 * t[2].value[plane_u]) /
         w / 256;
-    v = (l0 * w0 * t[0].value[plane_v] + l1 * w1 * t[1].value[plane_v] + l2 * w2 * t[2].value[plane_v]) /
+    v = (l0 * w0 * t[0].value[plane_v] + l1 * w1 * t[1].value[plane_v] +
+         l2 * w2 * t[2].value[plane_v]) /
         w / 256;
 }
 
@@ -120,7 +121,8 @@ QuadErrors draw_quad(bool perspective) {
                 double u = 0, v = 0;
                 reference_uv(t, i, j, u, v);
                 const Pixel p = fb->color[static_cast<std::size_t>(j * kScreenW + i)];
-                const int got_u = static_cast<int>((p >> 16) & 255), got_v = static_cast<int>((p >> 8) & 255);
+                const int got_u = static_cast<int>((p >> 16) & 255),
+                          got_v = static_cast<int>((p >> 8) & 255);
                 const int eu = wrap_distance(got_u, static_cast<int>(std::floor(u)) & 255);
                 const int ev = wrap_distance(got_v, static_cast<int>(std::floor(v)) & 255);
                 e.max_error = std::max({e.max_error, eu, ev});

@@ -20,7 +20,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         Renderer r(song, nullptr, knot::EvalMode::spline, "fuzz.score");
         std::int16_t out[kFrameValues];
-        for (knot::Frame f : {0, 1, 7, 3, 12}) r.render_frame(f, out);
+        for (knot::Frame f : {0, 1, 7, 3, 12})
+            r.render_frame(f, out);
     } catch (const std::runtime_error&) {
         // a track parameter with no tracks: reported, fine
     }

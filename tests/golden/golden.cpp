@@ -22,7 +22,9 @@ namespace knot::golden {
 
 namespace {
 
-int channel(std::uint32_t p, int shift) { return static_cast<int>((p >> shift) & 255u); }
+int channel(std::uint32_t p, int shift) {
+    return static_cast<int>((p >> shift) & 255u);
+}
 
 bool update_requested() {
     const char* v = std::getenv("KNOT_UPDATE_GOLDENS");
@@ -43,7 +45,8 @@ Difference compare(const Image& expected, const Image& actual) {
         if (a == b) continue;
         ++d.pixels;
         for (int shift = 0; shift <= 16; shift += 8)
-            d.max_channel = std::max(d.max_channel, std::abs(channel(a, shift) - channel(b, shift)));
+            d.max_channel =
+                std::max(d.max_channel, std::abs(channel(a, shift) - channel(b, shift)));
     }
     return d;
 }
@@ -114,8 +117,9 @@ Outcome check(const std::string& golden_dir, const std::string& failures_dir,
     if (!have) return {false, false, why};
     if (expected.w != actual.w || expected.h != actual.h)
         return {false, false,
-                name + ": golden is " + std::to_string(expected.w) + "x" + std::to_string(expected.h) +
-                    ", the frame is " + std::to_string(actual.w) + "x" + std::to_string(actual.h)};
+                name + ": golden is " + std::to_string(expected.w) + "x" +
+                    std::to_string(expected.h) + ", the frame is " + std::to_string(actual.w) +
+                    "x" + std::to_string(actual.h)};
     const Difference d = compare(expected, actual);
     if (d.pixels == 0) return {true, false, name + ": identical"};
     std::filesystem::create_directories(failures_dir);

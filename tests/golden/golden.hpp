@@ -18,8 +18,8 @@ struct Image {
 };
 
 struct Difference {
-    long long pixels = 0;  // how many pixels differ
-    int max_channel = 0;   // the largest difference of one channel, 0..255
+    long long pixels = 0; // how many pixels differ
+    int max_channel = 0;  // the largest difference of one channel, 0..255
 };
 
 // Pixel-by-pixel comparison of two images of the same size.

@@ -40,7 +40,8 @@ std::string hex(std::uint64_t v) {
 } // namespace
 
 TEST_CASE("golden audio: three seconds of every scene, spline and linear") {
-    const knot::ParsedTracks parsed = knot::parse_track_file(knot::default_tracks_text(), knot::kDefaultTracksName);
+    const knot::ParsedTracks parsed =
+        knot::parse_track_file(knot::default_tracks_text(), knot::kDefaultTracksName);
     REQUIRE(parsed.ok());
     const knot::DemoPtr demo = knot::make_demo(parsed.set);
     const std::string golden = std::string(KNOT_GOLDEN_DIR) + "/audio.txt";
@@ -48,7 +49,8 @@ TEST_CASE("golden audio: three seconds of every scene, spline and linear") {
     {
         std::ifstream in(golden);
         std::string name, value;
-        while (in >> name >> value) want[name] = value;
+        while (in >> name >> value)
+            want[name] = value;
     }
     const bool update = std::getenv("KNOT_UPDATE_GOLDENS") != nullptr;
     std::ostringstream text;
@@ -70,9 +72,11 @@ TEST_CASE("golden audio: three seconds of every scene, spline and linear") {
             if (want[name] != got) {
                 const std::string dir = KNOT_GOLDEN_FAILURES_DIR;
                 std::filesystem::create_directories(dir);
-                knot::write_file_atomic(dir + "/" + name + ".wav", knot::encode_wav(pcm, knot::synth::kSampleRate));
-                FAIL_CHECK("audio " << name << " hashes " << got << ", the golden is '" << want[name]
-                                    << "'; the WAV is in " << dir << "/" << name << ".wav");
+                knot::write_file_atomic(dir + "/" + name + ".wav",
+                                        knot::encode_wav(pcm, knot::synth::kSampleRate));
+                FAIL_CHECK("audio " << name << " hashes " << got << ", the golden is '"
+                                    << want[name] << "'; the WAV is in " << dir << "/" << name
+                                    << ".wav");
             }
         }
     }
@@ -81,6 +85,7 @@ TEST_CASE("golden audio: three seconds of every scene, spline and linear") {
         std::ifstream in(golden);
         std::stringstream old;
         old << in.rdbuf();
-        if (old.str() != t) knot::write_file_atomic(golden, std::vector<std::uint8_t>(t.begin(), t.end()));
+        if (old.str() != t)
+            knot::write_file_atomic(golden, std::vector<std::uint8_t>(t.begin(), t.end()));
     }
 }

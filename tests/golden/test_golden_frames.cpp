@@ -49,7 +49,8 @@ std::vector<Case> cases(const knot::TrackSet& set) {
         // The textured scenes in the Falcon look too: RGB565 and line doubling
         // over texels and environment maps.
         if (s.name == "tunnel" || s.name == "chrome")
-            out.push_back({base + "falcon_" + std::to_string(mid), mid, {knot::EvalMode::spline, true}});
+            out.push_back(
+                {base + "falcon_" + std::to_string(mid), mid, {knot::EvalMode::spline, true}});
         if (i + 1 < scenes.size()) // the last frames of a scene fade into the next
             out.push_back({base + "transition_" + std::to_string(s.last - 5), s.last - 5, {}});
     }
@@ -60,13 +61,15 @@ std::vector<Case> cases(const knot::TrackSet& set) {
 }
 
 knot::golden::Image to_image(const knot::Framebuffer& fb) {
-    return {knot::kScreenW, knot::kScreenH, std::vector<std::uint32_t>(fb.color.begin(), fb.color.end())};
+    return {knot::kScreenW, knot::kScreenH,
+            std::vector<std::uint32_t>(fb.color.begin(), fb.color.end())};
 }
 
 } // namespace
 
 TEST_CASE("golden frames of the demo match bit for bit") {
-    const auto parsed = knot::parse_track_file(knot::default_tracks_text(), knot::kDefaultTracksName);
+    const auto parsed =
+        knot::parse_track_file(knot::default_tracks_text(), knot::kDefaultTracksName);
     REQUIRE(parsed.ok());
     const auto demo = knot::make_demo(parsed.set);
     const auto list = cases(parsed.set);
@@ -82,7 +85,8 @@ TEST_CASE("golden frames of the demo match bit for bit") {
             knot::render_frame(*demo, c.frame, c.options, *fb);
             image = to_image(*fb);
         }
-        const auto outcome = knot::golden::check(KNOT_GOLDEN_DIR, KNOT_GOLDEN_FAILURES_DIR, c.name, image);
+        const auto outcome =
+            knot::golden::check(KNOT_GOLDEN_DIR, KNOT_GOLDEN_FAILURES_DIR, c.name, image);
         if (!outcome.ok) {
             ++failed;
             FAIL_CHECK(outcome.message);
@@ -110,7 +114,8 @@ TEST_CASE(
 }
 
 TEST_CASE("one pixel changed in a rendered frame is exactly one difference from its golden") {
-    const auto parsed = knot::parse_track_file(knot::default_tracks_text(), knot::kDefaultTracksName);
+    const auto parsed =
+        knot::parse_track_file(knot::default_tracks_text(), knot::kDefaultTracksName);
     REQUIRE(parsed.ok());
     const auto demo = knot::make_demo(parsed.set);
     const auto& s = knot::demo_scenes()[1];

@@ -16,8 +16,8 @@ knot::golden::Image pattern(int w, int h) {
     knot::golden::Image img{w, h, std::vector<std::uint32_t>(static_cast<std::size_t>(w * h))};
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-            img.px[static_cast<std::size_t>(y * w + x)] =
-                static_cast<std::uint32_t>(((x * 7) & 255) << 16 | ((y * 5) & 255) << 8 | ((x + y) & 255));
+            img.px[static_cast<std::size_t>(y * w + x)] = static_cast<std::uint32_t>(
+                ((x * 7) & 255) << 16 | ((y * 5) & 255) << 8 | ((x + y) & 255));
     return img;
 }
 

@@ -4,8 +4,8 @@
 // segment, the short way after building, and squad's smoothness at keys.
 #include "splines/orientation.hpp"
 
-#include "tests/support/quat_reference.hpp"
 #include "test_track_util.hpp"
+#include "tests/support/quat_reference.hpp"
 
 #include <doctest/doctest.h>
 
@@ -60,7 +60,8 @@ double norm_error(const TrackValue& v) {
 
 // The body-frame angular velocity from frame f to f + 1, degrees per frame.
 ref::V omega(const Track& t, Frame f, EvalMode mode) {
-    const ref::Q a = ref::unit(real(sample(t, f, mode))), b = ref::unit(real(sample(t, f + 1, mode)));
+    const ref::Q a = ref::unit(real(sample(t, f, mode))),
+                 b = ref::unit(real(sample(t, f + 1, mode)));
     ref::Q r = ref::mul(ref::conj(a), b);
     if (r.w < 0) r = {-r.w, -r.x, -r.y, -r.z};
     return ref::scale(ref::log(r), 2 * 180 / ref::kPi);
@@ -72,7 +73,8 @@ double velocity_jump(const Track& t, Frame key, EvalMode mode) {
 
 } // namespace
 
-TEST_CASE("slerp is within 0.05 degrees of the double reference at every frame, norms within 2^-12") {
+TEST_CASE(
+    "slerp is within 0.05 degrees of the double reference at every frame, norms within 2^-12") {
     test::Rng rng(21);
     double worst_angle = 0, worst_norm = 0;
     for (int trial = 0; trial < 300; ++trial) {
@@ -81,7 +83,8 @@ TEST_CASE("slerp is within 0.05 degrees of the double reference at every frame, 
         for (Frame f = t.keys[0].frame; f <= t.keys[1].frame; ++f) {
             const TrackValue v = sample(t, f, EvalMode::spline);
             const double u = (f - k.frames[0]) / (k.frames[1] - k.frames[0]);
-            worst_angle = std::fmax(worst_angle, ref::angle_deg(real(v), ref::slerp(k.q[0], k.q[1], u)));
+            worst_angle =
+                std::fmax(worst_angle, ref::angle_deg(real(v), ref::slerp(k.q[0], k.q[1], u)));
             worst_norm = std::fmax(worst_norm, norm_error(v));
         }
     }
@@ -98,8 +101,8 @@ TEST_CASE("slerp turns by the same angle every frame of a segment") {
         const Frame f0 = t.keys[0].frame, f1 = t.keys[1].frame;
         const double step = ref::angle_deg(real(t.resolved[0]), real(t.resolved[1])) / (f1 - f0);
         for (Frame f = f0; f < f1; ++f) {
-            const double a =
-                ref::angle_deg(real(sample(t, f, EvalMode::linear)), real(sample(t, f + 1, EvalMode::linear)));
+            const double a = ref::angle_deg(real(sample(t, f, EvalMode::linear)),
+                                            real(sample(t, f + 1, EvalMode::linear)));
             worst = std::fmax(worst, std::fabs(a - step));
         }
     }
@@ -114,7 +117,8 @@ TEST_CASE("building turns every key to the previous key's hemisphere, unless the
         const Track t = random_track(rng, 8, Interp::catmull_rom);
         for (std::size_t i = 1; i < t.keys.size(); ++i) {
             std::int64_t d = 0;
-            for (std::size_t c = 0; c < 4; ++c) d += std::int64_t{t.resolved[i][c]} * t.resolved[i - 1][c];
+            for (std::size_t c = 0; c < 4; ++c)
+                d += std::int64_t{t.resolved[i][c]} * t.resolved[i - 1][c];
             CHECK(d >= 0);
         }
     }
@@ -126,11 +130,12 @@ TEST_CASE("building turns every key to the previous key's hemisphere, unless the
     build_track(t);
     CHECK(t.resolved[1][0] == -11585); // cos 45 degrees, negated
     CHECK(t.resolved[1][2] == -11585);
-    const double step = ref::angle_deg(real(sample(t, 0, EvalMode::linear)), real(sample(t, 1, EvalMode::linear)));
+    const double step =
+        ref::angle_deg(real(sample(t, 0, EvalMode::linear)), real(sample(t, 1, EvalMode::linear)));
     CHECK(step == doctest::Approx(3.0).epsilon(0.002)); // 270 degrees over 90 frames
     // Halfway: y rotated by 135 degrees, i.e. (cos 67.5, 0, sin 67.5, 0) up to sign.
     const TrackValue mid = sample(t, 45, EvalMode::linear);
-    CHECK(std::abs(std::abs(mid[0]) - 6270) <= 1); // 16384 cos 67.5 = 6269.95
+    CHECK(std::abs(std::abs(mid[0]) - 6270) <= 1);  // 16384 cos 67.5 = 6269.95
     CHECK(std::abs(std::abs(mid[2]) - 15137) <= 1); // 16384 sin 67.5 = 15136.9
 }
 
@@ -146,7 +151,8 @@ TEST_CASE("squad is within 0.1 degrees of the double reference at every frame") 
             for (Frame f = t.keys[i].frame; f <= t.keys[i + 1].frame; ++f) {
                 const double u = (f - k.frames[i]) / (k.frames[i + 1] - k.frames[i]);
                 const TrackValue v = sample(t, f, EvalMode::spline);
-                worst = std::fmax(worst, ref::angle_deg(real(v), ref::squad(k.q[i], k.q[i + 1], c[0], c[1], u)));
+                worst = std::fmax(
+                    worst, ref::angle_deg(real(v), ref::squad(k.q[i], k.q[i + 1], c[0], c[1], u)));
                 worst_norm = std::fmax(worst_norm, norm_error(v));
             }
         }
@@ -177,10 +183,11 @@ TEST_CASE("squad's angular velocity jumps at interior keys by at most a quarter 
 TEST_CASE("a closed loop is smooth across the seam") {
     Track t = orientation_track();
     t.after = Extrapolation::loop;
-    const std::int32_t keys[][3] = {{0, 0, 0}, {12000, 5000, -3000}, {30000, -8000, 9000},
-                                    {50000, 2000, 20000}, {65536, 0, 0}};
+    const std::int32_t keys[][3] = {
+        {0, 0, 0}, {12000, 5000, -3000}, {30000, -8000, 9000}, {50000, 2000, 20000}, {65536, 0, 0}};
     for (int i = 0; i < 5; ++i)
-        t.keys.push_back(euler_key(i * 60, keys[i][0], keys[i][1], keys[i][2], Interp::catmull_rom));
+        t.keys.push_back(
+            euler_key(i * 60, keys[i][0], keys[i][1], keys[i][2], Interp::catmull_rom));
     build_track(t);
     const Frame seam = 240;
     // The last key is the first orientation (its quaternion negated).

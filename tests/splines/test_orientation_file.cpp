@@ -39,11 +39,11 @@ TEST_CASE("an orientation track reads both key forms into Q14 quaternions") {
     CHECK(t.dims == 4);
     CHECK(t.q == 14);
     CHECK(t.keys[1].form == KeyForm::euler);
-    CHECK(t.keys[1].value[0] == 16384);   // yaw 90 degrees
-    CHECK(t.keys[1].value[1] == -5552);   // -30.5 degrees = -5552.36 binary units
+    CHECK(t.keys[1].value[0] == 16384); // yaw 90 degrees
+    CHECK(t.keys[1].value[1] == -5552); // -30.5 degrees = -5552.36 binary units
     CHECK(t.keys[2].form == KeyForm::axis_angle);
-    CHECK(t.keys[2].value[0] == 16384);   // axis x 1 in Q14
-    CHECK(t.keys[2].value[3] == 21845);   // 120 degrees = 21845.33
+    CHECK(t.keys[2].value[0] == 16384); // axis x 1 in Q14
+    CHECK(t.keys[2].value[3] == 21845); // 120 degrees = 21845.33
     CHECK(t.keys[2].interp == Interp::tcb);
     CHECK(t.keys[2].tcb.tension == 1024);
     CHECK(t.keys[3].long_way);
@@ -56,7 +56,8 @@ TEST_CASE("an orientation track reads both key forms into Q14 quaternions") {
     CHECK(t.resolved[2][3] == 0);
 }
 
-TEST_CASE("an orientation track is written back the way it was written and reads back identically") {
+TEST_CASE(
+    "an orientation track is written back the way it was written and reads back identically") {
     const ParsedTracks p = parse_track_file(kTumble, "o.tracks");
     REQUIRE(p.ok());
     const std::string text = write_track_file(p.set);
@@ -81,24 +82,29 @@ TEST_CASE("orientation errors name the line and column") {
     CHECK(errors("track o orientation\n  0 1 2\n") ==
           std::vector<std::string>{"o.tracks:2:8: error: orientation key has 2 numbers (expected 3 "
                                    "angles in degrees: yaw pitch roll, or 'axis X Y Z ANGLE')"});
-    CHECK(errors("track o orientation\n  0 axis 1 0 0\n") ==
-          std::vector<std::string>{"o.tracks:2:15: error: orientation key has 3 numbers (expected 4 "
-                                   "numbers after 'axis': the axis X Y Z and the angle in degrees)"});
+    CHECK(
+        errors("track o orientation\n  0 axis 1 0 0\n") ==
+        std::vector<std::string>{"o.tracks:2:15: error: orientation key has 3 numbers (expected 4 "
+                                 "numbers after 'axis': the axis X Y Z and the angle in degrees)"});
     CHECK(errors("track o orientation\n  0 axis 0 0 0 90\n") ==
           std::vector<std::string>{"o.tracks:2:10: error: zero axis (expected an axis with a "
                                    "non-zero component)"});
-    CHECK(errors("track o orientation\n  0 axis 0 1 0 400\n") ==
-          std::vector<std::string>{"o.tracks:2:16: error: angle '400' out of range (expected -360 .. "
-                                   "360 degrees)"});
-    CHECK(errors("track o orientation\n  0 10 -361 0\n") ==
-          std::vector<std::string>{"o.tracks:2:8: error: angle '-361' out of range (expected -360 .. "
-                                   "360 degrees)"});
+    CHECK(
+        errors("track o orientation\n  0 axis 0 1 0 400\n") ==
+        std::vector<std::string>{"o.tracks:2:16: error: angle '400' out of range (expected -360 .. "
+                                 "360 degrees)"});
+    CHECK(
+        errors("track o orientation\n  0 10 -361 0\n") ==
+        std::vector<std::string>{"o.tracks:2:8: error: angle '-361' out of range (expected -360 .. "
+                                 "360 degrees)"});
     CHECK(errors("track o orientation q=8\n  0 0 0 0\n") ==
-          std::vector<std::string>{"o.tracks:1:21: error: an orientation track has no Q format "
-                                   "(expected either q=N or orientation (always the Q14 quaternion))"});
-    CHECK(errors("track o orientation dims=3\n  0 0 0 0\n") ==
-          std::vector<std::string>{"o.tracks:1:21: error: an orientation track has dims=4 (expected "
-                                   "no dims= or dims=4 with orientation)"});
+          std::vector<std::string>{
+              "o.tracks:1:21: error: an orientation track has no Q format "
+              "(expected either q=N or orientation (always the Q14 quaternion))"});
+    CHECK(
+        errors("track o orientation dims=3\n  0 0 0 0\n") ==
+        std::vector<std::string>{"o.tracks:1:21: error: an orientation track has dims=4 (expected "
+                                 "no dims= or dims=4 with orientation)"});
     CHECK(errors("track o orientation\n  0 0 0 0 smooth\n") ==
           std::vector<std::string>{"o.tracks:2:11: error: interpolation 'smooth' on an orientation "
                                    "track (expected step, linear, catmull-rom or tcb)"});
@@ -106,6 +112,7 @@ TEST_CASE("orientation errors name the line and column") {
           std::vector<std::string>{"o.tracks:1:21: error: interpolation 'bezier' on an orientation "
                                    "track (expected interp=step, linear, catmull-rom or tcb)"});
     CHECK(errors("track o dims=1\n  0 5 long\n") ==
-          std::vector<std::string>{"o.tracks:2:7: error: unknown interpolation 'long' (expected step, "
-                                   "linear, smooth, hermite, bezier, catmull-rom, tcb, auto-clamped or ramp)"});
+          std::vector<std::string>{
+              "o.tracks:2:7: error: unknown interpolation 'long' (expected step, "
+              "linear, smooth, hermite, bezier, catmull-rom, tcb, auto-clamped or ramp)"});
 }

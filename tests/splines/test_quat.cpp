@@ -2,8 +2,8 @@
 // conversions from Euler angles and axis-angle against a double model.
 #include "splines/quat.hpp"
 
-#include "tests/support/quat_reference.hpp"
 #include "test_track_util.hpp"
+#include "tests/support/quat_reference.hpp"
 
 #include <doctest/doctest.h>
 
@@ -46,8 +46,8 @@ TEST_CASE("cordic atan2 is within 2^-26 radians of libm in every quadrant") {
     double worst = 0;
     for (int i = 0; i < 20000; ++i) {
         const std::int64_t y = static_cast<std::int64_t>(rng.next()) - (std::int64_t{1} << 31);
-        const std::int64_t x = static_cast<std::int64_t>(rng.next() >> (i % 20)) -
-                               (std::int64_t{1} << (31 - i % 20));
+        const std::int64_t x =
+            static_cast<std::int64_t>(rng.next() >> (i % 20)) - (std::int64_t{1} << (31 - i % 20));
         if (x == 0 && y == 0) continue;
         const double got = real(cordic_atan2(y, x));
         double want = std::atan2(static_cast<double>(y), static_cast<double>(x));
@@ -70,7 +70,9 @@ TEST_CASE("wide_length is the exact floor of the Euclidean length") {
 
 TEST_CASE("euler and axis-angle keys match the double model to 2^-26") {
     test::Rng rng(13);
-    const auto binary_rad = [](std::int64_t b) { return static_cast<double>(b) * 2 * ref::kPi / 65536; };
+    const auto binary_rad = [](std::int64_t b) {
+        return static_cast<double>(b) * 2 * ref::kPi / 65536;
+    };
     for (int i = 0; i < 2000; ++i) {
         const std::int64_t yaw = rng.range(-65536, 65536), pitch = rng.range(-65536, 65536),
                            roll = rng.range(-65536, 65536);
@@ -90,7 +92,8 @@ TEST_CASE("euler and axis-angle keys match the double model to 2^-26") {
         if (ax == 0 && ay == 0 && az == 0) continue;
         const double n = std::sqrt(double(ax) * ax + double(ay) * ay + double(az) * az);
         const double h = binary_rad(angle) / 2;
-        const ref::Q aa{std::cos(h), std::sin(h) * ax / n, std::sin(h) * ay / n, std::sin(h) * az / n};
+        const ref::Q aa{std::cos(h), std::sin(h) * ax / n, std::sin(h) * ay / n,
+                        std::sin(h) * az / n};
         const ref::Q got_aa = real(quat_from_axis_angle(ax, ay, az, angle));
         CHECK(std::fabs(got_aa.w - aa.w) < std::ldexp(1.0, -26));
         CHECK(std::fabs(got_aa.x - aa.x) < std::ldexp(1.0, -26));
@@ -105,7 +108,7 @@ TEST_CASE("log and exp invert each other; narrow rounds Q30 to Q14") {
     CHECK(std::llabs(back.w - q.w) <= 64);
     CHECK(std::llabs(back.x - q.x) <= 64);
     CHECK(std::llabs(back.z - q.z) <= 64);
-    CHECK(narrow(WideQuat{kWideOne, (std::int64_t{1} << 15), -(std::int64_t{1} << 15) - 1, 65535}) ==
-          Quat{16384, 1, -1, 1});
+    CHECK(narrow(WideQuat{kWideOne, (std::int64_t{1} << 15), -(std::int64_t{1} << 15) - 1,
+                          65535}) == Quat{16384, 1, -1, 1});
     CHECK(widen(Quat{16384, -3, 0, 2}) == WideQuat{kWideOne, -3 * 65536, 0, 2 * 65536});
 }

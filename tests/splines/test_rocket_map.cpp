@@ -60,8 +60,8 @@ TEST_CASE("rows and frames: 120 bpm, 4 rows a beat is 6.25 frames a row, halves 
 
 TEST_CASE("rows shorter than a frame: 125 bpm, 32 rows a beat") {
     const Timeline c{50, {125, 1}, {32, 1}}; // 0.75 frames a row
-    CHECK(row_to_frame(c, 1) == 1); // 0.75
-    CHECK(row_to_frame(c, 2) == 2); // 1.5 rounds up
+    CHECK(row_to_frame(c, 1) == 1);          // 0.75
+    CHECK(row_to_frame(c, 2) == 2);          // 1.5 rounds up
     std::int64_t row = 0;
     CHECK(frame_on_row(c, 1, row));
     CHECK(row == 1);
@@ -76,8 +76,7 @@ TEST_CASE("Rocket names per dimension") {
     t.dims = 4;
     CHECK(rocket_names(t).back() == "cam.w");
     t.dims = 5;
-    CHECK(rocket_names(t) ==
-          std::vector<std::string>{"cam.0", "cam.1", "cam.2", "cam.3", "cam.4"});
+    CHECK(rocket_names(t) == std::vector<std::string>{"cam.0", "cam.1", "cam.2", "cam.3", "cam.4"});
 }
 
 TEST_CASE("Rocket values round to the raw step from the float's exact value") {
@@ -188,10 +187,10 @@ TEST_CASE("export: keys on rows, per dimension, real units and kinds") {
     REQUIRE(e.tracks.size() == 2);
     CHECK(e.tracks[0].name == "cam.x");
     CHECK(e.tracks[1].name == "cam.y");
-    CHECK(e.tracks[0].keys == std::vector<RocketKey>{{0, 1.0f, 0}, {10, 2.5f, 2}, {20, 0.0f, 1},
-                                                     {30, 1.0f, 0}});
-    CHECK(e.tracks[1].keys == std::vector<RocketKey>{{0, -2.0f, 0}, {10, 3.0f, 2}, {20, 0.0f, 1},
-                                                     {30, 1.0f, 0}});
+    CHECK(e.tracks[0].keys ==
+          std::vector<RocketKey>{{0, 1.0f, 0}, {10, 2.5f, 2}, {20, 0.0f, 1}, {30, 1.0f, 0}});
+    CHECK(e.tracks[1].keys ==
+          std::vector<RocketKey>{{0, -2.0f, 0}, {10, 3.0f, 2}, {20, 0.0f, 1}, {30, 1.0f, 0}});
     CHECK(e.rows == 31);
     CHECK(e.notes.empty());
 }
@@ -199,8 +198,8 @@ TEST_CASE("export: keys on rows, per dimension, real units and kinds") {
 TEST_CASE("export reports lost tangents, keys off the rows and keys sharing a row") {
     const Track t = parse_one("track z q=8 interp=linear after=loop\n"
                               "  0   1   hermite 1 2\n"
-                              "  4   2\n" // row 1.33: exported at row 1 (frame 3)
-                              "  5   2.5\n" // row 1.67: nearest row 2 (frame 6)
+                              "  4   2\n"                  // row 1.33: exported at row 1 (frame 3)
+                              "  5   2.5\n"                // row 1.67: nearest row 2 (frame 6)
                               "  6   3   bezier 0.5 0.5\n" // row 2 again
                               "  9   3   tcb tension=0.5\n");
     TrackSet set;
@@ -273,7 +272,8 @@ TEST_CASE("import reports clamped values, rows sharing a frame and differing typ
     RocketTrack x{"v.x", {{0, 300.0f, 0}, {1, 1.0f, 0}, {2, 2.0f, 0}}};
     RocketTrack y{"v.y", {{0, 0.0f, 2}}};
     const RocketTrack* comps[2] = {&x, &y};
-    const Timeline fast{50, {125, 1}, {32, 1}}; // rows 1 and 2: frames 1 and 2; row 0 and 1: 0 and 1
+    const Timeline fast{
+        50, {125, 1}, {32, 1}}; // rows 1 and 2: frames 1 and 2; row 0 and 1: 0 and 1
     const RocketImport imp = track_from_rocket(base, comps, fast);
     CHECK(has_note(imp.notes, "track 'v' row 0: value 300 in 'v.x' out of range (-128 .. "
                               "127.996), clamped to 127.996"));
@@ -286,19 +286,19 @@ TEST_CASE("import reports clamped values, rows sharing a frame and differing typ
 }
 
 TEST_CASE("round trip tracks -> Rocket -> tracks: same values at every row, both modes") {
-    const ParsedTracks p = parse_track_file(
-        "track a dims=3 q=8 interp=smooth rocket=catmull-rom\n"
-        "  0   1 2 3\n"
-        "  30  -4 5.5 0.25  catmull-rom\n"
-        "  90  10 0 -1  step\n"
-        "  120 0 0 0  ramp\n"
-        "  150 1 1 1  catmull-rom\n"
-        "  180 -2 3 0.5\n"
-        "track turn dims=1 angle shortest interp=linear rocket=linear\n"
-        "  0   10\n"
-        "  60  350\n"
-        "  96  90  smooth\n",
-        "rt.tracks");
+    const ParsedTracks p =
+        parse_track_file("track a dims=3 q=8 interp=smooth rocket=catmull-rom\n"
+                         "  0   1 2 3\n"
+                         "  30  -4 5.5 0.25  catmull-rom\n"
+                         "  90  10 0 -1  step\n"
+                         "  120 0 0 0  ramp\n"
+                         "  150 1 1 1  catmull-rom\n"
+                         "  180 -2 3 0.5\n"
+                         "track turn dims=1 angle shortest interp=linear rocket=linear\n"
+                         "  0   10\n"
+                         "  60  350\n"
+                         "  96  90  smooth\n",
+                         "rt.tracks");
     REQUIRE(p.ok());
     const RocketExport e = export_rocket(p.set, Timeline{});
     CHECK(e.notes.empty());
@@ -323,9 +323,10 @@ TEST_CASE("round trip tracks -> Rocket -> tracks: same values at every row, both
 
 TEST_CASE("import of unknown Rocket tracks: grouped by suffix, q from the values") {
     const std::vector<RocketTrack> r = {
-        {"pos.x", {{0, 1.0f, 1}}}, {"pos.y", {{0, 2.0f, 1}}}, {"pos.z", {{0, 3.0f, 1}}},
-        {"fade", {{0, 0.5f, 0}, {4, 1.0f, 0}}}, {"lone.y", {{0, 3.0f, 0}}},
-        {"big", {{0, 1000.0f, 0}}}, {"bad:name", {{0, 1.0f, 0}}}, {"empty", {}}};
+        {"pos.x", {{0, 1.0f, 1}}},    {"pos.y", {{0, 2.0f, 1}}},
+        {"pos.z", {{0, 3.0f, 1}}},    {"fade", {{0, 0.5f, 0}, {4, 1.0f, 0}}},
+        {"lone.y", {{0, 3.0f, 0}}},   {"big", {{0, 1000.0f, 0}}},
+        {"bad:name", {{0, 1.0f, 0}}}, {"empty", {}}};
     const RocketImportSet s = import_rocket(TrackSet{}, r, Timeline{});
     REQUIRE(s.set.tracks.size() == 4);
     CHECK(s.set.tracks[0].name == "pos");
@@ -361,9 +362,9 @@ TEST_CASE(".track file names: PREFIX_NAME.track with -XX escapes") {
 TEST_CASE(".track bytes: little-endian count, then row, float, type per key") {
     const RocketTrack t{"x", {{0, 1.0f, 0}, {258, -2.5f, 3}}};
     const std::vector<std::uint8_t> expected = {
-        2,    0,    0,    0,                            // count
-        0,    0,    0,    0,    0x00, 0x00, 0x80, 0x3F, 0, // row 0, 1.0f, step
-        2,    1,    0,    0,    0x00, 0x00, 0x20, 0xC0, 3, // row 258, -2.5f, ramp
+        2, 0, 0, 0,                            // count
+        0, 0, 0, 0, 0x00, 0x00, 0x80, 0x3F, 0, // row 0, 1.0f, step
+        2, 1, 0, 0, 0x00, 0x00, 0x20, 0xC0, 3, // row 258, -2.5f, ramp
     };
     CHECK(write_rocket_track(t) == expected);
     RocketTrack back;

@@ -117,10 +117,9 @@ TEST_CASE("a segment that leaves int16 is refused, naming the dimension and the 
     } catch (const knot::SegmentRangeError& e) {
         CHECK(e.dim == 1);
         CHECK(e.excess == best - 32767);
-        CHECK(std::string(e.what()) == "segment leaves the int16 range in dimension 2: reaches " +
-                                           std::to_string(best) + ", " +
-                                           std::to_string(best - 32767) +
-                                           " above the maximum 32767");
+        CHECK(std::string(e.what()) ==
+              "segment leaves the int16 range in dimension 2: reaches " + std::to_string(best) +
+                  ", " + std::to_string(best - 32767) + " above the maximum 32767");
     }
 }
 

@@ -14,7 +14,8 @@ __extension__ typedef __int128 i128;
 // floor(N / 2^45 + 1/2) with N computed in 128 bits.
 std::int64_t reference(const knot::Segment& s, int d, std::int64_t t) {
     const i128 n = i128{s.basis[0][d]} * t * t * t + i128{s.basis[1][d]} * t * t * 32768 +
-                   i128{s.basis[2][d]} * t * (i128{1} << 30) + i128{s.basis[3][d]} * (i128{1} << 45);
+                   i128{s.basis[2][d]} * t * (i128{1} << 30) +
+                   i128{s.basis[3][d]} * (i128{1} << 45);
     const i128 shifted = n + (i128{1} << 44);
     // floor division by 2^45 for either sign
     i128 q = shifted / (i128{1} << 45);
@@ -56,7 +57,8 @@ TEST_CASE("precise == round-half-up of the exact cubic for all 32769 t on random
             for (knot::Param t = 0; t <= knot::kParamOne; ++t) {
                 knot::Value v[knot::kMaxDims]{};
                 knot::eval_precise(s, t, v);
-                for (int d = 0; d < dims; ++d) mismatches += v[d] != reference(s, d, t);
+                for (int d = 0; d < dims; ++d)
+                    mismatches += v[d] != reference(s, d, t);
             }
         }
         small += s.small;

@@ -15,8 +15,8 @@ TEST_CASE("segments.json: basis, precise and truncating values of every case") {
     for (std::size_t ci = 0; ci < cases.size(); ++ci) {
         const auto& c = cases[ci];
         CAPTURE(ci);
-        const auto kind = c["kind"].str == "hermite" ? knot::SegmentKind::hermite
-                                                     : knot::SegmentKind::bezier;
+        const auto kind =
+            c["kind"].str == "hermite" ? knot::SegmentKind::hermite : knot::SegmentKind::bezier;
         REQUIRE((c["kind"].str == "hermite" || c["kind"].str == "bezier"));
         const int dims = static_cast<int>(c["points"][0].size());
         knot::Controls rows{};
@@ -25,7 +25,8 @@ TEST_CASE("segments.json: basis, precise and truncating values of every case") {
                 rows[r][d] = static_cast<knot::Value>(c["points"][r][d].as_int());
         const knot::Segment s = knot::make_segment(kind, dims, rows);
         for (int r = 0; r < 4; ++r)
-            for (int d = 0; d < dims; ++d) CHECK(s.basis[r][d] == c["basis"][r][d].as_int());
+            for (int d = 0; d < dims; ++d)
+                CHECK(s.basis[r][d] == c["basis"][r][d].as_int());
         for (const auto& sample : c["precise"].arr) {
             const auto t = static_cast<knot::Param>(sample[0].as_int());
             knot::Value v[knot::kMaxDims];

@@ -63,8 +63,11 @@ TEST_CASE("fractional bpm and rows per beat convert exactly, rounding rows half 
 }
 
 TEST_CASE("frame_to_row is the last row at or before the frame, on any timeline") {
-    const Timeline tls[] = {Timeline{}, timeline({255, 2}, {4, 1}), timeline({100, 1}, {4, 1}),
-                            timeline({1125, 8}, {3, 2}), timeline({1000, 1}, {256, 1}),
+    const Timeline tls[] = {Timeline{},
+                            timeline({255, 2}, {4, 1}),
+                            timeline({100, 1}, {4, 1}),
+                            timeline({1125, 8}, {3, 2}),
+                            timeline({1000, 1}, {256, 1}),
                             timeline({1, 1}, {1, 1000})};
     for (const Timeline& tl : tls)
         for (std::int64_t f = -500; f <= 5000; f += 7) {
@@ -75,8 +78,8 @@ TEST_CASE("frame_to_row is the last row at or before the frame, on any timeline"
 }
 
 TEST_CASE("key times in frames, seconds, beats and rows") {
-    const ParsedTracks p = parse_track_file(
-        "track a\n b12 1\n r100 2\n 7s 3\n 400 4\n b-1 0\n", "demo.tracks");
+    const ParsedTracks p =
+        parse_track_file("track a\n b12 1\n r100 2\n 7s 3\n 400 4\n b-1 0\n", "demo.tracks");
     REQUIRE_FALSE(p.ok()); // b-1 is before 400
     const ParsedTracks q =
         parse_track_file("track a\n b-1 0\n b12 1\n r100 2\n 7s 3\n 400 4\n b20.5 5\n", "d.tracks");

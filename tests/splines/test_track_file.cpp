@@ -206,7 +206,8 @@ TEST_CASE("the error table: every malformed line reported with its position") {
          {"demo.tracks:1:9: error: invalid dimension count '9' (expected dims=1 .. dims=8)",
           "demo.tracks:3:9: error: invalid Q format '16' (expected q=0 .. q=15)",
           "demo.tracks:5:19: error: unknown track attribute 'colour=red' (expected dims=N, q=N, "
-          "angle, orientation, shortest, interp=KIND, rocket=KIND, before=hold|loop or after=hold|loop)",
+          "angle, orientation, shortest, interp=KIND, rocket=KIND, before=hold|loop or "
+          "after=hold|loop)",
           "demo.tracks:5:30: error: invalid extrapolation 'bounce' (expected hold or loop)",
           "demo.tracks:5:50: error: duplicate attribute 'dims' (expected each attribute once)",
           "demo.tracks:5:9: error: an angle track has no Q format (expected either q=N or angle)",
@@ -252,30 +253,34 @@ TEST_CASE("a schema names the tracks that must be angle tracks, and no others") 
     CHECK(errors("track spin angle\n 0 90\ntrack zoom q=4\n 0 1\n", &schema).empty());
     CHECK(errors("track spin q=8\n 0 1\ntrack zoom angle\n 0 1\n", &schema) ==
           std::vector<std::string>{
-              "demo.tracks:1:7: error: track 'spin' is not an angle track (expected 'angle' in its header)",
+              "demo.tracks:1:7: error: track 'spin' is not an angle track (expected 'angle' in its "
+              "header)",
               "demo.tracks:3:7: error: track 'zoom' is an angle track (expected a q=N track)"});
     CHECK(errors("track zoom\n 0 1\n", &schema) ==
-          std::vector<std::string>{
-              "demo.tracks:2:1: error: missing track 'spin' (expected a 'track spin dims=1 angle' section)"});
+          std::vector<std::string>{"demo.tracks:2:1: error: missing track 'spin' (expected a "
+                                   "'track spin dims=1 angle' section)"});
 }
 
-TEST_CASE("many missing tracks are one error listing them; MissingTracks::allowed accepts a subset") {
+TEST_CASE(
+    "many missing tracks are one error listing them; MissingTracks::allowed accepts a subset") {
     const std::vector<TrackSpec> schema = {{"camera.zoom", 1}, {"camera.pos", 3}, {"fade", 1}};
     CHECK(errors("", &schema) ==
-          std::vector<std::string>{"demo.tracks:1:1: error: missing 3 tracks: 'camera.zoom', 'camera.pos', 'fade' "
-                                   "(expected a 'track NAME' section for each)"});
+          std::vector<std::string>{
+              "demo.tracks:1:1: error: missing 3 tracks: 'camera.zoom', 'camera.pos', 'fade' "
+              "(expected a 'track NAME' section for each)"});
     const ParsedTracks part =
         parse_track_file("track fade\n 0 1\n", "part.tracks", &schema, MissingTracks::allowed);
     CHECK(part.ok());
     REQUIRE(part.set.tracks.size() == 1);
     CHECK(part.set.tracks[0].name == "fade");
     // A subset is still checked against the schema.
-    const ParsedTracks bad =
-        parse_track_file("track fade dims=2\n 0 1 2\ntrack nope\n 0 1\n", "part.tracks", &schema, MissingTracks::allowed);
+    const ParsedTracks bad = parse_track_file("track fade dims=2\n 0 1 2\ntrack nope\n 0 1\n",
+                                              "part.tracks", &schema, MissingTracks::allowed);
     REQUIRE(bad.diagnostics.size() == 2);
-    CHECK(bad.diagnostics[0].text() == "part.tracks:1:12: error: track 'fade' has dims=2 (expected dims=1 for this track)");
-    CHECK(bad.diagnostics[1].text() ==
-          "part.tracks:3:7: error: unknown track 'nope' (expected one of camera.zoom, camera.pos or fade)");
+    CHECK(bad.diagnostics[0].text() ==
+          "part.tracks:1:12: error: track 'fade' has dims=2 (expected dims=1 for this track)");
+    CHECK(bad.diagnostics[1].text() == "part.tracks:3:7: error: unknown track 'nope' (expected one "
+                                       "of camera.zoom, camera.pos or fade)");
 }
 
 TEST_CASE("every kind, angles, loops, tangents and tcb survive write then parse") {

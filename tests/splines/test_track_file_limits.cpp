@@ -92,7 +92,8 @@ TEST_CASE("repeated tcb parameters and a wrong bezier handle count") {
 
 TEST_CASE("at most kMaxTracks tracks") {
     std::string text;
-    for (int i = 0; i <= kMaxTracks; ++i) text += "track t" + std::to_string(i) + "\n 0 1\n";
+    for (int i = 0; i <= kMaxTracks; ++i)
+        text += "track t" + std::to_string(i) + "\n 0 1\n";
     const ParsedTracks p = parse_track_file(text, "demo.tracks");
     REQUIRE(p.diagnostics.size() == 1);
     CHECK(p.diagnostics[0].text() ==
@@ -104,7 +105,8 @@ TEST_CASE("at most kMaxTracks tracks") {
 
 TEST_CASE("at most kMaxKeysPerTrack keys a track, reported once") {
     std::string text = "track a\n";
-    for (int i = 0; i < kMaxKeysPerTrack + 2; ++i) text += std::to_string(i) + " 0\n";
+    for (int i = 0; i < kMaxKeysPerTrack + 2; ++i)
+        text += std::to_string(i) + " 0\n";
     const ParsedTracks p = parse_track_file(text, "demo.tracks");
     REQUIRE(p.diagnostics.size() == 1);
     CHECK(p.diagnostics[0].text() ==
@@ -112,7 +114,8 @@ TEST_CASE("at most kMaxKeysPerTrack keys a track, reported once") {
               ":1: error: too many keys (expected at most 65536 keys a track and 1048576 in a "
               "file)");
     std::string ok = "track a\n";
-    for (int i = 0; i < kMaxKeysPerTrack; ++i) ok += std::to_string(i) + " 0\n";
+    for (int i = 0; i < kMaxKeysPerTrack; ++i)
+        ok += std::to_string(i) + " 0\n";
     const ParsedTracks q = parse_track_file(ok, "demo.tracks");
     REQUIRE(q.ok());
     CHECK(q.set.tracks[0].keys.size() == static_cast<std::size_t>(kMaxKeysPerTrack));

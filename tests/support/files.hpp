@@ -38,8 +38,8 @@ inline RunResult run_knot_env(const std::string& prefix, const std::string& args
                               const std::string& tag) {
     const std::string base = std::string(KNOT_TEST_OUTPUT_DIR) + "/" + tag;
     std::system(("mkdir -p '" + std::string(KNOT_TEST_OUTPUT_DIR) + "'").c_str());
-    const std::string cmd = prefix + " '" + KNOT_BINARY + "' " + args + " >'" + base +
-                            ".out' 2>'" + base + ".err' </dev/null";
+    const std::string cmd = prefix + " '" + KNOT_BINARY + "' " + args + " >'" + base + ".out' 2>'" +
+                            base + ".err' </dev/null";
     const int raw = std::system(cmd.c_str());
     RunResult r;
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;

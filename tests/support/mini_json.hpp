@@ -49,7 +49,8 @@ class JsonParser {
         throw std::runtime_error("json: " + what + " at offset " + std::to_string(i_));
     }
     void ws() {
-        while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\n' || s_[i_] == '\t' || s_[i_] == '\r'))
+        while (i_ < s_.size() &&
+               (s_[i_] == ' ' || s_[i_] == '\n' || s_[i_] == '\t' || s_[i_] == '\r'))
             ++i_;
     }
     bool eat(char c) {
@@ -71,13 +72,17 @@ class JsonParser {
                 ++i_;
                 if (i_ >= s_.size()) fail("bad escape");
                 const char e = s_[i_];
-                if (e == 'n') out += '\n';
-                else if (e == 't') out += '\t';
+                if (e == 'n')
+                    out += '\n';
+                else if (e == 't')
+                    out += '\t';
                 else if (e == 'u') {
                     if (i_ + 4 >= s_.size()) fail("bad escape");
-                    out += static_cast<char>(std::strtol(std::string(s_.substr(i_ + 1, 4)).c_str(), nullptr, 16));
+                    out += static_cast<char>(
+                        std::strtol(std::string(s_.substr(i_ + 1, 4)).c_str(), nullptr, 16));
                     i_ += 4;
-                } else out += e;
+                } else
+                    out += e;
                 ++i_;
             } else {
                 out += s_[i_++];
@@ -106,7 +111,8 @@ class JsonParser {
             ++i_;
             v.type = Json::Type::array;
             if (eat(']')) return v;
-            do v.arr.push_back(value());
+            do
+                v.arr.push_back(value());
             while (eat(','));
             expect(']');
         } else if (c == '"') {
@@ -133,6 +139,8 @@ class JsonParser {
     }
 };
 
-inline Json parse_json(std::string_view s) { return JsonParser(s).parse(); }
+inline Json parse_json(std::string_view s) {
+    return JsonParser(s).parse();
+}
 
 } // namespace knot::test

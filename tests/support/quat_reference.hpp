@@ -26,17 +26,31 @@ inline Q mul(const Q& a, const Q& b) {
             a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
             a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
-inline Q conj(const Q& q) { return {q.w, -q.x, -q.y, -q.z}; }
-inline double dot(const Q& a, const Q& b) { return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z; }
-inline double norm(const Q& q) { return std::sqrt(dot(q, q)); }
+inline Q conj(const Q& q) {
+    return {q.w, -q.x, -q.y, -q.z};
+}
+inline double dot(const Q& a, const Q& b) {
+    return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
+}
+inline double norm(const Q& q) {
+    return std::sqrt(dot(q, q));
+}
 inline Q unit(const Q& q) {
     const double n = norm(q);
     return {q.w / n, q.x / n, q.y / n, q.z / n};
 }
-inline V scale(const V& v, double k) { return {v.x * k, v.y * k, v.z * k}; }
-inline V add(const V& a, const V& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline V sub(const V& a, const V& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline double length(const V& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+inline V scale(const V& v, double k) {
+    return {v.x * k, v.y * k, v.z * k};
+}
+inline V add(const V& a, const V& b) {
+    return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+inline V sub(const V& a, const V& b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+inline double length(const V& v) {
+    return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+}
 
 inline V log(const Q& q) {
     const double n = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
@@ -98,7 +112,8 @@ inline std::array<Q, 2> controls(const Keys& k, int i) {
         if (j == 0) prev = k.closed ? n - 2 : -1;
         if (j == n - 1) next = k.closed ? 0 : -1;
         const Tcb p = k.use_tcb ? k.tcb[j] : Tcb{};
-        if (prev < 0 || next < 0) { // the chord, (1-T)(1+CB) leaving the first key, (1-T)(1-CB) into the last
+        if (prev < 0 ||
+            next < 0) { // the chord, (1-T)(1+CB) leaving the first key, (1-T)(1-CB) into the last
             const V chord = prev < 0 ? seg_log(next) : seg_log(prev);
             return scale(chord, (1 - p.t) * (prev < 0 ? 1 + p.c * p.b : 1 - p.c * p.b));
         }

@@ -14,10 +14,11 @@ Size png_size(const std::string& b) {
     static const char kSig[] = "\x89PNG\r\n\x1a\n";
     if (b.size() < 24 || b.compare(0, 8, kSig, 8) != 0 || b.compare(12, 4, "IHDR") != 0) return {};
     auto be32 = [&](std::size_t i) {
-        return static_cast<int>((static_cast<std::uint32_t>(static_cast<unsigned char>(b[i])) << 24) |
-                                (static_cast<std::uint32_t>(static_cast<unsigned char>(b[i + 1])) << 16) |
-                                (static_cast<std::uint32_t>(static_cast<unsigned char>(b[i + 2])) << 8) |
-                                static_cast<std::uint32_t>(static_cast<unsigned char>(b[i + 3])));
+        return static_cast<int>(
+            (static_cast<std::uint32_t>(static_cast<unsigned char>(b[i])) << 24) |
+            (static_cast<std::uint32_t>(static_cast<unsigned char>(b[i + 1])) << 16) |
+            (static_cast<std::uint32_t>(static_cast<unsigned char>(b[i + 2])) << 8) |
+            static_cast<std::uint32_t>(static_cast<unsigned char>(b[i + 3])));
     };
     return {be32(16), be32(20)};
 }
@@ -31,7 +32,8 @@ Image load_png(const std::string& path) {
     img.h = h;
     img.px.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
     for (std::size_t i = 0; i < img.px.size(); ++i)
-        img.px[i] = (std::uint32_t{data[3 * i]} << 16) | (std::uint32_t{data[3 * i + 1]} << 8) | data[3 * i + 2];
+        img.px[i] = (std::uint32_t{data[3 * i]} << 16) | (std::uint32_t{data[3 * i + 1]} << 8) |
+                    data[3 * i + 2];
     stbi_image_free(data);
     return img;
 }

@@ -36,10 +36,12 @@ TEST_CASE("knot bench --quick --json reports every figure, each positive") {
                           "precise_vs_float", "trackset_samples_per_s"})
         check_positive(j["spline"], k);
     for (const char* torus : {"torus", "textured_torus", "envmap_torus"})
-        for (const char* k : {"fps", "ms_per_frame"}) check_positive(j[torus], k);
+        for (const char* k : {"fps", "ms_per_frame"})
+            check_positive(j[torus], k);
     check_positive(j, "textured_vs_untextured");
     check_positive(j, "envmap_vs_untextured");
-    for (const char* k : {"ms_per_frame", "bytes_per_frame"}) check_positive(j["png"], k);
+    for (const char* k : {"ms_per_frame", "bytes_per_frame"})
+        check_positive(j["png"], k);
     for (const char* k : {"fps_jobs1", "fps_jobsN", "jobs", "speedup", "frames", "seconds_jobsN"})
         check_positive(j["render"], k);
     check_positive(j, "peak_rss_mb");

@@ -37,17 +37,21 @@ TEST_CASE("an empty value is a usage error, for options and positionals alike") 
 
 TEST_CASE("kernel files (/proc, /sys) are refused before they are read") {
     // /proc/kmsg blocks a reader forever: refused without reading, so this returns.
-    for (const std::string path : {"/proc/kmsg", "/proc/self/status", "/sys/kernel/mm/transparent_hugepage/enabled"}) {
+    for (const std::string path :
+         {"/proc/kmsg", "/proc/self/status", "/sys/kernel/mm/transparent_hugepage/enabled"}) {
         CAPTURE(path);
         const auto r = run_knot("tracks check " + path, "kernel_file");
         CHECK(r.status == 1);
         const std::string why = exists(path) ? "it is a kernel file (/proc, /sys), not a track file"
                                              : "No such file or directory";
-        CHECK(r.err == path + ": error: cannot read the track file: " + why + "\n" + path + ": 1 error\n");
+        CHECK(r.err ==
+              path + ": error: cannot read the track file: " + why + "\n" + path + ": 1 error\n");
     }
-    const auto render = run_knot("render --tracks /proc/kmsg --from 0 --to 0", "kernel_file_render");
+    const auto render =
+        run_knot("render --tracks /proc/kmsg --from 0 --to 0", "kernel_file_render");
     CHECK(render.status == 1);
-    CHECK(render.err == "/proc/kmsg: error: cannot read the track file: it is a kernel file (/proc, /sys), not a track "
+    CHECK(render.err == "/proc/kmsg: error: cannot read the track file: it is a kernel file "
+                        "(/proc, /sys), not a track "
                         "file\nknot: 1 error in /proc/kmsg; nothing was done\n");
 }
 
@@ -57,7 +61,8 @@ TEST_CASE("a --tracks file overrides only the tracks it gives; a note says which
     write_text(dir + "/part.tracks", fade);
     const int total = static_cast<int>(knot::demo_requirements().size());
     const std::string note = dir + "/part.tracks: note: 1 of " + std::to_string(total) +
-                             " tracks from this file (fade), the other " + std::to_string(total - 1) +
+                             " tracks from this file (fade), the other " +
+                             std::to_string(total - 1) +
                              " built in (knot tracks list shows them all)\n";
     const auto check = run_knot("tracks check '" + dir + "/part.tracks'", "partial_check");
     CHECK(check.status == 0);
@@ -68,36 +73,43 @@ TEST_CASE("a --tracks file overrides only the tracks it gives; a note says which
     const int start = find_line(lines, "track fade ");
     REQUIRE(start >= 0);
     std::size_t end = static_cast<std::size_t>(start) + 1;
-    while (end < lines.size() && lines[end].rfind("  ", 0) == 0) ++end;
+    while (end < lines.size() && lines[end].rfind("  ", 0) == 0)
+        ++end;
     lines.erase(lines.begin() + start, lines.begin() + static_cast<std::ptrdiff_t>(end));
     const std::vector<std::string> fade_lines = split_lines(fade);
     lines.insert(lines.begin() + start, fade_lines.begin(), fade_lines.end());
     write_text(dir + "/full.tracks", join_lines(lines));
-    const auto part = run_knot("render --from 300 --to 300 --tracks '" + dir + "/part.tracks' --out '" + dir + "/p'",
+    const auto part = run_knot("render --from 300 --to 300 --tracks '" + dir +
+                                   "/part.tracks' --out '" + dir + "/p'",
                                "partial_render");
     CHECK(part.status == 0);
     CHECK(part.err == note);
-    const auto full = run_knot("render --from 300 --to 300 --tracks '" + dir + "/full.tracks' --out '" + dir + "/f'",
+    const auto full = run_knot("render --from 300 --to 300 --tracks '" + dir +
+                                   "/full.tracks' --out '" + dir + "/f'",
                                "partial_render_full");
     CHECK(full.status == 0);
     CHECK(full.err == ""); // every track from the file: nothing to say
-    CHECK(run_knot("render --from 300 --to 300 --out '" + dir + "/b'", "partial_render_builtin").status == 0);
+    CHECK(run_knot("render --from 300 --to 300 --out '" + dir + "/b'", "partial_render_builtin")
+              .status == 0);
     const std::string frame = "/frame_00300.png";
     CHECK(read_file(dir + "/p" + frame) == read_file(dir + "/f" + frame));
-    CHECK(read_file(dir + "/p" + frame) != read_file(dir + "/b" + frame)); // the fade really came from the file
+    CHECK(read_file(dir + "/p" + frame) !=
+          read_file(dir + "/b" + frame)); // the fade really came from the file
 
     // Errors in the tracks a file gives are still errors; unknown names too.
     write_text(dir + "/bad.tracks", "track fade dims=2 q=8\n  0 1 1\ntrack nope\n  0 1\n");
     const auto bad = run_knot("tracks check '" + dir + "/bad.tracks'", "partial_bad");
     CHECK(bad.status == 1);
     CHECK(line_count(bad.err) == 3);
-    CHECK(bad.err.find("track 'fade' has dims=2 (expected dims=1 for this track)") != std::string::npos);
+    CHECK(bad.err.find("track 'fade' has dims=2 (expected dims=1 for this track)") !=
+          std::string::npos);
     CHECK(bad.err.find("unknown track 'nope'") != std::string::npos);
 
     write_text(dir + "/empty.tracks", "# nothing yet\n");
     const auto empty = run_knot("tracks check '" + dir + "/empty.tracks'", "partial_empty");
     CHECK(empty.status == 0);
-    CHECK(empty.out == dir + "/empty.tracks: OK, 0 tracks, 0 keys\n" + dir + "/empty.tracks: note: no tracks in this file; all " +
+    CHECK(empty.out == dir + "/empty.tracks: OK, 0 tracks, 0 keys\n" + dir +
+                           "/empty.tracks: note: no tracks in this file; all " +
                            std::to_string(total) + " are the built-in ones\n");
 }
 
@@ -112,7 +124,8 @@ TEST_CASE("tracks list: every track the demo reads, with dims, unit, scene and k
     const int start = find_line(dumped, "track fade ");
     REQUIRE(start >= 0);
     int keys = 0;
-    for (std::size_t i = static_cast<std::size_t>(start) + 1; i < dumped.size() && dumped[i].rfind("  ", 0) == 0; ++i)
+    for (std::size_t i = static_cast<std::size_t>(start) + 1;
+         i < dumped.size() && dumped[i].rfind("  ", 0) == 0; ++i)
         ++keys;
     const int fade = find_line(lines, "fade ");
     REQUIRE(fade >= 0);
@@ -125,7 +138,8 @@ TEST_CASE("tracks list: every track the demo reads, with dims, unit, scene and k
 
     const std::string dir = fresh_dir("tracks_list");
     write_text(dir + "/part.tracks", "track fade dims=1 q=8\n  0 1\n");
-    const auto from = run_knot("tracks list --tracks '" + dir + "/part.tracks'", "tracks_list_from");
+    const auto from =
+        run_knot("tracks list --tracks '" + dir + "/part.tracks'", "tracks_list_from");
     CHECK(from.status == 0);
     const std::vector<std::string> rows = split_lines(from.out);
     REQUIRE(rows.size() == knot::demo_requirements().size() + 1);
@@ -137,11 +151,15 @@ TEST_CASE("tracks list: every track the demo reads, with dims, unit, scene and k
 TEST_CASE("scripts/demo: --help is its own, and an unknown option is refused before any build") {
     const std::string script = std::string(KNOT_TEST_DATA_DIR) + "/../scripts/demo";
     const std::string out = std::string(KNOT_TEST_OUTPUT_DIR) + "/demo_script";
-    std::system(("env -u DISPLAY -u WAYLAND_DISPLAY '" + script + "' --help >'" + out + ".out' 2>'" + out + ".err'").c_str());
+    std::system(("env -u DISPLAY -u WAYLAND_DISPLAY '" + script + "' --help >'" + out +
+                 ".out' 2>'" + out + ".err'")
+                    .c_str());
     CHECK(read_file(out + ".out").rfind("Usage: scripts/demo [--interp spline|linear]", 0) == 0);
     CHECK(read_file(out + ".out").find("out/frames") != std::string::npos);
     CHECK(read_file(out + ".err") == "");
-    const int raw = std::system(("'" + script + "' --scale >'" + out + ".out' 2>'" + out + ".err'").c_str());
+    const int raw =
+        std::system(("'" + script + "' --scale >'" + out + ".out' 2>'" + out + ".err'").c_str());
     CHECK(WEXITSTATUS(raw) == 2);
-    CHECK(read_file(out + ".err") == "scripts/demo: --scale needs a value (see scripts/demo --help)\n");
+    CHECK(read_file(out + ".err") ==
+          "scripts/demo: --scale needs a value (see scripts/demo --help)\n");
 }

@@ -23,7 +23,8 @@ const std::string kKnot = std::string("'") + KNOT_BINARY + "'";
 // `wait_for FILE`: up to 20 s until FILE exists.
 int bash(const std::string& script) {
     const std::string path = std::string(KNOT_TEST_OUTPUT_DIR) + "/script.sh";
-    write_text(path, "wait_for() { i=0; while [ ! -e \"$1\" ] && [ $i -lt 2000 ]; do sleep 0.01; i=$((i+1)); done; }\n" +
+    write_text(path, "wait_for() { i=0; while [ ! -e \"$1\" ] && [ $i -lt 2000 ]; do sleep 0.01; "
+                     "i=$((i+1)); done; }\n" +
                          script);
     const int raw = std::system(("bash '" + path + "'").c_str());
     return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -31,7 +32,8 @@ int bash(const std::string& script) {
 
 int temporaries_in(const std::string& dir) {
     int n = 0;
-    for (const auto& e : fs::directory_iterator(dir)) n += e.path().filename().string().find(".tmp") != std::string::npos;
+    for (const auto& e : fs::directory_iterator(dir))
+        n += e.path().filename().string().find(".tmp") != std::string::npos;
     return n;
 }
 
@@ -41,13 +43,17 @@ TEST_CASE("a write error on stdout fails the command") {
     const std::string dir = fresh_dir("stdout_full");
     write_text(dir + "/ok.tracks", dumped_tracks());
     for (const std::string& args :
-         {std::string("spline hermite 0,0 50,100 10,20 15,25"), std::string("--version"), std::string("tracks dump"),
-          std::string("tracks sample fade --to 3"), "tracks check '" + dir + "/ok.tracks'",
-          "plot fade --from 0 --to 5 --out '" + dir + "/p.png'", "render --from 0 --to 0 --out '" + dir + "/f'"}) {
+         {std::string("spline hermite 0,0 50,100 10,20 15,25"), std::string("--version"),
+          std::string("tracks dump"), std::string("tracks sample fade --to 3"),
+          "tracks check '" + dir + "/ok.tracks'",
+          "plot fade --from 0 --to 5 --out '" + dir + "/p.png'",
+          "render --from 0 --to 0 --out '" + dir + "/f'"}) {
         CAPTURE(args);
-        REQUIRE(bash(kKnot + " " + args + " >/dev/full 2>'" + dir + "/err'; echo $? >'" + dir + "/status'") == 0);
+        REQUIRE(bash(kKnot + " " + args + " >/dev/full 2>'" + dir + "/err'; echo $? >'" + dir +
+                     "/status'") == 0);
         CHECK(read_file(dir + "/status") == "1\n");
-        CHECK(read_file(dir + "/err") == "knot: cannot write stdout: write failed: No space left on device\n");
+        CHECK(read_file(dir + "/err") ==
+              "knot: cannot write stdout: write failed: No space left on device\n");
     }
 }
 
@@ -78,7 +84,8 @@ TEST_CASE("outputs to devices write through them; /dev/full fails") {
 TEST_CASE("render --y4m to a folder fails before the first frame") {
     const std::string dir = fresh_dir("y4m_folder");
     fs::create_directories(dir + "/video");
-    const auto r = run_knot("render --out '" + dir + "/frames' --y4m '" + dir + "/video'", "y4m_folder");
+    const auto r =
+        run_knot("render --out '" + dir + "/frames' --y4m '" + dir + "/video'", "y4m_folder");
     CHECK(r.status == 1);
     CHECK(r.err == "knot: cannot write " + dir + "/video: Is a directory\n");
     CHECK(fs::is_empty(dir + "/frames"));
@@ -87,16 +94,21 @@ TEST_CASE("render --y4m to a folder fails before the first frame") {
 
 TEST_CASE("a reader that stops reading: knot says Broken pipe, exits 1 and leaves no temporary") {
     const std::string dir = fresh_dir("broken_pipe");
-    REQUIRE(bash("set -o pipefail; " + kKnot + " tracks sample 2>'" + dir + "/sample.err' | head -c 10 >/dev/null; "
-                 "echo ${PIPESTATUS[0]} >'" + dir + "/sample.status'") == 0);
+    REQUIRE(bash("set -o pipefail; " + kKnot + " tracks sample 2>'" + dir +
+                 "/sample.err' | head -c 10 >/dev/null; "
+                 "echo ${PIPESTATUS[0]} >'" +
+                 dir + "/sample.status'") == 0);
     CHECK(read_file(dir + "/sample.status") == "1\n");
-    CHECK(read_file(dir + "/sample.err") == "knot: cannot write stdout: write failed: Broken pipe\n");
+    CHECK(read_file(dir + "/sample.err") ==
+          "knot: cannot write stdout: write failed: Broken pipe\n");
 
     // The issue's case: a y4m stream cut after the header and a quarter of a frame.
     REQUIRE(bash(kKnot + " render --y4m - --out '" + dir + "/frames' --from 0 --to 600 2>'" + dir +
-                 "/render.err' | head -c 24448 >/dev/null; echo ${PIPESTATUS[0]} >'" + dir + "/render.status'") == 0);
+                 "/render.err' | head -c 24448 >/dev/null; echo ${PIPESTATUS[0]} >'" + dir +
+                 "/render.status'") == 0);
     CHECK(read_file(dir + "/render.status") == "1\n");
-    CHECK(read_file(dir + "/render.err") == "knot: cannot write stdout: write failed: Broken pipe\n");
+    CHECK(read_file(dir + "/render.err") ==
+          "knot: cannot write stdout: write failed: Broken pipe\n");
     CHECK(temporaries_in(dir + "/frames") == 0);
 }
 
@@ -104,29 +116,36 @@ TEST_CASE("SIGTERM stops a render whose --y4m - reader has stopped reading") {
     const std::string dir = fresh_dir("blocked_pipe");
     // The reader (sleep) never reads: the pipe fills during frame 0 and the
     // write blocks. The signal must end knot while the reader still lives.
-    const int s = bash("d='" + dir + "'\n"
-                       "( " + kKnot + " render --y4m - --jobs 1 --out \"$d/frames\" --from 0 --to 600 2>\"$d/err\" & "
-                       "echo $! >\"$d/pid\"; wait $!; echo $? >\"$d/status\" ) | sleep 30 &\n"
-                       "reader=$!\n"
-                       "wait_for \"$d/frames/frame_00002.png\"\n"
-                       "sleep 0.3\n"
-                       "kill -TERM $(cat \"$d/pid\")\n"
-                       "wait_for \"$d/status\"\n"
-                       "if kill -0 $reader 2>/dev/null; then echo alive >\"$d/reader\"; kill $reader; fi\n"
-                       "wait\n");
+    const int s =
+        bash("d='" + dir +
+             "'\n"
+             "( " +
+             kKnot +
+             " render --y4m - --jobs 1 --out \"$d/frames\" --from 0 --to 600 2>\"$d/err\" & "
+             "echo $! >\"$d/pid\"; wait $!; echo $? >\"$d/status\" ) | sleep 30 &\n"
+             "reader=$!\n"
+             "wait_for \"$d/frames/frame_00002.png\"\n"
+             "sleep 0.3\n"
+             "kill -TERM $(cat \"$d/pid\")\n"
+             "wait_for \"$d/status\"\n"
+             "if kill -0 $reader 2>/dev/null; then echo alive >\"$d/reader\"; kill $reader; fi\n"
+             "wait\n");
     CHECK(s == 0);
     CHECK(read_file(dir + "/status") == "143\n");
     CHECK(read_file(dir + "/reader") == "alive\n");
-    CHECK(read_file(dir + "/err") == "knot render: interrupted (signal 15); the frames written are whole\n");
+    CHECK(read_file(dir + "/err") ==
+          "knot render: interrupted (signal 15); the frames written are whole\n");
     CHECK(temporaries_in(dir + "/frames") == 0);
 }
 
 TEST_CASE("a signal ignored at start (nohup, a script's background job) stays ignored") {
     const std::string dir = fresh_dir("nohup");
     // SIGHUP ignored as nohup does: the hang-up comes as soon as a frame is on disk.
-    const int s = bash("d='" + dir + "'\n"
-                       "trap '' HUP INT\n"
-                       + kKnot + " render --jobs 1 --out \"$d/frames\" --from 0 --to 40 --y4m \"$d/v.y4m\" "
+    const int s = bash("d='" + dir +
+                       "'\n"
+                       "trap '' HUP INT\n" +
+                       kKnot +
+                       " render --jobs 1 --out \"$d/frames\" --from 0 --to 40 --y4m \"$d/v.y4m\" "
                        ">/dev/null 2>\"$d/err\" &\n"
                        "p=$!\n"
                        "wait_for \"$d/frames/frame_00000.png\"\n"
@@ -136,7 +155,8 @@ TEST_CASE("a signal ignored at start (nohup, a script's background job) stays ig
     CHECK(read_file(dir + "/status") == "0\n");
     CHECK(read_file(dir + "/err") == "");
     int frames = 0;
-    for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir + "/frames")) ++frames;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir + "/frames"))
+        ++frames;
     CHECK(frames == 41);
     CHECK(fs::file_size(dir + "/v.y4m") > 0);
 }

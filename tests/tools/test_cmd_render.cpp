@@ -33,8 +33,8 @@ int mid_frame() {
 // Renders one frame with extra flags and returns the PNG file's bytes.
 std::string render_one(int frame, const std::string& flags, const std::string& tag) {
     const std::string dir = fresh_dir(tag);
-    const auto r = run_knot("render --out '" + dir + "' --from " + std::to_string(frame) + " --to " +
-                                std::to_string(frame) + " --jobs 1 " + flags,
+    const auto r = run_knot("render --out '" + dir + "' --from " + std::to_string(frame) +
+                                " --to " + std::to_string(frame) + " --jobs 1 " + flags,
                             tag);
     REQUIRE(r.status == 0);
     return read_file(frame_path(dir, frame));
@@ -52,7 +52,8 @@ TEST_CASE("render: a few frames, each a 320x200 PNG with a real picture") {
     CHECK(r.err == ""); // no progress bar: stderr is not a terminal
     CHECK(line_count(r.out) == 1);
     std::size_t files = 0;
-    for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+        files += e.is_regular_file();
     CHECK(files == 4);
     for (int f = m; f <= m + 3; ++f) {
         CAPTURE(f);
@@ -67,38 +68,49 @@ TEST_CASE("render: a few frames, each a 320x200 PNG with a real picture") {
 TEST_CASE("render: --step, and --jobs does not change a single byte") {
     const int m = mid_frame();
     const std::string a = fresh_dir("render_step_a"), b = fresh_dir("render_step_b");
-    const std::string range = " --from " + std::to_string(m) + " --to " + std::to_string(m + 10) + " --step 5";
-    REQUIRE(run_knot("render --out '" + a + "'" + range + " --jobs 1", "render_step_a").status == 0);
-    REQUIRE(run_knot("render --out '" + b + "'" + range + " --jobs 3", "render_step_b").status == 0);
+    const std::string range =
+        " --from " + std::to_string(m) + " --to " + std::to_string(m + 10) + " --step 5";
+    REQUIRE(run_knot("render --out '" + a + "'" + range + " --jobs 1", "render_step_a").status ==
+            0);
+    REQUIRE(run_knot("render --out '" + b + "'" + range + " --jobs 3", "render_step_b").status ==
+            0);
     std::set<std::string> names;
-    for (const auto& e : std::filesystem::directory_iterator(a)) names.insert(e.path().filename().string());
+    for (const auto& e : std::filesystem::directory_iterator(a))
+        names.insert(e.path().filename().string());
     char n0[32], n1[32], n2[32];
     std::snprintf(n0, sizeof n0, "frame_%05d.png", m);
     std::snprintf(n1, sizeof n1, "frame_%05d.png", m + 5);
     std::snprintf(n2, sizeof n2, "frame_%05d.png", m + 10);
     CHECK(names == std::set<std::string>{n0, n1, n2});
-    for (int f : {m, m + 5, m + 10}) CHECK(read_file(frame_path(a, f)) == read_file(frame_path(b, f)));
+    for (int f : {m, m + 5, m + 10})
+        CHECK(read_file(frame_path(a, f)) == read_file(frame_path(b, f)));
 }
 
 TEST_CASE("render: frame 0 is the same in linear and spline mode, a frame between keys is not") {
-    CHECK(render_one(0, "--interp linear", "render_lin0") == render_one(0, "--interp spline", "render_spl0"));
+    CHECK(render_one(0, "--interp linear", "render_lin0") ==
+          render_one(0, "--interp spline", "render_spl0"));
     const int m = mid_frame();
-    CHECK(render_one(m, "--interp linear", "render_linm") != render_one(m, "--interp spline", "render_splm"));
+    CHECK(render_one(m, "--interp linear", "render_linm") !=
+          render_one(m, "--interp spline", "render_splm"));
     CHECK(render_one(m, "", "render_defm") == render_one(m, "--interp spline", "render_splm"));
 }
 
-TEST_CASE("render --compare: the linear and the spline frame side by side at full size, under labels") {
+TEST_CASE(
+    "render --compare: the linear and the spline frame side by side at full size, under labels") {
     const int m = mid_frame();
     const std::string dm = fresh_dir("render_cmpm");
-    REQUIRE(run_knot("render --compare --out '" + dm + "' --from " + std::to_string(m) + " --to " + std::to_string(m),
+    REQUIRE(run_knot("render --compare --out '" + dm + "' --from " + std::to_string(m) + " --to " +
+                         std::to_string(m),
                      "render_cmpm")
                 .status == 0);
     CHECK(png_size(read_file(frame_path(dm, m))) == Size{640, 212});
     const Image cmp = load_png(frame_path(dm, m));
     const std::string dl = fresh_dir("render_cmp_lin"), ds = fresh_dir("render_cmp_spl");
     const std::string one = " --from " + std::to_string(m) + " --to " + std::to_string(m);
-    REQUIRE(run_knot("render --interp linear --out '" + dl + "'" + one, "render_cmp_lin").status == 0);
-    REQUIRE(run_knot("render --interp spline --out '" + ds + "'" + one, "render_cmp_spl").status == 0);
+    REQUIRE(run_knot("render --interp linear --out '" + dl + "'" + one, "render_cmp_lin").status ==
+            0);
+    REQUIRE(run_knot("render --interp spline --out '" + ds + "'" + one, "render_cmp_spl").status ==
+            0);
     const Image lin = load_png(frame_path(dl, m)), spl = load_png(frame_path(ds, m));
     // Under the 12 label rows, the left half is the linear frame rendered
     // alone and the right half the spline frame, pixel for pixel.
@@ -110,7 +122,8 @@ TEST_CASE("render --compare: the linear and the spline frame side by side at ful
             halves_differ += lin.at(x, y) != spl.at(x, y);
         }
     for (int y = 0; y < 12; ++y)
-        for (int x = 0; x < 640; ++x) label += cmp.at(x, y) != 0;
+        for (int x = 0; x < 640; ++x)
+            label += cmp.at(x, y) != 0;
     CHECK(left_wrong == 0);
     CHECK(right_wrong == 0);
     CHECK(halves_differ > 500); // a frame between keys
@@ -124,14 +137,17 @@ TEST_CASE("render --compare: the linear and the spline frame side by side at ful
     CHECK(v.out.size() == header.size() + 6 + 3 * 640 * 212);
 }
 
-TEST_CASE("render --trail: one PNG, linear and spline side by side, the newest frame over fainter ghosts") {
+TEST_CASE("render --trail: one PNG, linear and spline side by side, the newest frame over fainter "
+          "ghosts") {
     const std::string dir = fresh_dir("render_trail");
-    const auto r = run_knot("render --trail --from 780 --to 920 --every 35 --out '" + dir + "'", "render_trail");
+    const auto r = run_knot("render --trail --from 780 --to 920 --every 35 --out '" + dir + "'",
+                            "render_trail");
     REQUIRE(r.status == 0);
-    CHECK(r.out == "knot render: trail of 5 frames (780..920 every 35), linear | spline, in " + dir +
-                       "/trail_00780_00920.png\n");
+    CHECK(r.out == "knot render: trail of 5 frames (780..920 every 35), linear | spline, in " +
+                       dir + "/trail_00780_00920.png\n");
     std::size_t files = 0;
-    for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+        files += e.is_regular_file();
     CHECK(files == 1);
     const Image trail = load_png(dir + "/trail_00780_00920.png");
     REQUIRE(trail.w == 640);
@@ -141,7 +157,8 @@ TEST_CASE("render --trail: one PNG, linear and spline side by side, the newest f
     for (const char* mode : {"linear", "spline"}) {
         CAPTURE(mode);
         const std::string d = fresh_dir(std::string("render_trail_") + mode);
-        REQUIRE(run_knot("render --from 920 --to 920 --interp " + std::string(mode) + " --out '" + d + "'",
+        REQUIRE(run_knot("render --from 920 --to 920 --interp " + std::string(mode) + " --out '" +
+                             d + "'",
                          "render_trail_one")
                     .status == 0);
         const Image newest = load_png(frame_path(d, 920));
@@ -151,7 +168,8 @@ TEST_CASE("render --trail: one PNG, linear and spline side by side, the newest f
             for (int x = 0; x < 320; ++x) {
                 const std::uint32_t t = trail.at(x0 + x, 12 + y), n = newest.at(x, y);
                 same += t == n;
-                for (int shift : {16, 8, 0}) darker += ((t >> shift) & 255u) < ((n >> shift) & 255u);
+                for (int shift : {16, 8, 0})
+                    darker += ((t >> shift) & 255u) < ((n >> shift) & 255u);
             }
         CHECK(darker == 0);
         CHECK(same > 320 * 200 / 2);
@@ -166,23 +184,27 @@ TEST_CASE("render --falcon: a different, still 320x200 picture") {
     CHECK(falcon != render_one(m, "", "render_nofalcon"));
 }
 
-TEST_CASE("render --tracks: the dumped tracks give identical frames; one edited key changes later frames only") {
+TEST_CASE("render --tracks: the dumped tracks give identical frames; one edited key changes later "
+          "frames only") {
     const std::string dir = fresh_dir("render_tracks");
     const std::string dumped = dir + "/dumped.tracks";
     REQUIRE(run_knot("tracks dump --out '" + dumped + "'", "render_tracks_dump").status == 0);
     CHECK(read_file(dumped) == std::string(knot::default_tracks_text()));
     const int m = mid_frame();
     for (int f : {0, m})
-        CHECK(render_one(f, "--tracks '" + dumped + "'", "render_tracks_file") == render_one(f, "", "render_tracks_builtin"));
+        CHECK(render_one(f, "--tracks '" + dumped + "'", "render_tracks_file") ==
+              render_one(f, "", "render_tracks_builtin"));
 
     // Move the third key of the torus camera's zoom.
     std::vector<std::string> lines = split_lines(read_file(dumped));
     const int header = find_line(lines, "track torus.camera.zoom ");
     REQUIRE(header >= 0);
     int key_line = -1, seen = 0;
-    for (std::size_t i = static_cast<std::size_t>(header) + 1; i < lines.size() && key_line < 0; ++i) {
+    for (std::size_t i = static_cast<std::size_t>(header) + 1; i < lines.size() && key_line < 0;
+         ++i) {
         const auto w = words(lines[i]);
-        if (!w.empty() && w[0][0] >= '0' && w[0][0] <= '9' && ++seen == 3) key_line = static_cast<int>(i);
+        if (!w.empty() && w[0][0] >= '0' && w[0][0] <= '9' && ++seen == 3)
+            key_line = static_cast<int>(i);
     }
     REQUIRE(key_line > 0);
     std::vector<std::string> w = words(lines[static_cast<std::size_t>(key_line)]);
@@ -190,12 +212,14 @@ TEST_CASE("render --tracks: the dumped tracks give identical frames; one edited 
     const double old_value = std::stod(w[1]);
     w[1] = old_value > 3 ? "2.25" : "3.75";
     std::string edited_line = " ";
-    for (const auto& x : w) edited_line += " " + x;
+    for (const auto& x : w)
+        edited_line += " " + x;
     lines[static_cast<std::size_t>(key_line)] = edited_line;
     const std::string edited = dir + "/edited.tracks";
     write_text(edited, join_lines(lines));
     REQUIRE(run_knot("tracks check '" + edited + "'", "render_tracks_check").status == 0);
-    CHECK(render_one(0, "--tracks '" + edited + "'", "render_edit0") == render_one(0, "", "render_orig0"));
+    CHECK(render_one(0, "--tracks '" + edited + "'", "render_edit0") ==
+          render_one(0, "", "render_orig0"));
     CHECK(render_one(key_frame, "--tracks '" + edited + "'", "render_editk") !=
           render_one(key_frame, "", "render_origk"));
 }
@@ -204,7 +228,9 @@ TEST_CASE("render --y4m: header, frame layout and the PNG's own colours") {
     const int m = mid_frame();
     const std::string dir = fresh_dir("render_y4m");
     const std::string range = " --from " + std::to_string(m) + " --to " + std::to_string(m + 2);
-    const auto r = run_knot("render --out '" + dir + "' --y4m '" + dir + "/demo.y4m' --y4m-chroma 444" + range, "render_y4m");
+    const auto r =
+        run_knot("render --out '" + dir + "' --y4m '" + dir + "/demo.y4m' --y4m-chroma 444" + range,
+                 "render_y4m");
     REQUIRE(r.status == 0);
     const std::string video = read_file(dir + "/demo.y4m");
     const std::string header = "YUV4MPEG2 W320 H200 F50:1 Ip A1:1 C444\n";
@@ -216,14 +242,16 @@ TEST_CASE("render --y4m: header, frame layout and the PNG's own colours") {
     std::size_t mismatches = 0;
     for (int i = 0; i < 320 * 200; ++i) {
         const std::uint32_t p = img.px[static_cast<std::size_t>(i)];
-        const auto yuv = knot::cli::rgb_to_yuv601(static_cast<int>(p >> 16), static_cast<int>((p >> 8) & 255),
-                                                  static_cast<int>(p & 255));
-        mismatches += static_cast<unsigned char>(video[header.size() + 6 + static_cast<std::size_t>(i)]) != yuv.y;
+        const auto yuv = knot::cli::rgb_to_yuv601(
+            static_cast<int>(p >> 16), static_cast<int>((p >> 8) & 255), static_cast<int>(p & 255));
+        mismatches += static_cast<unsigned char>(
+                          video[header.size() + 6 + static_cast<std::size_t>(i)]) != yuv.y;
     }
     CHECK(mismatches == 0);
     // No temporary file is left beside it.
     std::size_t files = 0;
-    for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+        files += e.is_regular_file();
     CHECK(files == 4);
 
     const auto s = run_knot("render --y4m - --y4m-chroma 420jpeg" + range, "render_y4m_stdout");
@@ -242,29 +270,41 @@ TEST_CASE("render: bad arguments exit 2 with one line") {
         std::string args, err;
     };
     const Case cases[] = {
-        {"--from 10 --to 5", "knot: bad range: --from 10 is after --to 5 (see knot render --help)\n"},
-        {"--to " + past, "knot: bad --to '" + past + "': expected a whole number 0.." + last + " (see knot render --help)\n"},
-        {"--from -1", "knot: bad --from '-1': expected a whole number 0.." + last + " (see knot render --help)\n"},
-        {"--from x", "knot: bad --from 'x': expected a whole number 0.." + last + " (see knot render --help)\n"},
-        {"--step 0", "knot: bad --step '0': expected a whole number 1.." + std::to_string(knot::demo_frame_count()) +
+        {"--from 10 --to 5",
+         "knot: bad range: --from 10 is after --to 5 (see knot render --help)\n"},
+        {"--to " + past, "knot: bad --to '" + past + "': expected a whole number 0.." + last +
+                             " (see knot render --help)\n"},
+        {"--from -1", "knot: bad --from '-1': expected a whole number 0.." + last +
+                          " (see knot render --help)\n"},
+        {"--from x", "knot: bad --from 'x': expected a whole number 0.." + last +
                          " (see knot render --help)\n"},
-        {"--jobs 0", "knot: bad --jobs '0': expected a whole number 1..256 (see knot render --help)\n"},
-        {"--jobs 257", "knot: bad --jobs '257': expected a whole number 1..256 (see knot render --help)\n"},
+        {"--step 0", "knot: bad --step '0': expected a whole number 1.." +
+                         std::to_string(knot::demo_frame_count()) + " (see knot render --help)\n"},
+        {"--jobs 0",
+         "knot: bad --jobs '0': expected a whole number 1..256 (see knot render --help)\n"},
+        {"--jobs 257",
+         "knot: bad --jobs '257': expected a whole number 1..256 (see knot render --help)\n"},
         {"--interp cubic", ""},
         {"--y4m-chroma 422", ""},
-        {"--bogus", "knot: The following argument was not expected: --bogus (see knot render --help)\n"},
+        {"--bogus",
+         "knot: The following argument was not expected: --bogus (see knot render --help)\n"},
         // --trail makes one still: no video, no sound, no second way to show both paths.
-        {"--trail --from 780 --to 920 --y4m '" + dir + "/never.y4m'", "knot: --trail excludes --y4m (see knot render --help)\n"},
-        {"--trail --from 780 --to 920 --wav '" + dir + "/never.wav'", "knot: --trail excludes --wav (see knot render --help)\n"},
+        {"--trail --from 780 --to 920 --y4m '" + dir + "/never.y4m'",
+         "knot: --trail excludes --y4m (see knot render --help)\n"},
+        {"--trail --from 780 --to 920 --wav '" + dir + "/never.wav'",
+         "knot: --trail excludes --wav (see knot render --help)\n"},
         {"--trail --from 780 --to 920 --video '" + dir + "/never.mp4'",
          "knot: --trail excludes --video (see knot render --help)\n"},
         {"--trail --from 780 --to 920 --compare", ""},
         {"--trail --from 780 --to 920 --interp linear", ""},
         {"--trail --from 780 --to 920 --step 2", ""},
-        {"--every 5 --from 780 --to 920", "knot: --every requires --trail (see knot render --help)\n"},
-        {"--trail --from 920 --to 780", "knot: bad range: --from 920 is after --to 780 (see knot render --help)\n"},
+        {"--every 5 --from 780 --to 920",
+         "knot: --every requires --trail (see knot render --help)\n"},
+        {"--trail --from 920 --to 780",
+         "knot: bad range: --from 920 is after --to 780 (see knot render --help)\n"},
         {"--trail --from 0 --to 1000 --every 10",
-         "knot: --trail: 0..1000 every 10 is 101 frames; at most 64 overlay well (a shorter range or a larger "
+         "knot: --trail: 0..1000 every 10 is 101 frames; at most 64 overlay well (a shorter range "
+         "or a larger "
          "--every) (see knot render --help)\n"},
         {"--trail", ""}, // the whole demo at every 10th frame
         {"--trail --from 780 --to 920 --every 0", ""},
@@ -292,7 +332,8 @@ TEST_CASE("render: an output that cannot be written exits 1 with one line") {
     };
     const Case cases[] = {
         {"--out /proc/knot", "knot: cannot write /proc/knot: "},
-        {"--out '" + dir + "/plain/sub'", "knot: cannot write " + dir + "/plain/sub: Not a directory\n"},
+        {"--out '" + dir + "/plain/sub'",
+         "knot: cannot write " + dir + "/plain/sub: Not a directory\n"},
         {"--y4m /proc/knot.y4m", "knot: cannot write /proc/knot.y4m: "},
     };
     for (const auto& c : cases) {
@@ -305,18 +346,20 @@ TEST_CASE("render: an output that cannot be written exits 1 with one line") {
     CHECK(read_file(dir + "/plain") == "a regular file\n");
 }
 
-
-TEST_CASE("render: the video defaults to 4:2:0, one frame is named as one, --compare refuses --interp") {
+TEST_CASE(
+    "render: the video defaults to 4:2:0, one frame is named as one, --compare refuses --interp") {
     const std::string dir = fresh_dir("render_defaults");
-    const auto r = run_knot("render --from 5 --to 5 --out '" + dir + "' --y4m '" + dir + "/v.y4m'", "render_defaults");
+    const auto r = run_knot("render --from 5 --to 5 --out '" + dir + "' --y4m '" + dir + "/v.y4m'",
+                            "render_defaults");
     REQUIRE(r.status == 0);
     const std::string header = "YUV4MPEG2 W320 H200 F50:1 Ip A1:1 C420jpeg\n";
     const std::string video = read_file(dir + "/v.y4m");
     CHECK(video.compare(0, header.size(), header) == 0);
     CHECK(video.size() == header.size() + 6 + 320 * 200 + 2 * 160 * 100);
-    CHECK(r.out == "knot render: 1 frame, " + dir + "/frame_00005.png\nknot render: 1 frame of video in " + dir +
-                       "/v.y4m\n");
-    const auto both = run_knot("render --compare --interp linear --from 5 --to 5 --out '" + dir + "'", "render_conflict");
+    CHECK(r.out == "knot render: 1 frame, " + dir +
+                       "/frame_00005.png\nknot render: 1 frame of video in " + dir + "/v.y4m\n");
+    const auto both = run_knot(
+        "render --compare --interp linear --from 5 --to 5 --out '" + dir + "'", "render_conflict");
     CHECK(both.status == 2);
     CHECK(both.err == "knot: --interp excludes --compare (see knot render --help)\n");
     const auto help = run_knot("render --help", "render_help");

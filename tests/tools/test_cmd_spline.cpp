@@ -22,7 +22,8 @@ std::string row_text(const knot::test::Json& row) {
 
 int count_lines(const std::string& s) {
     int n = 0;
-    for (char c : s) n += c == '\n';
+    for (char c : s)
+        n += c == '\n';
     return n;
 }
 
@@ -50,8 +51,9 @@ TEST_CASE("knot spline: the article's Hermite example at t = 1.0") {
 TEST_CASE("knot spline: t = 16384 (decimal, hex and fraction) gives the same sample") {
     for (const char* t : {"16384", "0x4000", "0.5"}) {
         CAPTURE(t);
-        const auto r = run_knot(std::string("spline hermite 0,0 50,100 10,20 15,25 --t ") + t + " --json",
-                                "spline_half");
+        const auto r =
+            run_knot(std::string("spline hermite 0,0 50,100 10,20 15,25 --t ") + t + " --json",
+                     "spline_half");
         REQUIRE(r.status == 0);
         const auto j = parse_json(r.out);
         REQUIRE(j["samples"].size() == 1);
@@ -78,7 +80,8 @@ TEST_CASE("knot spline: without --t it samples five points, 0 to 1.0") {
 
 TEST_CASE("knot spline ramp: two rows, p0 + (p1 - p0) tau^2 from its basis") {
     // As Hermite rows this would need g1 = 2 * 60000, far outside int16.
-    const auto r = run_knot("spline ramp -30000 30000 --t 8192 --t 16384 --t 0x1 --json", "spline_ramp");
+    const auto r =
+        run_knot("spline ramp -30000 30000 --t 8192 --t 16384 --t 0x1 --json", "spline_ramp");
     REQUIRE(r.status == 0);
     const auto j = parse_json(r.out);
     CHECK(j["kind"].str == "ramp");
@@ -106,9 +109,11 @@ TEST_CASE("knot spline: malformed arguments exit 2 with one line on stderr") {
         {"spline hermite 0,0 50,x 10,20 15,25", "knot: bad row '50,x': 'x' is not a whole number"},
         {"spline hermite 0,0 50,40000 10,20 15,25",
          "knot: bad row '50,40000': 40000 is outside the int16 range -32768..32767"},
-        {"spline hermite 0,0 50,100 10,20 15,25 --t 40000", "knot: bad t '40000': expected 0..32768"},
+        {"spline hermite 0,0 50,100 10,20 15,25 --t 40000",
+         "knot: bad t '40000': expected 0..32768"},
         {"spline hermite 0,0 50 10,20 15,25", "knot: row 2 has 1 values, row 1 has 2"},
-        {"spline hermite 0,0 50,100 10,20 15,25 --bogus", "knot: The following argument was not expected: --bogus"},
+        {"spline hermite 0,0 50,100 10,20 15,25 --bogus",
+         "knot: The following argument was not expected: --bogus"},
     };
     for (const auto& c : cases) {
         CAPTURE(c.args);
@@ -132,26 +137,29 @@ TEST_CASE("knot spline: the text table of the article's example") {
     const auto r = run_knot("spline hermite 0,0 50,100 10,20 15,25 --t 0.5 --t 1.0", "spline_text");
     REQUIRE(r.status == 0);
     CHECK(r.err.empty());
-    CHECK(r.out == "hermite segment, 2 dimensions\n"
-                   "basis matrix (computed once):\n"
-                   "  a       -75     -155\n"
-                   "  b       115      235\n"
-                   "  c        10       20\n"
-                   "  d         0        0\n"
-                   "      t tau        precise                  truncating               exact\n"
-                   "  16384 0.5        24 49                    24 49                    24.375 49.375\n"
-                   "  32768 1          50 100                   - (only t <= 32767)      50 100\n");
+    CHECK(r.out ==
+          "hermite segment, 2 dimensions\n"
+          "basis matrix (computed once):\n"
+          "  a       -75     -155\n"
+          "  b       115      235\n"
+          "  c        10       20\n"
+          "  d         0        0\n"
+          "      t tau        precise                  truncating               exact\n"
+          "  16384 0.5        24 49                    24 49                    24.375 49.375\n"
+          "  32768 1          50 100                   - (only t <= 32767)      50 100\n");
 }
 
 TEST_CASE("knot spline: a bare --t 1 is refused as ambiguous; 1.0 and 0x1 say which is meant") {
     const auto r = run_knot("spline hermite 0,0 50,100 10,20 15,25 --t 1", "spline_t_ambiguous");
     CHECK(r.status == 2);
     CHECK(r.out == "");
-    CHECK(r.err == "knot: ambiguous t '1': write 1.0 for the end of the segment (32768) or 0x1 for raw 1/32768 "
+    CHECK(r.err == "knot: ambiguous t '1': write 1.0 for the end of the segment (32768) or 0x1 for "
+                   "raw 1/32768 "
                    "(see knot spline --help)\n");
     CHECK(run_knot("spline hermite 0,0 50,100 10,20 15,25 --t 1.0", "spline_t_one").status == 0);
     const auto help = run_knot("spline --help", "spline_help");
-    CHECK(help.out.find("truncating: the classic 68000-style shift-truncate Horner") != std::string::npos);
+    CHECK(help.out.find("truncating: the classic 68000-style shift-truncate Horner") !=
+          std::string::npos);
     CHECK(help.out.find("A bare 1 is refused") != std::string::npos);
     CHECK(help.out.find("--t T") != std::string::npos);
 }

@@ -123,11 +123,13 @@ TEST_CASE("--texture errors: one line, exit 2 for usage and 1 for files, nothing
         {"''", 2, "knot: empty value for --texture (see knot render --help)"},
         {"tunnel.wall='" + dir + "/missing.png'", 1,
          "knot: " + dir + "/missing.png: cannot read the texture file: No such file or directory"},
-        {"tunnel.wall='" + dir + "'", 1, "knot: " + dir + ": cannot read the texture file: it is a folder"},
+        {"tunnel.wall='" + dir + "'", 1,
+         "knot: " + dir + ": cannot read the texture file: it is a folder"},
         {"tunnel.wall=/dev/zero", 1,
          "knot: /dev/zero: cannot read the texture file: it is not a regular file"},
         {"tunnel.wall=/proc/self/status", 1,
-         "knot: /proc/self/status: cannot read the texture file: it is a kernel file (/proc, /sys), "
+         "knot: /proc/self/status: cannot read the texture file: it is a kernel file (/proc, "
+         "/sys), "
          "not a texture file"},
         {"tunnel.wall='" + dir + "/empty.png'", 1,
          "knot: " + dir + "/empty.png: the texture file is empty"},

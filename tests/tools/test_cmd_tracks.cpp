@@ -21,7 +21,8 @@ using namespace knot::test;
 namespace {
 
 const knot::TrackSet& builtin_tracks() {
-    static const knot::ParsedTracks parsed = knot::parse_track_file(knot::default_tracks_text(), "builtin");
+    static const knot::ParsedTracks parsed =
+        knot::parse_track_file(knot::default_tracks_text(), "builtin");
     REQUIRE(parsed.ok());
     return parsed.set;
 }
@@ -53,9 +54,10 @@ TEST_CASE("tracks check: a good file gives one OK line with the counts") {
     const auto r = run_knot("tracks check '" + dir + "/ok.tracks'", "tracks_check_ok");
     CHECK(r.status == 0);
     std::size_t keys = 0;
-    for (const auto& t : builtin_tracks().tracks) keys += t.keys.size();
-    CHECK(r.out == dir + "/ok.tracks: OK, " + std::to_string(builtin_tracks().tracks.size()) + " tracks, " +
-                       std::to_string(keys) + " keys\n");
+    for (const auto& t : builtin_tracks().tracks)
+        keys += t.keys.size();
+    CHECK(r.out == dir + "/ok.tracks: OK, " + std::to_string(builtin_tracks().tracks.size()) +
+                       " tracks, " + std::to_string(keys) + " keys\n");
     CHECK(r.err == "");
 }
 
@@ -63,8 +65,10 @@ TEST_CASE("malformed track files: every command prints the error and changes not
     const std::vector<std::string> lines = split_lines(dumped_tracks());
     const int h = find_line(lines, "track fade ");
     REQUIRE(h >= 0);
-    const std::string k0 = words(lines[static_cast<std::size_t>(h) + 1]).at(0); // the first key's frame
-    const std::string l0 = std::to_string(h + 1), l1 = std::to_string(h + 2), l2 = std::to_string(h + 3);
+    const std::string k0 =
+        words(lines[static_cast<std::size_t>(h) + 1]).at(0); // the first key's frame
+    const std::string l0 = std::to_string(h + 1), l1 = std::to_string(h + 2),
+                      l2 = std::to_string(h + 3);
     const std::string c1 = std::to_string(4 + k0.size()); // column of the 1st word after "  FRAME "
     const std::string c2 = std::to_string(6 + k0.size()); // column of the 2nd word, one-letter 1st
 
@@ -79,26 +83,33 @@ TEST_CASE("malformed track files: every command prints the error and changes not
     std::string renamed = header, bad_interp = header;
     renamed.replace(0, 10, "track fadee");
     bad_interp.replace(bad_interp.find("interp=") + 7, std::string::npos, "wobbly");
-    const std::string interp_list = "step, linear, smooth, hermite, bezier, catmull-rom, tcb, auto-clamped or ramp";
+    const std::string interp_list =
+        "step, linear, smooth, hermite, bezier, catmull-rom, tcb, auto-clamped or ramp";
     const Case cases[] = {
-        {"unknown track", h, renamed, l0 + ":7: error: unknown track 'fadee' (expected one of fade, ", true},
+        {"unknown track", h, renamed,
+         l0 + ":7: error: unknown track 'fadee' (expected one of fade, ", true},
         {"non-increasing key", h + 2, "  " + k0 + " 1",
-         l2 + ":3: error: key frame " + k0 + " is not after the previous key (expected a frame greater than " + k0 + ")",
+         l2 + ":3: error: key frame " + k0 +
+             " is not after the previous key (expected a frame greater than " + k0 + ")",
          false},
         {"value out of range", h + 1, "  " + k0 + " 200",
-         l1 + ":" + c1 + ": error: value '200' out of the 16-bit range for q=8 (expected -128 .. 127.996)", false},
+         l1 + ":" + c1 +
+             ": error: value '200' out of the 16-bit range for q=8 (expected -128 .. 127.996)",
+         false},
         {"wrong dimension count", h + 1, "  " + k0 + " 0 0",
          l1 + ":" + c2 + ": error: key has 2 values (expected 1 value, one per dimension)", false},
         {"unknown interpolation in a header", h, bad_interp,
-         l0 + ":" + std::to_string(bad_interp.find("interp=") + 1) + ": error: unknown interpolation 'wobbly' (expected " +
-             interp_list + ")",
+         l0 + ":" + std::to_string(bad_interp.find("interp=") + 1) +
+             ": error: unknown interpolation 'wobbly' (expected " + interp_list + ")",
          false},
         {"unknown interpolation in a key", h + 1, "  " + k0 + " 0 bogus",
          l1 + ":" + c2 + ": error: unknown interpolation 'bogus' (expected " + interp_list + ")",
          false},
         {"overshooting segment", h + 1, "  " + k0 + " 120 hermite 127 -127",
-         l1 + ":3: error: segment to the next key overshoots the 16-bit range in dimension 1: reaches 128.965 "
-              "(expected a curve within -128 .. 127.996; move the keys closer or use gentler tangents)",
+         l1 + ":3: error: segment to the next key overshoots the 16-bit range in dimension 1: "
+              "reaches 128.965 "
+              "(expected a curve within -128 .. 127.996; move the keys closer or use gentler "
+              "tangents)",
          false},
     };
     const std::string dir = fresh_dir("tracks_bad");
@@ -115,8 +126,10 @@ TEST_CASE("malformed track files: every command prints the error and changes not
         CHECK(check.status == 1);
         CHECK(check.out == "");
         const std::string first = check.err.substr(0, check.err.find('\n'));
-        if (bc.prefix_only) CHECK(first.rfind(expected, 0) == 0);
-        else CHECK(first == expected);
+        if (bc.prefix_only)
+            CHECK(first.rfind(expected, 0) == 0);
+        else
+            CHECK(first == expected);
 
         // The same first line from every command that takes --tracks, exit 1, nothing written.
         const std::string out_dir = dir + "/frames";
@@ -141,13 +154,16 @@ TEST_CASE("malformed track files: every command prints the error and changes not
 
     const auto missing = run_knot("tracks check '" + dir + "/none.tracks'", "tracks_missing");
     CHECK(missing.status == 1);
-    CHECK(missing.err == dir + "/none.tracks: error: cannot read the track file: No such file or directory\n" + dir +
-                             "/none.tracks: 1 error\n");
+    CHECK(missing.err ==
+          dir + "/none.tracks: error: cannot read the track file: No such file or directory\n" +
+              dir + "/none.tracks: 1 error\n");
     // A folder, an endless device: refused at once, never read.
     const auto folder = run_knot("tracks check '" + dir + "'", "tracks_folder");
     CHECK(folder.status == 1);
-    CHECK(folder.err == dir + ": error: cannot read the track file: it is a folder\n" + dir + ": 1 error\n");
-    const auto device = run_knot("render --tracks /dev/zero --to 0 --out '" + dir + "/dev'", "tracks_device");
+    CHECK(folder.err ==
+          dir + ": error: cannot read the track file: it is a folder\n" + dir + ": 1 error\n");
+    const auto device =
+        run_knot("render --tracks /dev/zero --to 0 --out '" + dir + "/dev'", "tracks_device");
     CHECK(device.status == 1);
     CHECK(device.err == "/dev/zero: error: cannot read the track file: it is not a regular file\n"
                         "knot: 1 error in /dev/zero; nothing was done\n");
@@ -187,8 +203,10 @@ TEST_CASE("tracks sample: JSON values are the tracks' own evaluation") {
             const Json& val = jt["values"][static_cast<std::size_t>(f - 10)];
             if (raw.size() != static_cast<std::size_t>(t.dims) || val.size() != raw.size()) ++wrong;
             for (int d = 0; d < t.dims && d < static_cast<int>(raw.size()); ++d) {
-                wrong += raw[static_cast<std::size_t>(d)].as_int() != v[static_cast<std::size_t>(d)];
-                wrong += val[static_cast<std::size_t>(d)].num != knot::to_real(t, v[static_cast<std::size_t>(d)]);
+                wrong +=
+                    raw[static_cast<std::size_t>(d)].as_int() != v[static_cast<std::size_t>(d)];
+                wrong += val[static_cast<std::size_t>(d)].num !=
+                         knot::to_real(t, v[static_cast<std::size_t>(d)]);
             }
         }
         CHECK(wrong == 0);
@@ -227,7 +245,8 @@ TEST_CASE("tracks sample: linear and spline agree at every key frame of every tr
 }
 
 TEST_CASE("tracks sample --csv: a header row, then one row per frame") {
-    const auto r = run_knot("tracks sample fade light.dir --from 5 --to 9 --csv --interp linear", "tracks_csv");
+    const auto r = run_knot("tracks sample fade light.dir --from 5 --to 9 --csv --interp linear",
+                            "tracks_csv");
     REQUIRE(r.status == 0);
     const auto rows = split_lines(r.out);
     REQUIRE(rows.size() == 6);
@@ -242,7 +261,8 @@ TEST_CASE("tracks sample --csv: a header row, then one row per frame") {
             if (ch == ',') {
                 got.push_back(cell);
                 cell.clear();
-            } else cell += ch;
+            } else
+                cell += ch;
         }
         REQUIRE(got.size() == 4);
         CHECK(std::stoi(got[0]) == f);
@@ -257,10 +277,11 @@ TEST_CASE("tracks sample: an unknown track name or a bad range exits 2 with one 
     const auto r = run_knot("tracks sample fade no.such.track", "tracks_sample_unknown");
     CHECK(r.status == 2);
     CHECK(r.out == "");
-    CHECK(r.err == "knot: unknown track 'no.such.track' (knot tracks sample lists every track when none is named) "
+    CHECK(r.err == "knot: unknown track 'no.such.track' (knot tracks sample lists every track when "
+                   "none is named) "
                    "(see knot tracks sample --help)\n");
-    for (const char* args : {"tracks sample --from 9 --to 3", "tracks sample --interp cubic", "tracks sample --bogus",
-                             "tracks", "tracks check"}) {
+    for (const char* args : {"tracks sample --from 9 --to 3", "tracks sample --interp cubic",
+                             "tracks sample --bogus", "tracks", "tracks check"}) {
         CAPTURE(args);
         const auto b = run_knot(args, "tracks_sample_bad");
         CHECK(b.status == 2);
@@ -271,7 +292,8 @@ TEST_CASE("tracks sample: an unknown track name or a bad range exits 2 with one 
 
 TEST_CASE("plot: a PNG of 960x540 per dimension, and one-line errors") {
     const std::string dir = fresh_dir("plot");
-    const auto r = run_knot("plot fade --out '" + dir + "/fade.png' --from 0 --to 400", "plot_fade");
+    const auto r =
+        run_knot("plot fade --out '" + dir + "/fade.png' --from 0 --to 400", "plot_fade");
     REQUIRE(r.status == 0);
     CHECK(png_size(read_file(dir + "/fade.png")) == Size{960, 540});
     const Image img = load_png(dir + "/fade.png");
@@ -291,7 +313,8 @@ TEST_CASE("plot: a PNG of 960x540 per dimension, and one-line errors") {
 
     const auto unknown = run_knot("plot nope --out '" + dir + "/x.png'", "plot_unknown");
     CHECK(unknown.status == 2);
-    CHECK(unknown.err == "knot: unknown track 'nope' (knot tracks sample lists the tracks) (see knot plot --help)\n");
+    CHECK(unknown.err == "knot: unknown track 'nope' (knot tracks sample lists the tracks) (see "
+                         "knot plot --help)\n");
     const auto none = run_knot("plot --out '" + dir + "/x.png'", "plot_none");
     CHECK(none.status == 2);
     CHECK(line_count(none.err) == 1);
@@ -301,34 +324,39 @@ TEST_CASE("plot: a PNG of 960x540 per dimension, and one-line errors") {
     CHECK(!exists(dir + "/x.png"));
 }
 
-TEST_CASE("play: a few frames under SDL's dummy video driver, or a clear refusal without the player") {
+TEST_CASE(
+    "play: a few frames under SDL's dummy video driver, or a clear refusal without the player") {
     ::setenv("SDL_VIDEODRIVER", "dummy", 1);
     ::setenv("SDL_AUDIODRIVER", "dummy", 1);
     const auto r = run_knot("play --frames 5", "play_dummy");
     // The binary says whether it has the player; the tests need no macro of their own.
-    const bool has_player = run_knot("--version", "version").out.find("with the SDL2 player") != std::string::npos;
+    const bool has_player =
+        run_knot("--version", "version").out.find("with the SDL2 player") != std::string::npos;
     if (has_player) {
-    CHECK(r.status == 0);
-    CHECK(r.err == "knot play: no audio device (SDL audio driver 'dummy'): playing silently at 50 Hz\n");
-    const auto bad = run_knot("play --scale 0", "play_bad_scale");
-    CHECK(bad.status == 2);
-    CHECK(bad.err == "knot: bad --scale '0': expected a whole number 1..16 (see knot play --help)\n");
-    ::setenv("SDL_VIDEODRIVER", "no-such-driver", 1);
-    const auto nodisplay = run_knot("play --frames 5", "play_nodisplay");
-    CHECK(nodisplay.status == 1);
-    CHECK(line_count(nodisplay.err) == 1);
-    CHECK(nodisplay.err.find("knot render") != std::string::npos);
-    // No display at all and no driver asked for: SDL would fall back to its
-    // offscreen driver; knot must refuse instead of playing into nothing.
-    ::unsetenv("SDL_VIDEODRIVER");
-    const auto headless = run_knot_env("env -u DISPLAY -u WAYLAND_DISPLAY", "play --frames 5",
-                                       "play_headless");
-    CHECK(headless.status == 1);
-    CHECK(headless.err == "knot: no display to open a window on (DISPLAY and WAYLAND_DISPLAY are "
-                          "unset); `knot render` writes the frames to PNG instead\n");
+        CHECK(r.status == 0);
+        CHECK(r.err ==
+              "knot play: no audio device (SDL audio driver 'dummy'): playing silently at 50 Hz\n");
+        const auto bad = run_knot("play --scale 0", "play_bad_scale");
+        CHECK(bad.status == 2);
+        CHECK(bad.err ==
+              "knot: bad --scale '0': expected a whole number 1..16 (see knot play --help)\n");
+        ::setenv("SDL_VIDEODRIVER", "no-such-driver", 1);
+        const auto nodisplay = run_knot("play --frames 5", "play_nodisplay");
+        CHECK(nodisplay.status == 1);
+        CHECK(line_count(nodisplay.err) == 1);
+        CHECK(nodisplay.err.find("knot render") != std::string::npos);
+        // No display at all and no driver asked for: SDL would fall back to its
+        // offscreen driver; knot must refuse instead of playing into nothing.
+        ::unsetenv("SDL_VIDEODRIVER");
+        const auto headless =
+            run_knot_env("env -u DISPLAY -u WAYLAND_DISPLAY", "play --frames 5", "play_headless");
+        CHECK(headless.status == 1);
+        CHECK(headless.err ==
+              "knot: no display to open a window on (DISPLAY and WAYLAND_DISPLAY are "
+              "unset); `knot render` writes the frames to PNG instead\n");
     } else {
-    CHECK(r.status == 1);
-    CHECK(r.err.find("knot render") != std::string::npos);
+        CHECK(r.status == 1);
+        CHECK(r.err.find("knot render") != std::string::npos);
     }
     ::unsetenv("SDL_VIDEODRIVER");
     ::unsetenv("SDL_AUDIODRIVER");
@@ -343,9 +371,10 @@ TEST_CASE("knot --help and every command's --help describe the commands") {
         const char* cmd;
         const char* flag;
     };
-    for (const Case& c : {Case{"render", "--y4m"}, Case{"render", "--compare"}, Case{"play", "--scale"},
-                          Case{"play", "F11"}, Case{"plot", "--from"}, Case{"tracks sample", "--csv"},
-                          Case{"tracks dump", "--out"}, Case{"tracks check", "file"}}) {
+    for (const Case& c :
+         {Case{"render", "--y4m"}, Case{"render", "--compare"}, Case{"play", "--scale"},
+          Case{"play", "F11"}, Case{"plot", "--from"}, Case{"tracks sample", "--csv"},
+          Case{"tracks dump", "--out"}, Case{"tracks check", "file"}}) {
         CAPTURE(c.cmd);
         const auto h = run_knot(std::string(c.cmd) + " --help", "help_cmd");
         CHECK(h.status == 0);
@@ -353,8 +382,8 @@ TEST_CASE("knot --help and every command's --help describe the commands") {
     }
 }
 
-
-TEST_CASE("bare knot prints its version and the commands; --version the version; errors name the subcommand") {
+TEST_CASE("bare knot prints its version and the commands; --version the version; errors name the "
+          "subcommand") {
     const auto bare = run_knot("", "bare");
     CHECK(bare.status == 0);
     CHECK(bare.out.rfind("knot 0.1.0 (with", 0) == 0);
@@ -366,11 +395,14 @@ TEST_CASE("bare knot prints its version and the commands; --version the version;
     CHECK(version.out.rfind("knot 0.1.0 (with", 0) == 0);
     const auto nested = run_knot("tracks check x --bogus", "nested_hint");
     CHECK(nested.status == 2);
-    CHECK(nested.err == "knot: The following argument was not expected: --bogus (see knot tracks check --help)\n");
+    CHECK(
+        nested.err ==
+        "knot: The following argument was not expected: --bogus (see knot tracks check --help)\n");
 }
 
 TEST_CASE("tracks sample: an orientation track is kind orientation, dims 4, q 14, raw [w,x,y,z]") {
-    const auto r = run_knot("tracks sample morph.rot fade --from 2200 --to 2330", "tracks_sample_orientation");
+    const auto r =
+        run_knot("tracks sample morph.rot fade --from 2200 --to 2330", "tracks_sample_orientation");
     REQUIRE(r.status == 0);
     const Json j = parse_json(r.out);
     const Json& jt = j["tracks"][0];
@@ -420,14 +452,17 @@ TEST_CASE("plot: PNG only, and one track's default range is its own keys plus a 
     const std::string dir = fresh_dir("plot_range");
     const auto svg = run_knot("plot fade --out '" + dir + "/x.svg'", "plot_svg");
     CHECK(svg.status == 2);
-    CHECK(svg.err == "knot: --out " + dir + "/x.svg: knot plot writes PNG only (name the file .png) (see knot plot --help)\n");
+    CHECK(svg.err ==
+          "knot: --out " + dir +
+              "/x.svg: knot plot writes PNG only (name the file .png) (see knot plot --help)\n");
     CHECK(!exists(dir + "/x.svg"));
     // torus.camera.zoom's keys, read from the dumped file: the first and last key frames.
     const std::vector<std::string> lines = split_lines(dumped_tracks());
     const int start = find_line(lines, "track torus.camera.zoom ");
     REQUIRE(start >= 0);
     int first = -1, last_key = -1;
-    for (std::size_t i = static_cast<std::size_t>(start) + 1; i < lines.size() && lines[i].rfind("  ", 0) == 0; ++i) {
+    for (std::size_t i = static_cast<std::size_t>(start) + 1;
+         i < lines.size() && lines[i].rfind("  ", 0) == 0; ++i) {
         const int f = std::stoi(words(lines[i])[0]);
         if (first < 0) first = f;
         last_key = f;
@@ -435,6 +470,7 @@ TEST_CASE("plot: PNG only, and one track's default range is its own keys plus a 
     const int margin = std::max(10, (last_key - first) / 20); // the documented margin
     const auto r = run_knot("plot torus.camera.zoom --out '" + dir + "/z.png'", "plot_range");
     CHECK(r.status == 0);
-    CHECK(r.out == "knot plot: " + dir + "/z.png (960x540, frames " + std::to_string(first - margin) + ".." +
-                       std::to_string(last_key + margin) + ")\n");
+    CHECK(r.out == "knot plot: " + dir + "/z.png (960x540, frames " +
+                       std::to_string(first - margin) + ".." + std::to_string(last_key + margin) +
+                       ")\n");
 }

@@ -61,7 +61,8 @@ void same_at_every_row(const TrackSet& a, const TrackSet& b) {
 
 TrackSet parse_file(const std::string& path) {
     const ParsedTracks p = parse_track_file(knot::test::read_file(path), path);
-    for (const Diagnostic& d : p.diagnostics) MESSAGE(d.text());
+    for (const Diagnostic& d : p.diagnostics)
+        MESSAGE(d.text());
     REQUIRE(p.ok());
     return p.set;
 }
@@ -81,8 +82,9 @@ TEST_CASE("export-rocket / import-rocket: .rocket and .track round trips, every 
     REQUIRE(r.status == 0);
     // Nothing lost (every key on a row, every kind Rocket's) but the
     // orientation track, which is not a Rocket track and says so.
-    CHECK(r.err == "knot: note: track 'morph.rot' is an orientation track: not exported (Rocket has no "
-                   "rotation keys)\n");
+    CHECK(r.err ==
+          "knot: note: track 'morph.rot' is an orientation track: not exported (Rocket has no "
+          "rotation keys)\n");
     CHECK(r.out.find("wrote " + dir + "/rows.rocket: ") == 0);
     CHECK(knot::test::exists(dir + "/sync/sync_torus.camera.pos.x.track"));
     CHECK(knot::test::exists(dir + "/sync/sync_fade.track"));
@@ -118,24 +120,27 @@ TEST_CASE("export-rocket of the demo itself reports what Rocket cannot carry") {
 
 TEST_CASE("import-rocket and export-rocket: bad files and flags") {
     const std::string dir = knot::test::fresh_dir("cmd_rocket_bad");
-    knot::test::write_text(dir + "/bad.rocket", "<sync>\n <tracks>\n  <track name=\"fade\">\n </tracks>\n");
+    knot::test::write_text(dir + "/bad.rocket",
+                           "<sync>\n <tracks>\n  <track name=\"fade\">\n </tracks>\n");
     auto r = run_knot("tracks import-rocket '" + dir + "/bad.rocket'", "rocket_bad_xml");
     CHECK(r.status == 1);
-    CHECK(r.err == "knot: " + dir + "/bad.rocket:4:4: error: malformed XML: mismatched tag (expected a "
-                                   "Rocket project file)\n");
+    CHECK(r.err == "knot: " + dir +
+                       "/bad.rocket:4:4: error: malformed XML: mismatched tag (expected a "
+                       "Rocket project file)\n");
     CHECK(r.out.empty());
 
     knot::test::write_text(dir + "/sync_fade.track", std::string("\x01\x00\x00\x00\x00\x00", 6));
     r = run_knot("tracks import-rocket '" + dir + "/sync_fade.track'", "rocket_bad_track");
     CHECK(r.status == 1);
-    CHECK(r.err == "knot: " + dir + "/sync_fade.track: error: truncated: 6 bytes for 1 keys (expected 13)\n");
+    CHECK(r.err == "knot: " + dir +
+                       "/sync_fade.track: error: truncated: 6 bytes for 1 keys (expected 13)\n");
 
     knot::test::write_text(dir + "/other_fade.track", std::string("\x00\x00\x00\x00", 4));
     r = run_knot("tracks import-rocket '" + dir + "/other_fade.track'", "rocket_bad_prefix");
     CHECK(r.status == 1);
     CHECK(r.err.find("error: not named sync_NAME.track (see --prefix)") != std::string::npos);
-    r = run_knot("tracks import-rocket --prefix other '" + dir + "/other_fade.track' --out '" + dir +
-                     "/p.tracks'",
+    r = run_knot("tracks import-rocket --prefix other '" + dir + "/other_fade.track' --out '" +
+                     dir + "/p.tracks'",
                  "rocket_prefix");
     CHECK(r.status == 0); // an empty fade track: the demo's fade keeps its keys
 
@@ -144,7 +149,8 @@ TEST_CASE("import-rocket and export-rocket: bad files and flags") {
     CHECK(r.status == 2);
     r = run_knot("tracks export-rocket", "rocket_no_args");
     CHECK(r.status == 2);
-    CHECK(r.err.find("export-rocket needs FILE.rocket, --track-files DIR or both") != std::string::npos);
+    CHECK(r.err.find("export-rocket needs FILE.rocket, --track-files DIR or both") !=
+          std::string::npos);
     r = run_knot("tracks export-rocket '" + dir + "/no/such/dir/x.rocket'", "rocket_unwritable");
     CHECK(r.status == 1);
     CHECK(r.err.find("no/such/dir/x.rocket") != std::string::npos);

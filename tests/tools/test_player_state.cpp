@@ -1,7 +1,7 @@
 // The player without a window: its clocks, seeking, pausing, reloading,
 // screenshots, messages that fade, and the HUD's lines.
-#include "tools/player_state.hpp"
 #include "tests/tools/tools_test_util.hpp"
+#include "tools/player_state.hpp"
 
 #include <doctest/doctest.h>
 
@@ -25,7 +25,9 @@ struct FakeTime {
     std::uint64_t ticks = 0;
 };
 
-WallClock fake_clock(FakeTime& t) { return WallClock([&t] { return t.ticks; }, 1000); }
+WallClock fake_clock(FakeTime& t) {
+    return WallClock([&t] { return t.ticks; }, 1000);
+}
 
 // Sends stderr to /dev/null while it lives.
 struct QuietStderr {
@@ -57,7 +59,8 @@ bool has_message(const PlayerState& s, const std::string& part, bool error) {
 
 } // namespace
 
-TEST_CASE("player: the wall clock steps whole 50 Hz frames, pauses, caps a stall at one second and wraps") {
+TEST_CASE("player: the wall clock steps whole 50 Hz frames, pauses, caps a stall at one second and "
+          "wraps") {
     FakeTime t;
     WallClock clock = fake_clock(t);
     PlayerState s = state_for();
@@ -172,12 +175,14 @@ TEST_CASE("player: messages show, fade out over a second, then expire") {
     compose(s, kNoteHoldMs + kFadeMs, *none);
     s.messages.clear();
     compose(s, 0, *bare);
-    const std::size_t corner = static_cast<std::size_t>((kScreenH - 1) * kScreenW); // bottom-left pixel
+    const std::size_t corner =
+        static_cast<std::size_t>((kScreenH - 1) * kScreenW); // bottom-left pixel
     CHECK(full->color[corner] == rgb(0, 0, 40));
     const Pixel under = bare->color[corner];
     auto mid = [](int a, int b) { return a + (((b - a) * 128) >> 8); };
     CHECK(half->color[corner] == rgb(mid(static_cast<int>(under >> 16 & 255), 0),
-                                     mid(static_cast<int>(under >> 8 & 255), 0), mid(static_cast<int>(under & 255), 40)));
+                                     mid(static_cast<int>(under >> 8 & 255), 0),
+                                     mid(static_cast<int>(under & 255), 40)));
     CHECK(none->color == bare->color);
 }
 
@@ -209,7 +214,8 @@ TEST_CASE("player: reload keeps the last good tracks and shows the first errors 
     CHECK(s.loaded.tracks.get() == before); // still the last good tracks
     REQUIRE(s.messages.size() == static_cast<std::size_t>(kReloadErrorsShown) + 1);
     for (int i = 0; i < kReloadErrorsShown; ++i) {
-        CHECK(s.messages[static_cast<std::size_t>(i)].text == expected.errors[static_cast<std::size_t>(i)]);
+        CHECK(s.messages[static_cast<std::size_t>(i)].text ==
+              expected.errors[static_cast<std::size_t>(i)]);
         CHECK(s.messages[static_cast<std::size_t>(i)].error);
     }
     const std::size_t n = expected.errors.size();
@@ -236,7 +242,8 @@ TEST_CASE("player: S saves under the shots folder, creating it, and names the fu
     const std::string file = dir + "/deeper/shots/knot_00123.png";
     CHECK(exists(file));
     REQUIRE(s.messages.size() == 1);
-    CHECK(s.messages[0].text == "saved " + std::filesystem::absolute(file).lexically_normal().string());
+    CHECK(s.messages[0].text ==
+          "saved " + std::filesystem::absolute(file).lexically_normal().string());
     CHECK(s.messages[0].text.find("saved /") == 0);
 
     PlayerState d = state_for();
@@ -257,7 +264,8 @@ TEST_CASE("player: the HUD shows angles in degrees, as track files write them") 
     const std::string want = "torus.rot " + deg(120) + " " + deg(50) + " " + deg(0) + " deg";
     CHECK(want == "torus.rot 119.998 49.999 0.000 deg");
     bool found = false;
-    for (const std::string& l : lines) found |= l == want;
+    for (const std::string& l : lines)
+        found |= l == want;
     CHECK(found);
     CHECK(lines[0] == "frame 850/" + std::to_string(demo_frame_count() - 1));
     CHECK(lines[1] == "scene torus");

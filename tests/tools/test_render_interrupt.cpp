@@ -18,11 +18,15 @@ TEST_CASE("render interrupted by SIGTERM leaves only whole frames and no video")
     // The whole demo on one job; the signal comes as soon as the first frame
     // is on disk (so the command is surely past its set-up), thousands of
     // frames before the end.
-    const std::string cmd = "sh -c '\"" + std::string(KNOT_BINARY) + "\" render --jobs 1 --out \"" + dir +
-                            "\" --y4m \"" + dir + ".y4m\" >/dev/null 2>\"" + dir + ".err\" & p=$!; "
-                            "i=0; while [ ! -e \"" + dir + "/frame_00000.png\" ] && [ $i -lt 2000 ]; do "
+    const std::string cmd = "sh -c '\"" + std::string(KNOT_BINARY) + "\" render --jobs 1 --out \"" +
+                            dir + "\" --y4m \"" + dir + ".y4m\" >/dev/null 2>\"" + dir +
+                            ".err\" & p=$!; "
+                            "i=0; while [ ! -e \"" +
+                            dir +
+                            "/frame_00000.png\" ] && [ $i -lt 2000 ]; do "
                             "sleep 0.01; i=$((i+1)); done; "
-                            "kill -TERM $p; wait $p; echo $? >\"" + status + "\"'";
+                            "kill -TERM $p; wait $p; echo $? >\"" +
+                            status + "\"'";
     REQUIRE(std::system(cmd.c_str()) == 0);
     CHECK(read_file(status) == "143\n");
     CHECK(read_file(dir + ".err") ==

@@ -82,7 +82,8 @@ struct Knot {
         return [this] { pump(); };
     }
     void pump_for(int n) {
-        for (int i = 0; i < n; ++i) pump();
+        for (int i = 0; i < n; ++i)
+            pump();
     }
     const Track& zoom() const { return playing.tracks[0]; }
     const Track& pos() const { return playing.tracks[1]; }
@@ -104,8 +105,7 @@ void handshake(ScriptedEditor& editor, Knot& k) {
 }
 
 // Pumps until cond holds (bounded).
-template <class F>
-bool pump_until(Knot& k, F cond) {
+template <class F> bool pump_until(Knot& k, F cond) {
     for (int i = 0; i < 300; ++i) {
         if (cond()) return true;
         k.pump();
@@ -120,7 +120,8 @@ TEST_CASE("scripted editor: greeting, tracks, keys, rows, pause and save") {
     ScriptedEditor editor;
     Knot k(editor.port());
     handshake(editor, k);
-    CHECK(k.client->status() == "rocket 127.0.0.1:" + std::to_string(editor.port()) + ": connected");
+    CHECK(k.client->status() ==
+          "rocket 127.0.0.1:" + std::to_string(editor.port()) + ": connected");
     // Connecting changed nothing: the editor has sent no keys yet.
     CHECK(same_definition(k.zoom(), k.file.tracks[0]));
 
@@ -287,7 +288,8 @@ TEST_CASE("scripted editor: a lost connection keeps the keys and reconnects") {
     // The editor is back: the same handshake, then its keys.
     handshake(editor, k);
     editor.write(ScriptedEditor::set_key(0, 4, 1.0f, 0));
-    REQUIRE(pump_until(k, [&] { return k.zoom().keys.size() == 1 && k.zoom().keys[0].frame == 12; }));
+    REQUIRE(
+        pump_until(k, [&] { return k.zoom().keys.size() == 1 && k.zoom().keys[0].frame == 12; }));
 }
 
 TEST_CASE("no editor yet: knot says so once and plays the file's tracks") {
@@ -300,9 +302,11 @@ TEST_CASE("no editor yet: knot says so once and plays the file's tracks") {
     k.pump_for(120); // 2.4 s of fake time: three attempts
     CHECK(k.client->phase() != RocketClient::Phase::connected);
     int told = 0;
-    for (const std::string& m : k.messages) told += m.find("no editor at") != std::string::npos;
+    for (const std::string& m : k.messages)
+        told += m.find("no editor at") != std::string::npos;
     CHECK(told == 1);
-    CHECK(k.client->status() == "rocket 127.0.0.1:" + std::to_string(port) + ": waiting for the editor");
+    CHECK(k.client->status() ==
+          "rocket 127.0.0.1:" + std::to_string(port) + ": waiting for the editor");
     CHECK(same_definition(k.zoom(), k.file.tracks[0]));
 }
 
@@ -332,7 +336,8 @@ TEST_CASE("retry timing: one attempt a second") {
     t.attempts = &attempts;
     t.now = &now;
     RocketClient c(t, RocketAddress{}, {"a"});
-    for (now = 0; now <= 3000; now += 100) c.update(now);
+    for (now = 0; now <= 3000; now += 100)
+        c.update(now);
     CHECK(attempts == std::vector<long long>{0, 1000, 2000, 3000});
 }
 

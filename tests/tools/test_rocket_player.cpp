@@ -47,8 +47,7 @@ struct Player {
     std::function<void()> pumper() {
         return [this] { pump(); };
     }
-    template <class F>
-    bool until(F cond) {
+    template <class F> bool until(F cond) {
         for (int i = 0; i < 300; ++i) {
             if (cond()) return true;
             pump();
@@ -196,11 +195,14 @@ TEST_CASE("knot play --rocket: the editor's keys, rows, pause and save drive the
     // SAVE_TRACKS writes the playing tracks to the --tracks file and says where.
     editor.write(ScriptedEditor::save());
     const std::string where = std::filesystem::absolute(path).lexically_normal().string();
-    REQUIRE(p.until([&] { return p.said("rocket: saved " + std::to_string(file.tracks.size()) + " tracks to " + where, false); }));
+    REQUIRE(p.until([&] {
+        return p.said("rocket: saved " + std::to_string(file.tracks.size()) + " tracks to " + where,
+                      false);
+    }));
     const ParsedTracks saved = parse_track_file(knot::test::read_file(path), path);
     REQUIRE(saved.ok());
-    CHECK(same_definition(saved.set.tracks[static_cast<std::size_t>(saved.set.find("torus.camera.zoom"))],
-                          zoom));
+    CHECK(same_definition(
+        saved.set.tracks[static_cast<std::size_t>(saved.set.find("torus.camera.zoom"))], zoom));
     // Reloading that file keeps the editor's keys on top of it.
     reload(p.s, p.now);
     p.pump();
@@ -209,7 +211,8 @@ TEST_CASE("knot play --rocket: the editor's keys, rows, pause and save drive the
     // Garbage: one error line, the connection dropped, the tracks kept.
     editor.write(Bytes{7});
     CHECK(editor.closed_by_client(p.pumper()));
-    CHECK(p.said("rocket: garbage from the editor (unknown command byte 7); connection dropped", true));
+    CHECK(p.said("rocket: garbage from the editor (unknown command byte 7); connection dropped",
+                 true));
     CHECK_FALSE(p.s.quit);
     CHECK(sample(p.track("torus.camera.zoom"), 1000, EvalMode::spline)[0] == 3 << q);
     CHECK(p.s.hud_extra[0].find(": lost, reconnecting, row 301") != std::string::npos);
@@ -225,7 +228,9 @@ TEST_CASE("knot play --rocket without --tracks saves knot.tracks in the working 
         Player p(PlayArgs{}, editor.port());
         handshake(editor, p, expected_names(dumped_set()));
         editor.write(ScriptedEditor::save());
-        REQUIRE(p.until([&] { return p.said("rocket: saved " + std::to_string(count) + " tracks to", false); }));
+        REQUIRE(p.until([&] {
+            return p.said("rocket: saved " + std::to_string(count) + " tracks to", false);
+        }));
     }
     std::filesystem::current_path(was);
     const ParsedTracks saved =

@@ -83,8 +83,9 @@ TEST_CASE("malformed projects: one error with line and column") {
                        "Rocket project file)");
     CHECK(error("<song/>") == "bad.rocket:1:1: error: root element <song> (expected <sync> "
                               "(Rocket's Qt editor) or <tracks> (RocketEditor))");
-    CHECK(error("<sync rows=\"8\"/>") ==
-          "bad.rocket:1:1: error: no <tracks> element (expected <sync><tracks>...</tracks></sync>)");
+    CHECK(
+        error("<sync rows=\"8\"/>") ==
+        "bad.rocket:1:1: error: no <tracks> element (expected <sync><tracks>...</tracks></sync>)");
     CHECK(error("<sync><tracks>\n<track name=\"a\">\n  <key row=\"1\" value=\"x\" "
                 "interpolation=\"0\"/></track></tracks></sync>") ==
           "bad.rocket:3:3: error: <key> value=\"x\" is not a finite number (expected a decimal "

@@ -27,7 +27,8 @@ TEST_CASE("rgb_to_yuv601: black, white, grey and the primaries") {
 
 TEST_CASE("y4m header and frame sizes") {
     CHECK(y4m_header(320, 200, 50, Chroma::c444) == "YUV4MPEG2 W320 H200 F50:1 Ip A1:1 C444\n");
-    CHECK(y4m_header(320, 200, 50, Chroma::c420jpeg) == "YUV4MPEG2 W320 H200 F50:1 Ip A1:1 C420jpeg\n");
+    CHECK(y4m_header(320, 200, 50, Chroma::c420jpeg) ==
+          "YUV4MPEG2 W320 H200 F50:1 Ip A1:1 C420jpeg\n");
     CHECK(y4m_frame_size(320, 200, Chroma::c444) == 6 + 320 * 200 * 3);
     CHECK(y4m_frame_size(320, 200, Chroma::c420jpeg) == 6 + 320 * 200 + 2 * 160 * 100);
     CHECK(y4m_frame_size(3, 3, Chroma::c420jpeg) == 6 + 9 + 2 * 4);
@@ -37,8 +38,8 @@ TEST_CASE("y4m 4:4:4 frame: planes in order, one sample per pixel") {
     const Pixel px[4] = {rgb(255, 0, 0), rgb(0, 255, 0), rgb(0, 0, 255), rgb(255, 255, 255)};
     std::vector<std::uint8_t> out;
     append_y4m_frame(px, 2, 2, 2, Chroma::c444, out);
-    const std::vector<std::uint8_t> expected = {'F', 'R', 'A', 'M', 'E', '\n', 82, 144, 41, 235,
-                                                90,  54,  240, 128, 240, 34,   110, 128};
+    const std::vector<std::uint8_t> expected = {'F', 'R', 'A', 'M', 'E', '\n', 82, 144, 41,
+                                                235, 90,  54,  240, 128, 240,  34, 110, 128};
     CHECK(out == expected);
     CHECK(out.size() == y4m_frame_size(2, 2, Chroma::c444));
 }
@@ -91,21 +92,23 @@ TEST_CASE("run_ordered: every item once, consumed in order, never more than the 
         CHECK(bad_worker.load() == 0);
         REQUIRE(order.size() == 200);
         bool in_order = true;
-        for (std::size_t i = 0; i < order.size(); ++i) in_order = in_order && order[i] == static_cast<std::int64_t>(i);
+        for (std::size_t i = 0; i < order.size(); ++i)
+            in_order = in_order && order[i] == static_cast<std::int64_t>(i);
         CHECK(in_order);
     }
 }
 
 TEST_CASE("run_ordered: the first error stops the run and is rethrown") {
     std::vector<std::int64_t> seen;
-    CHECK_THROWS_WITH(run_ordered(
-                          2, 1000, 4,
-                          [](int, std::int64_t index) {
-                              if (index == 37) throw std::runtime_error("frame 37 failed");
-                              return std::vector<std::uint8_t>{};
-                          },
-                          [&](std::int64_t index, std::vector<std::uint8_t>&) { seen.push_back(index); }),
-                      "frame 37 failed");
+    CHECK_THROWS_WITH(
+        run_ordered(
+            2, 1000, 4,
+            [](int, std::int64_t index) {
+                if (index == 37) throw std::runtime_error("frame 37 failed");
+                return std::vector<std::uint8_t>{};
+            },
+            [&](std::int64_t index, std::vector<std::uint8_t>&) { seen.push_back(index); }),
+        "frame 37 failed");
     CHECK(seen.size() <= 37);
     std::int64_t sink_calls = 0;
     CHECK_THROWS_WITH(run_ordered(
@@ -123,7 +126,8 @@ TEST_CASE("Canvas: lines, rectangles and clipping") {
     c.line(0, 0, 9, 9, rgb(255, 0, 0));
     int red = 0;
     for (int y = 0; y < 10; ++y)
-        for (int x = 0; x < 20; ++x) red += c.at(x, y) == rgb(255, 0, 0);
+        for (int x = 0; x < 20; ++x)
+            red += c.at(x, y) == rgb(255, 0, 0);
     CHECK(red == 10);
     CHECK(c.at(4, 4) == rgb(255, 0, 0));
     CHECK(c.at(5, 4) == rgb(0, 0, 0));
@@ -135,7 +139,8 @@ TEST_CASE("Canvas: lines, rectangles and clipping") {
     c.fill_rect(15, 5, 100, 100, rgb(0, 0, 255)); // clipped to 5 x 5
     int blue = 0;
     for (int y = 0; y < 10; ++y)
-        for (int x = 0; x < 20; ++x) blue += c.at(x, y) == rgb(0, 0, 255);
+        for (int x = 0; x < 20; ++x)
+            blue += c.at(x, y) == rgb(0, 0, 255);
     CHECK(blue == 25);
 
     c.line(-50, -50, 100, 100, rgb(9, 9, 9)); // runs off both ends without harm
@@ -145,7 +150,8 @@ TEST_CASE("Canvas: lines, rectangles and clipping") {
     o.rect_outline(0, 0, 5, 4, 1);
     int edge = 0;
     for (int y = 0; y < 4; ++y)
-        for (int x = 0; x < 5; ++x) edge += o.at(x, y) == 1;
+        for (int x = 0; x < 5; ++x)
+            edge += o.at(x, y) == 1;
     CHECK(edge == 14);
 }
 
@@ -178,6 +184,7 @@ TEST_CASE("Canvas: text draws inside its measured box, scaled") {
     b.text(0, 0, "7", 1);
     bool differ = false;
     for (int y = 0; y < 40; ++y)
-        for (int x = 0; x < 100; ++x) differ = differ || a.at(x, y) != b.at(x, y);
+        for (int x = 0; x < 100; ++x)
+            differ = differ || a.at(x, y) != b.at(x, y);
     CHECK(differ);
 }
