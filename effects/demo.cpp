@@ -229,10 +229,13 @@ const std::vector<TextureSlot>& demo_texture_slots() {
 
 DemoPtr make_demo(const TrackSet& tracks, const UserTextures& textures) {
     const std::vector<TextureSlot>& slots = demo_texture_slots();
-    for (const auto& [name, texture] : textures)
+    // An entry, not a structured binding: clang 14 cannot capture a binding in a lambda.
+    for (const auto& entry : textures) {
+        const std::string& name = entry.first;
         if (std::none_of(slots.begin(), slots.end(),
                          [&](const TextureSlot& t) { return t.name == name; }))
             throw std::invalid_argument("the demo has no texture '" + name + "'");
+    }
     DemoPtr demo(new Demo);
     demo->tracks = tracks;
     for (const TrackRequirement& r : demo_requirements()) {
