@@ -262,13 +262,6 @@ template <Mode M> inline Pixel pixel_colour(const Paint& style, const i64* v, i6
     return colour;
 }
 
-template <RasterFill Fill> inline void write(Pixel& dst, Pixel colour) {
-    if constexpr (Fill == RasterFill::count)
-        dst += 1;
-    else
-        dst = colour;
-}
-
 // u/z over 1/z as Q16 texels; the clamp only keeps a sliver's clamped
 // gradients from overflowing the product.
 inline i64 perspective_divide(i64 uz, i64 w) {
@@ -303,10 +296,10 @@ inline void fill_span(const RasterTarget& t, const Paint& style, const Setup& s,
         if constexpr (M.z_test) {
             if (v[plane_depth] > drow[x]) {
                 drow[x] = static_cast<std::int32_t>(v[plane_depth]);
-                write<M.fill>(crow[x], colour);
+                crow[x] = colour;
             }
         } else {
-            write<M.fill>(crow[x], colour);
+            crow[x] = colour;
         }
         each_plane<kPerPixel>([&](auto k) { v[k] += g[k]; });
     };
@@ -478,9 +471,6 @@ void draw_rows(const RasterTarget& t, const RasterStyle& style, const Setup& s, 
         fog ? dispatch_fog<RasterFill::gouraud>(two_left, style.depth_test, t, style, s)
             : dispatch<RasterFill::gouraud>(two_left, style.depth_test, t, style, s);
         break;
-    case RasterFill::count:
-        dispatch<RasterFill::count>(two_left, style.depth_test, t, style, s);
-        break;
     case RasterFill::texture:
         dispatch_textured<RasterFill::texture>(two_left, style.depth_test, fog, style.perspective,
                                                t, style, s);
@@ -521,7 +511,7 @@ bool raster_triangle(const RasterTarget& t, const RasterStyle& style, const Rast
     k.d1y = i64{k.v[1]->y} - a.y;
     k.d2x = i64{k.v[2]->x} - a.x;
     k.d2y = i64{k.v[2]->y} - a.y;
-    const bool fog = style.fog && style.fill != RasterFill::count;
+    const bool fog = style.fog;
     const bool tex = textured(style.fill);
     if (style.depth_test || (tex && style.perspective))
         s.plane[plane_depth] = make_plane<plane_depth>(k);

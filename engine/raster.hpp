@@ -47,7 +47,6 @@ struct RasterVertex {
 enum class RasterFill : std::uint8_t {
     flat,     // every pixel is RasterStyle::flat_color
     gouraud,  // interpolated shade looks up RasterStyle::ramp
-    count,    // adds 1 to the colour word: counts how often a pixel is written
     texture,  // the texel at (u, v), nearest, wrapped
     shademap, // the texel modulated by the interpolated shade (255: the texel itself)
 };
@@ -67,7 +66,7 @@ struct RasterStyle {
     // Depth cueing: the flat or ramp colour is mixed toward fog_color by the
     // vertices' fog weights, interpolated like the shade (mix_q8 in light.hpp).
     // Its own instantiation of the span loop, so triangles without fog pay nothing.
-    bool fog = false; // ignored by RasterFill::count
+    bool fog = false;
     Pixel fog_color = 0;
     // For RasterFill::texture and shademap. Each triangle's coordinates are
     // moved by whole repeats of the texture so they stay small; with

@@ -303,7 +303,7 @@ int run_plot(const PlotArgs& a) {
         throw UsageError("too many panels: " + std::to_string(pairs) + " dimensions, at most " +
                          std::to_string(kMaxPairs) + " in one plot");
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
-    const TrackSet& set = *loaded.tracks;
+    const TrackSet& set = loaded.tracks;
     check_output_path(a.out); // before the drawing, not after
     if (a.from.empty() && a.to.empty()) {
         // By default the tracks' own keys, not the whole demo: a scene's track

@@ -55,7 +55,7 @@ int run_check(const CheckArgs& a) {
     int keys = 0;
     for (const std::string& name : out.from_file)
         keys += static_cast<int>(
-            out.loaded->tracks->tracks[static_cast<std::size_t>(out.loaded->tracks->find(name))]
+            out.loaded->tracks.tracks[static_cast<std::size_t>(out.loaded->tracks.find(name))]
                 .keys.size());
     const std::size_t tracks = out.from_file.size();
     std::printf("%s: OK, %zu track%s, %d key%s\n", a.file.c_str(), tracks, tracks == 1 ? "" : "s",
@@ -67,7 +67,7 @@ int run_check(const CheckArgs& a) {
 // One row per track the demo reads: where its values come from and what they mean.
 int run_list(const ListArgs& a) {
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
-    const TrackSet& set = *loaded.tracks;
+    const TrackSet& set = loaded.tracks;
     std::vector<std::string> from_file;
     if (!a.tracks.empty()) from_file = load_demo(a.tracks).from_file;
     int width = 5; // the longest name, for the columns
@@ -223,7 +223,7 @@ int run_sample(const SampleArgs& a) {
     const EvalMode mode = a.interp == "linear" ? EvalMode::linear : EvalMode::spline;
     check_names(a.names);
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
-    const std::vector<const Track*> chosen = chosen_tracks(*loaded.tracks, a.names);
+    const std::vector<const Track*> chosen = chosen_tracks(loaded.tracks, a.names);
     write_file_atomic("-", a.csv ? sample_csv(chosen, range.from, range.to, mode)
                                  : sample_json(chosen, range.from, range.to, mode));
     return 0;

@@ -52,8 +52,8 @@ int run_export(const ExportArgs& a) {
     if (!a.file.empty() && ends(a.file, 7) != ".rocket")
         throw UsageError("export-rocket writes FILE.rocket, not '" + a.file + "'");
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
-    const Timeline& clock = loaded.tracks->timeline; // the track file's timeline line
-    const RocketExport e = export_rocket(*loaded.tracks, clock);
+    const Timeline& clock = loaded.tracks.timeline; // the track file's timeline line
+    const RocketExport e = export_rocket(loaded.tracks, clock);
     print_notes(e.notes);
     std::size_t keys = 0;
     for (const RocketTrack& t : e.tracks)
@@ -128,11 +128,11 @@ void read_input(const std::string& path, const std::string& prefix, const Timeli
 
 int run_import(const ImportArgs& a) {
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
-    const Timeline& timeline = loaded.tracks->timeline;
+    const Timeline& timeline = loaded.tracks.timeline;
     std::vector<RocketTrack> rocket;
     for (const std::string& f : a.files)
         read_input(f, a.prefix, timeline, rocket);
-    const RocketImportSet s = import_rocket(*loaded.tracks, rocket, timeline);
+    const RocketImportSet s = import_rocket(loaded.tracks, rocket, timeline);
     print_notes(s.notes);
     if (!s.errors.empty()) {
         for (const std::string& e : s.errors)

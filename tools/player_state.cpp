@@ -386,7 +386,7 @@ std::vector<std::string> hud_lines(const PlayerState& s) {
             std::find(names.begin(), names.end(), name) == names.end())
             names.push_back(name);
     }
-    const TrackSet& set = *s.loaded.tracks;
+    const TrackSet& set = s.loaded.tracks;
     for (const std::string& name : names) {
         const int i = set.find(name);
         if (i < 0) continue;

@@ -11,7 +11,7 @@ namespace {
 
 void push_tracks(PlayerState& s, const RocketApplied& a, long long now_ms) {
     for (std::size_t k : a.replaced) {
-        set_demo_track(*s.loaded.demo, s.loaded.tracks->tracks[k]);
+        set_demo_track(*s.loaded.demo, s.loaded.tracks.tracks[k]);
         s.dirty = true;
     }
     if (!a.replaced.empty()) remake_sound(s, now_ms); // a music.* track may be among them
@@ -32,8 +32,8 @@ void post_events(PlayerState& s, const RocketEvents& ev, long long now_ms) {
 
 RocketSession::RocketSession(const PlayerState& s, const RocketAddress& address,
                              std::unique_ptr<RocketTransport> t)
-    : transport(std::move(t)), live(*s.loaded.tracks, s.loaded.tracks->timeline),
-      client(*transport, address, live.names()), tracks_seen(s.loaded.tracks.get()) {}
+    : transport(std::move(t)), live(s.loaded.tracks, s.loaded.tracks.timeline),
+      client(*transport, address, live.names()), demo_seen(s.loaded.demo.get()) {}
 
 std::string rocket_save_path(const PlayerState& s) {
     return s.args.tracks.empty() ? std::string(kRocketSaveName) : s.args.tracks;
@@ -41,14 +41,14 @@ std::string rocket_save_path(const PlayerState& s) {
 
 void rocket_update(PlayerState& s, RocketSession& r, ClockSource& clock, long long now_ms) {
     // A reload replaced the tracks: they are the new base for the editor's keys.
-    if (s.loaded.tracks.get() != r.tracks_seen) {
-        r.tracks_seen = s.loaded.tracks.get();
-        const TrackSet file = *s.loaded.tracks;
-        push_tracks(s, r.live.rebase(file, r.client.tracks(), *s.loaded.tracks), now_ms);
+    if (s.loaded.demo.get() != r.demo_seen) {
+        r.demo_seen = s.loaded.demo.get();
+        const TrackSet file = s.loaded.tracks;
+        push_tracks(s, r.live.rebase(file, r.client.tracks(), s.loaded.tracks), now_ms);
     }
     RocketEvents ev = r.client.update(now_ms);
     post_events(s, ev, now_ms);
-    push_tracks(s, r.live.apply(r.client.tracks(), ev.changed, *s.loaded.tracks), now_ms);
+    push_tracks(s, r.live.apply(r.client.tracks(), ev.changed, s.loaded.tracks), now_ms);
     if (ev.paused && *ev.paused != s.paused) {
         s.paused = *ev.paused;
         clock.pause_changed(s.paused);
@@ -63,7 +63,7 @@ void rocket_update(PlayerState& s, RocketSession& r, ClockSource& clock, long lo
     if (ev.save) {
         const std::string path = rocket_save_path(s);
         try {
-            const std::string note = save_rocket_tracks(*s.loaded.tracks, path);
+            const std::string note = save_rocket_tracks(s.loaded.tracks, path);
             post(s, note, false, now_ms);
             std::printf("knot play: %s\n", note.c_str());
             std::fflush(stdout);

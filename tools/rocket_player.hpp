@@ -26,8 +26,8 @@ struct RocketSession {
     std::unique_ptr<RocketTransport> transport;
     RocketLive live;
     RocketClient client;
-    const TrackSet* tracks_seen = nullptr; // the player's set: a new one means a reload
-    std::string hud;                       // the HUD line last shown
+    const Demo* demo_seen = nullptr; // the player's demo: a new one means a reload
+    std::string hud;                 // the HUD line last shown
 };
 
 // Once a loop, after advance(): everything the editor sent since the last call.

@@ -81,14 +81,14 @@ LoadOutcome load_demo(const std::string& path, const UserTextures& textures) {
     }
 
     LoadedDemo loaded;
-    loaded.tracks = std::make_unique<TrackSet>(std::move(set));
+    loaded.tracks = std::move(set);
     try {
-        loaded.demo = make_demo(*loaded.tracks, textures);
+        loaded.demo = make_demo(loaded.tracks, textures);
     } catch (const std::exception& e) {
         out.errors.push_back(out.name + ": error: " + e.what());
         return out;
     }
-    for (const Track& t : loaded.tracks->tracks)
+    for (const Track& t : loaded.tracks.tracks)
         out.key_count += static_cast<int>(t.keys.size());
     out.loaded = std::move(loaded);
     return out;

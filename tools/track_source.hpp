@@ -6,7 +6,6 @@
 #include "splines/track.hpp"
 #include "splines/track_file.hpp"
 
-#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -16,10 +15,10 @@ namespace knot::cli {
 
 // Tracks bound to the demo: `tracks` is the set the demo was made from (the
 // built-in tracks with a file's in their place), which the tools list, plot
-// and sample; make_demo keeps a copy of its own (demo_tracks), so the demo
-// never points into this one.
+// and sample. make_demo keeps a copy of its own (demo_tracks), so the demo
+// never points into this one and a LoadedDemo moves freely.
 struct LoadedDemo {
-    std::unique_ptr<TrackSet> tracks;
+    TrackSet tracks;
     DemoPtr demo;
 };
 

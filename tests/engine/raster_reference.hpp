@@ -1,10 +1,11 @@
 // An independent, deliberately slow coverage reference for the rasterizer
 // tests: the edge-function inside test with the top-left rule, evaluated per
-// pixel centre with no stepping, and a counting target.
+// pixel centre with no stepping, and a counting canvas.
 #pragma once
 
 #include "engine/raster.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -27,13 +28,30 @@ inline bool reference_covers(RasterVertex a, RasterVertex b, RasterVertex c, int
 }
 
 // A w x h counting canvas inside a one-pixel border, so writes outside the
-// target show up as non-zero border words.
+// target show up as non-zero border words. draw() rasterizes one triangle in
+// flat fill onto a cleared scratch copy and adds 1 to every word it wrote:
+// the counts say how many triangles covered each pixel, with no fill mode of
+// the rasterizer's own kept for the tests' sake.
 struct CountCanvas {
     int w, h;
-    std::vector<Pixel> words;
+    std::vector<Pixel> words, scratch;
     CountCanvas(int w_, int h_)
-        : w(w_), h(h_), words(static_cast<std::size_t>((w_ + 2) * (h_ + 2))) {}
-    RasterTarget target() { return {words.data() + (w + 2) + 1, nullptr, w, h, w + 2}; }
+        : w(w_), h(h_), words(static_cast<std::size_t>((w_ + 2) * (h_ + 2))),
+          scratch(words.size()) {}
+    bool draw(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c,
+              bool cull = false) {
+        std::fill(scratch.begin(), scratch.end(), 0);
+        RasterStyle s;
+        s.fill = RasterFill::flat;
+        s.flat_color = 1; // any colour but the cleared scratch's 0
+        s.depth_test = false;
+        s.cull_back = cull;
+        const RasterTarget t{scratch.data() + (w + 2) + 1, nullptr, w, h, w + 2};
+        const bool drawn = raster_triangle(t, s, a, b, c);
+        for (std::size_t i = 0; i < words.size(); ++i)
+            words[i] += scratch[i] != 0;
+        return drawn;
+    }
     Pixel at(int x, int y) const {
         return words[static_cast<std::size_t>((y + 1) * (w + 2) + x + 1)];
     }
@@ -57,13 +75,5 @@ struct CountCanvas {
         return static_cast<int>(m);
     }
 };
-
-inline RasterStyle count_style(bool cull = false) {
-    RasterStyle s;
-    s.fill = RasterFill::count;
-    s.depth_test = false;
-    s.cull_back = cull;
-    return s;
-}
 
 } // namespace knot::test

@@ -15,8 +15,7 @@ using namespace knot::test;
 TEST_CASE("a huge screen triangle fills the target and nothing beyond") {
     CountCanvas c(50, 30);
     const std::int32_t far = kMaxRasterCoord;
-    CHECK(raster_triangle(c.target(), count_style(), {-far, -far, 0, 0}, {far, -far, 0, 0},
-                          {0, far, 0, 0}));
+    CHECK(c.draw({-far, -far, {}}, {far, -far, {}}, {0, far, {}}));
     CHECK(c.border_writes() == 0);
     CHECK(c.total() == 50 * 30);
     CHECK(c.max_count() == 1);
@@ -26,12 +25,9 @@ TEST_CASE(
     "triangles beyond the coordinate limit are refused, wholly off-target ones write nothing") {
     CountCanvas c(50, 30);
     const std::int32_t over = kMaxRasterCoord + 1;
-    CHECK_FALSE(raster_triangle(c.target(), count_style(), {-over, 0, 0, 0}, {0, 100, 0, 0},
-                                {100, 0, 0, 0}));
-    CHECK(raster_triangle(c.target(), count_style(), {-5000, -5000, 0, 0}, {-100, -5000, 0, 0},
-                          {-100, -100, 0, 0}));
-    CHECK(raster_triangle(c.target(), count_style(), {900, 0, 0, 0}, {5000, 400, 0, 0},
-                          {900, 400, 0, 0}));
+    CHECK_FALSE(c.draw({-over, 0, {}}, {0, 100, {}}, {100, 0, {}}));
+    CHECK(c.draw({-5000, -5000, {}}, {-100, -5000, {}}, {-100, -100, {}}));
+    CHECK(c.draw({900, 0, {}}, {5000, 400, {}}, {900, 400, {}}));
     CHECK(c.total() == 0);
 }
 

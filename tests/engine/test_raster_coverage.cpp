@@ -38,8 +38,8 @@ TEST_CASE("fill rule on a pixel-aligned square: exactly its 10x10 pixels") {
     // Corners on pixel centres (10.5, 10.5) .. (20.5, 20.5): centres on the
     // top and left edges are in, those on the bottom and right edges out.
     const RasterVertex a = sv(168, 168), b = sv(328, 168), d = sv(328, 328), e = sv(168, 328);
-    CHECK(raster_triangle(c.target(), count_style(), a, b, d));
-    CHECK(raster_triangle(c.target(), count_style(), a, d, e));
+    CHECK(c.draw(a, b, d));
+    CHECK(c.draw(a, d, e));
     CHECK(c.total() == 100);
     CHECK(c.max_count() == 1);
     CHECK(c.at(10, 10) == 1);
@@ -52,8 +52,8 @@ TEST_CASE("fill rule on a pixel-aligned square: exactly its 10x10 pixels") {
 TEST_CASE("fill rule on edges between pixel centres: same 10x10 pixels") {
     CountCanvas c(40, 40);
     // Corners on pixel corners (10,10)..(20,20): no centre lies on an edge.
-    CHECK(raster_triangle(c.target(), count_style(), sv(160, 160), sv(320, 160), sv(320, 320)));
-    CHECK(raster_triangle(c.target(), count_style(), sv(160, 160), sv(320, 320), sv(160, 320)));
+    CHECK(c.draw(sv(160, 160), sv(320, 160), sv(320, 320)));
+    CHECK(c.draw(sv(160, 160), sv(320, 320), sv(160, 320)));
     CHECK(c.total() == 100);
     CHECK(c.max_count() == 1);
     CHECK(c.at(10, 10) == 1);
@@ -69,8 +69,8 @@ TEST_CASE("two triangles sharing an edge write every pixel exactly once") {
         const RasterVertex a = sv(coord(rng), coord(rng)), b = sv(coord(rng), coord(rng));
         const RasterVertex p = sv(coord(rng), coord(rng)), q = sv(coord(rng), coord(rng));
         // a-b is shared; p and q lie on either side or the same side.
-        raster_triangle(c.target(), count_style(), a, b, p);
-        raster_triangle(c.target(), count_style(), b, a, q);
+        c.draw(a, b, p);
+        c.draw(b, a, q);
         bad += mismatches(c, {{a, b, p}, {b, a, q}});
         if (signed_area2(a, b, p) * signed_area2(b, a, q) > 0) {
             doubles += c.max_count() > 1;
@@ -78,8 +78,8 @@ TEST_CASE("two triangles sharing an edge write every pixel exactly once") {
             // A convex quad split along its other diagonal covers the same pixels.
             const bool convex = signed_area2(p, q, a) * signed_area2(p, q, b) < 0;
             if (convex) {
-                raster_triangle(other.target(), count_style(), p, q, a);
-                raster_triangle(other.target(), count_style(), q, p, b);
+                other.draw(p, q, a);
+                other.draw(q, p, b);
                 same_split += other.words != c.words;
             }
         }
@@ -107,13 +107,13 @@ TEST_CASE("a fan around a centre covers its disc with no gaps or overlaps") {
     for (int k = 0; k < n; ++k) {
         const RasterVertex a = ring[static_cast<std::size_t>(k)];
         const RasterVertex b = ring[static_cast<std::size_t>((k + 1) % n)];
-        raster_triangle(fan.target(), count_style(), centre, a, b);
+        fan.draw(centre, a, b);
         tris.push_back({centre, a, b});
     }
     // The same polygon as a fan from one of its corners.
     for (int k = 1; k + 1 < n; ++k)
-        raster_triangle(strip.target(), count_style(), ring[0], ring[static_cast<std::size_t>(k)],
-                        ring[static_cast<std::size_t>(k + 1)]);
+        strip.draw(ring[0], ring[static_cast<std::size_t>(k)],
+                   ring[static_cast<std::size_t>(k + 1)]);
     CHECK(fan.max_count() == 1);
     CHECK(mismatches(fan, tris) == 0);
     CHECK(fan.words == strip.words);
@@ -129,7 +129,7 @@ TEST_CASE("random triangles match the reference exactly, both windings") {
         CountCanvas c(32, 32);
         const RasterVertex a = sv(coord(rng), coord(rng)), b = sv(coord(rng), coord(rng)),
                            d = sv(coord(rng), coord(rng));
-        raster_triangle(c.target(), count_style(), a, b, d);
+        c.draw(a, b, d);
         bad += mismatches(c, {{a, b, d}}) + c.border_writes();
     }
     CHECK(bad == 0);
@@ -137,18 +137,18 @@ TEST_CASE("random triangles match the reference exactly, both windings") {
 
 TEST_CASE("degenerate, sub-pixel and back-facing triangles") {
     CountCanvas c(16, 16);
-    CHECK_FALSE(raster_triangle(c.target(), count_style(), sv(8, 8), sv(100, 100), sv(200, 200)));
-    CHECK_FALSE(raster_triangle(c.target(), count_style(), sv(8, 8), sv(8, 8), sv(8, 8)));
+    CHECK_FALSE(c.draw(sv(8, 8), sv(100, 100), sv(200, 200)));
+    CHECK_FALSE(c.draw(sv(8, 8), sv(8, 8), sv(8, 8)));
     // A sliver between rows of pixel centres covers nothing but is accepted.
-    CHECK(raster_triangle(c.target(), count_style(), sv(17, 17), sv(31, 18), sv(30, 20)));
+    CHECK(c.draw(sv(17, 17), sv(31, 18), sv(30, 20)));
     CHECK(c.total() == 0);
     // A tiny triangle around one pixel centre (24, 24) covers exactly it.
-    CHECK(raster_triangle(c.target(), count_style(), sv(22, 22), sv(27, 23), sv(23, 27)));
+    CHECK(c.draw(sv(22, 22), sv(27, 23), sv(23, 27)));
     CHECK(c.total() == 1);
     CHECK(c.at(1, 1) == 1);
     // Counter-clockwise on screen is a back face: culled when asked.
-    CHECK_FALSE(raster_triangle(c.target(), count_style(true), sv(0, 0), sv(0, 160), sv(160, 0)));
-    CHECK(raster_triangle(c.target(), count_style(true), sv(0, 0), sv(160, 0), sv(0, 160)));
+    CHECK_FALSE(c.draw(sv(0, 0), sv(0, 160), sv(160, 0), true));
+    CHECK(c.draw(sv(0, 0), sv(160, 0), sv(0, 160), true));
 }
 
 TEST_CASE("a mesh sharing edges of every orientation covers its rectangle exactly once") {
@@ -181,8 +181,7 @@ TEST_CASE("a mesh sharing edges of every orientation covers its rectangle exactl
                 // Alternate the windings: the rule must not depend on them.
                 const RasterVertex& a = ring[k];
                 const RasterVertex& b = ring[(k + 1) % ring.size()];
-                drawn += k % 2 ? raster_triangle(c.target(), count_style(), centre, a, b)
-                               : raster_triangle(c.target(), count_style(), centre, b, a);
+                drawn += k % 2 ? c.draw(centre, a, b) : c.draw(centre, b, a);
             }
         }
     CHECK(drawn == kRows * kCols * 12);
@@ -209,8 +208,8 @@ TEST_CASE(
     // Triangles with one horizontal edge along row 4's centres, above and below it.
     CountCanvas below(16, 16), above(16, 16);
     const RasterVertex l = sv(16 * 2 + 8, 16 * 4 + 8), r = sv(16 * 10 + 8, 16 * 4 + 8);
-    CHECK(raster_triangle(below.target(), count_style(), l, r, sv(16 * 6 + 8, 16 * 8 + 8)));
-    CHECK(raster_triangle(above.target(), count_style(), l, r, sv(16 * 6 + 8, 16 * 0 + 8)));
+    CHECK(below.draw(l, r, sv(16 * 6 + 8, 16 * 8 + 8)));
+    CHECK(above.draw(l, r, sv(16 * 6 + 8, 16 * 0 + 8)));
     long row4_below = 0, row4_above = 0;
     for (int x = 0; x < 16; ++x) {
         row4_below += below.at(x, 4);

@@ -264,14 +264,14 @@ TEST_CASE("audio clock: a reload re-makes the synth from the new tracks at the s
     // A refused reload (music.volume is one-dimensional): the sound and the
     // picture keep the last good tracks, and the queue is left alone.
     write_text(path, "track music.volume dims=2 q=14 interp=auto-clamped\n  0 0.25 0.25\n");
-    const TrackSet* good = r.s.loaded.tracks.get();
+    const Demo* good = r.s.loaded.demo.get();
     r.dev.given.clear();
     {
         CaptureStderr err(dir + "/stderr.txt");
         apply(r.s, Action::reload, *r.clock, 0);
         r.step();
     }
-    CHECK(r.s.loaded.tracks.get() == good);
+    CHECK(r.s.loaded.demo.get() == good);
     CHECK(r.dev.clears == 1);
     CHECK(r.dev.given.empty()); // the queue goes on: 903 + 5 frames were queued, none played since
     bool said = false;

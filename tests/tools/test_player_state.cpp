@@ -193,7 +193,7 @@ TEST_CASE("player: reload keeps the last good tracks and shows the first errors 
     write_text(path, good);
     ExternalClock clock;
     PlayerState s = state_for(path);
-    const TrackSet* before = s.loaded.tracks.get();
+    const Demo* before = s.loaded.demo.get();
 
     // Four broken keys, two errors each ("1000 banana": no values, and an unknown interpolation).
     std::vector<std::string> lines = split_lines(good);
@@ -211,7 +211,7 @@ TEST_CASE("player: reload keeps the last good tracks and shows the first errors 
         QuietStderr quiet; // the reload prints every error there
         apply(s, Action::reload, clock, 0);
     }
-    CHECK(s.loaded.tracks.get() == before); // still the last good tracks
+    CHECK(s.loaded.demo.get() == before); // still the last good tracks
     REQUIRE(s.messages.size() == static_cast<std::size_t>(kReloadErrorsShown) + 1);
     for (int i = 0; i < kReloadErrorsShown; ++i) {
         CHECK(s.messages[static_cast<std::size_t>(i)].text ==
@@ -225,7 +225,7 @@ TEST_CASE("player: reload keeps the last good tracks and shows the first errors 
     // A good file again: loaded, the errors gone, a note says so.
     write_text(path, good);
     apply(s, Action::reload, clock, 10);
-    CHECK(s.loaded.tracks.get() != before);
+    CHECK(s.loaded.demo.get() != before);
     REQUIRE(s.messages.size() == 1);
     CHECK(s.messages[0].text == "reloaded " + path);
     CHECK(!s.messages[0].error);

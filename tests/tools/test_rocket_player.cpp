@@ -56,7 +56,7 @@ struct Player {
         return cond();
     }
     const Track& track(const std::string& name) const {
-        return s.loaded.tracks->tracks[static_cast<std::size_t>(s.loaded.tracks->find(name))];
+        return s.loaded.tracks.tracks[static_cast<std::size_t>(s.loaded.tracks.find(name))];
     }
     bool said(const std::string& part, bool error) const {
         for (const Message& m : s.messages)
