@@ -3,22 +3,13 @@
 #pragma once
 
 #include "engine/framebuffer.hpp"
+#include "engine/hash.hpp"
 #include "engine/transform.hpp"
 
 #include <array>
 #include <cstdint>
 
 namespace knot::fx {
-
-// A well-mixed 32-bit hash (deterministic "noise").
-constexpr std::uint32_t hash32(std::uint32_t x) {
-    x ^= x >> 16;
-    x *= 0x7feb352dU;
-    x ^= x >> 15;
-    x *= 0x846ca68bU;
-    x ^= x >> 16;
-    return x;
-}
 
 // A gradient through stops at rows given in 1/256 of the height (first at 0,
 // last at 256, increasing), over rows 0 .. rows-1.

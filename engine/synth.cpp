@@ -5,6 +5,7 @@
 #include "engine/synth.hpp"
 
 #include "engine/fixed_math.hpp"
+#include "engine/hash.hpp"
 
 #include <algorithm>
 #include <array>
@@ -25,16 +26,6 @@ std::int64_t ms_to_samples(std::int32_t ms) {
 Adsr envelope_of(const Instrument& in) {
     return {ms_to_samples(in.attack_ms), ms_to_samples(in.decay_ms), in.sustain,
             ms_to_samples(in.release_ms)};
-}
-
-std::uint32_t mix_seed(std::uint32_t x) {
-    // A fixed integer hash (lowbias32) so every note has its own noise.
-    x ^= x >> 16;
-    x *= 0x7feb352du;
-    x ^= x >> 15;
-    x *= 0x846ca68bu;
-    x ^= x >> 16;
-    return x;
 }
 
 } // namespace
@@ -88,7 +79,7 @@ Song compile_song(const Score& score, const std::vector<SongSpan>& spans) {
     std::stable_sort(song.events.begin(), song.events.end(),
                      [](const NoteEvent& a, const NoteEvent& b) { return a.start < b.start; });
     for (std::size_t i = 0; i < song.events.size(); ++i) {
-        song.events[i].seed = mix_seed(static_cast<std::uint32_t>(i) + 0x9e3779b9u);
+        song.events[i].seed = hash32(static_cast<std::uint32_t>(i) + 0x9e3779b9u);
         song.longest = std::max(song.longest, song.events[i].end - song.events[i].start);
     }
     return song;

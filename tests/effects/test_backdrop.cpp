@@ -1,4 +1,4 @@
-// The 2D layers: hash, colour mix, gradient, fade, plasma and starfield, exactly.
+// The 2D layers: colour mix, gradient, fade, plasma and starfield, exactly.
 #include "effects/backdrop.hpp"
 #include "engine/draw2d.hpp"
 
@@ -8,13 +8,6 @@
 
 using namespace knot;
 using namespace knot::fx;
-
-TEST_CASE("hash32 is a fixed integer mix") {
-    static_assert(hash32(0) == 0);
-    CHECK(hash32(1) == 1753845952u);
-    CHECK(hash32(2) == 3507691905u);
-    CHECK(hash32(12345) == 0x912efcf7u);
-}
 
 TEST_CASE("gradient_color: the stop below, mixed toward the next, rounded channel by channel") {
     const Gradient<3> g = {{{0, rgb(0, 0, 0)}, {128, rgb(255, 128, 10)}, {256, rgb(10, 20, 30)}}};
