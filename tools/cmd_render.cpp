@@ -115,6 +115,10 @@ RenderPlan plan_render(const RenderArgs& a) {
     if (a.video == "-" && (p.to_stdout || a.wav == "-"))
         throw UsageError(std::string("--video - and ") + (p.to_stdout ? "--y4m -" : "--wav -") +
                          " cannot both write to stdout");
+    if (!a.video.empty() && video_container(a.video).empty())
+        throw UsageError("--video '" + a.video +
+                         "': name the file .mp4, .m4v, .mov or .mkv (the name chooses the "
+                         "container)");
     if (a.video == "-" && ::isatty(STDOUT_FILENO) == 1)
         throw UsageError("--video -: stdout is a terminal; redirect it to a file or a pipe");
     // With only --y4m, --wav or --video the PNG frames are not written unless --out asks for them.
@@ -348,7 +352,8 @@ void add_render_command(CLI::App& app, Registry& registry) {
     sub->add_option("--video", a->video,
                     "also write an MP4 (H.264 960x600, or 1920x636 with --compare: "
                     "nearest-neighbour 3x; AAC, 50 fps) of frames "
-                    "--from..--to with their sound to FILE.mp4, atomically, through ffmpeg (Debian "
+                    "--from..--to with their sound to FILE.mp4 (.m4v, .mov or .mkv: the name "
+                    "chooses the container), atomically, through ffmpeg (Debian "
                     "package ffmpeg); with --video and no --out no PNG frames are written")
         ->type_name("FILE.mp4");
     sub->add_option(

@@ -1,6 +1,7 @@
 // The MP4 export through ffmpeg (see video_export.hpp).
 #include "tools/video_export.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -43,23 +44,40 @@ std::string find_ffmpeg() {
     return path;
 }
 
-std::vector<std::string> ffmpeg_video_args(const std::string& target) {
-    return {// Quiet: only errors on stderr (read by knot), the frame count on stdout.
-            "-hide_banner", "-nostdin", "-loglevel", "error", "-nostats", "-progress", "pipe:1",
-            "-stats_period", "0.1",
-            // The picture: knot's y4m on stdin; the sound: a WAV on descriptor 3.
-            "-f", "yuv4mpegpipe", "-i", "pipe:0", "-f", "wav", "-i", "pipe:3", "-map", "0:v:0",
-            "-map", "1:a:0",
-            // 3x with nearest neighbour: each demo pixel is a sharp 3x3 block.
-            "-vf", "scale=iw*3:ih*3:flags=neighbor",
-            // ultrafast has no deblocking filter (which would blur the blocks) and
-            // keeps a whole-demo export well inside its time goal (docs/performance.md).
-            "-c:v", "libx264", "-preset", "ultrafast", "-crf", "18", "-pix_fmt", "yuv420p",
-            // knot's y4m is studio-swing BT.601 (tools/y4m.hpp): say so, or players guess BT.709.
-            "-colorspace", "smpte170m", "-color_primaries", "smpte170m", "-color_trc", "smpte170m",
-            "-color_range", "tv", "-c:a", "aac", "-b:a", "192k", "-movflags", "+faststart",
-            // The temporary's name ends in .tmp: the format cannot be guessed from it.
-            "-f", "mp4", "-y", target};
+std::string video_container(const std::string& path) {
+    const std::filesystem::path name = std::filesystem::path(path).filename();
+    if (!name.has_extension()) return "mp4";
+    std::string ext = name.extension().string();
+    for (char& ch : ext)
+        ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (ext == ".mp4" || ext == ".m4v") return "mp4";
+    if (ext == ".mov") return "mov";
+    if (ext == ".mkv") return "matroska";
+    return "";
+}
+
+std::vector<std::string> ffmpeg_video_args(const std::string& target,
+                                           const std::string& container) {
+    std::vector<std::string> args = {
+        // Quiet: only errors on stderr (read by knot), the frame count on stdout.
+        "-hide_banner", "-nostdin", "-loglevel", "error", "-nostats", "-progress", "pipe:1",
+        "-stats_period", "0.1",
+        // The picture: knot's y4m on stdin; the sound: a WAV on descriptor 3.
+        "-f", "yuv4mpegpipe", "-i", "pipe:0", "-f", "wav", "-i", "pipe:3", "-map", "0:v:0", "-map",
+        "1:a:0",
+        // 3x with nearest neighbour: each demo pixel is a sharp 3x3 block.
+        "-vf", "scale=iw*3:ih*3:flags=neighbor",
+        // ultrafast has no deblocking filter (which would blur the blocks) and
+        // keeps a whole-demo export well inside its time goal (docs/performance.md).
+        "-c:v", "libx264", "-preset", "ultrafast", "-crf", "18", "-pix_fmt", "yuv420p",
+        // knot's y4m is studio-swing BT.601 (tools/y4m.hpp): say so, or players guess BT.709.
+        "-colorspace", "smpte170m", "-color_primaries", "smpte170m", "-color_trc", "smpte170m",
+        "-color_range", "tv", "-c:a", "aac", "-b:a", "192k"};
+    // MP4 and QuickTime put their index at the front, so a browser plays while loading.
+    if (container != "matroska") args.insert(args.end(), {"-movflags", "+faststart"});
+    // The temporary's name ends in .tmp: the format cannot be guessed from it.
+    args.insert(args.end(), {"-f", container, "-y", target});
+    return args;
 }
 
 VideoExport::VideoExport(const std::string& ffmpeg, const std::string& path,
@@ -68,7 +86,7 @@ VideoExport::VideoExport(const std::string& ffmpeg, const std::string& path,
     target_ = out_.temp_path();
     if (target_.empty()) target_ = own_temp_ = make_own_temp();
     try {
-        std::vector<std::string> args = ffmpeg_video_args(target_);
+        std::vector<std::string> args = ffmpeg_video_args(target_, video_container(path));
         args.insert(args.begin(), kFfmpeg);
         ffmpeg_ = std::make_unique<ChildProcess>(ffmpeg, args, 2);
     } catch (...) {

@@ -30,9 +30,17 @@ inline constexpr const char* kFfmpegMissing =
 // ffmpeg's path on $PATH; throws std::runtime_error(kFfmpegMissing).
 std::string find_ffmpeg();
 
+// The container a --video file name asks for, as ffmpeg names it: "mp4" for
+// .mp4 and .m4v (and a name without an extension, such as - or a FIFO),
+// "mov" for .mov, "matroska" for .mkv, in any case; "" for any other
+// extension, which the command refuses (ffmpeg writes a temporary whose name
+// says nothing, so the format is always given).
+std::string video_container(const std::string& path);
+
 // ffmpeg's arguments (after the program name): y4m on stdin, a WAV on
-// descriptor 3, the MP4 to `target`.
-std::vector<std::string> ffmpeg_video_args(const std::string& target);
+// descriptor 3, the video to `target` in `container` (from video_container).
+std::vector<std::string> ffmpeg_video_args(const std::string& target,
+                                           const std::string& container = "mp4");
 
 class VideoExport {
   public:

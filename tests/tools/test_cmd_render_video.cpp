@@ -6,6 +6,7 @@
 #include "tests/support/files.hpp"
 #include "tests/tools/image.hpp"
 #include "tests/tools/tools_test_util.hpp"
+#include "tools/video_export.hpp"
 
 #include <doctest/doctest.h>
 
@@ -283,4 +284,44 @@ TEST_CASE(
         left += cmdline.find(dir + "/.knot-") != std::string::npos;
     }
     CHECK(left == 0);
+}
+
+TEST_CASE("render --video: the file name chooses the container; an unknown extension is a usage "
+          "error before anything is written") {
+    CHECK(knot::cli::video_container("demo.mp4") == "mp4");
+    CHECK(knot::cli::video_container("/tmp/a.b/DEMO.M4V") == "mp4");
+    CHECK(knot::cli::video_container("-") == "mp4");
+    CHECK(knot::cli::video_container("/dev/stdout") == "mp4");
+    CHECK(knot::cli::video_container("clip.MOV") == "mov");
+    CHECK(knot::cli::video_container("clip.mkv") == "matroska");
+    CHECK(knot::cli::video_container("clip.txt") == "");
+    CHECK(knot::cli::video_container("clip.mp4.avi") == "");
+
+    const std::string dir = fresh_dir("render_video_container");
+    const auto bad = run_knot("render --video '" + dir + "/v.txt' --from 0 --to 4",
+                              "render_video_container_bad");
+    CHECK(bad.status == 2);
+    CHECK(bad.err == "knot: --video '" + dir +
+                         "/v.txt': name the file .mp4, .m4v, .mov or .mkv (the name chooses the "
+                         "container) (see knot render --help)\n");
+    CHECK(fs::is_empty(dir));
+
+    if (!on_path("ffmpeg") || !on_path("ffprobe")) {
+        MESSAGE("ffmpeg/ffprobe not on PATH: the .mkv export is not checked (Debian package "
+                "ffmpeg)");
+        return;
+    }
+    const auto mkv = run_knot("render --video '" + dir + "/v.mkv' --from 0 --to 4",
+                              "render_video_container_mkv");
+    REQUIRE(mkv.status == 0);
+    const std::string format = std::string(KNOT_TEST_OUTPUT_DIR) + "/render_video_container.format";
+    REQUIRE(std::system(("ffprobe -v error -show_entries format=format_name -of csv=p=0 '" + dir +
+                         "/v.mkv' >'" + format + "'")
+                            .c_str()) == 0);
+    CHECK(read_file(format) == "\"matroska,webm\"\n"); // csv quotes a value with a comma
+    const auto streams = probe_streams(dir + "/v.mkv", "render_video_container_mkv");
+    REQUIRE(streams.size() == 2);
+    CHECK(streams[0].at("codec_name") == "h264");
+    CHECK(streams[0].at("width") == "960");
+    CHECK(streams[1].at("codec_name") == "aac");
 }
