@@ -50,7 +50,10 @@ struct Reader {
     const std::string* file = nullptr;
     RocketProject* out = nullptr;
     std::string error;
-    enum class Root { none, sync, tracks } root = Root::none;
+    // <sync>: the Qt editor. <rootElement>: RocketEditor since 2014 (its
+    // bookmarks, loopmarks and folded groups beside <tracks>). <tracks>: older
+    // RocketEditor files.
+    enum class Root { none, sync, editor, tracks } root = Root::none;
     int depth = 0;
     bool in_tracks = false;
     bool in_track = false;
@@ -115,12 +118,14 @@ struct Reader {
         if (depth == 1) {
             if (std::strcmp(name, "sync") == 0) {
                 root = Root::sync;
+            } else if (std::strcmp(name, "rootElement") == 0) {
+                root = Root::editor;
             } else if (std::strcmp(name, "tracks") == 0) {
                 root = Root::tracks;
                 open_tracks(atts);
             } else {
                 fail("root element <" + clip(name) + ">",
-                     "<sync> (Rocket's Qt editor) or <tracks> (RocketEditor)");
+                     "<sync> (Rocket's Qt editor) or <rootElement> (RocketEditor)");
                 return;
             }
             if (root == Root::sync) {
@@ -132,7 +137,8 @@ struct Reader {
             }
             return;
         }
-        if (root == Root::sync && depth == 2 && std::strcmp(name, "tracks") == 0) {
+        if ((root == Root::sync || root == Root::editor) && depth == 2 &&
+            std::strcmp(name, "tracks") == 0) {
             open_tracks(atts);
             return;
         }

@@ -1,9 +1,9 @@
 // Rocket editor project files (.rocket, XML): written in the Qt editor's
 // format, <sync rows="N"><tracks><track name=".."><key row= value=
 // interpolation=/>..</track></tracks></sync>, and read in that format or in
-// emoon's RocketEditor format (<tracks rows= rowsPerBeat= beatsPerMin=>
-// at the root). Parsed with expat, so a malformed file is one error naming
-// its line and column.
+// emoon's RocketEditor format (<rootElement><tracks rows= rowsPerBeat=
+// beatsPerMin=>.., or <tracks ..> at the root in files before 2014). Parsed
+// with expat, so a malformed file is one error naming its line and column.
 #pragma once
 
 #include "splines/rocket_map.hpp"

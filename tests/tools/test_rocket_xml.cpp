@@ -39,7 +39,7 @@ TEST_CASE("written projects read back to the same floats") {
     CHECK(p.tracks[1].keys == tracks[1].keys);
 }
 
-TEST_CASE("emoon's RocketEditor format: <tracks> at the root, keys unsorted") {
+TEST_CASE("RocketEditor before 2014: <tracks> at the root, keys unsorted") {
     const std::string text = "<?xml version=\"1.0\"?>\n"
                              "<tracks rows=\"10000\" startRow=\"0\" endRow=\"10000\" "
                              "rowsPerBeat=\"4\" beatsPerMin=\"120\">\n"
@@ -56,6 +56,38 @@ TEST_CASE("emoon's RocketEditor format: <tracks> at the root, keys unsorted") {
     CHECK(p.bpm == 120);
     REQUIRE(p.tracks.size() == 1);
     CHECK(p.tracks[0].keys == std::vector<RocketKey>{{0, 0.0f, 2}, {8, 1.0f, 1}});
+}
+
+TEST_CASE("a project RocketEditor saved: <rootElement> around <tracks>, marks beside them") {
+    // The bytes emoon/rocket 68a18d8 (Linux, SDL2) wrote on Ctrl+Shift+S, cut to
+    // two tracks: mxml breaks long tags, and values have six decimals.
+    const std::string text =
+        "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
+        "<rootElement>\n"
+        "\t<bookmark row=\"7\" />\n"
+        "\t<loopmark row=\"9\" />\n"
+        "\t<loopmark row=\"13\" />\n"
+        "<tracks rows=\"10000\" startRow=\"0\" endRow=\"10000\" rowsPerBeat=\"8\"\n"
+        "beatsPerMin=\"125\">\n"
+        "\t<track name=\"fade\" folded=\"0\" muteKeyCount=\"0\" color=\"ffb27474\">\n"
+        "\t\t<key row=\"10\" value=\"0.250000\" interpolation=\"3\" />\n"
+        "\t\t<key row=\"91\" value=\"1.898438\" interpolation=\"2\" />\n"
+        "\t</track>\n"
+        "\t<track name=\"light.dir.x\" folded=\"0\" muteKeyCount=\"0\"\n"
+        "color=\"ffb28050\" />\n"
+        "</tracks>\n"
+        "\t</rootElement>\n";
+    RocketProject p;
+    std::string err;
+    REQUIRE_MESSAGE(read_rocket_xml(text, "ed.rocket", p, err), err);
+    CHECK(p.rows == 10000);
+    CHECK(p.rows_per_beat == 8);
+    CHECK(p.bpm == 125);
+    REQUIRE(p.tracks.size() == 2);
+    CHECK(p.tracks[0].name == "fade");
+    CHECK(p.tracks[0].keys == std::vector<RocketKey>{{10, 0.25f, 3}, {91, 1.898438f, 2}});
+    CHECK(p.tracks[1].name == "light.dir.x");
+    CHECK(p.tracks[1].keys.empty());
 }
 
 TEST_CASE("the Qt editor's extras (bookmarks) are ignored") {
@@ -82,7 +114,7 @@ TEST_CASE("malformed projects: one error with line and column") {
     CHECK(error("") == "bad.rocket:1:1: error: malformed XML: no element found (expected a "
                        "Rocket project file)");
     CHECK(error("<song/>") == "bad.rocket:1:1: error: root element <song> (expected <sync> "
-                              "(Rocket's Qt editor) or <tracks> (RocketEditor))");
+                              "(Rocket's Qt editor) or <rootElement> (RocketEditor))");
     CHECK(
         error("<sync rows=\"8\"/>") ==
         "bad.rocket:1:1: error: no <tracks> element (expected <sync><tracks>...</tracks></sync>)");
