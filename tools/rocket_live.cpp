@@ -10,7 +10,7 @@
 namespace knot::cli {
 
 RocketLive::RocketLive(const TrackSet& file_tracks, Timeline clock)
-    : base_(file_tracks), clock_(clock) {
+    : base_(file_tracks), clock_(clock), told_(file_tracks.tracks.size()) {
     for (std::size_t i = 0; i < base_.tracks.size(); ++i) {
         first_.push_back(names_.size());
         for (std::string& n : rocket_names(base_.tracks[i])) {
@@ -36,8 +36,11 @@ RocketApplied RocketLive::apply(const std::vector<RocketTrack>& editor,
             comps.push_back(r < editor.size() ? &editor[r] : nullptr);
         }
         RocketImport imp = track_from_rocket(base, comps, clock_);
+        const std::vector<std::string>& told = told_[k];
         for (const std::string& n : imp.notes)
-            out.messages.push_back("rocket: " + n);
+            if (std::find(told.begin(), told.end(), n) == told.end())
+                out.messages.push_back("rocket: " + n);
+        told_[k] = imp.notes;
         const std::vector<TrackIssue> issues = try_build_track(imp.track);
         if (!issues.empty()) {
             const TrackIssue& is = issues.front();
@@ -65,6 +68,7 @@ RocketApplied RocketLive::rebase(const TrackSet& file_tracks,
     // The same names and dimensions (the demo's schema); only keys may differ.
     base_ = file_tracks;
     clock_ = file_tracks.timeline;
+    told_.resize(base_.tracks.size());
     std::vector<std::size_t> all;
     for (std::size_t r = 0; r < editor.size(); ++r)
         if (!editor[r].keys.empty()) all.push_back(r);

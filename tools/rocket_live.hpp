@@ -46,6 +46,10 @@ class RocketLive {
     std::vector<std::string> names_;
     std::vector<std::size_t> owner_; // Rocket track -> knot track
     std::vector<std::size_t> first_; // knot track -> its first Rocket track
+    // knot track -> the notes its last rebuild gave: a note (a clamped value)
+    // is shown when it first appears, not again each time another key of the
+    // track changes.
+    std::vector<std::vector<std::string>> told_;
 };
 
 // SAVE_TRACKS: writes live in knot's format to path atomically; returns the

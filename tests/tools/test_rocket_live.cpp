@@ -205,6 +205,38 @@ TEST_CASE("scripted editor: a key that overshoots int16 is refused, the last goo
     CHECK(sample(k.pos(), 60, EvalMode::spline)[0] == 0);
 }
 
+TEST_CASE("scripted editor: an out-of-range value is reported once, not on every later edit") {
+    // RocketEditor sends each edit as one SET_KEY; a track is rebuilt from all
+    // of its keys each time, and the clamp of row 5 must not be told again
+    // when row 4 (or the same row 5 again) is edited.
+    ScriptedEditor editor;
+    Knot k(editor.port());
+    handshake(editor, k);
+    const auto told = [&] {
+        int n = 0;
+        for (const std::string& m : k.messages)
+            n += m.find("row 5: value 1000 in 'zoom' out of range") != std::string::npos;
+        return n;
+    };
+    editor.write(ScriptedEditor::set_key(0, 5, 1000.0f, 0));
+    REQUIRE(pump_until(k, [&] { return k.zoom().keys.size() == 1; }));
+    CHECK(told() == 1);
+    CHECK(contains(k.messages, "rocket: track 'zoom' row 5: value 1000 in 'zoom' out of range "
+                               "(-128 .. 127.996), clamped to 127.996"));
+    editor.write(ScriptedEditor::set_key(0, 4, 0.5f, 0));
+    REQUIRE(pump_until(k, [&] { return k.zoom().keys.size() == 2; }));
+    editor.write(ScriptedEditor::set_key(0, 5, 1000.0f, 0));
+    editor.write(ScriptedEditor::set_key(0, 6, 2.0f, 0));
+    REQUIRE(pump_until(k, [&] { return k.zoom().keys.size() == 3; }));
+    CHECK(told() == 1);
+    CHECK(sample(k.zoom(), 15, EvalMode::spline)[0] == 32767); // still clamped: 127.996 * 256
+    // Fixed in the editor, then out of range again: that is news, told again.
+    editor.write(ScriptedEditor::set_key(0, 5, 1.0f, 0));
+    REQUIRE(pump_until(k, [&] { return sample(k.zoom(), 15, EvalMode::spline)[0] == 256; }));
+    editor.write(ScriptedEditor::set_key(0, 5, 1000.0f, 0));
+    REQUIRE(pump_until(k, [&] { return told() == 2; }));
+}
+
 TEST_CASE("scripted editor: garbage drops the connection, knot keeps its tracks") {
     struct Case {
         const char* what;
