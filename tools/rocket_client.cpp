@@ -38,17 +38,20 @@ RocketClient::RocketClient(RocketTransport& transport, RocketAddress address,
         tracks_.push_back({std::move(n), {}});
 }
 
-std::string RocketClient::status() const {
-    const std::string head = "rocket " + address_.text() + ": ";
+std::string RocketClient::state() const {
     switch (phase_) {
     case Phase::connected:
-        return head + "connected";
+        return "connected";
     case Phase::connecting:
     case Phase::greeting:
-        return head + "connecting";
+        return "connecting";
     default:
-        return head + (was_connected_ ? "lost, reconnecting" : "waiting for the editor");
+        return was_connected_ ? "lost, reconnecting" : "waiting for the editor";
     }
+}
+
+std::string RocketClient::status() const {
+    return "rocket " + address_.text() + ": " + state();
 }
 
 void RocketClient::drop(const std::string& why, long long now_ms, RocketEvents& ev, bool error) {

@@ -69,8 +69,12 @@ class RocketClient {
     Phase phase() const { return phase_; }
     // The editor's keys, one Rocket track per name, in GET_TRACK order.
     const std::vector<RocketTrack>& tracks() const { return tracks_; }
-    // One line for the HUD, e.g. "rocket 127.0.0.1:1338: connected".
+    // The connection in words: "connected", "connecting", "waiting for the
+    // editor" or "lost, reconnecting".
+    std::string state() const;
+    // One line, e.g. "rocket 127.0.0.1:1338: connected".
     std::string status() const;
+    const RocketAddress& address() const { return address_; }
 
   private:
     void drop(const std::string& why, long long now_ms, RocketEvents& ev, bool error);

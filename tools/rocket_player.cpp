@@ -79,10 +79,14 @@ void rocket_update(PlayerState& s, RocketSession& r, ClockSource& clock, long lo
                              sent);
         post_events(s, sent, now_ms);
     }
-    const std::string hud = r.client.status() + ", row " + std::to_string(row);
+    // Two short lines: the HUD is 39 characters wide, and one line with the
+    // address lost the state and the row off its right edge.
+    std::vector<std::string> hud = {"rocket: " + r.client.state(),
+                                    "rocket row " + std::to_string(row) + " (" +
+                                        r.client.address().text() + ")"};
     if (hud != r.hud) {
         r.hud = hud;
-        s.hud_extra = {hud};
+        s.hud_extra = std::move(hud);
         if (s.hud) s.dirty = true;
     }
 }

@@ -2,7 +2,7 @@
 // Once a loop the session reads the editor (tools/rocket_client.hpp), puts
 // the editor's keys into the playing tracks and the demo, seeks and pauses
 // where the editor says, tells the editor knot's row while playing, saves the
-// tracks on SAVE_TRACKS and keeps the HUD's connection line. Pure apart from
+// tracks on SAVE_TRACKS and keeps the HUD's connection lines. Pure apart from
 // the transport and the saved file, so tests drive it without a window.
 #pragma once
 
@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace knot::cli {
 
@@ -27,7 +28,7 @@ struct RocketSession {
     RocketLive live;
     RocketClient client;
     const Demo* demo_seen = nullptr; // the player's demo: a new one means a reload
-    std::string hud;                 // the HUD line last shown
+    std::vector<std::string> hud;    // the HUD lines last shown
 };
 
 // Once a loop, after advance(): everything the editor sent since the last call.

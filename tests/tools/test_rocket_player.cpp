@@ -5,6 +5,8 @@
 // playing tracks. The expected picture comes from a demo made from tracks
 // built by hand.
 #include "effects/demo.hpp"
+#include "engine/draw2d.hpp"
+#include "engine/framebuffer.hpp"
 #include "engine/synth.hpp"
 #include "splines/track_file.hpp"
 #include "tests/support/rocket_editor.hpp"
@@ -186,11 +188,12 @@ TEST_CASE("knot play --rocket: the editor's keys, rows, pause and save drive the
     p.pump();
     CHECK(p.s.frame == 903);
     CHECK(editor.read(5, p.pumper()) == Bytes{3, 0, 0, 1, 0x2D});
-    CHECK(p.s.hud_extra ==
-          std::vector<std::string>{"rocket 127.0.0.1:" + std::to_string(editor.port()) +
-                                   ": connected, row 301"});
+    CHECK(p.s.hud_extra == std::vector<std::string>{
+                               "rocket: connected",
+                               "rocket row 301 (127.0.0.1:" + std::to_string(editor.port()) + ")"});
     const std::vector<std::string> hud = hud_lines(p.s);
-    CHECK(std::find(hud.begin(), hud.end(), p.s.hud_extra[0]) != hud.end());
+    for (const std::string& line : p.s.hud_extra)
+        CHECK(std::find(hud.begin(), hud.end(), line) != hud.end());
 
     // SAVE_TRACKS writes the playing tracks to the --tracks file and says where.
     editor.write(ScriptedEditor::save());
@@ -215,7 +218,14 @@ TEST_CASE("knot play --rocket: the editor's keys, rows, pause and save drive the
                  true));
     CHECK_FALSE(p.s.quit);
     CHECK(sample(p.track("torus.camera.zoom"), 1000, EvalMode::spline)[0] == 3 << q);
-    CHECK(p.s.hud_extra[0].find(": lost, reconnecting, row 301") != std::string::npos);
+    CHECK(p.s.hud_extra == std::vector<std::string>{
+                               "rocket: lost, reconnecting",
+                               "rocket row 301 (127.0.0.1:" + std::to_string(editor.port()) + ")"});
+    // The HUD is drawn from x = 2 in 8-pixel glyphs: every Rocket line must fit
+    // in the 320-pixel window, as "rocket 127.0.0.1:1338: lost, reconnecting,
+    // row 301" did not (RocketEditor's user saw "... lost, reconnectin").
+    for (const std::string& line : p.s.hud_extra)
+        CHECK(2 + text_width(line) <= kScreenW);
 }
 
 TEST_CASE("knot play --rocket without --tracks saves knot.tracks in the working directory") {
