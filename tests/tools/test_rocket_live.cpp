@@ -181,6 +181,41 @@ TEST_CASE("scripted editor: greeting, tracks, keys, rows, pause and save") {
     CHECK(saved.set.tracks[0].keys[0].frame == 30);
 }
 
+TEST_CASE("scripted editor: RocketEditor's own bytes (emoon/rocket 68a18d8, as captured)") {
+    // The real editor answers the greeting and, in the same packet, pauses
+    // the demo and sends its cursor row (PAUSE 1, SET_ROW 10); it sends the
+    // keys it has once a track is asked for, and a cursor move sometimes as
+    // two packets (the command byte, then the row).
+    ScriptedEditor editor;
+    Knot k(editor.port());
+    REQUIRE(editor.accept(k.pumper()));
+    CHECK(editor.read(19, k.pumper()) == text("hello, synctracker!"));
+    Bytes hello = text("hello, demo!");
+    hello.insert(hello.end(), {0x04, 0x01, 0x03, 0x00, 0x00, 0x00, 0x0a});
+    editor.write(hello);
+    Bytes expected;
+    for (const char* n : {"zoom", "pos.x", "pos.y", "pos.z"}) {
+        const Bytes b = ScriptedEditor::get_track(n);
+        expected.insert(expected.end(), b.begin(), b.end());
+    }
+    CHECK(editor.read(expected.size(), k.pumper()) == expected);
+    // Track 0 = 0.25 on row 10, type step, as it sent fade: 00 00000000 0000000a
+    // 3e800000 00.
+    editor.write(
+        Bytes{0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x0a, 0x3e, 0x80, 0x00, 0x00, 0x00});
+    REQUIRE(pump_until(k, [&] { return k.zoom().keys.size() == 1; }));
+    editor.write(Bytes{0x03});
+    k.pump_for(3);
+    editor.write(Bytes{0x00, 0x00, 0x00, 0x0e});
+    REQUIRE(pump_until(k, [&] { return k.seeks.size() == 2; }));
+    CHECK(k.seeks == std::vector<std::uint32_t>{10, 14});
+    CHECK(k.pauses == std::vector<bool>{true});
+    CHECK(k.zoom().keys[0].frame == 30);
+    CHECK(k.zoom().keys[0].interp == Interp::step);
+    CHECK(sample(k.zoom(), 0, EvalMode::spline)[0] == 64); // 0.25 in q=8
+    CHECK(k.client->phase() == RocketClient::Phase::connected);
+}
+
 TEST_CASE("scripted editor: a key that overshoots int16 is refused, the last good track stays") {
     ScriptedEditor editor;
     Knot k(editor.port());
