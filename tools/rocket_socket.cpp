@@ -1,5 +1,6 @@
 // POSIX sockets for the Rocket client: a non-blocking connect polled each
-// frame, reads of whatever arrived, writes queued when the socket is full.
+// frame (to each address the host resolved to in turn, until one answers),
+// reads of whatever arrived, writes queued when the socket is full.
 #include "tools/rocket_socket.hpp"
 
 #include <cerrno>
@@ -18,43 +19,36 @@ namespace {
 
 class TcpTransport final : public RocketTransport {
   public:
-    explicit TcpTransport(const RocketAddress& a) {
+    TcpTransport(const std::vector<std::string>& hosts, std::uint16_t port) {
         addrinfo hints{};
         hints.ai_family = AF_UNSPEC;
         hints.ai_socktype = SOCK_STREAM;
-        addrinfo* res = nullptr;
-        const std::string port = std::to_string(a.port);
-        resolve_error_ = getaddrinfo(a.host.c_str(), port.c_str(), &hints, &res);
-        if (resolve_error_ == 0 && res != nullptr) {
-            std::memcpy(&addr_, res->ai_addr, res->ai_addrlen);
-            addr_len_ = res->ai_addrlen;
-            family_ = res->ai_family;
+        const std::string service = std::to_string(port);
+        for (const std::string& host : hosts) {
+            addrinfo* res = nullptr;
+            const int err = getaddrinfo(host.c_str(), service.c_str(), &hints, &res);
+            if (err != 0 && resolve_error_ == 0) resolve_error_ = err;
+            for (const addrinfo* a = res; a != nullptr; a = a->ai_next) {
+                Candidate c;
+                std::memcpy(&c.addr, a->ai_addr, a->ai_addrlen);
+                c.len = a->ai_addrlen;
+                c.family = a->ai_family;
+                candidates_.push_back(c);
+            }
+            if (res != nullptr) freeaddrinfo(res);
         }
-        if (res != nullptr) freeaddrinfo(res);
     }
     ~TcpTransport() override { close(); }
 
     bool open(std::string& why) override {
         close();
-        if (resolve_error_ != 0) {
-            why = std::string("cannot resolve the host: ") + gai_strerror(resolve_error_);
+        if (candidates_.empty()) {
+            why = std::string("cannot resolve the host: ") +
+                  (resolve_error_ != 0 ? gai_strerror(resolve_error_) : "no address");
             return false;
         }
-        fd_ = ::socket(family_, SOCK_STREAM, 0);
-        if (fd_ < 0 || ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) | O_NONBLOCK) != 0) {
-            why = std::strerror(errno);
-            close();
-            return false;
-        }
-        const int one = 1;
-        ::setsockopt(fd_, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one); // rows go out at once
-        if (::connect(fd_, reinterpret_cast<const sockaddr*>(&addr_), addr_len_) != 0 &&
-            errno != EINPROGRESS) {
-            why = std::strerror(errno);
-            close();
-            return false;
-        }
-        return true;
+        next_ = 0;
+        return connect_next(why);
     }
 
     State poll(std::string& why) override {
@@ -67,6 +61,9 @@ class TcpTransport final : public RocketTransport {
         if (n < 0 || ::getsockopt(fd_, SOL_SOCKET, SO_ERROR, &err, &len) != 0 || err != 0) {
             why = std::strerror(n < 0 ? errno : err);
             close();
+            // The next address of the name, if any: RocketEditor listens on
+            // IPv4 only, and "localhost" is ::1 before 127.0.0.1 on many systems.
+            if (next_ < candidates_.size() && connect_next(why)) return State::connecting;
             return State::closed;
         }
         return State::open;
@@ -112,6 +109,28 @@ class TcpTransport final : public RocketTransport {
     }
 
   private:
+    // Starts a non-blocking connect to the next candidate address that takes
+    // one; false with the last reason when none is left.
+    bool connect_next(std::string& why) {
+        while (next_ < candidates_.size()) {
+            const Candidate& c = candidates_[next_++];
+            fd_ = ::socket(c.family, SOCK_STREAM, 0);
+            if (fd_ < 0 || ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) | O_NONBLOCK) != 0) {
+                why = std::strerror(errno);
+                close();
+                continue;
+            }
+            const int one = 1;
+            ::setsockopt(fd_, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one); // rows go out at once
+            if (::connect(fd_, reinterpret_cast<const sockaddr*>(&c.addr), c.len) == 0 ||
+                errno == EINPROGRESS)
+                return true;
+            why = std::strerror(errno);
+            close();
+        }
+        return false;
+    }
+
     bool flush(std::string& why) {
         std::size_t sent = 0;
         while (sent < outbox_.size()) {
@@ -130,9 +149,13 @@ class TcpTransport final : public RocketTransport {
         return true;
     }
 
-    sockaddr_storage addr_{};
-    socklen_t addr_len_ = 0;
-    int family_ = AF_INET;
+    struct Candidate {
+        sockaddr_storage addr{};
+        socklen_t len = 0;
+        int family = AF_INET;
+    };
+    std::vector<Candidate> candidates_; // every address the hosts resolved to, in order
+    std::size_t next_ = 0;              // the next one to try
     int resolve_error_ = 0;
     int fd_ = -1;
     std::vector<std::uint8_t> outbox_;
@@ -141,7 +164,12 @@ class TcpTransport final : public RocketTransport {
 } // namespace
 
 std::unique_ptr<RocketTransport> make_tcp_transport(const RocketAddress& address) {
-    return std::make_unique<TcpTransport>(address);
+    return make_tcp_transport({address.host}, address.port);
+}
+
+std::unique_ptr<RocketTransport> make_tcp_transport(const std::vector<std::string>& hosts,
+                                                    std::uint16_t port) {
+    return std::make_unique<TcpTransport>(hosts, port);
 }
 
 } // namespace knot::cli

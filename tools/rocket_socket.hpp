@@ -5,12 +5,20 @@
 
 #include "tools/rocket_client.hpp"
 
+#include <cstdint>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace knot::cli {
 
 // A transport to address. A host name that is not a numeric address is
 // resolved once, here (before the player starts), never during a frame.
+// Each address the host resolves to is tried in turn until one answers.
 std::unique_ptr<RocketTransport> make_tcp_transport(const RocketAddress& address);
+// The same over every address of these hosts, in order (the tests give
+// "::1" then "127.0.0.1", as "localhost" resolves on many systems).
+std::unique_ptr<RocketTransport> make_tcp_transport(const std::vector<std::string>& hosts,
+                                                    std::uint16_t port);
 
 } // namespace knot::cli

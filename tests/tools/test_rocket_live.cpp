@@ -62,9 +62,9 @@ struct Knot {
     int saves = 0;
     bool refused = false;
 
-    explicit Knot(std::uint16_t port) {
+    explicit Knot(std::uint16_t port, const std::vector<std::string>& hosts = {}) {
         address.port = port;
-        transport = make_tcp_transport(address);
+        transport = hosts.empty() ? make_tcp_transport(address) : make_tcp_transport(hosts, port);
         client = std::make_unique<RocketClient>(*transport, address, live.names());
     }
     void pump() {
@@ -357,6 +357,19 @@ TEST_CASE("scripted editor: a lost connection keeps the keys and reconnects") {
     editor.write(ScriptedEditor::set_key(0, 4, 1.0f, 0));
     REQUIRE(
         pump_until(k, [&] { return k.zoom().keys.size() == 1 && k.zoom().keys[0].frame == 12; }));
+}
+
+TEST_CASE("a host with an IPv6 address first: knot goes on to its IPv4 address") {
+    // RocketEditor listens on IPv4 only, and "localhost" resolves to ::1
+    // before 127.0.0.1 on many systems (Debian's /etc/hosts): knot used to
+    // try ::1 alone, refused every second, and never reached the editor.
+    ScriptedEditor editor; // 127.0.0.1 only, as RocketEditor
+    Knot k(editor.port(), {"::1", "127.0.0.1"});
+    handshake(editor, k);
+    editor.write(ScriptedEditor::set_key(0, 10, 3.0f, 1));
+    REQUIRE(pump_until(k, [&] { return k.zoom().keys.size() == 1; }));
+    CHECK(sample(k.zoom(), 0, EvalMode::spline)[0] == 768);
+    CHECK_FALSE(contains(k.messages, "no editor at"));
 }
 
 TEST_CASE("no editor yet: knot says so once and plays the file's tracks") {
