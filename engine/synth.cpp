@@ -125,8 +125,10 @@ Renderer::Renderer(const Song& song, const TrackSet* tracks, EvalMode mode,
                 where + "track '" + p.track +
                 "' is not a plain 1-dimensional track (expected dims=1, no angle)");
         c.per_frame.resize(static_cast<std::size_t>(song.frames) + 2);
+        std::vector<TrackValue> raws(c.per_frame.size());
+        sample_frames(t, 0, raws.size(), mode, raws.data());
         for (std::size_t f = 0; f < c.per_frame.size(); ++f) {
-            const std::int64_t raw = sample(t, static_cast<Frame>(f), mode)[0];
+            const std::int64_t raw = raws[f][0];
             // Through the track's own Q format: Hz are whole units, levels Q15.
             const std::int64_t v = !hz       ? raw * (std::int64_t{1} << (15 - t.q))
                                    : t.q > 0 ? round_shift(raw, t.q)

@@ -3,6 +3,7 @@
 #include "splines/segment.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdlib>
 
@@ -60,6 +61,7 @@ bool small_basis(const Segment& s) {
 Segment range_checked(Segment s) {
     const RangeViolation v = find_range_violation(s, kValueMin, kValueMax);
     if (v.dim >= 0) throw SegmentRangeError(v.dim, v.worst, v.excess);
+    s.small = true; // its curve stays in int16 (see Segment::small)
     return s;
 }
 
@@ -90,6 +92,33 @@ std::int64_t eval_precise_wide(const Segment& s, int dim, Param t) {
 
 // v=a; v=((v*t)>>15)+b; v=((v*t)>>15)+c; v=((v*t)>>15)+d, in 64 bits so the
 // products cannot overflow (a 68000 would have used 32x16 multiplies).
+namespace {
+
+template <int D> void eval_batch_n(const SegmentAt* at, std::size_t n, Value* out) {
+    for (std::size_t k = 0; k < n; ++k, out += D) {
+        assert(at[k].segment->small && at[k].segment->dims == D);
+        detail::eval_small_n<D>(*at[k].segment, at[k].t, out);
+    }
+}
+
+} // namespace
+
+void eval_precise_batch(const SegmentAt* at, std::size_t n, int dims, Value* out) {
+    switch (dims) {
+    case 1:
+        return eval_batch_n<1>(at, n, out);
+    case 2:
+        return eval_batch_n<2>(at, n, out);
+    case 3:
+        return eval_batch_n<3>(at, n, out);
+    case 4:
+        return eval_batch_n<4>(at, n, out);
+    default:
+        for (std::size_t k = 0; k < n; ++k, out += dims)
+            eval_precise(*at[k].segment, at[k].t, out);
+    }
+}
+
 void eval_truncating(const Segment& s, Param t, std::int32_t* out) {
     const std::int64_t tt = t;
     for (int d = 0; d < s.dims; ++d) {

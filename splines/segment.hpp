@@ -5,6 +5,7 @@
 #include "splines/fixed.hpp"
 
 #include <array>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -25,7 +26,9 @@ struct Segment {
     SegmentKind kind = SegmentKind::hermite;
     int dims = 1;
     Basis basis{};
-    // |a| + |b| + |c| < 2^18 in every dimension: evaluation needs no 66-bit step.
+    // The quick form (detail::precise_small) is exact: |a| + |b| + |c| < 2^18 in
+    // every dimension, or the segment is range-checked (its curve stays in
+    // int16, so |v - d| < 2^16 bounds the sums). Every segment of a built track.
     bool small = false;
 };
 
@@ -60,9 +63,25 @@ Segment make_ramp_segment(int dims, const Row& p0, const Row& p1);
 std::int64_t eval_precise_wide(const Segment& s, int dim, Param t);
 
 // floor(v + 1/2) of the exact cubic at t in 0..32768, for every dimension.
-// Inline, with the dimension count fixed at compile time: this is the hot path
-// of every track, and must be as quick as a float evaluation.
+// Inline, for one evaluation at a time (a scene sampling its tracks at one
+// frame); it switches on the dimension count each call, so many evaluations
+// of one track go through eval_precise_batch instead.
 inline void eval_precise(const Segment& s, Param t, Value* out);
+
+// One evaluation of a batch: which segment, at which t (0..32768).
+struct SegmentAt {
+    const Segment* segment = nullptr;
+    Param t = 0;
+};
+
+// eval_precise of *at[k].segment at at[k].t for k in 0..n-1, into
+// out[k * dims + d]. Every segment has `dims` dimensions (the segments of one
+// track) and is small (range-checked, as make_segment's and every built
+// track's are). The dimension count is dispatched on once for the whole
+// batch, not once per evaluation as eval_precise must, and there is no
+// small/wide test: the track sampler (sample_frames) and `knot bench` both
+// evaluate through this.
+void eval_precise_batch(const SegmentAt* at, std::size_t n, int dims, Value* out);
 
 // The classic shift-truncate Horner (t <= 32767); may be off by a few LSB and
 // may step a little outside int16, hence the wider result.
@@ -90,21 +109,23 @@ namespace detail {
 
 // t's powers, shared by every dimension of an evaluation.
 struct Powers {
-    std::int64_t t3, t2s, ts; // t^3, 2^15 t^2, 2^30 t (t <= 2^15: each <= 2^45)
+    std::int64_t t, t2, ts; // t, t^2 and 2^15 t (t <= 2^15)
 };
 inline Powers powers(std::int64_t t) {
-    return {t * t * t, (t * t) << 15, t << 30};
+    return {t, t * t, t << 15};
 }
 
-// A small segment (|a| + |b| + |c| < 2^18): |N - d 2^45| <= (2^18 - 1) 2^45, so
-// the sum plus 2^44 fits in int64. The three products are independent (no
-// Horner chain) and t's powers are shared: on the AMD EPYC where knot bench
-// measured the Horner form at 0.88x GLM's float, this form is as quick as it
-// (docs/performance.md).
+// A small segment: N - d 2^45 = m t with m = a t^2 + b 2^15 t + c 2^30, where
+// |m| < 3 2^49. N - d 2^45 is (v - d) 2^45 for the exact value v, so it is
+// below 2^61 when the curve stays in int16 (a range-checked segment), and at
+// most (2^18 - 1) 2^45 when |a| + |b| + |c| < 2^18: plus 2^44 it fits int64
+// either way. Three multiplies per dimension and one for t's powers: on the
+// AMD EPYC, where knot bench measured the Horner form at 0.88x GLM's float,
+// multiplies are what the evaluation waits on (docs/performance.md).
 inline std::int64_t precise_small(const Segment& s, int d, const Powers& p) {
-    const std::int64_t n = std::int64_t{s.basis[0][d]} * p.t3 +
-                           std::int64_t{s.basis[1][d]} * p.t2s + std::int64_t{s.basis[2][d]} * p.ts;
-    return ((n + (std::int64_t{1} << 44)) >> 45) + s.basis[3][d];
+    const std::int64_t m = std::int64_t{s.basis[0][d]} * p.t2 + std::int64_t{s.basis[1][d]} * p.ts +
+                           std::int64_t{s.basis[2][d]} * (std::int64_t{1} << 30);
+    return ((m * p.t + (std::int64_t{1} << 44)) >> 45) + s.basis[3][d];
 }
 
 // Any segment, by Horner: acc2 = (a t + b 2^15) t + c 2^30 stays below 2^51;
@@ -124,16 +145,27 @@ inline std::int64_t precise_one(const Segment& s, int d, std::int64_t t) {
     return s.small ? precise_small(s, d, powers(t)) : precise_wide(s, d, t);
 }
 
+// Every dimension of a small segment.
+template <int D> inline void eval_small_n(const Segment& s, Param t, Value* out) {
+    const Powers p = powers(t);
+    for (int d = 0; d < D; ++d)
+        out[d] = static_cast<Value>(precise_small(s, d, p));
+}
+
+// Every dimension of a segment that is not small. Out of line: inlined, its
+// operands are loaded (and spilled) ahead of the small/wide test, which cost
+// the small form about 6% on the AMD EPYC.
+template <int D> [[gnu::noinline]] void eval_wide_n(const Segment& s, Param t, Value* out) {
+    for (int d = 0; d < D; ++d)
+        out[d] = static_cast<Value>(precise_wide(s, d, t));
+}
+
 // The small/wide choice is made once per evaluation, not per dimension.
 template <int D> inline void eval_precise_n(const Segment& s, Param t, Value* out) {
-    if (s.small) {
-        const Powers p = powers(t);
-        for (int d = 0; d < D; ++d)
-            out[d] = static_cast<Value>(precise_small(s, d, p));
-    } else {
-        for (int d = 0; d < D; ++d)
-            out[d] = static_cast<Value>(precise_wide(s, d, t));
-    }
+    if (s.small)
+        eval_small_n<D>(s, t, out);
+    else
+        eval_wide_n<D>(s, t, out);
 }
 
 } // namespace detail

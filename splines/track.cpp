@@ -352,24 +352,27 @@ bool sampleable(const Track& t) {
     return t.built && !t.keys.empty() && t.resolved.size() == t.keys.size();
 }
 
-} // namespace
-
-void sample(const Track& t, Frame frame, EvalMode mode, std::int32_t* out) {
+// Everything of sample() but a curve's evaluation: either writes the value
+// and returns false, or returns true with the segment and its t in `at`.
+bool value_or_curve(const Track& t, Frame frame, EvalMode mode, std::int32_t* out, SegmentAt& at) {
     const int dims = std::clamp(t.dims, 1, kMaxDims);
     if (!sampleable(t)) {
         std::fill(out, out + dims, 0);
-        return;
+        return false;
     }
     const std::size_t n = t.keys.size();
-    const Location at = locate(t, frame);
-    const std::size_t i = at.key;
-    const std::int64_t f = at.frame;
-    if (t.orientation) return sample_orientation(t, at, mode, out);
+    const Location where = locate(t, frame);
+    const std::size_t i = where.key;
+    const std::int64_t f = where.frame;
+    if (t.orientation) {
+        sample_orientation(t, where, mode, out);
+        return false;
+    }
     const TrackValue& p0 = t.resolved[i];
     const SegmentShape shape = interp_info(t.keys[i].interp).shape;
     if (i + 1 == n || shape == SegmentShape::hold) {
         std::copy(p0.begin(), p0.begin() + dims, out);
-        return;
+        return false;
     }
     const TrackValue& p1 = t.resolved[i + 1];
     const std::int64_t along = f - t.keys[i].frame;                 // 0 .. len - 1
@@ -382,20 +385,55 @@ void sample(const Track& t, Frame frame, EvalMode mode, std::int32_t* out) {
             const std::int64_t span = std::int64_t{p1[du]} - p0[du];
             out[d] = static_cast<std::int32_t>(p0[du] + floor_div(2 * span * along + len, 2 * len));
         }
-        return;
+        return false;
     }
     // t = round(2^15 along / len), halves up: at most 1/65536 from the true tau.
-    const auto param = static_cast<Param>(((along << (kParamShift + 1)) + len) / (2 * len));
-    Value v[kMaxDims];
-    eval_precise(t.segments[i], param, v);
+    at = {&t.segments[i], static_cast<Param>(((along << (kParamShift + 1)) + len) / (2 * len))};
+    return true;
+}
+
+// A curve's value from its segment's: angle segments are relative to their
+// first key.
+void curve_value(const Track& t, const SegmentAt& at, const Value* v, std::int32_t* out) {
+    const int dims = std::clamp(t.dims, 1, kMaxDims);
+    const TrackValue& p0 = t.resolved[static_cast<std::size_t>(at.segment - t.segments.data())];
     for (int d = 0; d < dims; ++d)
         out[d] = (t.angle ? p0[static_cast<std::size_t>(d)] : 0) + std::int32_t{v[d]};
+}
+
+} // namespace
+
+void sample(const Track& t, Frame frame, EvalMode mode, std::int32_t* out) {
+    SegmentAt at;
+    if (!value_or_curve(t, frame, mode, out, at)) return;
+    Value v[kMaxDims];
+    eval_precise(*at.segment, at.t, v);
+    curve_value(t, at, v, out);
 }
 
 TrackValue sample(const Track& track, Frame frame, EvalMode mode) {
     TrackValue v{};
     sample(track, frame, mode, v.data());
     return v;
+}
+
+void sample_frames(const Track& t, Frame first, std::size_t count, EvalMode mode, TrackValue* out) {
+    const int dims = std::clamp(t.dims, 1, kMaxDims);
+    SegmentAt at[kSampleBatch];
+    std::size_t slot[kSampleBatch];
+    Value v[kSampleBatch * kMaxDims];
+    for (std::size_t base = 0; base < count; base += kSampleBatch) {
+        const std::size_t m = std::min(kSampleBatch, count - base);
+        std::size_t curves = 0;
+        for (std::size_t k = base; k < base + m; ++k) {
+            out[k] = TrackValue{};
+            const auto frame = static_cast<Frame>(first + static_cast<std::int64_t>(k));
+            if (value_or_curve(t, frame, mode, out[k].data(), at[curves])) slot[curves++] = k;
+        }
+        eval_precise_batch(at, curves, dims, v);
+        for (std::size_t j = 0; j < curves; ++j)
+            curve_value(t, at[j], &v[j * static_cast<std::size_t>(dims)], out[slot[j]].data());
+    }
 }
 
 void sample_derivative(const Track& t, Frame frame, EvalMode mode, double* out) {

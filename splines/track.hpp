@@ -152,6 +152,14 @@ Location locate(const Track& track, Frame frame); // the track has keys
 void sample(const Track& track, Frame frame, EvalMode mode, std::int32_t* out);
 TrackValue sample(const Track& track, Frame frame, EvalMode mode);
 
+// The values at frames first, first + 1, ..., first + count - 1 (all of them
+// Frames): out[k] is sample(track, first + k, mode). The curve evaluations go
+// to eval_precise_batch kSampleBatch frames at a time, so the dimension count
+// is dispatched on once per batch, not once per frame.
+inline constexpr std::size_t kSampleBatch = 64;
+void sample_frames(const Track& track, Frame first, std::size_t count, EvalMode mode,
+                   TrackValue* out);
+
 // The exact first derivative of the curve (raw units per frame, as a double:
 // it is drawn, never rendered), leaving `frame` towards the next key; 0 while
 // holding. It has no rounding steps, so the linear path's jumps at keys are

@@ -3,8 +3,10 @@
 #include "tools/bench.hpp"
 
 #include "splines/segment.hpp"
+#include "splines/track.hpp"
 #include "tools/glm_reference.hpp"
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -14,11 +16,24 @@ namespace {
 
 constexpr int kSegments = 64;
 constexpr int kDims = 3;
+constexpr std::size_t kSequence = 4096; // a multiple of kSampleBatch
+
+// A float Hermite segment: the same rows as a Segment's, in glm::hermite's order.
+struct FloatSegment {
+    glm::vec3 p0, g0, p1, g1;
+};
+struct FloatAt {
+    const FloatSegment* segment = nullptr;
+    Param t = 0;
+};
 
 struct Fixture {
-    std::vector<Controls> rows;
     std::vector<Segment> segs;
-    std::vector<glm::vec3> p0, p1, g0, g1; // the same values as floats
+    std::vector<FloatSegment> floats; // the same values as floats
+    // The same (segment, t) sequence for both: t steps by a prime, the segment
+    // by one, so no batch repeats a segment at the same t.
+    std::vector<SegmentAt> at;
+    std::vector<FloatAt> float_at;
 };
 
 Fixture make_fixture() {
@@ -34,12 +49,13 @@ Fixture make_fixture() {
             for (int d = 0; d < kDims; ++d)
                 c[r][d] = static_cast<Value>(next());
         f.segs.push_back(make_segment(SegmentKind::hermite, kDims, c));
-        f.rows.push_back(c);
         auto v = [&](int r) { return glm::vec3(c[r][0], c[r][1], c[r][2]); };
-        f.p0.push_back(v(0));
-        f.p1.push_back(v(1));
-        f.g0.push_back(v(2));
-        f.g1.push_back(v(3));
+        f.floats.push_back({v(0), v(2), v(1), v(3)});
+    }
+    for (std::size_t k = 0; k < kSequence; ++k) {
+        const auto t = static_cast<Param>((k * 7919) % kParamOne);
+        f.at.push_back({&f.segs[k % kSegments], t});
+        f.float_at.push_back({&f.floats[k % kSegments], t});
     }
     return f;
 }
@@ -48,40 +64,44 @@ Fixture make_fixture() {
 
 SplineFigures bench_splines(double seconds) {
     const Fixture f = make_fixture();
+    // One call = one batch of kSampleBatch evaluations (one segment at one t,
+    // all three dimensions each), handed to eval_precise_batch as the track
+    // sampler (sample_frames) hands them; the others loop over the same batch.
+    constexpr std::size_t n = kSampleBatch;
+    std::size_t pos = 0;
+    auto next = [&pos] { pos = (pos + n) % kSequence; };
+    Value fixed[n * kDims];
+    std::int32_t wide[n * kDims];
+    glm::vec3 floats[n];
     volatile std::int64_t sink = 0;
     volatile float fsink = 0;
-    // One evaluation = one segment at one t, all three dimensions.
-    Param t = 0;
-    int i = 0;
-    auto step = [&] {
-        t = (t + 7919) & 32767;
-        i = (i + 1) & (kSegments - 1);
-    };
     SplineFigures out;
     const std::vector<double> r = best_rates(
-        3 * seconds, 10, 4096,
+        3 * seconds, 10, 64,
         [&] {
-            Value v[kMaxDims]{};
-            eval_precise(f.segs[static_cast<std::size_t>(i)], t, v);
-            sink = sink + v[0] + v[1] + v[2];
-            step();
+            eval_precise_batch(&f.at[pos], n, kDims, fixed);
+            sink = sink + fixed[pos % (n * kDims)];
+            next();
         },
         [&] {
-            std::int32_t v[kMaxDims]{};
-            eval_truncating(f.segs[static_cast<std::size_t>(i)], t, v);
-            sink = sink + v[0] + v[1] + v[2];
-            step();
+            for (std::size_t k = 0; k < n; ++k)
+                eval_truncating(*f.at[pos + k].segment, f.at[pos + k].t, &wide[k * kDims]);
+            sink = sink + wide[pos % (n * kDims)];
+            next();
         },
         [&] {
-            const auto k = static_cast<std::size_t>(i);
-            const glm::vec3 v = glm::hermite(f.p0[k], f.g0[k], f.p1[k], f.g1[k],
-                                             static_cast<float>(t) / static_cast<float>(kParamOne));
-            fsink = fsink + v.x + v.y + v.z;
-            step();
+            for (std::size_t k = 0; k < n; ++k) {
+                const FloatSegment& s = *f.float_at[pos + k].segment;
+                const float tau =
+                    static_cast<float>(f.float_at[pos + k].t) / static_cast<float>(kParamOne);
+                floats[k] = glm::hermite(s.p0, s.g0, s.p1, s.g1, tau);
+            }
+            fsink = fsink + floats[pos % n].x;
+            next();
         });
-    out.precise_evals_per_s = r[0];
-    out.truncating_evals_per_s = r[1];
-    out.float_evals_per_s = r[2];
+    out.precise_evals_per_s = r[0] * n;
+    out.truncating_evals_per_s = r[1] * n;
+    out.float_evals_per_s = r[2] * n;
     out.precise_vs_float = out.precise_evals_per_s / out.float_evals_per_s;
     (void)sink;
     (void)fsink;

@@ -7,6 +7,7 @@
 #include "tools/parse_args.hpp"
 
 #include "effects/demo.hpp"
+#include "splines/track.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -100,7 +101,7 @@ int run_bench(const BenchArgs& args) {
     };
     std::printf("knot bench (%s, %d cores)%s\n\n", cpu.c_str(), cores,
                 args.quick ? ", quick: short runs" : "");
-    std::printf("spline evaluation (3D Hermite segments)          goal\n");
+    std::printf("spline evaluation (3D Hermite, in batches of %zu)  goal\n", kSampleBatch);
     std::printf("  precise fixed point     %12.0f evals/s\n", sp.precise_evals_per_s);
     std::printf("  truncating fixed point  %12.0f evals/s\n", sp.truncating_evals_per_s);
     std::printf("  GLM float hermite       %12.0f evals/s\n", sp.float_evals_per_s);

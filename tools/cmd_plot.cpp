@@ -233,11 +233,15 @@ void draw_pair(Canvas& c, int top, const Track& t, int dim, Frame from, Frame to
     Series val, vel;
     double buf[kMaxDims];
     const double unit = to_real(t, 1); // real units per raw unit
+    const auto count =
+        static_cast<std::size_t>(std::max<std::int64_t>(0, std::int64_t{to} - from + 1));
+    std::vector<TrackValue> linear(count), spline(count);
+    sample_frames(t, from, count, EvalMode::linear, linear.data());
+    sample_frames(t, from, count, EvalMode::spline, spline.data());
     for (Frame f = from; f <= to; ++f) {
-        val.linear.push_back(
-            to_real(t, sample(t, f, EvalMode::linear)[static_cast<std::size_t>(dim)]));
-        val.spline.push_back(
-            to_real(t, sample(t, f, EvalMode::spline)[static_cast<std::size_t>(dim)]));
+        const auto k = static_cast<std::size_t>(f - from);
+        val.linear.push_back(to_real(t, linear[k][static_cast<std::size_t>(dim)]));
+        val.spline.push_back(to_real(t, spline[k][static_cast<std::size_t>(dim)]));
         sample_derivative(t, f, EvalMode::linear, buf);
         vel.linear.push_back(buf[dim] * unit);
         sample_derivative(t, f, EvalMode::spline, buf);
