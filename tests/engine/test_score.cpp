@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <string>
+#include <utility>
 
 using namespace knot::synth;
 
@@ -85,39 +86,44 @@ TEST_CASE("score: rows in samples") {
 }
 
 TEST_CASE("score: errors name the file, line and column") {
-    CHECK(first_error("song bpm=5\n") ==
-          "t.score:1:10: error: bad value '5' (expected a tempo 20..999 (beats per minute))");
-    CHECK(first_error("\n  tempo 3\n") == "t.score:2:3: error: unknown line start 'tempo' "
-                                          "(expected song, echo, instrument, pattern or section)");
-    CHECK(first_error("instrument a wave=sawtooth\n") ==
-          "t.score:1:19: error: bad value 'sawtooth' (expected saw, square, triangle, sine or "
-          "noise)");
-    CHECK(first_error("instrument a colour=3\n") ==
-          "t.score:1:14: error: unknown attribute 'colour' (expected an instrument attribute "
-          "(docs/score.md))");
-    CHECK(first_error("instrument a cutoff=9000\n") ==
-          "t.score:1:21: error: bad value '9000' (expected a frequency 20..8000 (Hz))");
-    CHECK(first_error("instrument a\ninstrument a\n") ==
-          "t.score:2:12: error: instrument 'a' is defined twice (expected a new name (the first is "
-          "on line 1))");
-    CHECK(
-        first_error("pattern p nobody\n") ==
-        "t.score:1:11: error: unknown instrument 'nobody' (expected an instrument defined above)");
-    CHECK(first_error("instrument a\npattern p a\n  c4 h4\n") ==
-          "t.score:3:6: error: bad note 'h4' (expected a note such as c4, f#3 or eb5, a chord "
-          "c4+e4+g4, '-' (hold) or '.' (rest))");
-    CHECK(first_error("instrument a\npattern p a\n  c4@0\n") ==
-          "t.score:3:6: error: bad velocity '0' (expected 1..9)");
-    CHECK(first_error("instrument a\npattern p a\n  c4+e4+x\n") ==
-          "t.score:3:9: error: bad note 'x' (expected a note such as c4, f#3 or eb5, a chord "
-          "c4+e4+g4, '-' (hold) or '.' (rest))");
-    CHECK(first_error("instrument a\npattern p a\nsection x\n") ==
-          "t.score:2:9: error: pattern 'p' has no steps (expected notes, '-' or '.' on the lines "
-          "after it)");
-    CHECK(first_error("section x\n  nothing\n") ==
-          "t.score:2:3: error: unknown pattern 'nothing' (expected a pattern defined above)");
-    CHECK(first_error("instrument a arp=1,99\n") ==
-          "t.score:1:20: error: bad value '99' (expected semitones -24..24, comma-separated)");
+    const std::pair<std::string, std::string> cases[] = {
+        {"song bpm=5\n",
+         "t.score:1:10: error: bad value '5' (expected a tempo 20..999 (beats per minute))"},
+        {"\n  tempo 3\n", "t.score:2:3: error: unknown line start 'tempo' "
+                          "(expected song, echo, instrument, pattern or section)"},
+        {"instrument a wave=sawtooth\n",
+         "t.score:1:19: error: bad value 'sawtooth' (expected saw, square, triangle, sine or "
+         "noise)"},
+        {"instrument a colour=3\n",
+         "t.score:1:14: error: unknown attribute 'colour' (expected an instrument attribute "
+         "(docs/score.md))"},
+        {"instrument a cutoff=9000\n",
+         "t.score:1:21: error: bad value '9000' (expected a frequency 20..8000 (Hz))"},
+        {"instrument a\ninstrument a\n",
+         "t.score:2:12: error: instrument 'a' is defined twice (expected a new name (the first is "
+         "on line 1))"},
+        {"pattern p nobody\n",
+         "t.score:1:11: error: unknown instrument 'nobody' (expected an instrument defined above)"},
+        {"instrument a\npattern p a\n  c4 h4\n",
+         "t.score:3:6: error: bad note 'h4' (expected a note such as c4, f#3 or eb5, a chord "
+         "c4+e4+g4, '-' (hold) or '.' (rest))"},
+        {"instrument a\npattern p a\n  c4@0\n",
+         "t.score:3:6: error: bad velocity '0' (expected 1..9)"},
+        {"instrument a\npattern p a\n  c4+e4+x\n",
+         "t.score:3:9: error: bad note 'x' (expected a note such as c4, f#3 or eb5, a chord "
+         "c4+e4+g4, '-' (hold) or '.' (rest))"},
+        {"instrument a\npattern p a\nsection x\n",
+         "t.score:2:9: error: pattern 'p' has no steps (expected notes, '-' or '.' on the lines "
+         "after it)"},
+        {"section x\n  nothing\n",
+         "t.score:2:3: error: unknown pattern 'nothing' (expected a pattern defined above)"},
+        {"instrument a arp=1,99\n",
+         "t.score:1:20: error: bad value '99' (expected semitones -24..24, comma-separated)"},
+    };
+    for (const auto& c : cases) {
+        CAPTURE(c.first);
+        CHECK(first_error(c.first) == c.second);
+    }
     CHECK(first_error(std::string(5000, ' ') + "\n") ==
           "t.score:1:1: error: line is 5000 characters long (expected at most 4096)");
     CHECK(first_error("instrument a\npattern p a\n  b#9\n") != ""); // above MIDI 131

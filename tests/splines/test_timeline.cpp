@@ -6,6 +6,8 @@
 #include <doctest/doctest.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 using namespace knot;
 
@@ -21,6 +23,14 @@ Timeline timeline(Ratio bpm, Ratio rows_per_beat) {
 std::string first_error(const std::string& text) {
     const ParsedTracks p = parse_track_file(text, "demo.tracks");
     return p.diagnostics.empty() ? "" : p.diagnostics.front().text();
+}
+
+// Each text's first error is exactly the one given.
+void check_first_errors(const std::vector<std::pair<std::string, std::string>>& cases) {
+    for (const auto& c : cases) {
+        CAPTURE(c.first);
+        CHECK(first_error(c.first) == c.second);
+    }
 }
 
 } // namespace
@@ -131,44 +141,48 @@ TEST_CASE("written back, every key keeps its unit, and the timeline its line") {
 }
 
 TEST_CASE("a time off the frame grid names the two nearest frames") {
-    CHECK(first_error("track a\n 0 0\n b0.1 1\n") ==
-          "demo.tracks:3:2: error: time 'b0.1' is not a whole frame: it falls between frames 2 and "
-          "3 at 125 bpm, 8 rows a beat (expected a time on a whole frame at 50 frames per second)");
-    CHECK(first_error("timeline bpm=127.5 rows_per_beat=4\ntrack a\n r0 0\n r1 1\n") ==
-          "demo.tracks:4:2: error: time 'r1' is not a whole frame: it falls between frames 5 and "
-          "6 at 127.5 bpm, 4 rows a beat (expected a time on a whole frame at 50 frames per "
-          "second)");
-    CHECK(first_error("track a\n -0.03s 0\n") ==
-          "demo.tracks:2:2: error: time '-0.03s' is not a whole frame: it falls between frames -2 "
-          "and -1 (expected a time on a whole frame at 50 frames per second)");
-    CHECK(first_error("track a\n r1.5 0\n") ==
-          "demo.tracks:2:2: error: malformed time 'r1.5' (expected a frame like 150, seconds like "
-          "3.5s, beats like b12.5 or rows like r96)");
-    CHECK(first_error("track a\n b99999999 0\n") ==
-          "demo.tracks:2:2: error: key frame 2399999976 out of range (expected a frame within "
-          "-33554432 .. 33554432)");
+    check_first_errors({
+        {"track a\n 0 0\n b0.1 1\n",
+         "demo.tracks:3:2: error: time 'b0.1' is not a whole frame: it falls between frames 2 and "
+         "3 at 125 bpm, 8 rows a beat (expected a time on a whole frame at 50 frames per second)"},
+        {"timeline bpm=127.5 rows_per_beat=4\ntrack a\n r0 0\n r1 1\n",
+         "demo.tracks:4:2: error: time 'r1' is not a whole frame: it falls between frames 5 and "
+         "6 at 127.5 bpm, 4 rows a beat (expected a time on a whole frame at 50 frames per "
+         "second)"},
+        {"track a\n -0.03s 0\n",
+         "demo.tracks:2:2: error: time '-0.03s' is not a whole frame: it falls between frames -2 "
+         "and -1 (expected a time on a whole frame at 50 frames per second)"},
+        {"track a\n r1.5 0\n",
+         "demo.tracks:2:2: error: malformed time 'r1.5' (expected a frame like 150, seconds like "
+         "3.5s, beats like b12.5 or rows like r96)"},
+        {"track a\n b99999999 0\n",
+         "demo.tracks:2:2: error: key frame 2399999976 out of range (expected a frame within "
+         "-33554432 .. 33554432)"},
+    });
 }
 
 TEST_CASE("bad timeline lines") {
-    CHECK(first_error("timeline fps=60\ntrack a\n 0 0\n") ==
-          "demo.tracks:1:10: error: fps '60' is not supported: knot's demo runs at 50 frames per "
-          "second (expected fps=50)");
-    CHECK(first_error("timeline bpm=0\ntrack a\n 0 0\n") ==
-          "demo.tracks:1:10: error: invalid bpm '0' (expected a bpm of 1 .. 1000 with at most 3 "
-          "decimals, like bpm=127.5)");
+    check_first_errors({
+        {"timeline fps=60\ntrack a\n 0 0\n",
+         "demo.tracks:1:10: error: fps '60' is not supported: knot's demo runs at 50 frames per "
+         "second (expected fps=50)"},
+        {"timeline bpm=0\ntrack a\n 0 0\n",
+         "demo.tracks:1:10: error: invalid bpm '0' (expected a bpm of 1 .. 1000 with at most 3 "
+         "decimals, like bpm=127.5)"},
+        {"timeline swing=2\ntrack a\n 0 0\n",
+         "demo.tracks:1:10: error: unknown timeline attribute 'swing=2' (expected fps=50, bpm=X "
+         "or rows_per_beat=X)"},
+        {"timeline bpm=120 bpm=121\ntrack a\n 0 0\n",
+         "demo.tracks:1:18: error: duplicate attribute 'bpm' (expected each attribute once)"},
+        {"track a\n 0 0\ntimeline bpm=120\n",
+         "demo.tracks:3:1: error: timeline line after a track (expected one timeline line, before "
+         "the first track)"},
+        {"timeline\ntimeline bpm=120\ntrack a\n 0 0\n",
+         "demo.tracks:2:1: error: second timeline line (the first is on line 1) (expected one "
+         "timeline line, before the first track)"},
+    });
     CHECK(first_error("timeline bpm=120.1234\ntrack a\n 0 0\n").find("invalid bpm '120.1234'") !=
           std::string::npos);
     CHECK(first_error("timeline rows_per_beat=0\ntrack a\n 0 0\n")
               .find("invalid rows_per_beat '0' (expected 0.001 .. 256") != std::string::npos);
-    CHECK(first_error("timeline swing=2\ntrack a\n 0 0\n") ==
-          "demo.tracks:1:10: error: unknown timeline attribute 'swing=2' (expected fps=50, bpm=X "
-          "or rows_per_beat=X)");
-    CHECK(first_error("timeline bpm=120 bpm=121\ntrack a\n 0 0\n") ==
-          "demo.tracks:1:18: error: duplicate attribute 'bpm' (expected each attribute once)");
-    CHECK(first_error("track a\n 0 0\ntimeline bpm=120\n") ==
-          "demo.tracks:3:1: error: timeline line after a track (expected one timeline line, before "
-          "the first track)");
-    CHECK(first_error("timeline\ntimeline bpm=120\ntrack a\n 0 0\n") ==
-          "demo.tracks:2:1: error: second timeline line (the first is on line 1) (expected one "
-          "timeline line, before the first track)");
 }

@@ -22,6 +22,18 @@ std::vector<std::string> errors(const std::string& text) {
 
 using Lines = std::vector<std::string>;
 
+// Each text gives exactly its one error line.
+struct OneError {
+    std::string text;
+    std::string error;
+};
+void check_errors(const std::vector<OneError>& cases) {
+    for (const OneError& c : cases) {
+        CAPTURE(c.text);
+        CHECK(errors(c.text) == Lines{c.error});
+    }
+}
+
 } // namespace
 
 TEST_CASE("a UTF-8 byte-order mark is accepted") {
@@ -34,18 +46,17 @@ TEST_CASE("a UTF-8 byte-order mark is accepted") {
 }
 
 TEST_CASE("nan and inf are named as not numbers, once") {
-    CHECK(errors("track a\n 0 nan\n") ==
-          Lines{"demo.tracks:2:4: error: 'nan' is not a number (expected a decimal number like "
-                "-12.5)"});
-    CHECK(errors("track a dims=2\n 0 1 -Inf\n") ==
-          Lines{"demo.tracks:2:6: error: '-Inf' is not a number (expected a decimal number like "
-                "-12.5)"});
-    CHECK(errors("track a\n 0 1 tcb tension=NaN\n") ==
-          Lines{"demo.tracks:2:18: error: 'NaN' is not a number (expected a decimal number like "
-                "-12.5)"});
-    CHECK(errors("track a\n 0 0 hermite infinity 1\n 1 0\n") ==
-          Lines{"demo.tracks:2:14: error: 'infinity' is not a number (expected a decimal number "
-                "like -12.5)"});
+    check_errors({
+        {"track a\n 0 nan\n",
+         "demo.tracks:2:4: error: 'nan' is not a number (expected a decimal number like -12.5)"},
+        {"track a dims=2\n 0 1 -Inf\n",
+         "demo.tracks:2:6: error: '-Inf' is not a number (expected a decimal number like -12.5)"},
+        {"track a\n 0 1 tcb tension=NaN\n",
+         "demo.tracks:2:18: error: 'NaN' is not a number (expected a decimal number like -12.5)"},
+        {"track a\n 0 0 hermite infinity 1\n 1 0\n",
+         "demo.tracks:2:14: error: 'infinity' is not a number (expected a decimal number like "
+         "-12.5)"},
+    });
 }
 
 TEST_CASE("significant digits are counted properly; tiny values round or are refused clearly") {
@@ -66,10 +77,12 @@ TEST_CASE("significant digits are counted properly; tiny values round or are ref
 }
 
 TEST_CASE("tcb parameters are range-checked before rounding") {
-    CHECK(errors("track a\n 0 1 tcb tension=1.0001\n") ==
-          Lines{"demo.tracks:2:18: error: tension '1.0001' out of range (expected -1 .. 1)"});
-    CHECK(errors("track a\n 0 1 tcb bias=-1.00001\n") ==
-          Lines{"demo.tracks:2:15: error: bias '-1.00001' out of range (expected -1 .. 1)"});
+    check_errors({
+        {"track a\n 0 1 tcb tension=1.0001\n",
+         "demo.tracks:2:18: error: tension '1.0001' out of range (expected -1 .. 1)"},
+        {"track a\n 0 1 tcb bias=-1.00001\n",
+         "demo.tracks:2:15: error: bias '-1.00001' out of range (expected -1 .. 1)"},
+    });
     const ParsedTracks p =
         parse_track_file("track a\n 0 1 tcb tension=1 continuity=-1 bias=0.99999\n", "t");
     REQUIRE(p.ok());
@@ -77,17 +90,18 @@ TEST_CASE("tcb parameters are range-checked before rounding") {
 }
 
 TEST_CASE("repeated tcb parameters and a wrong bezier handle count") {
-    CHECK(errors("track a\n 0 1 tcb tension=0.5 tension=0.5\n") ==
-          Lines{"demo.tracks:2:22: error: duplicate tension (expected each tcb parameter once)"});
-    CHECK(errors("track a\n 0 1 continuity=0 bias=0 continuity=1\n") ==
-          Lines{"demo.tracks:2:26: error: duplicate continuity (expected each tcb parameter "
-                "once)"});
-    CHECK(errors("track a dims=2\n 0 0 0 bezier 1 2 3\n 1 0 0\n") ==
-          Lines{"demo.tracks:2:15: error: bezier key has 3 handle numbers (expected none or 4: 2 "
-                "handle offsets from this key, then 2 from the next)"});
-    CHECK(errors("track a dims=2\n 0 0 0 bezier 1 2 3 4 5\n 1 0 0\n") ==
-          Lines{"demo.tracks:2:15: error: bezier key has 5 handle numbers (expected none or 4: 2 "
-                "handle offsets from this key, then 2 from the next)"});
+    check_errors({
+        {"track a\n 0 1 tcb tension=0.5 tension=0.5\n",
+         "demo.tracks:2:22: error: duplicate tension (expected each tcb parameter once)"},
+        {"track a\n 0 1 continuity=0 bias=0 continuity=1\n",
+         "demo.tracks:2:26: error: duplicate continuity (expected each tcb parameter once)"},
+        {"track a dims=2\n 0 0 0 bezier 1 2 3\n 1 0 0\n",
+         "demo.tracks:2:15: error: bezier key has 3 handle numbers (expected none or 4: 2 handle "
+         "offsets from this key, then 2 from the next)"},
+        {"track a dims=2\n 0 0 0 bezier 1 2 3 4 5\n 1 0 0\n",
+         "demo.tracks:2:15: error: bezier key has 5 handle numbers (expected none or 4: 2 handle "
+         "offsets from this key, then 2 from the next)"},
+    });
 }
 
 TEST_CASE("at most kMaxTracks tracks") {

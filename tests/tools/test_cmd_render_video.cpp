@@ -159,47 +159,46 @@ TEST_CASE("render --video -: the finished MP4 on stdout, and nothing else there"
     CHECK(streams[0].at("nb_frames") == "10");
 }
 
-TEST_CASE("render --video: no ffmpeg on PATH is one line naming the Debian package, and nothing "
-          "written") {
-    const std::string dir = fresh_dir("render_video_noffmpeg");
-    fs::create_directories(dir + "/bin");
-    const auto r =
-        run_knot_env("env PATH='" + dir + "/bin'",
-                     "render --video '" + dir + "/v.mp4' --from 0 --to 9", "render_video_noffmpeg");
-    CHECK(r.status == 1);
-    CHECK(r.err == "knot: ffmpeg not found on PATH: install the Debian package ffmpeg\n");
-    CHECK(r.out == "");
-    CHECK(names_in(dir) == std::vector<std::string>{"bin"});
-}
-
-TEST_CASE("render --video: ffmpeg failing midway is 'ffmpeg failed: its last line', exit 1, "
-          "nothing left") {
-    const std::string dir = fresh_dir("render_video_fails");
-    // Reads the y4m header, then dies while knot still writes frames (a broken pipe).
-    const std::string bin =
-        fake_ffmpeg(dir + "/../render_video_fails_bin",
-                    "read -r header\necho 'first line' >&2\necho 'fake: it broke' >&2\nexit 3\n");
-    const auto r =
-        run_knot_env("env PATH='" + bin + "'",
-                     "render --video '" + dir + "/v.mp4' --from 0 --to 99", "render_video_fails");
-    CHECK(r.status == 1);
-    CHECK(r.err == "knot: ffmpeg failed: fake: it broke\n");
-    CHECK(r.out == "");
-    CHECK(fs::is_empty(dir));
-}
-
-TEST_CASE("render --video: an ffmpeg that cannot be started is one line naming it, nothing left") {
-    const std::string dir = fresh_dir("render_video_noexec");
-    const std::string bin = dir + "/../render_video_noexec_bin";
-    fs::create_directories(bin);
-    write_text(bin + "/ffmpeg", "#!/no/such/interpreter\n"); // exec fails: ENOENT
-    ::chmod((bin + "/ffmpeg").c_str(), 0755);
-    const auto r =
-        run_knot_env("env PATH='" + bin + "'", "render --video '" + dir + "/v.mp4' --from 0 --to 9",
-                     "render_video_noexec");
-    CHECK(r.status == 1);
-    CHECK(r.err == "knot: cannot run " + bin + "/ffmpeg: No such file or directory\n");
-    CHECK(fs::is_empty(dir));
+TEST_CASE("render --video: no ffmpeg, an ffmpeg failing midway, an ffmpeg that cannot start: "
+          "one line each, exit 1, nothing written") {
+    struct BrokenFfmpeg {
+        std::string tag;
+        std::string script; // the whole text of the fake ffmpeg; empty: none on PATH
+        int to;             // the last frame rendered
+        std::string err;    // knot's one line; BIN stands for the fake's folder
+    };
+    const std::vector<BrokenFfmpeg> cases = {
+        {"render_video_noffmpeg", "", 9,
+         "knot: ffmpeg not found on PATH: install the Debian package ffmpeg\n"},
+        // Reads the y4m header, then dies while knot still writes frames (a broken pipe).
+        {"render_video_fails",
+         "#!/bin/sh\nread -r header\necho 'first line' >&2\necho 'fake: it broke' >&2\nexit 3\n",
+         99, "knot: ffmpeg failed: fake: it broke\n"},
+        // exec fails: ENOENT
+        {"render_video_noexec", "#!/no/such/interpreter\n", 9,
+         "knot: cannot run BIN/ffmpeg: No such file or directory\n"},
+    };
+    for (const BrokenFfmpeg& c : cases) {
+        CAPTURE(c.tag);
+        const std::string dir = fresh_dir(c.tag);
+        const std::string bin = dir + "/../" + c.tag + "_bin";
+        fs::remove_all(bin);
+        fs::create_directories(bin);
+        if (!c.script.empty()) {
+            write_text(bin + "/ffmpeg", c.script);
+            ::chmod((bin + "/ffmpeg").c_str(), 0755);
+        }
+        const auto r = run_knot_env(
+            "env PATH='" + bin + "'",
+            "render --video '" + dir + "/v.mp4' --from 0 --to " + std::to_string(c.to), c.tag);
+        std::string err = c.err;
+        if (const std::size_t at = err.find("BIN"); at != std::string::npos)
+            err.replace(at, 3, bin);
+        CHECK(r.status == 1);
+        CHECK(r.err == err);
+        CHECK(r.out == "");
+        CHECK(fs::is_empty(dir));
+    }
 }
 
 TEST_CASE(
@@ -217,13 +216,13 @@ TEST_CASE(
         cases.emplace_back(dir + "/ro/v.mp4",
                            "knot: cannot write " + dir + "/ro/v.mp4: Permission denied\n");
     }
-    for (const auto& [path, err] : cases) {
-        CAPTURE(path);
+    for (const auto& c : cases) { // no structured binding: clang 14 cannot capture one
+        CAPTURE(c.first);
         const auto r =
-            run_knot_env("env PATH='" + bin + "'", "render --video '" + path + "' --from 0 --to 9",
-                         "render_video_bad");
+            run_knot_env("env PATH='" + bin + "'",
+                         "render --video '" + c.first + "' --from 0 --to 9", "render_video_bad");
         CHECK(r.status == 1);
-        CHECK(r.err == err);
+        CHECK(r.err == c.second);
         CHECK(r.out == "");
     }
     CHECK_FALSE(exists(bin + "/ran"));
