@@ -147,8 +147,10 @@ struct SvfModel {
 } // namespace
 
 TEST_CASE("filter: step response follows a double-precision model") {
-    for (auto [hz, res] :
+    for (const auto& setting :
          {std::pair{200, 0}, std::pair{1000, 16384}, std::pair{3000, 29000}, std::pair{8000, 0}}) {
+        // Named copies: CAPTURE's lambda cannot take a structured binding in clang 14.
+        const int hz = setting.first, res = setting.second;
         CAPTURE(hz);
         CAPTURE(res);
         const double f = 2.0 * std::sin(3.14159265358979323846 * hz / 48000.0);

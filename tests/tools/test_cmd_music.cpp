@@ -154,7 +154,10 @@ TEST_CASE("a bad music file: one line naming it, exit 1, nothing written, no win
     files.push_back(
         {"/dev/zero", "knot: /dev/zero: cannot read the music file: it is not a regular file\n"});
     const std::string out = dir + "/out";
-    for (const auto& [path, err] : files) {
+    for (const auto& file : files) {
+        // Named references: CAPTURE's lambda cannot take a structured binding in clang 14.
+        const std::string& path = file.first;
+        const std::string& err = file.second;
         CAPTURE(path);
         for (const std::string& args :
              {"render --music " + q(path) + " --wav " + q(out + ".wav") + " --from 0 --to 9",
