@@ -149,6 +149,7 @@ template <int P> [[gnu::always_inline]] inline Plane make_plane(const Corners& k
 // by the same amount (or the shortest way around, for periodic meshes) and
 // at most 2^21 from it.
 constexpr i64 kMaxUvSpread = i64{1} << 21;
+constexpr i64 kAffineUvScale = i64{1} << 8; // Q8 texels to the affine planes' Q16
 constexpr int kPerspectiveShift = 10;
 
 // Calls f(std::integral_constant<int, k>) for every plane k in Mask, with k
@@ -197,7 +198,7 @@ void texture_planes(const RasterStyle& style, const Corners& k, Setup& s) {
                        kPerspectiveShift;
         } else {
             for (int i = 0; i < 3; ++i)
-                c[i] *= 256;
+                c[i] *= kAffineUvScale;
         }
         s.plane[static_cast<std::size_t>(p)] = plane_through(k, c[0], c[1], c[2]);
     }

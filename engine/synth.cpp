@@ -271,15 +271,16 @@ void Renderer::run_voice(Voice& v, std::int64_t from, std::int64_t to, std::int3
                               : in.arp[static_cast<std::size_t>(
                                     (p0 / arp_len) % static_cast<std::int64_t>(in.arp.size()))];
         // The pitch sweep of drums: a multiple of the pitch falling to 1 (Q8).
-        std::int64_t sweep = 256;
+        std::int64_t sweep = kFactorOne;
         if (p0 < sweep_len) {
             const std::int64_t r = (sweep_len - p0) * kQ15 / sweep_len; // 1 -> 0, Q15
-            sweep = 256 + (((in.sweep - 256) * ((r * r) >> 15)) >> 15);
+            sweep = kFactorOne + (((in.sweep - kFactorOne) * ((r * r) >> 15)) >> 15);
         }
         b.count = e.count;
         for (std::size_t c = 0; c < static_cast<std::size_t>(e.count); ++c) {
             const std::int64_t i =
-                (std::int64_t{note_increment(std::clamp(e.midi[c] + shift, 0, 131))} * sweep) >> 8;
+                (std::int64_t{note_increment(std::clamp(e.midi[c] + shift, 0, 131))} * sweep) >>
+                kFactorShift;
             b.inc[c] = static_cast<std::uint32_t>(std::min<std::int64_t>(i, 0x7FFFFFFF));
             b.inc2[c] = static_cast<std::uint32_t>(
                 std::min<std::int64_t>(i + ((i * in.detune) >> 15), 0x7FFFFFFF));

@@ -324,3 +324,20 @@ TEST_CASE("render --video: the file name chooses the container; an unknown exten
     CHECK(streams[0].at("width") == "960");
     CHECK(streams[1].at("codec_name") == "aac");
 }
+
+TEST_CASE("render --compare --video: the side-by-side picture, 3x, 1920x636") {
+    if (!on_path("ffmpeg") || !on_path("ffprobe")) {
+        MESSAGE("ffmpeg/ffprobe not on PATH: the --compare --video test is skipped (Debian "
+                "package ffmpeg)");
+        return;
+    }
+    const std::string dir = fresh_dir("render_video_compare");
+    const auto r = run_knot("render --compare --video '" + dir + "/v.mp4' --from 100 --to 102",
+                            "render_video_compare");
+    REQUIRE(r.status == 0);
+    const auto streams = probe_streams(dir + "/v.mp4", "render_video_compare");
+    REQUIRE(streams.size() == 2);
+    CHECK(streams[0].at("width") == "1920"); // 2 x 320 pixels, 3x
+    CHECK(streams[0].at("height") == "636"); // 200 pixels and the 12-pixel label band, 3x
+    CHECK(streams[0].at("nb_frames") == "3");
+}
