@@ -90,10 +90,9 @@ std::int64_t eval_precise_wide(const Segment& s, int dim, Param t) {
     return detail::precise_one(s, dim, t);
 }
 
-// v=a; v=((v*t)>>15)+b; v=((v*t)>>15)+c; v=((v*t)>>15)+d, in 64 bits so the
-// products cannot overflow (a 68000 would have used 32x16 multiplies).
 namespace {
 
+// One track's evaluations with the dimension count fixed at compile time.
 template <int D> void eval_batch_n(const SegmentAt* at, std::size_t n, Value* out) {
     for (std::size_t k = 0; k < n; ++k, out += D) {
         assert(at[k].segment->small && at[k].segment->dims == D);
@@ -119,6 +118,8 @@ void eval_precise_batch(const SegmentAt* at, std::size_t n, int dims, Value* out
     }
 }
 
+// v=a; v=((v*t)>>15)+b; v=((v*t)>>15)+c; v=((v*t)>>15)+d, in 64 bits so the
+// products cannot overflow (a 68000 would have used 32x16 multiplies).
 void eval_truncating(const Segment& s, Param t, std::int32_t* out) {
     const std::int64_t tt = t;
     for (int d = 0; d < s.dims; ++d) {

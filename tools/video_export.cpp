@@ -36,26 +36,8 @@ std::string last_line(const std::string& text) {
     return text.substr(start, end + 1 - start);
 }
 
-} // namespace
-
-std::string find_ffmpeg() {
-    std::string path = find_on_path(kFfmpeg);
-    if (path.empty()) throw std::runtime_error(kFfmpegMissing);
-    return path;
-}
-
-std::string video_container(const std::string& path) {
-    const std::filesystem::path name = std::filesystem::path(path).filename();
-    if (!name.has_extension()) return "mp4";
-    std::string ext = name.extension().string();
-    for (char& ch : ext)
-        ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    if (ext == ".mp4" || ext == ".m4v") return "mp4";
-    if (ext == ".mov") return "mov";
-    if (ext == ".mkv") return "matroska";
-    return "";
-}
-
+// ffmpeg's arguments (after the program name): y4m on stdin, a WAV on
+// descriptor 3, the video to `target` in `container` (from video_container).
 std::vector<std::string> ffmpeg_video_args(const std::string& target,
                                            const std::string& container) {
     std::vector<std::string> args = {
@@ -78,6 +60,26 @@ std::vector<std::string> ffmpeg_video_args(const std::string& target,
     // The temporary's name ends in .tmp: the format cannot be guessed from it.
     args.insert(args.end(), {"-f", container, "-y", target});
     return args;
+}
+
+} // namespace
+
+std::string find_ffmpeg() {
+    std::string path = find_on_path(kFfmpeg);
+    if (path.empty()) throw std::runtime_error(kFfmpegMissing);
+    return path;
+}
+
+std::string video_container(const std::string& path) {
+    const std::filesystem::path name = std::filesystem::path(path).filename();
+    if (!name.has_extension()) return "mp4";
+    std::string ext = name.extension().string();
+    for (char& ch : ext)
+        ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (ext == ".mp4" || ext == ".m4v") return "mp4";
+    if (ext == ".mov") return "mov";
+    if (ext == ".mkv") return "matroska";
+    return "";
 }
 
 VideoExport::VideoExport(const std::string& ffmpeg, const std::string& path,

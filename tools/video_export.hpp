@@ -37,11 +37,6 @@ std::string find_ffmpeg();
 // says nothing, so the format is always given).
 std::string video_container(const std::string& path);
 
-// ffmpeg's arguments (after the program name): y4m on stdin, a WAV on
-// descriptor 3, the video to `target` in `container` (from video_container).
-std::vector<std::string> ffmpeg_video_args(const std::string& target,
-                                           const std::string& container = "mp4");
-
 class VideoExport {
   public:
     // Opens the output (its errors: "cannot write PATH: reason"), starts
