@@ -3,8 +3,24 @@
 // tools' business: tools/input_file.hpp.)
 #include "engine/texture.hpp"
 
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
+
+// stb_image allocates what a file asks for: its inflater grows its output as
+// long as the compressed data goes on (a 4 MiB file of zeros asks for 4 GiB).
+// The largest texture, 1024 x 1024 16-bit RGBA, needs 8 MiB a buffer; a larger
+// request is refused (stb_image then fails with "outofmem").
+static constexpr std::size_t kMaxStbAllocation = std::size_t{32} << 20;
+static void* capped_malloc(std::size_t n) {
+    return n > kMaxStbAllocation ? nullptr : std::malloc(n);
+}
+static void* capped_realloc(void* p, std::size_t n) {
+    return n > kMaxStbAllocation ? nullptr : std::realloc(p, n);
+}
+#define STBI_MALLOC(n) capped_malloc(n)
+#define STBI_REALLOC(p, n) capped_realloc(p, n)
+#define STBI_FREE(p) std::free(p)
 
 // Internal linkage, so the tests' own copy of stb_image cannot clash.
 #define STB_IMAGE_STATIC
@@ -19,20 +35,27 @@ Texture decode_texture_png(std::string_view bytes, const std::string& name) {
     if (bytes.empty()) throw std::runtime_error(name + ": the texture file is empty");
     if (bytes.size() > kMaxTexturePngBytes)
         throw std::runtime_error(name + ": the texture file is larger than 64 MiB");
+    const auto* png = reinterpret_cast<const stbi_uc*>(bytes.data());
+    const int size = static_cast<int>(bytes.size());
+    auto unreadable = [&name] {
+        const std::string why = stbi_failure_reason();
+        return std::runtime_error(name + ": not a readable PNG (" +
+                                  (why == "outofmem" ? "more image data than its size holds" : why) +
+                                  ")");
+    };
+    // The size from the header, before any pixel is decoded: a 16384 x 16384
+    // image is refused without the gigabyte its pixels would take.
     int w = 0, h = 0, channels = 0;
-    stbi_uc* data = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
-                                          static_cast<int>(bytes.size()), &w, &h, &channels, 3);
-    if (data == nullptr)
-        throw std::runtime_error(name + ": not a readable PNG (" + stbi_failure_reason() + ")");
+    if (stbi_info_from_memory(png, size, &w, &h, &channels) == 0) throw unreadable();
     int log2 = 0;
     while (log2 <= kMaxTextureLog2 && (1 << log2) < w)
         ++log2;
-    if (w != h || (1 << log2) != w || log2 > kMaxTextureLog2) {
-        stbi_image_free(data);
+    if (w != h || (1 << log2) != w || log2 > kMaxTextureLog2)
         throw std::runtime_error(
             name + ": a texture must be square with a power-of-two side of 1 to 1024 texels, not " +
             std::to_string(w) + "x" + std::to_string(h));
-    }
+    stbi_uc* data = stbi_load_from_memory(png, size, &w, &h, &channels, 3);
+    if (data == nullptr) throw unreadable();
     Texture t = make_texture(log2);
     for (std::size_t i = 0; i < t.texels.size(); ++i)
         t.texels[i] = (Pixel{data[3 * i]} << 16) | (Pixel{data[3 * i + 1]} << 8) | data[3 * i + 2];

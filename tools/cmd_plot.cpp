@@ -7,6 +7,7 @@
 #include "splines/orientation.hpp"
 #include "splines/track.hpp"
 #include "tools/commands.hpp"
+#include "tools/output_clash.hpp"
 #include "tools/parse_args.hpp"
 #include "tools/plot_canvas.hpp"
 #include "tools/track_source.hpp"
@@ -291,6 +292,7 @@ void check_png_name(const std::string& out) {
 
 int run_plot(const PlotArgs& a) {
     check_png_name(a.out);
+    refuse_output_clashes({{"--tracks", a.tracks}}, {{"--out", a.out}});
     const Frame last = demo_frame_count() - 1;
     const FrameRange range = parse_frame_range(a.from, a.to, last);
     Frame from = range.from, to = range.to;
@@ -330,8 +332,9 @@ int run_plot(const PlotArgs& a) {
             draw_pair(canvas, top, t, d, from, to);
     }
     write_png(a.out, canvas.pixels(), canvas.width(), canvas.height(), canvas.width());
-    std::printf("knot plot: %s (%dx%d, frames %d..%d)\n", a.out.c_str(), canvas.width(),
-                canvas.height(), static_cast<int>(from), static_cast<int>(to));
+    if (a.out != "-") // else stdout is the PNG
+        std::printf("knot plot: %s (%dx%d, frames %d..%d)\n", a.out.c_str(), canvas.width(),
+                    canvas.height(), static_cast<int>(from), static_cast<int>(to));
     return 0;
 }
 

@@ -12,6 +12,7 @@
 #include "tools/frame_pipeline.hpp"
 #include "tools/interrupt.hpp"
 #include "tools/music_file.hpp"
+#include "tools/output_clash.hpp"
 #include "tools/parse_args.hpp"
 #include "tools/progress.hpp"
 #include "tools/soundtrack.hpp"
@@ -112,9 +113,10 @@ RenderPlan plan_render(const RenderArgs& a) {
         throw UsageError("--y4m -: stdout is a terminal; redirect it to a file or a pipe");
     if (!a.video.empty() && p.step != 1)
         throw UsageError("--video takes every frame: it cannot be used with --step");
-    if (a.video == "-" && (p.to_stdout || a.wav == "-"))
-        throw UsageError(std::string("--video - and ") + (p.to_stdout ? "--y4m -" : "--wav -") +
-                         " cannot both write to stdout");
+    std::vector<NamedPath> inputs = {{"--tracks", a.tracks}, {"--music", a.music}};
+    for (const std::string& file : user_texture_files(a.textures))
+        inputs.push_back({"--texture", file});
+    refuse_output_clashes(inputs, {{"--video", a.video}, {"--y4m", a.y4m}, {"--wav", a.wav}});
     if (!a.video.empty() && video_container(a.video).empty())
         throw UsageError("--video '" + a.video +
                          "': name the file .mp4, .m4v, .mov or .mkv (the name chooses the "
@@ -176,9 +178,9 @@ void render_pictures(const RenderArgs& a, const RenderPlan& p, const Demo& demo,
         });
 }
 
-// The summary lines on stdout (none when stdout is the video stream).
+// The summary lines on stdout (none when stdout is the video or sound stream).
 void print_summary(const RenderArgs& a, const RenderPlan& p, bool video) {
-    if (p.to_stdout || a.video == "-") return;
+    if (p.to_stdout || a.video == "-" || a.wav == "-") return;
     const long long frames = static_cast<long long>(p.frames);
     const Frame end = p.frame(p.frames - 1);
     if (p.write_pngs && frames == 1)

@@ -6,6 +6,7 @@
 #include "splines/rocket_track_file.hpp"
 #include "splines/track_file.hpp"
 #include "tools/commands.hpp"
+#include "tools/output_clash.hpp"
 #include "tools/rocket_xml.hpp"
 #include "tools/track_source.hpp"
 
@@ -51,6 +52,7 @@ int run_export(const ExportArgs& a) {
         throw UsageError("export-rocket needs FILE.rocket, --track-files DIR or both");
     if (!a.file.empty() && ends(a.file, 7) != ".rocket")
         throw UsageError("export-rocket writes FILE.rocket, not '" + a.file + "'");
+    refuse_output_clashes({{"--tracks", a.tracks}}, {{"", a.file}});
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
     const Timeline& clock = loaded.tracks.timeline; // the track file's timeline line
     const RocketExport e = export_rocket(loaded.tracks, clock);
@@ -127,6 +129,12 @@ void read_input(const std::string& path, const std::string& prefix, const Timeli
 }
 
 int run_import(const ImportArgs& a) {
+    // --out may be the --tracks file (the Rocket keys merged into it, as the
+    // player's save does): it is read whole before the file is replaced.
+    std::vector<NamedPath> inputs;
+    for (const std::string& f : a.files)
+        inputs.push_back({"", f});
+    refuse_output_clashes(inputs, {{"--out", a.out}});
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
     const Timeline& timeline = loaded.tracks.timeline;
     std::vector<RocketTrack> rocket;

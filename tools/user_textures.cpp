@@ -61,4 +61,11 @@ UserTextures load_user_textures(const std::vector<std::string>& specs) {
     return out;
 }
 
+std::vector<std::string> user_texture_files(const std::vector<std::string>& specs) {
+    std::vector<std::string> files;
+    for (const std::string& spec : specs)
+        files.push_back(spec.substr(spec.find('=') + 1)); // npos + 1 == 0: the whole value
+    return files;
+}
+
 } // namespace knot::cli

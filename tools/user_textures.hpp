@@ -20,4 +20,8 @@ void add_texture_option(CLI::App* sub, std::vector<std::string>& specs);
 // that cannot be read, is not a PNG or is not square with a power-of-two side.
 UserTextures load_user_textures(const std::vector<std::string>& specs);
 
+// The FILE of each NAME=FILE (a value without '=' as it is), for the checks
+// that come before loading (tools/output_clash.hpp).
+std::vector<std::string> user_texture_files(const std::vector<std::string>& specs);
+
 } // namespace knot::cli

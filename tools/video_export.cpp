@@ -84,7 +84,7 @@ std::string video_container(const std::string& path) {
 
 VideoExport::VideoExport(const std::string& ffmpeg, const std::string& path,
                          const std::string& y4m_header, std::int64_t frames)
-    : out_(path), frames_(frames) {
+    : path_(path), out_(path), frames_(frames) {
     target_ = out_.temp_path();
     if (target_.empty()) target_ = own_temp_ = make_own_temp();
     try {
@@ -110,7 +110,11 @@ void VideoExport::send_sound(const std::vector<std::uint8_t>& wav) {
 
 void VideoExport::fail(const std::function<void()>& on_wait) {
     const int status = ffmpeg_->wait(on_wait); // it has stopped reading: let it finish its error
-    const std::string why = last_line(ffmpeg_->err());
+    std::string why = last_line(ffmpeg_->err());
+    // ffmpeg names the file it writes, our temporary; the user knows it by its own name.
+    for (std::size_t at = why.find(target_); !target_.empty() && at != std::string::npos;
+         at = why.find(target_, at + path_.size()))
+        why.replace(at, target_.size(), path_);
     throw std::runtime_error("ffmpeg failed: " +
                              (why.empty() ? "exit status " + std::to_string(status) : why));
 }

@@ -54,7 +54,8 @@ class VideoExport {
     // while ffmpeg is busy and may throw (a signal) to give up.
     void write_frame(const std::vector<std::uint8_t>& frame, const std::function<void()>& on_wait);
     // Ends the streams, waits for ffmpeg and puts FILE.mp4 in place. Throws
-    // "ffmpeg failed: <its last line>" when ffmpeg fails.
+    // "ffmpeg failed: <its last line>" when ffmpeg fails (the temporary it
+    // wrote named as FILE.mp4).
     void finish(const std::function<void()>& on_wait);
     // How many frames ffmpeg has encoded, for the progress bar: the last
     // frame counts only once the file is in place.
@@ -62,6 +63,7 @@ class VideoExport {
 
   private:
     [[noreturn]] void fail(const std::function<void()>& on_wait);
+    std::string path_; // as the user gave it, for messages
     OutputFile out_;
     std::string own_temp_; // ffmpeg's file when OutputFile writes straight through
     std::string target_;   // the file ffmpeg writes

@@ -11,8 +11,10 @@
 #include "tests/support/files.hpp"
 
 #include <doctest/doctest.h>
+#include <zlib.h>
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <memory>
 #include <stdexcept>
@@ -250,6 +252,59 @@ TEST_CASE("feedback: one step of the recurrence, and how far back a trail must s
     CHECK(feedback_depth(192, 2) == 2);
 }
 
+namespace {
+
+// A PNG file (8-bit RGB) of the given header size whose one IDAT chunk is
+// `raw` deflated: raw need not match the size, to make hostile files.
+std::string rgb_png(std::uint32_t w, std::uint32_t h, const std::string& raw) {
+    auto be32 = [](std::uint32_t v) {
+        return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16),
+                           static_cast<char>(v >> 8), static_cast<char>(v)};
+    };
+    auto chunk = [&](const std::string& type, const std::string& data) {
+        const std::string body = type + data;
+        const auto crc = crc32(0, reinterpret_cast<const Bytef*>(body.data()),
+                               static_cast<uInt>(body.size()));
+        return be32(static_cast<std::uint32_t>(data.size())) + body +
+               be32(static_cast<std::uint32_t>(crc));
+    };
+    uLongf size = compressBound(static_cast<uLong>(raw.size()));
+    std::string z(size, '\0');
+    REQUIRE(compress2(reinterpret_cast<Bytef*>(z.data()), &size,
+                      reinterpret_cast<const Bytef*>(raw.data()), static_cast<uLong>(raw.size()),
+                      9) == Z_OK);
+    z.resize(size);
+    const std::string ihdr = be32(w) + be32(h) + std::string{8, 2, 0, 0, 0}; // 8-bit RGB
+    return "\x89PNG\r\n\x1a\n" + chunk("IHDR", ihdr) + chunk("IDAT", z) + chunk("IEND", "");
+}
+
+// The error decoding `bytes` as t.png gives, or "no error".
+std::string error_of(const std::string& bytes) {
+    try {
+        decode_texture_png(bytes, "t.png");
+    } catch (const std::runtime_error& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+} // namespace
+
+TEST_CASE("a hostile texture PNG is refused without decoding its claims") {
+    // The reference: a 1 x 1 texel, a filter byte and three colour bytes.
+    CHECK(decode_texture_png(rgb_png(1, 1, std::string("\0\x10\x20\x30", 4)), "t.png").texels ==
+          std::vector<Pixel>{rgb(0x10, 0x20, 0x30)});
+    // A 16384 x 16384 header with one row of data: refused by its size, not
+    // after allocating the 768 MiB its pixels would take.
+    CHECK(error_of(rgb_png(16384, 16384, std::string(3 * 16384 + 1, '\0'))) ==
+          "t.png: a texture must be square with a power-of-two side of 1 to 1024 texels, not "
+          "16384x16384");
+    // A 1 x 1 texel followed by 40 MiB of zeros (a 40 KB file): the inflater
+    // stops at a bound instead of taking the memory the stream asks for.
+    CHECK(error_of(rgb_png(1, 1, std::string(std::size_t{40} << 20, '\0'))) ==
+          "t.png: not a readable PNG (more image data than its size holds)");
+}
+
 TEST_CASE("a user PNG texture from its bytes: exact texels, or one clear error naming it") {
     const std::string dir = fresh_dir("texture_png");
     // A 4 x 4 image with distinct texels, written by the engine's own PNG writer.
@@ -262,14 +317,6 @@ TEST_CASE("a user PNG texture from its bytes: exact texels, or one clear error n
     CHECK(t.texels == px);
     CHECK(t.at(1, 2) == rgb(16 * 9, 255 - 16 * 9, 9));
 
-    auto error_of = [](const std::string& bytes) {
-        try {
-            decode_texture_png(bytes, "t.png");
-        } catch (const std::runtime_error& e) {
-            return std::string(e.what());
-        }
-        return std::string("no error");
-    };
     write_png(dir + "/wide.png", px.data(), 4, 2, 4);
     CHECK(error_of(read_file(dir + "/wide.png")) ==
           "t.png: a texture must be square with a power-of-two side of 1 to 1024 texels, not 4x2");

@@ -6,9 +6,11 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <sys/stat.h>
 
@@ -159,4 +161,105 @@ TEST_CASE("a signal ignored at start (nohup, a script's background job) stays ig
         ++frames;
     CHECK(frames == 41);
     CHECK(fs::file_size(dir + "/v.y4m") > 0);
+}
+
+TEST_CASE("an output that is an input or another output is a usage error; nothing changes") {
+    const std::string dir = fresh_dir("clash");
+    const std::string d = "'" + dir + "/";
+    const std::string tracks = dumped_tracks();
+    write_text(dir + "/my.tracks", tracks);
+    write_text(dir + "/mine", tracks);
+    fs::create_symlink("my.tracks", dir + "/link.tracks");
+    fs::create_hard_link(dir + "/my.tracks", dir + "/hard.tracks");
+    write_text(dir + "/song.wav", "not touched");
+    const std::string in = " --tracks " + d + "my.tracks'";
+    struct Case {
+        std::string args; // after knot
+        std::string err;  // after "knot: ", DIR/ standing for the folder
+    };
+    const std::vector<Case> cases = {
+        {"render --from 0 --to 1 --wav " + d + "my.tracks'" + in,
+         "--wav DIR/my.tracks is the input --tracks DIR/my.tracks: knot never writes over its "
+         "inputs (see knot render --help)"},
+        // The same file by another name: a symlink, a hard link, a ./ path.
+        {"render --from 0 --to 1 --y4m " + d + "link.tracks'" + in,
+         "--y4m DIR/link.tracks is the input --tracks DIR/my.tracks: knot never writes over its "
+         "inputs (see knot render --help)"},
+        {"render --from 0 --to 1 --y4m " + d + "hard.tracks'" + in,
+         "--y4m DIR/hard.tracks is the input --tracks DIR/my.tracks: knot never writes over its "
+         "inputs (see knot render --help)"},
+        {"render --from 0 --to 1 --music " + d + "song.wav' --wav " + d + "./song.wav'",
+         "--wav DIR/./song.wav is the input --music DIR/song.wav: knot never writes over its "
+         "inputs (see knot render --help)"},
+        {"render --from 0 --to 1 --texture tunnel.wall=" + d + "t.png' --y4m " + d + "t.png'",
+         "--y4m DIR/t.png is the input --texture DIR/t.png: knot never writes over its inputs "
+         "(see knot render --help)"},
+        // Two outputs, neither there yet, one name: one would be lost.
+        {"render --from 0 --to 1 --y4m " + d + "v.out' --wav " + d + "v.out'",
+         "--y4m DIR/v.out and --wav DIR/v.out are the same file: each output needs its own (see "
+         "knot render --help)"},
+        {"render --from 0 --to 1 --video " + d + "v.mp4' --y4m " + d + "../clash/v.mp4'",
+         "--video DIR/v.mp4 and --y4m DIR/../clash/v.mp4 are the same file: each output needs "
+         "its own (see knot render --help)"},
+        {"render --from 0 --to 0 --y4m - --wav -",
+         "--y4m - and --wav - cannot both write to stdout (see knot render --help)"},
+        {"render --from 0 --to 0 --video - --wav -",
+         "--video - and --wav - cannot both write to stdout (see knot render --help)"},
+        // plot writes a name without an extension too.
+        {"plot fade --out " + d + "mine' --tracks " + d + "mine'",
+         "--out DIR/mine is the input --tracks DIR/mine: knot never writes over its inputs (see "
+         "knot plot --help)"},
+        {"tracks export-rocket " + d + "my.rocket' --tracks " + d + "my.rocket'",
+         "DIR/my.rocket is the input --tracks DIR/my.rocket: knot never writes over its inputs "
+         "(see knot tracks export-rocket --help)"},
+        {"tracks import-rocket " + d + "my.rocket' --out " + d + "my.rocket'",
+         "--out DIR/my.rocket is the input DIR/my.rocket: knot never writes over its inputs (see "
+         "knot tracks import-rocket --help)"},
+    };
+    // my.rocket: a Rocket project, and the input of the last two cases.
+    REQUIRE(run_knot("tracks export-rocket " + d + "my.rocket'", "clash").status == 0);
+    const std::string rocket = read_file(dir + "/my.rocket");
+    for (const Case& c : cases) {
+        CAPTURE(c.args);
+        const auto r = run_knot(c.args + " </dev/null", "clash");
+        std::string err = "knot: " + c.err + "\n";
+        for (std::size_t at; (at = err.find("DIR/")) != std::string::npos;)
+            err.replace(at, 3, dir);
+        CHECK(r.status == 2);
+        CHECK(r.err == err);
+        CHECK(r.out == "");
+    }
+    CHECK(read_file(dir + "/my.tracks") == tracks);
+    CHECK(read_file(dir + "/mine") == tracks);
+    CHECK(fs::is_symlink(dir + "/link.tracks"));
+    CHECK(read_file(dir + "/song.wav") == "not touched");
+    CHECK(read_file(dir + "/my.rocket") == rocket);
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir))
+        names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    CHECK(names == std::vector<std::string>{"hard.tracks", "link.tracks", "mine", "my.rocket",
+                                            "my.tracks", "song.wav"});
+
+    // Reading the --tracks file and replacing it with the Rocket keys merged
+    // in is an update, not a clash: the file is read whole first.
+    const auto update = run_knot("tracks import-rocket " + d + "my.rocket' --out " + d +
+                                     "my.tracks'" + in,
+                                 "clash");
+    CHECK(update.status == 0);
+    CHECK(update.err.find("wrote " + dir + "/my.tracks") != std::string::npos);
+}
+
+TEST_CASE("a file written to stdout is all that goes to stdout") {
+    // The summary line goes with a file's name only; after a PNG or WAV on
+    // stdout it would corrupt it.
+    const auto plot = run_knot("plot fade --from 0 --to 10 --out -", "stdout_plot");
+    CHECK(plot.status == 0);
+    REQUIRE(plot.out.size() > 20);
+    CHECK(plot.out.substr(0, 8) == "\x89PNG\r\n\x1a\n");
+    CHECK(plot.out.substr(plot.out.size() - 8, 4) == "IEND");
+    const auto wav = run_knot("render --from 0 --to 1 --wav -", "stdout_wav");
+    CHECK(wav.status == 0);
+    CHECK(wav.out.size() == 44 + 2 * 960 * 4); // the header and two frames of 16-bit stereo
+    CHECK(wav.out.substr(0, 4) == "RIFF");
 }

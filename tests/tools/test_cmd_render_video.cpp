@@ -165,7 +165,7 @@ TEST_CASE("render --video: no ffmpeg, an ffmpeg failing midway, an ffmpeg that c
         std::string tag;
         std::string script; // the whole text of the fake ffmpeg; empty: none on PATH
         int to;             // the last frame rendered
-        std::string err;    // knot's one line; BIN stands for the fake's folder
+        std::string err;    // knot's one line; BIN stands for the fake's folder, DIR for the output's
     };
     const std::vector<BrokenFfmpeg> cases = {
         {"render_video_noffmpeg", "", 9,
@@ -174,6 +174,12 @@ TEST_CASE("render --video: no ffmpeg, an ffmpeg failing midway, an ffmpeg that c
         {"render_video_fails",
          "#!/bin/sh\nread -r header\necho 'first line' >&2\necho 'fake: it broke' >&2\nexit 3\n",
          99, "knot: ffmpeg failed: fake: it broke\n"},
+        // ffmpeg's message names the file it writes, knot's temporary: the
+        // line names the file the user asked for.
+        {"render_video_names_temp",
+         "#!/bin/sh\nread -r header\nfor a; do last=$a; done\necho \"Error opening output file "
+         "$last.\" >&2\nexit 1\n",
+         9, "knot: ffmpeg failed: Error opening output file DIR/v.mp4.\n"},
         // exec fails: ENOENT
         {"render_video_noexec", "#!/no/such/interpreter\n", 9,
          "knot: cannot run BIN/ffmpeg: No such file or directory\n"},
@@ -194,6 +200,8 @@ TEST_CASE("render --video: no ffmpeg, an ffmpeg failing midway, an ffmpeg that c
         std::string err = c.err;
         if (const std::size_t at = err.find("BIN"); at != std::string::npos)
             err.replace(at, 3, bin);
+        if (const std::size_t at = err.find("DIR"); at != std::string::npos)
+            err.replace(at, 3, dir);
         CHECK(r.status == 1);
         CHECK(r.err == err);
         CHECK(r.out == "");

@@ -1,0 +1,31 @@
+// Refusing a command line whose outputs would write over one of its inputs
+// or over each other (`--tracks my.tracks --wav my.tracks`, `--y4m a --video
+// a`, `--y4m - --wav -`): a usage error (exit status 2) before anything is
+// read or written, instead of a destroyed input or a lost output.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace knot::cli {
+
+// A file the command line names: the flag ("--wav"; "" for a positional
+// argument) and its value. An empty value is not given and never clashes.
+struct NamedPath {
+    std::string flag;
+    std::string path;
+};
+
+// True when a and b are one file: "-" (stdout) only matches "-"; existing
+// regular files match by device and inode (hard links, symlinks, "./x"
+// included); otherwise by their absolute, normalised paths, symlinks in
+// existing folders resolved. Devices and FIFOs never match (two outputs to
+// /dev/null are fine).
+bool same_file(const std::string& a, const std::string& b);
+
+// Throws UsageError naming the first output that is one of the inputs or
+// an earlier output.
+void refuse_output_clashes(const std::vector<NamedPath>& inputs,
+                           const std::vector<NamedPath>& outputs);
+
+} // namespace knot::cli
