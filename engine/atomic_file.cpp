@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <utility>
 
 #include <fcntl.h>
 #include <poll.h>
@@ -39,6 +40,7 @@ struct Plan {
     bool keep_mode = false;
     mode_t mode = 0;
     bool regular = true;
+    bool fifo = false; // direct only
 };
 
 std::string folder_of(const std::string& path) {
@@ -72,6 +74,7 @@ Plan plan_for(const std::string& path) {
     if (!S_ISREG(st.st_mode)) {
         p.kind = Plan::Kind::direct; // a device, FIFO or socket: never replaced
         p.regular = false;
+        p.fifo = S_ISFIFO(st.st_mode);
         return p;
     }
     if (st.st_nlink > 1) {
@@ -97,9 +100,22 @@ std::string temp_name(const std::string& target) {
            std::to_string(counter.fetch_add(1)) + ".tmp";
 }
 
+// A FIFO opened for writing blocks until a reader opens it, where no signal
+// check can run: it is tried without blocking until a reader is there.
+int open_fifo(const std::string& path, const std::function<void()>& on_wait) {
+    int fd;
+    while ((fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NONBLOCK)) < 0 && errno == ENXIO) {
+        ::poll(nullptr, 0, 50);
+        on_wait();
+    }
+    if (fd >= 0) ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+    return fd;
+}
+
 } // namespace
 
-OutputFile::OutputFile(const std::string& path) : path_(path) {
+OutputFile::OutputFile(const std::string& path, std::function<void()> wait)
+    : on_wait(std::move(wait)), path_(path) {
     const Plan p = plan_for(path);
     target_ = p.target;
     regular_ = p.regular;
@@ -111,7 +127,8 @@ OutputFile::OutputFile(const std::string& path) : path_(path) {
         path_ = "stdout";
         return;
     case Plan::Kind::direct:
-        fd_ = ::open(p.target.c_str(), O_WRONLY | O_CLOEXEC | p.open_flags, 0666);
+        fd_ = p.fifo && on_wait ? open_fifo(p.target, on_wait)
+                                : ::open(p.target.c_str(), O_WRONLY | O_CLOEXEC | p.open_flags, 0666);
         if (fd_ < 0) throw error(path_, std::strerror(errno));
         return;
     case Plan::Kind::temp:

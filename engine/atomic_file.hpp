@@ -29,8 +29,10 @@ namespace knot {
 
 class OutputFile {
   public:
-    // Opens path by the rules above. Throws std::runtime_error.
-    explicit OutputFile(const std::string& path);
+    // Opens path by the rules above. Throws std::runtime_error. With on_wait
+    // (see below), a FIFO that has no reader yet is waited for, calling it
+    // about every 50 ms; without it the open blocks until a reader comes.
+    explicit OutputFile(const std::string& path, std::function<void()> on_wait = {});
     // Without commit() a temporary file is removed and the path left as it was.
     ~OutputFile();
     OutputFile(const OutputFile&) = delete;

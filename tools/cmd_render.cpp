@@ -78,9 +78,10 @@ void make_output_dir(const std::string& dir) {
 }
 
 // The soundtrack of frames from..to (every frame, whatever --step is), 960
-// stereo samples each, as the bytes of a WAV file.
-std::vector<std::uint8_t> soundtrack_wav(Soundtrack& sound, Frame from, Frame to) {
-    return encode_wav(render_soundtrack(sound, from, to), synth::kSampleRate);
+// stereo samples each, as the bytes of a WAV file; check may throw (a signal).
+std::vector<std::uint8_t> soundtrack_wav(Soundtrack& sound, Frame from, Frame to,
+                                         const std::function<void()>& check) {
+    return encode_wav(render_soundtrack(sound, from, to, check), synth::kSampleRate);
 }
 
 // What a run writes, decided from the flags alone (nothing read or written yet).
@@ -252,24 +253,30 @@ int run_render(const RenderArgs& a) {
     // The signals are watched before the video's temporary file exists, so
     // none can end knot with the temporary left behind.
     InterruptGuard interrupt;
-    std::unique_ptr<Y4mWriter> video;
-    if (!a.y4m.empty()) {
-        video = std::make_unique<Y4mWriter>(a.y4m, p.width, p.height, kFramesPerSecond, p.chroma);
-        // A reader that stopped reading must not keep Ctrl-C from working.
-        video->on_wait([&interrupt] { interrupt.check(); });
-    }
+    // A FIFO without a reader or a reader that stopped reading must not keep
+    // Ctrl-C from working: every output's waits check for a signal.
+    const std::function<void()> check = [&interrupt] { interrupt.check(); };
     const Demo& demo = *loaded.demo;
+    std::unique_ptr<Y4mWriter> video;
     std::unique_ptr<VideoExport> mp4; // --video: ffmpeg starts here, before the first frame
-    if (!a.video.empty()) {
-        mp4 = std::make_unique<VideoExport>(
-            ffmpeg, a.video, y4m_header(p.width, p.height, kFramesPerSecond, p.chroma), p.frames);
-        mp4->send_sound(soundtrack_wav(*sound, p.from, p.to));
-    }
-
     Progress progress(p.frames, stderr_is_terminal());
     try {
+        if (!a.y4m.empty())
+            video = std::make_unique<Y4mWriter>(a.y4m, p.width, p.height, kFramesPerSecond,
+                                                p.chroma, check);
+        if (!a.video.empty())
+            mp4 = std::make_unique<VideoExport>(
+                ffmpeg, a.video, y4m_header(p.width, p.height, kFramesPerSecond, p.chroma),
+                p.frames, check);
+        if (mp4) mp4->send_sound(soundtrack_wav(*sound, p.from, p.to, check));
         if (p.pictures) render_pictures(a, p, demo, video.get(), mp4.get(), interrupt, progress);
         if (mp4) mp4->finish(video_wait(*mp4, interrupt, progress));
+        if (!a.wav.empty()) {
+            const std::vector<std::uint8_t> wav = soundtrack_wav(*sound, p.from, p.to, check);
+            OutputFile out(a.wav, check);
+            out.write(wav.data(), wav.size());
+            out.commit();
+        }
     } catch (const Interrupted& stop) {
         progress.finish();
         video.reset(); // an unfinished video is removed, never left half-written
@@ -281,7 +288,6 @@ int run_render(const RenderArgs& a) {
         progress.finish(); // the error goes on a line of its own
         throw;
     }
-    if (!a.wav.empty()) write_file_atomic(a.wav, soundtrack_wav(*sound, p.from, p.to));
     if (video) video->commit();
     progress.finish();
     print_summary(a, p, video != nullptr);

@@ -19,19 +19,35 @@ constexpr const char* kVersion = "knot " KNOT_VERSION " (with the SDL2 player)";
 constexpr const char* kVersion = "knot " KNOT_VERSION " (without the SDL2 player)";
 #endif
 
-// "knot tracks check": the deepest subcommand the command line chose, for the
-// hint after a usage error.
+// The deepest subcommand the command line chose (`tracks check`), or app.
+const CLI::App& chosen_app(const CLI::App& app) {
+    for (const CLI::App* sub : app.get_subcommands())
+        if (sub->parsed()) return chosen_app(*sub);
+    return app;
+}
+
+// "knot tracks check": the chosen command's full name, for the hint after a usage error.
 std::string chosen_command(const CLI::App& app) {
-    std::string name = "knot";
-    const CLI::App* at = &app;
-    for (;;) {
-        const CLI::App* next = nullptr;
-        for (const CLI::App* sub : at->get_subcommands())
-            if (sub->parsed()) next = sub;
-        if (next == nullptr) return name;
-        name += " " + next->get_name();
-        at = next;
-    }
+    std::string name;
+    for (const CLI::App* at = &chosen_app(app); at != nullptr; at = at->get_parent())
+        name = at->get_name() + (name.empty() ? "" : " " + name);
+    return name;
+}
+
+// CLI11 says "A subcommand is required" for `knot tracks`, `knot rendr` and
+// `knot --bogus`: say which commands there are, or which word is no command
+// or no option.
+std::string usage_message(const CLI::App& app, const CLI::ParseError& e) {
+    const CLI::App& at = chosen_app(app);
+    if (at.get_require_subcommand_min() == 0 || std::string(e.what()).rfind("A subcommand", 0) != 0)
+        return e.what();
+    const std::vector<std::string> extra = at.remaining();
+    if (!extra.empty() && extra[0].rfind('-', 0) == 0) return "unknown option '" + extra[0] + "'";
+    std::string names;
+    for (const CLI::App* sub : at.get_subcommands({}))
+        names += (names.empty() ? "" : ", ") + sub->get_name();
+    if (extra.empty()) return chosen_command(app) + " needs a command: one of " + names;
+    return "unknown command '" + extra[0] + "' (one of " + names + ")";
 }
 
 // Every write error fails the command, stdout's included: a status of 0 is
@@ -98,7 +114,7 @@ int run(int argc, char** argv) {
         return print_exit(app, e);
     } catch (const CLI::ParseError& e) {
         // One line, one convention for every bad flag: exit status 2.
-        return usage_error(app, e.what());
+        return usage_error(app, usage_message(app, e).c_str());
     }
     try {
         refuse_empty_values(app);

@@ -30,11 +30,14 @@ std::unique_ptr<Soundtrack> make_soundtrack(const Demo& demo, EvalMode mode,
     return make_music_soundtrack(load_music(music_file));
 }
 
-std::vector<std::int16_t> render_soundtrack(Soundtrack& sound, Frame from, Frame to) {
+std::vector<std::int16_t> render_soundtrack(Soundtrack& sound, Frame from, Frame to,
+                                            const std::function<void()>& between) {
     std::vector<std::int16_t> pcm(static_cast<std::size_t>(to - from + 1) * synth::kFrameValues);
-    for (Frame f = from; f <= to; ++f)
+    for (Frame f = from; f <= to; ++f) {
+        if (between) between();
         sound.render_frame(f,
                            pcm.data() + static_cast<std::size_t>(f - from) * synth::kFrameValues);
+    }
     return pcm;
 }
 

@@ -9,6 +9,7 @@
 #include "engine/synth.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,6 +48,8 @@ std::unique_ptr<Soundtrack> make_soundtrack(const Demo& demo, EvalMode mode,
                                             const std::string& music_file);
 
 // Frames from..to inclusive, synth::kFrameValues samples each, in order.
-std::vector<std::int16_t> render_soundtrack(Soundtrack& sound, Frame from, Frame to);
+// between (if any) runs before each frame and may throw to give up (a signal).
+std::vector<std::int16_t> render_soundtrack(Soundtrack& sound, Frame from, Frame to,
+                                            const std::function<void()>& between = {});
 
 } // namespace knot::cli

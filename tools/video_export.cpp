@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <utility>
 #include <unistd.h>
 
 namespace knot::cli {
@@ -83,8 +84,9 @@ std::string video_container(const std::string& path) {
 }
 
 VideoExport::VideoExport(const std::string& ffmpeg, const std::string& path,
-                         const std::string& y4m_header, std::int64_t frames)
-    : path_(path), out_(path), frames_(frames) {
+                         const std::string& y4m_header, std::int64_t frames,
+                         std::function<void()> on_wait)
+    : path_(path), out_(path, std::move(on_wait)), frames_(frames) {
     target_ = out_.temp_path();
     if (target_.empty()) target_ = own_temp_ = make_own_temp();
     try {
@@ -128,7 +130,9 @@ void VideoExport::write_frame(const std::vector<std::uint8_t>& frame,
 void VideoExport::finish(const std::function<void()>& on_wait) {
     if (ffmpeg_->wait(on_wait) != 0) fail(on_wait);
     if (!own_temp_.empty()) {
-        // A device, FIFO or hard link: the finished file goes through as bytes.
+        // A device, FIFO or hard link: the finished file goes through as bytes
+        // (on_wait: a reader that stopped reading must not keep a signal out).
+        out_.on_wait = on_wait;
         std::FILE* in = std::fopen(own_temp_.c_str(), "rb");
         if (in == nullptr)
             throw std::runtime_error("cannot read " + own_temp_ + ": " + std::strerror(errno));

@@ -42,8 +42,9 @@ class VideoExport {
     // Opens the output (its errors: "cannot write PATH: reason"), starts
     // ffmpeg (a path from find_ffmpeg) and queues the y4m header; all before
     // the first frame. Throws std::runtime_error, leaving nothing behind.
+    // on_wait runs while a FIFO waits for its reader (OutputFile) and may throw.
     VideoExport(const std::string& ffmpeg, const std::string& path, const std::string& y4m_header,
-                std::int64_t frames);
+                std::int64_t frames, std::function<void()> on_wait);
     ~VideoExport();
     VideoExport(const VideoExport&) = delete;
     VideoExport& operator=(const VideoExport&) = delete;

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 #include <unistd.h>
 
 namespace knot::cli {
@@ -110,7 +111,9 @@ void append_y4m_frame(const Pixel* xrgb, int w, int h, int stride, Chroma chroma
     }
 }
 
-Y4mWriter::Y4mWriter(const std::string& path, int w, int h, int fps, Chroma chroma) : file_(path) {
+Y4mWriter::Y4mWriter(const std::string& path, int w, int h, int fps, Chroma chroma,
+                     std::function<void()> on_wait)
+    : file_(path, std::move(on_wait)) {
     file_.write(y4m_header(w, h, fps, chroma));
 }
 

@@ -39,16 +39,17 @@ void append_y4m_frame(const Pixel* xrgb, int w, int h, int stride, Chroma chroma
 // (engine/atomic_file.hpp): a file appears at commit(), whole, or not at all.
 // The header is written at once, so a path that cannot be written fails
 // before the first frame. Throws std::runtime_error naming the path.
+// on_wait: see OutputFile::on_wait; it lets a signal stop the wait for a
+// FIFO's reader and a write to a reader that stopped reading.
 class Y4mWriter {
   public:
-    Y4mWriter(const std::string& path, int w, int h, int fps, Chroma chroma);
+    Y4mWriter(const std::string& path, int w, int h, int fps, Chroma chroma,
+              std::function<void()> on_wait = {});
 
     void write(const std::vector<std::uint8_t>& frame_bytes) {
         file_.write(frame_bytes.data(), frame_bytes.size());
     }
     void commit() { file_.commit(); }
-    // See OutputFile::on_wait: lets a signal stop a write to a reader that stopped reading.
-    void on_wait(std::function<void()> f) { file_.on_wait = std::move(f); }
 
   private:
     OutputFile file_;

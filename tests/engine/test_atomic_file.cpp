@@ -177,6 +177,34 @@ TEST_CASE("a write to a full pipe calls on_wait, which can abandon it") {
     ::close(fds[1]);
 }
 
+TEST_CASE("a FIFO with no reader: on_wait is called while the open waits, and can abandon it; "
+          "a reader that comes gets the bytes") {
+    const fs::path d = empty_dir("fifo");
+    const std::string fifo = (d / "f").string();
+    REQUIRE(::mkfifo(fifo.c_str(), 0644) == 0);
+    struct Stop {};
+    int waits = 0;
+    CHECK_THROWS_AS(OutputFile(fifo, [&] {
+                        if (++waits == 3) throw Stop{};
+                    }),
+                    Stop);
+    CHECK(waits == 3);
+    // A reader opens the FIFO while the open waits for one.
+    int reader = -1;
+    {
+        OutputFile out(fifo, [&] {
+            if (reader < 0) reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+        });
+        out.write("abc");
+        out.commit();
+    }
+    REQUIRE(reader >= 0);
+    char got[8] = {};
+    CHECK(::read(reader, got, sizeof got) == 3);
+    CHECK(std::string(got) == "abc");
+    ::close(reader);
+}
+
 TEST_CASE("a pipe without a reader is a write error naming the broken pipe") {
     int fds[2];
     REQUIRE(::pipe(fds) == 0);

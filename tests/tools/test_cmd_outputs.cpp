@@ -263,3 +263,55 @@ TEST_CASE("a file written to stdout is all that goes to stdout") {
     CHECK(wav.out.size() == 44 + 2 * 960 * 4); // the header and two frames of 16-bit stereo
     CHECK(wav.out.substr(0, 4) == "RIFF");
 }
+
+TEST_CASE("SIGTERM stops a render waiting for a FIFO's reader, and a --wav - whose reader stopped "
+          "reading") {
+    const std::string dir = fresh_dir("fifo_wait");
+    // Nobody opens the FIFO. The signal comes once knot watches for signals
+    // (its main thread blocks them: SigBlk in /proc), so it must be the
+    // command that stops, not the signal's default action.
+    for (const std::string flag : {"--y4m", "--wav"}) {
+        CAPTURE(flag);
+        fs::remove_all(dir + "/fifo");
+        REQUIRE(::mkfifo((dir + "/fifo").c_str(), 0644) == 0);
+        const int s =
+            bash("d='" + dir + "'\n" + kKnot + " render " + flag +
+                 " \"$d/fifo\" --from 0 --to 10 >/dev/null 2>\"$d/err\" &\n"
+                 "p=$!\n"
+                 "i=0; until grep -q '^SigBlk:.*[1-9a-f]' /proc/$p/status 2>/dev/null || "
+                 "[ $i -ge 2000 ]; do sleep 0.01; i=$((i+1)); done\n"
+                 "sleep 0.2\n"
+                 "kill -TERM $p\n"
+                 "i=0; while kill -0 $p 2>/dev/null && [ $i -lt 500 ]; do sleep 0.01; "
+                 "i=$((i+1)); done\n"
+                 "kill -KILL $p 2>/dev/null\n"
+                 "wait $p; echo $? >\"$d/status\"\n");
+        CHECK(s == 0);
+        CHECK(read_file(dir + "/status") == "143\n");
+        CHECK(read_file(dir + "/err") ==
+              "knot render: interrupted (signal 15); the frames written are whole\n");
+    }
+    CHECK(temporaries_in(dir) == 0);
+
+    // The reader takes the WAV's first bytes, then reads no more: the pipe
+    // fills and knot's write waits.
+    const int s =
+        bash("d='" + dir + "'\n( " + kKnot +
+             " render --wav - --from 0 --to 2000 2>\"$d/err\" & echo $! >\"$d/pid\"; wait $!; "
+             "echo $? >\"$d/status2\" ) | { head -c 100 >/dev/null; echo >\"$d/got\"; exec sleep 30; } "
+             "&\n"
+             "reader=$!\n"
+             "wait_for \"$d/got\"\n"
+             "sleep 0.3\n"
+             "kill -TERM $(cat \"$d/pid\")\n"
+             "i=0; while [ ! -e \"$d/status2\" ] && [ $i -lt 500 ]; do sleep 0.01; i=$((i+1)); "
+             "done\n"
+             "kill -KILL $(cat \"$d/pid\") 2>/dev/null\n"
+             "kill $reader 2>/dev/null\n"
+             "wait\n");
+    CHECK(s == 0);
+    REQUIRE(exists(dir + "/status2"));
+    CHECK(read_file(dir + "/status2") == "143\n");
+    CHECK(read_file(dir + "/err") ==
+          "knot render: interrupted (signal 15); the frames written are whole\n");
+}

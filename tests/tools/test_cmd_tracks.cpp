@@ -400,6 +400,26 @@ TEST_CASE("bare knot prints its version and the commands; --version the version;
         "knot: The following argument was not expected: --bogus (see knot tracks check --help)\n");
 }
 
+TEST_CASE("a word that is no command, a missing command: the line says which commands there are") {
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"rendr", "knot: unknown command 'rendr' (one of play, render, plot, tracks, spline, "
+                  "bench) (see knot --help)\n"},
+        {"--bogus", "knot: unknown option '--bogus' (see knot --help)\n"},
+        {"tracks", "knot: knot tracks needs a command: one of dump, list, check, sample, "
+                   "export-rocket, import-rocket (see knot tracks --help)\n"},
+        {"tracks chek x", "knot: unknown command 'chek' (one of dump, list, check, sample, "
+                          "export-rocket, import-rocket) (see knot tracks --help)\n"},
+        {"tracks --bogus", "knot: unknown option '--bogus' (see knot tracks --help)\n"},
+    };
+    for (const auto& c : cases) {
+        CAPTURE(c.first);
+        const auto r = run_knot(c.first, "unknown_command");
+        CHECK(r.status == 2);
+        CHECK(r.err == c.second);
+        CHECK(r.out == "");
+    }
+}
+
 TEST_CASE("tracks sample: an orientation track is kind orientation, dims 4, q 14, raw [w,x,y,z]") {
     const auto r =
         run_knot("tracks sample morph.rot fade --from 2200 --to 2330", "tracks_sample_orientation");

@@ -7,8 +7,11 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 using namespace knot::test;
 
@@ -49,4 +52,31 @@ TEST_CASE("render interrupted by SIGTERM leaves only whole frames and no video")
         ++frames;
     }
     CHECK(frames < 3450); // it really was stopped midway
+}
+
+TEST_CASE("render interrupted while it makes the soundtrack: no WAV, exit 128 + signal") {
+    const std::string dir = fresh_dir("interrupt_wav");
+    // One picture (--step 4750: frame 0) into a FIFO and the sound of the
+    // whole demo: once the reader has frame 0 (a 43-byte header, "FRAME\n"
+    // and 320x200 4:2:0 samples), knot is making the soundtrack, which takes
+    // a good part of a second.
+    const std::string script =
+        "d='" + dir + "'\nmkfifo \"$d/v.y4m\"\n'" + std::string(KNOT_BINARY) +
+        "' render --step 4750 --y4m \"$d/v.y4m\" --wav \"$d/w.wav\" >/dev/null 2>\"$d/err\" &\n"
+        "p=$!\n"
+        "exec 3<\"$d/v.y4m\"\n"
+        "head -c 96049 <&3 >/dev/null\n"
+        "kill -TERM $p\n"
+        "cat <&3 >/dev/null\n"
+        "wait $p; echo $? >\"$d/../interrupt_wav.status\"\n";
+    write_text(dir + "/../interrupt_wav.sh", script);
+    REQUIRE(std::system(("bash '" + dir + "/../interrupt_wav.sh'").c_str()) == 0);
+    CHECK(read_file(dir + "/../interrupt_wav.status") == "143\n");
+    CHECK(read_file(dir + "/err") ==
+          "knot render: interrupted (signal 15); the frames written are whole\n");
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+        names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    CHECK(names == std::vector<std::string>{"err", "v.y4m"}); // the FIFO stays, nothing else
 }
