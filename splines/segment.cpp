@@ -3,7 +3,6 @@
 #include "splines/segment.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <cstdlib>
 
@@ -88,34 +87,6 @@ Segment compute_basis(SegmentKind kind, int dims, const Controls& rows) {
 
 std::int64_t eval_precise_wide(const Segment& s, int dim, Param t) {
     return detail::precise_one(s, dim, t);
-}
-
-namespace {
-
-// One track's evaluations with the dimension count fixed at compile time.
-template <int D> void eval_batch_n(const SegmentAt* at, std::size_t n, Value* out) {
-    for (std::size_t k = 0; k < n; ++k, out += D) {
-        assert(at[k].segment->small && at[k].segment->dims == D);
-        detail::eval_small_n<D>(*at[k].segment, at[k].t, out);
-    }
-}
-
-} // namespace
-
-void eval_precise_batch(const SegmentAt* at, std::size_t n, int dims, Value* out) {
-    switch (dims) {
-    case 1:
-        return eval_batch_n<1>(at, n, out);
-    case 2:
-        return eval_batch_n<2>(at, n, out);
-    case 3:
-        return eval_batch_n<3>(at, n, out);
-    case 4:
-        return eval_batch_n<4>(at, n, out);
-    default:
-        for (std::size_t k = 0; k < n; ++k, out += dims)
-            eval_precise(*at[k].segment, at[k].t, out);
-    }
 }
 
 // v=a; v=((v*t)>>15)+b; v=((v*t)>>15)+c; v=((v*t)>>15)+d, in 64 bits so the

@@ -6,8 +6,10 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace knot {
 
@@ -82,6 +84,17 @@ struct SegmentAt {
 // small/wide test: the track sampler (sample_frames) and `knot bench` both
 // evaluate through this.
 void eval_precise_batch(const SegmentAt* at, std::size_t n, int dims, Value* out);
+
+// How eval_precise_batch computes: one evaluation's dimensions one after
+// another (scalar), or, on x86-64 CPUs with AVX2 and for 1 to 4 dimensions,
+// as the four 64-bit lanes of one register (avx2). Both give the same values:
+// integer arithmetic, exact either way.
+enum class BatchPath : std::uint8_t { scalar, avx2 };
+BatchPath batch_path(int dims); // the path this CPU takes for `dims` dimensions
+const char* batch_path_name(BatchPath path);
+// With the path chosen by the caller (tests and the bench compare the two);
+// avx2 where batch_path(dims) is scalar computes the scalar way.
+void eval_precise_batch(const SegmentAt* at, std::size_t n, int dims, Value* out, BatchPath path);
 
 // The classic shift-truncate Horner (t <= 32767); may be off by a few LSB and
 // may step a little outside int16, hence the wider result.
@@ -168,22 +181,29 @@ template <int D> inline void eval_precise_n(const Segment& s, Param t, Value* ou
         eval_wide_n<D>(s, t, out);
 }
 
+// Calls f(std::integral_constant<int, D>) for dims = D in 1..4, so the
+// dimension loop is unrolled; false for other counts (the caller's loop).
+template <class F> inline bool with_dims(int dims, F&& f) {
+    switch (dims) {
+    case 1:
+        return f(std::integral_constant<int, 1>{}), true;
+    case 2:
+        return f(std::integral_constant<int, 2>{}), true;
+    case 3:
+        return f(std::integral_constant<int, 3>{}), true;
+    case 4:
+        return f(std::integral_constant<int, 4>{}), true;
+    default:
+        return false;
+    }
+}
+
 } // namespace detail
 
 inline void eval_precise(const Segment& s, Param t, Value* out) {
-    switch (s.dims) {
-    case 1:
-        return detail::eval_precise_n<1>(s, t, out);
-    case 2:
-        return detail::eval_precise_n<2>(s, t, out);
-    case 3:
-        return detail::eval_precise_n<3>(s, t, out);
-    case 4:
-        return detail::eval_precise_n<4>(s, t, out);
-    default:
+    if (!detail::with_dims(s.dims, [&](auto d) { detail::eval_precise_n<d>(s, t, out); }))
         for (int d = 0; d < s.dims; ++d)
             out[d] = static_cast<Value>(detail::precise_one(s, d, t));
-    }
 }
 
 } // namespace knot

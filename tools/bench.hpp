@@ -39,7 +39,9 @@ std::vector<double> best_rates(double seconds, int rounds, long long batch, Fns&
 }
 
 struct SplineFigures {
+    const char* precise_path = ""; // batch_path_name: how this CPU evaluates
     double precise_evals_per_s = 0;
+    double precise_scalar_evals_per_s = 0; // the scalar path, where that is not it
     double truncating_evals_per_s = 0;
     double float_evals_per_s = 0;
     double precise_vs_float = 0;

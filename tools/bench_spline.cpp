@@ -66,7 +66,8 @@ SplineFigures bench_splines(double seconds) {
     const Fixture f = make_fixture();
     // One call = one batch of kSampleBatch evaluations (one segment at one t,
     // all three dimensions each), handed to eval_precise_batch as the track
-    // sampler (sample_frames) hands them; the others loop over the same batch.
+    // sampler (sample_frames) hands them, on the path this CPU takes and on
+    // the scalar one; the others loop over the same batch.
     constexpr std::size_t n = kSampleBatch;
     std::size_t pos = 0;
     auto next = [&pos] { pos = (pos + n) % kSequence; };
@@ -80,6 +81,11 @@ SplineFigures bench_splines(double seconds) {
         3 * seconds, 10, 64,
         [&] {
             eval_precise_batch(&f.at[pos], n, kDims, fixed);
+            sink = sink + fixed[pos % (n * kDims)];
+            next();
+        },
+        [&] {
+            eval_precise_batch(&f.at[pos], n, kDims, fixed, BatchPath::scalar);
             sink = sink + fixed[pos % (n * kDims)];
             next();
         },
@@ -99,9 +105,11 @@ SplineFigures bench_splines(double seconds) {
             fsink = fsink + floats[pos % n].x;
             next();
         });
+    out.precise_path = batch_path_name(batch_path(kDims));
     out.precise_evals_per_s = r[0] * n;
-    out.truncating_evals_per_s = r[1] * n;
-    out.float_evals_per_s = r[2] * n;
+    out.precise_scalar_evals_per_s = r[1] * n;
+    out.truncating_evals_per_s = r[2] * n;
+    out.float_evals_per_s = r[3] * n;
     out.precise_vs_float = out.precise_evals_per_s / out.float_evals_per_s;
     (void)sink;
     (void)fsink;

@@ -44,7 +44,9 @@ int run_bench(const BenchArgs& args) {
         JsonWriter j;
         j.begin_object().member("cpu", cpu).member("cores", cores);
         j.key("spline").begin_object();
-        j.member("precise_evals_per_s", sp.precise_evals_per_s)
+        j.member("precise_path", sp.precise_path)
+            .member("precise_evals_per_s", sp.precise_evals_per_s)
+            .member("precise_scalar_evals_per_s", sp.precise_scalar_evals_per_s)
             .member("truncating_evals_per_s", sp.truncating_evals_per_s)
             .member("float_evals_per_s", sp.float_evals_per_s)
             .member("precise_vs_float", sp.precise_vs_float)
@@ -102,7 +104,9 @@ int run_bench(const BenchArgs& args) {
     std::printf("knot bench (%s, %d cores)%s\n\n", cpu.c_str(), cores,
                 args.quick ? ", quick: short runs" : "");
     std::printf("spline evaluation (3D Hermite, in batches of %zu)  goal\n", kSampleBatch);
-    std::printf("  precise fixed point     %12.0f evals/s\n", sp.precise_evals_per_s);
+    std::printf("  precise fixed point     %12.0f evals/s   (%s path)\n", sp.precise_evals_per_s,
+                sp.precise_path);
+    std::printf("    its scalar path       %12.0f evals/s\n", sp.precise_scalar_evals_per_s);
     std::printf("  truncating fixed point  %12.0f evals/s\n", sp.truncating_evals_per_s);
     std::printf("  GLM float hermite       %12.0f evals/s\n", sp.float_evals_per_s);
     std::printf("  precise / float         %12.2fx        >= 1.0%s\n", sp.precise_vs_float,

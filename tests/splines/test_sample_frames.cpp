@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 using namespace knot;
@@ -87,45 +88,70 @@ std::vector<TrackValue> frames_of(const Track& t, Frame first, std::size_t count
 
 } // namespace
 
-TEST_CASE("eval_precise_batch is the rounded exact cubic for 1 to 6 dimensions") {
-    Rng rng(77);
-    long long mismatches = 0, checked = 0;
-    int wide_bases = 0; // exact only through the range check's bound (Segment::small)
-    for (int round = 0; round < 60; ++round) {
-        const int dims = 1 + round % 6;
-        const int span = round % 3 == 0 ? 32767 : round % 3 == 1 ? 8000 : 300;
-        std::vector<Segment> segs;
-        while (segs.size() < 9) {
-            Controls rows{};
-            for (auto& row : rows)
-                for (int d = 0; d < dims; ++d)
-                    row[static_cast<std::size_t>(d)] = static_cast<Value>(rng.range(-span, span));
-            const SegmentKind kind = rng.next() % 2 ? SegmentKind::hermite : SegmentKind::bezier;
-            try {
-                segs.push_back(make_segment(kind, dims, rows));
-            } catch (const SegmentRangeError&) {
-                continue; // leaves int16: no segment to evaluate
+TEST_CASE("eval_precise_batch is the rounded exact cubic for 1 to 6 dimensions, on both paths") {
+    if (batch_path(3) != BatchPath::avx2) MESSAGE("this CPU has no AVX2: only the scalar path ran");
+    for (const BatchPath path : {BatchPath::scalar, BatchPath::avx2}) {
+        const std::string path_name = batch_path_name(path);
+    CAPTURE(path_name);
+        Rng rng(77);
+        long long mismatches = 0, checked = 0;
+        int wide_bases = 0; // exact only through the range check's bound (Segment::small)
+        for (int round = 0; round < 60; ++round) {
+            const int dims = 1 + round % 6;
+            const int span = round % 3 == 0 ? 32767 : round % 3 == 1 ? 8000 : 300;
+            std::vector<Segment> segs;
+            while (segs.size() < 9) {
+                Controls rows{};
+                for (auto& row : rows)
+                    for (int d = 0; d < dims; ++d)
+                        row[static_cast<std::size_t>(d)] =
+                            static_cast<Value>(rng.range(-span, span));
+                const SegmentKind kind =
+                    rng.next() % 2 ? SegmentKind::hermite : SegmentKind::bezier;
+                try {
+                    segs.push_back(make_segment(kind, dims, rows));
+                } catch (const SegmentRangeError&) {
+                    continue; // leaves int16: no segment to evaluate
+                }
+                wide_bases += !compute_basis(kind, dims, rows).small;
             }
-            wide_bases += !compute_basis(kind, dims, rows).small;
+            // 200 evaluations, t = 0 and 32768 among them, the segments in turn.
+            std::vector<SegmentAt> at;
+            for (std::int64_t k = 0; k < 200; ++k)
+                at.push_back({&segs[static_cast<std::size_t>(k) % segs.size()],
+                              static_cast<Param>(k == 199 ? 32768 : (k * 7919) % 32768)});
+            // Batches of 1, 2, 3, ... evaluations: the AVX2 path writes four
+            // values at a time where they fit, so every batch has an end to get right.
+            const std::size_t n_dims = static_cast<std::size_t>(dims);
+            constexpr Value kGuard = 0x5a5a;
+            std::vector<Value> out(at.size() * n_dims + 4, kGuard);
+            for (std::size_t first = 0, len = 1; first < at.size(); first += len, ++len) {
+                len = std::min(len, at.size() - first);
+                eval_precise_batch(&at[first], len, dims, &out[first * n_dims], path);
+            }
+            for (std::size_t k = 0; k < at.size(); ++k)
+                for (int d = 0; d < dims; ++d) {
+                    mismatches += out[k * n_dims + static_cast<std::size_t>(d)] !=
+                                  reference(*at[k].segment, d, at[k].t);
+                    ++checked;
+                }
+            for (std::size_t k = at.size() * n_dims; k < out.size(); ++k)
+                mismatches += out[k] != kGuard; // nothing written past the batch
         }
-        // 200 evaluations, t = 0 and 32768 among them, the segments in turn.
-        std::vector<SegmentAt> at;
-        for (std::int64_t k = 0; k < 200; ++k)
-            at.push_back({&segs[static_cast<std::size_t>(k) % segs.size()],
-                          static_cast<Param>(k == 199 ? 32768 : (k * 7919) % 32768)});
-        std::vector<Value> out(at.size() * static_cast<std::size_t>(dims));
-        eval_precise_batch(at.data(), at.size(), dims, out.data());
-        for (std::size_t k = 0; k < at.size(); ++k)
-            for (int d = 0; d < dims; ++d) {
-                mismatches +=
-                    out[k * static_cast<std::size_t>(dims) + static_cast<std::size_t>(d)] !=
-                    reference(*at[k].segment, d, at[k].t);
-                ++checked;
-            }
+        CHECK(mismatches == 0);
+        CHECK(checked > 60 * 200);
+        CHECK(wide_bases >= 10);
     }
-    CHECK(mismatches == 0);
-    CHECK(checked > 60 * 200);
-    CHECK(wide_bases >= 10);
+}
+
+TEST_CASE("the batch path: AVX2 for 1 to 4 dimensions where the CPU has it, scalar otherwise") {
+    const BatchPath wide = batch_path(1);
+    for (int dims = 1; dims <= 4; ++dims)
+        CHECK(batch_path(dims) == wide);
+    for (int dims = 5; dims <= kMaxDims; ++dims)
+        CHECK(batch_path(dims) == BatchPath::scalar);
+    CHECK(std::string(batch_path_name(BatchPath::avx2)) == "avx2");
+    CHECK(std::string(batch_path_name(BatchPath::scalar)) == "scalar");
 }
 
 TEST_CASE("a range-checked segment takes the quick form at every t, even with a wide basis") {

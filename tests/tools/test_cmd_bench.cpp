@@ -1,6 +1,7 @@
 // `knot bench --quick --json`: every figure of the report is present and
 // positive. Its speed is the bench's business, not a test's.
 #include "effects/demo.hpp"
+#include "splines/segment.hpp"
 #include "tests/support/files.hpp"
 #include "tests/support/mini_json.hpp"
 #include "tools/cpu_model.hpp"
@@ -32,9 +33,13 @@ TEST_CASE("knot bench --quick --json reports every figure, each positive") {
     REQUIRE(j.has("cpu"));
     REQUIRE(j["cpu"].type == Json::Type::string);
     CHECK(j["cpu"].str == knot::cli::cpu_model());
-    for (const char* k : {"precise_evals_per_s", "truncating_evals_per_s", "float_evals_per_s",
-                          "precise_vs_float", "trackset_samples_per_s"})
+    for (const char* k : {"precise_evals_per_s", "precise_scalar_evals_per_s",
+                          "truncating_evals_per_s", "float_evals_per_s", "precise_vs_float",
+                          "trackset_samples_per_s"})
         check_positive(j["spline"], k);
+    // The path the bench measured is the one this CPU takes for its 3D segments.
+    REQUIRE(j["spline"].has("precise_path"));
+    CHECK(j["spline"]["precise_path"].str == knot::batch_path_name(knot::batch_path(3)));
     for (const char* torus : {"torus", "textured_torus", "envmap_torus"})
         for (const char* k : {"fps", "ms_per_frame"})
             check_positive(j[torus], k);
