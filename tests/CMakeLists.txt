@@ -21,8 +21,9 @@ knot_module_tests(splines knot_splines)
 knot_module_tests(engine knot_engine)
 knot_module_tests(effects knot_effects knot_engine)
 knot_module_tests(tools knot_splines knot_tools_core)
-# Golden frames: the demo rendered headless, compared bit for bit.
-knot_module_tests(golden knot_effects knot_engine)
+# Golden frames and audio: the demo rendered headless, compared bit for bit
+# (knot_tools_core for the --music decoders, built for `knot` in any case).
+knot_module_tests(golden knot_effects knot_engine knot_tools_core)
 target_compile_definitions(knot_tests_golden PRIVATE
   KNOT_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   KNOT_GOLDEN_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden_failures")
