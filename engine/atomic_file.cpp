@@ -77,6 +77,9 @@ Plan plan_for(const std::string& path) {
         p.fifo = S_ISFIFO(st.st_mode);
         return p;
     }
+    // A file the user may not write (chmod a-w) is protected, not replaced by
+    // a rename, which only needs the folder to be writable.
+    if (::access(path.c_str(), W_OK) != 0) throw error(path, std::strerror(errno));
     if (st.st_nlink > 1) {
         p.kind = Plan::Kind::direct; // a rename would break the hard link
         p.open_flags = O_TRUNC;

@@ -12,7 +12,7 @@
 //       other names; the atomicity is given up, the link is kept.
 //   a device, a FIFO or a socket (/dev/null, /dev/stdout, a named pipe):
 //       written directly, never replaced by a regular file.
-//   a folder: refused.
+//   a folder, or a file the user may not write (read-only): refused.
 //   "-": standard output.
 // Every write error (a full disk, /dev/full, a closed pipe) throws; nothing
 // is silently short. Errors read "cannot write PATH: reason".

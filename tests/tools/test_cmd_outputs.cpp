@@ -315,3 +315,26 @@ TEST_CASE("SIGTERM stops a render waiting for a FIFO's reader, and a --wav - who
     CHECK(read_file(dir + "/err") ==
           "knot render: interrupted (signal 15); the frames written are whole\n");
 }
+
+TEST_CASE("a read-only output file is refused, not replaced behind its back") {
+    const std::string dir = fresh_dir("read_only");
+    // Root may write anything: as root the command runs as nobody, in a
+    // folder anyone may write (so only the file's own mode protects it).
+    ::chmod(dir.c_str(), 0777);
+    const std::string prefix =
+        ::geteuid() == 0 ? "setpriv --reuid=nobody --regid=nogroup --clear-groups" : "";
+    for (const std::string& args :
+         {std::string("tracks dump --out '" + dir + "/ro.png'"),
+          "render --from 0 --to 0 --wav '" + dir + "/ro.png'",
+          "plot fade --from 0 --to 5 --out '" + dir + "/ro.png'"}) {
+        CAPTURE(args);
+        write_text(dir + "/ro.png", "protected");
+        ::chmod((dir + "/ro.png").c_str(), 0444);
+        const auto r = run_knot_env(prefix, args, "read_only");
+        CHECK(r.status == 1);
+        CHECK(r.err == "knot: cannot write " + dir + "/ro.png: Permission denied\n");
+        CHECK(read_file(dir + "/ro.png") == "protected");
+        CHECK(temporaries_in(dir) == 0);
+        fs::remove(dir + "/ro.png");
+    }
+}
