@@ -352,7 +352,7 @@ Track track_for_unknown(const std::string& name, std::span<const RocketTrack* co
 }
 
 RocketImportSet import_rocket(const TrackSet& known, const std::vector<RocketTrack>& rocket,
-                              const Timeline& clock) {
+                              const Timeline& clock, bool new_tracks) {
     RocketImportSet out;
     out.set.timeline = clock;
     std::vector<bool> used(rocket.size(), false);
@@ -417,6 +417,11 @@ RocketImportSet import_rocket(const TrackSet& known, const std::vector<RocketTra
         }
         for (const RocketTrack* c : comps)
             used[static_cast<std::size_t>(c - rocket.data())] = true;
+        if (!new_tracks && known.find(group) < 0) {
+            out.notes.push_back("Rocket track" + std::string(comps.size() == 1 ? " '" : "s of '") +
+                                group + "' left out: the demo has no track of that name");
+            continue;
+        }
         if (!valid_track_name(group)) {
             out.errors.push_back("Rocket track '" + group +
                                  "' has no valid knot name (expected letters, digits, '_', '.' "

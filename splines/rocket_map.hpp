@@ -102,14 +102,16 @@ Track track_for_unknown(const std::string& name, std::span<const RocketTrack* co
 // A whole import: every track of `known` whose Rocket names appear in
 // `rocket` takes their keys (the others keep theirs); Rocket tracks that are
 // no dimension of a known track become new tracks (NAME.x/.y[/.z/.w] or
-// NAME.0 .. NAME.n-1 with n > 4 complete are grouped into one). Tracks come
-// out built; a track that does not build is an error (named) and left out.
+// NAME.0 .. NAME.n-1 with n > 4 complete are grouped into one), or with
+// new_tracks false (`known` is all a reader takes: the demo refuses a file
+// with other tracks) are left out, each with a note. Tracks come out built;
+// a track that does not build is an error (named) and left out.
 struct RocketImportSet {
     TrackSet set;
     std::vector<std::string> notes;  // what was changed or could not be carried
     std::vector<std::string> errors; // tracks refused
 };
 RocketImportSet import_rocket(const TrackSet& known, const std::vector<RocketTrack>& rocket,
-                              const Timeline& clock);
+                              const Timeline& clock, bool new_tracks = true);
 
 } // namespace knot

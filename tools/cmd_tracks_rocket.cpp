@@ -140,7 +140,8 @@ int run_import(const ImportArgs& a) {
     std::vector<RocketTrack> rocket;
     for (const std::string& f : a.files)
         read_input(f, a.prefix, timeline, rocket);
-    const RocketImportSet s = import_rocket(loaded.tracks, rocket, timeline);
+    // Only the demo's tracks: a file with others would be refused by every command.
+    const RocketImportSet s = import_rocket(loaded.tracks, rocket, timeline, false);
     print_notes(s.notes);
     if (!s.errors.empty()) {
         for (const std::string& e : s.errors)
@@ -188,7 +189,7 @@ void add_tracks_rocket_commands(CLI::App& tracks, Registry& registry) {
     im->footer(
         "Tracks the demo knows keep their attributes (q, angle, dims, rocket=) and take the\n"
         "Rocket keys; demo tracks with no Rocket keys keep their own keys; other Rocket tracks\n"
-        "become new tracks.");
+        "(columns the demo does not read) are left out, each with a note.");
     im->add_option("files", i->files,
                    "FILE.rocket (Qt editor or RocketEditor) or PREFIX_NAME.track files")
         ->required();

@@ -155,3 +155,44 @@ TEST_CASE("import-rocket and export-rocket: bad files and flags") {
     CHECK(r.status == 1);
     CHECK(r.err.find("no/such/dir/x.rocket") != std::string::npos);
 }
+
+TEST_CASE("import-rocket leaves out the Rocket tracks the demo does not read: its file is one "
+          "every command takes") {
+    const std::string dir = knot::test::fresh_dir("cmd_rocket_extra");
+    // The editor's project: the demo's fade, a column of the user's own, a
+    // name knot could not even spell, and a vector of three of them.
+    knot::test::write_text(dir + "/extra.rocket",
+                           "<sync rows=\"100\"><tracks>"
+                           "<track name=\"fade\"><key row=\"0\" value=\"0.5\" "
+                           "interpolation=\"0\"/></track>"
+                           "<track name=\"my.column\"><key row=\"4\" value=\"2\" "
+                           "interpolation=\"0\"/></track>"
+                           "<track name=\"bad name\"><key row=\"1\" value=\"1\" "
+                           "interpolation=\"0\"/></track>"
+                           "<track name=\"mine.x\"><key row=\"1\" value=\"1\" "
+                           "interpolation=\"0\"/></track>"
+                           "<track name=\"mine.y\"><key row=\"1\" value=\"1\" "
+                           "interpolation=\"0\"/></track>"
+                           "<track name=\"mine.z\"><key row=\"1\" value=\"1\" "
+                           "interpolation=\"0\"/></track>"
+                           "</tracks></sync>\n");
+    const auto r = run_knot("tracks import-rocket '" + dir + "/extra.rocket' --out '" + dir +
+                                "/extra.tracks'",
+                            "rocket_extra");
+    CHECK(r.status == 0);
+    CHECK(r.err.find("knot: note: Rocket track 'my.column' left out: the demo has no track of "
+                     "that name\n") != std::string::npos);
+    CHECK(r.err.find("knot: note: Rocket track 'bad name' left out: the demo has no track of "
+                     "that name\n") != std::string::npos);
+    CHECK(r.err.find("knot: note: Rocket tracks of 'mine' left out: the demo has no track of "
+                     "that name\n") != std::string::npos);
+    CHECK(r.err.find("is new") == std::string::npos);
+    const auto check = run_knot("tracks check '" + dir + "/extra.tracks'", "rocket_extra_check");
+    CHECK(check.status == 0);
+    CHECK(check.out.rfind(dir + "/extra.tracks: OK, 47 tracks", 0) == 0);
+    const TrackSet set = parse_file(dir + "/extra.tracks");
+    REQUIRE(set.find("fade") >= 0);
+    const Track& fade = set.tracks[static_cast<std::size_t>(set.find("fade"))];
+    REQUIRE(fade.keys.size() == 1);
+    CHECK(fade.keys[0].value[0] == 128); // 0.5 at q=8
+}
