@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include <fcntl.h>
 #include <poll.h>
@@ -48,6 +49,24 @@ std::string folder_of(const std::string& path) {
     return parent.empty() ? "." : parent;
 }
 
+// The path a chain of symlinks that ends in nothing names, each link read
+// relative to its own folder.
+std::string dangling_target(const std::string& link) {
+    std::string path = link;
+    for (int hops = 0; hops < 40; ++hops) {
+        std::vector<char> buf(PATH_MAX);
+        const ssize_t n = ::readlink(path.c_str(), buf.data(), buf.size());
+        if (n < 0 || static_cast<std::size_t>(n) >= buf.size())
+            throw error(link, std::strerror(n < 0 ? errno : ENAMETOOLONG));
+        std::string next(buf.data(), static_cast<std::size_t>(n));
+        if (next[0] != '/') next = folder_of(path) + "/" + next;
+        struct stat st {};
+        if (::lstat(next.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return next;
+        path = next;
+    }
+    throw error(link, std::strerror(ELOOP));
+}
+
 Plan plan_for(const std::string& path) {
     Plan p;
     if (path.empty()) throw error("''", "an empty file name");
@@ -65,9 +84,8 @@ Plan plan_for(const std::string& path) {
     const bool link = S_ISLNK(st.st_mode);
     if (link && ::stat(path.c_str(), &st) != 0) {
         if (errno != ENOENT) throw error(path, std::strerror(errno));
-        // A link to nothing yet: create its target through it.
-        p.kind = Plan::Kind::direct;
-        p.open_flags = O_CREAT | O_TRUNC;
+        // A link to nothing yet: the file it names is made by a temporary beside it.
+        p.target = dangling_target(path);
         return p;
     }
     if (S_ISDIR(st.st_mode)) throw error(path, std::strerror(EISDIR));

@@ -6,7 +6,7 @@
 //       still works), which is renamed over the path at commit; a file that
 //       was there keeps its permission bits.
 //   a symlink: followed; its target is written by the rules above (the link
-//       itself stays a link).
+//       itself stays a link), a target that does not exist yet included.
 //   a regular file with more than one hard link: written in place (the file
 //       is truncated first), because a rename would silently split it from its
 //       other names; the atomicity is given up, the link is kept.

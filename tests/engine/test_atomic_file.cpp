@@ -92,6 +92,31 @@ TEST_CASE("a symlink is written through: the link stays a link, its target chang
     CHECK(read_all(d / "real/later.txt") == "made");
 }
 
+TEST_CASE("a symlink to nothing yet: the file it names appears whole, or not at all") {
+    const fs::path d = empty_dir("dangling");
+    fs::create_directories(d / "real");
+    // Through two links, the second relative to its own folder.
+    fs::create_symlink("real/hop", d / "link");
+    fs::create_symlink("file.txt", d / "real/hop");
+    {
+        OutputFile out((d / "link").string());
+        out.write("half of it");
+        CHECK(entries(d / "real") == 2); // the link and a temporary beside the file-to-be
+    }
+    CHECK(entries(d / "real") == 1); // given up: no file.txt, no temporary
+    CHECK_FALSE(fs::exists(d / "real/file.txt"));
+    write_file_atomic((d / "link").string(), "whole");
+    CHECK(fs::is_symlink(d / "link"));
+    CHECK(fs::is_symlink(d / "real/hop"));
+    CHECK(read_all(d / "real/file.txt") == "whole");
+    CHECK(entries(d / "real") == 2);
+    // A loop of links is an error naming the path.
+    fs::create_symlink("loop2", d / "loop1");
+    fs::create_symlink("loop1", d / "loop2");
+    CHECK(error_of((d / "loop1").string(), "x") ==
+          "cannot write " + (d / "loop1").string() + ": Too many levels of symbolic links");
+}
+
 TEST_CASE("a file with two hard links is written in place, so both names see it") {
     const fs::path d = empty_dir("hardlink");
     put(d / "a", "old");
