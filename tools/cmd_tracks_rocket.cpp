@@ -68,6 +68,9 @@ int run_export(const ExportArgs& a) {
     }
     if (!a.track_files.empty()) {
         namespace fs = std::filesystem;
+        // All the files or none: every one is written whole to its temporary
+        // before the first is renamed into place (a full disk leaves no half set).
+        std::vector<std::unique_ptr<OutputFile>> files;
         for (const RocketTrack& t : e.tracks) {
             const fs::path path =
                 fs::path(a.track_files) / rocket_track_file_name(a.prefix, t.name);
@@ -76,8 +79,12 @@ int run_export(const ExportArgs& a) {
             if (ec)
                 throw std::runtime_error("cannot create folder " + path.parent_path().string() +
                                          ": " + ec.message());
-            write_file_atomic(path.string(), write_rocket_track(t));
+            files.push_back(std::make_unique<OutputFile>(path.string()));
+            const std::vector<std::uint8_t> bytes = write_rocket_track(t);
+            files.back()->write(bytes.data(), bytes.size());
         }
+        for (const auto& f : files)
+            f->commit();
         std::printf("wrote %zu .track files (%zu keys) into %s as %s\n", e.tracks.size(), keys,
                     a.track_files.c_str(), rocket_track_file_name(a.prefix, "NAME").c_str());
     }

@@ -196,3 +196,26 @@ TEST_CASE("import-rocket leaves out the Rocket tracks the demo does not read: it
     REQUIRE(fade.keys.size() == 1);
     CHECK(fade.keys[0].value[0] == 128); // 0.5 at q=8
 }
+
+TEST_CASE("export-rocket --track-files writes every .track file or none") {
+    const std::string dir = knot::test::fresh_dir("cmd_rocket_all_or_none");
+    // The last Rocket track's file (in the export's order) is a folder: it
+    // cannot be written, and the 89 before it must not be left as half a set.
+    std::filesystem::create_directories(dir + "/sync/sync_music.arp.pw.track");
+    const auto r = run_knot("tracks export-rocket --track-files '" + dir + "/sync'",
+                            "rocket_all_or_none");
+    CHECK(r.status == 1);
+    CHECK(r.err.find("knot: cannot write " + dir +
+                     "/sync/sync_music.arp.pw.track: Is a directory\n") !=
+          std::string::npos);
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(dir + "/sync"))
+        names.push_back(e.path().filename().string());
+    CHECK(names == std::vector<std::string>{"sync_music.arp.pw.track"});
+
+    std::filesystem::remove(dir + "/sync/sync_music.arp.pw.track");
+    const auto ok = run_knot("tracks export-rocket --track-files '" + dir + "/sync'",
+                             "rocket_all_or_none");
+    CHECK(ok.status == 0);
+    CHECK(ok.out.rfind("wrote 90 .track files", 0) == 0);
+}
