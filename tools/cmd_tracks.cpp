@@ -139,6 +139,13 @@ std::vector<const Track*> chosen_tracks(const TrackSet& set,
     return chosen;
 }
 
+// A track's value at every frame of from..to, sampled in batches (sample_frames).
+std::vector<TrackValue> values_of(const Track& t, Frame from, Frame to, EvalMode mode) {
+    std::vector<TrackValue> values(static_cast<std::size_t>(to - from + 1));
+    sample_frames(t, from, values.size(), mode, values.data());
+    return values;
+}
+
 std::string sample_csv(const std::vector<const Track*>& chosen, Frame from, Frame to,
                        EvalMode mode) {
     std::string out = "frame";
@@ -148,10 +155,14 @@ std::string sample_csv(const std::vector<const Track*>& chosen, Frame from, Fram
             out += csv_field(t->dims == 1 ? t->name : t->name + "[" + std::to_string(d) + "]");
         }
     out += "\n";
+    std::vector<std::vector<TrackValue>> values;
+    for (const Track* t : chosen)
+        values.push_back(values_of(*t, from, to, mode));
     for (Frame f = from; f <= to; ++f) {
         out += std::to_string(f);
-        for (const Track* t : chosen) {
-            const TrackValue v = sample(*t, f, mode);
+        for (std::size_t i = 0; i < chosen.size(); ++i) {
+            const Track* t = chosen[i];
+            const TrackValue& v = values[i][static_cast<std::size_t>(f - from)];
             for (int d = 0; d < t->dims; ++d) {
                 out += ',';
                 out += format_double(to_real(*t, v[static_cast<std::size_t>(d)]));
@@ -177,9 +188,7 @@ void track_json(JsonWriter& j, const Track& t, Frame from, Frame to, EvalMode mo
     for (const Key& k : t.keys)
         j.value(effective_interp(k.interp, mode));
     j.end_array();
-    std::vector<TrackValue> values;
-    for (Frame f = from; f <= to; ++f)
-        values.push_back(sample(t, f, mode));
+    const std::vector<TrackValue> values = values_of(t, from, to, mode);
     for (const bool real : {false, true}) {
         j.key(real ? "values" : "raw").begin_array();
         for (const TrackValue& v : values) {
