@@ -108,8 +108,16 @@ RocketEvents RocketClient::update(long long now_ms) {
             drop(why, now_ms, ev, false);
             break;
         default:
-            if (now_ms - phase_since_ms_ >= kRocketRetryMs)
-                drop("no answer within a second", now_ms, ev, false);
+            // An address that drops the connection silently (a firewall, a
+            // full backlog) must not keep knot from the host's other ones.
+            if (now_ms - phase_since_ms_ >= kRocketRetryMs) {
+                std::string next_why;
+                if (transport_.try_next(next_why))
+                    phase_since_ms_ = now_ms;
+                else
+                    drop(next_why.empty() ? "no answer within a second" : next_why, now_ms, ev,
+                         false);
+            }
             break;
         }
     }

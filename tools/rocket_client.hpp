@@ -25,6 +25,13 @@ struct RocketTransport {
     virtual bool open(std::string& why) = 0;
     // The connection's state now; closed with a reason when connecting failed.
     virtual State poll(std::string& why) = 0;
+    // Gives up the address being connected to (it has not answered) and
+    // starts on the next one the host resolved to; false, with a reason when
+    // there is one, when none is left.
+    virtual bool try_next(std::string& why) {
+        (void)why;
+        return false;
+    }
     // Appends the bytes that arrived; false with a reason when the editor
     // closed the connection or it failed.
     virtual bool receive(std::vector<std::uint8_t>& into, std::string& why) = 0;

@@ -1,5 +1,6 @@
 // POSIX sockets for the Rocket client: a non-blocking connect polled each
-// frame (to each address the host resolved to in turn, until one answers),
+// frame (to each address the host resolved to in turn, until one answers; one
+// that gives no answer within a second is left for the next),
 // reads of whatever arrived, writes queued when the socket is full.
 #include "tools/rocket_socket.hpp"
 
@@ -67,6 +68,12 @@ class TcpTransport final : public RocketTransport {
             return State::closed;
         }
         return State::open;
+    }
+
+    bool try_next(std::string& why) override {
+        if (next_ >= candidates_.size()) return false;
+        close();
+        return connect_next(why);
     }
 
     bool receive(std::vector<std::uint8_t>& into, std::string& why) override {

@@ -11,6 +11,12 @@
 
 #include <doctest/doctest.h>
 
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -370,6 +376,52 @@ TEST_CASE("a host with an IPv6 address first: knot goes on to its IPv4 address")
     REQUIRE(pump_until(k, [&] { return k.zoom().keys.size() == 1; }));
     CHECK(sample(k.zoom(), 0, EvalMode::spline)[0] == 768);
     CHECK_FALSE(contains(k.messages, "no editor at"));
+}
+
+namespace {
+
+// A listener on 127.0.0.2 that answers nobody: its backlog of one is filled
+// at once, so later connections hang unanswered (their SYNs are dropped), as
+// behind a firewall that drops rather than refuses.
+struct SilentAddress {
+    int listener = ::socket(AF_INET, SOCK_STREAM, 0);
+    int filler = ::socket(AF_INET, SOCK_STREAM, 0);
+    explicit SilentAddress(std::uint16_t port) {
+        sockaddr_in a{};
+        a.sin_family = AF_INET;
+        a.sin_addr.s_addr = htonl(0x7f000002);
+        a.sin_port = htons(port);
+        REQUIRE(::bind(listener, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
+        REQUIRE(::listen(listener, 0) == 0);
+        REQUIRE(::connect(filler, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
+        // The queue is full now: a further connection stays unanswered.
+        const int probe = ::socket(AF_INET, SOCK_STREAM, 0);
+        ::fcntl(probe, F_SETFL, O_NONBLOCK);
+        CHECK(::connect(probe, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0);
+        pollfd p{probe, POLLOUT, 0};
+        CHECK(::poll(&p, 1, 200) == 0);
+        ::close(probe);
+    }
+    ~SilentAddress() {
+        ::close(filler);
+        ::close(listener);
+    }
+    SilentAddress(const SilentAddress&) = delete;
+    SilentAddress& operator=(const SilentAddress&) = delete;
+};
+
+} // namespace
+
+TEST_CASE("an address that never answers: after a second knot goes on to the next one") {
+    ScriptedEditor editor; // on 127.0.0.1
+    SilentAddress silent(editor.port());
+    // Before, each attempt waited a second on the first address, gave up and
+    // started again from it: the editor on the second was never reached.
+    Knot k(editor.port(), {"127.0.0.2", "127.0.0.1"});
+    handshake(editor, k);
+    editor.write(ScriptedEditor::set_key(0, 10, 3.0f, 1));
+    REQUIRE(pump_until(k, [&] { return k.zoom().keys.size() == 1; }));
+    CHECK(sample(k.zoom(), 0, EvalMode::spline)[0] == 768);
 }
 
 TEST_CASE("no editor yet: knot says so once and plays the file's tracks") {
