@@ -335,24 +335,8 @@ RocketImport track_from_rocket(const Track& base, std::span<const RocketTrack* c
     return out;
 }
 
-Track track_for_unknown(const std::string& name, std::span<const RocketTrack* const> components) {
-    Track t;
-    t.name = name;
-    t.dims = std::clamp(static_cast<int>(components.size()), 1, kMaxDims);
-    t.default_interp = t.rocket;
-    float biggest = 0;
-    for (const RocketTrack* c : components)
-        if (c != nullptr)
-            for (const RocketKey& k : c->keys)
-                biggest = std::max(biggest, std::fabs(k.value));
-    t.q = 15;
-    while (t.q > 0 && raw_from_rocket(t, biggest).clamped)
-        --t.q;
-    return t;
-}
-
 RocketImportSet import_rocket(const TrackSet& known, const std::vector<RocketTrack>& rocket,
-                              const Timeline& clock, bool new_tracks) {
+                              const Timeline& clock) {
     RocketImportSet out;
     out.set.timeline = clock;
     std::vector<bool> used(rocket.size(), false);
@@ -417,33 +401,15 @@ RocketImportSet import_rocket(const TrackSet& known, const std::vector<RocketTra
         }
         for (const RocketTrack* c : comps)
             used[static_cast<std::size_t>(c - rocket.data())] = true;
-        if (!new_tracks && known.find(group) < 0) {
+        const int at = known.find(group);
+        if (at < 0) {
             out.notes.push_back("Rocket track" + std::string(comps.size() == 1 ? " '" : "s of '") +
                                 group + "' left out: the demo has no track of that name");
             continue;
         }
-        if (!valid_track_name(group)) {
-            out.errors.push_back("Rocket track '" + group +
-                                 "' has no valid knot name (expected letters, digits, '_', '.' "
-                                 "or '-', starting with a letter or '_')");
-            continue;
-        }
-        if (known.find(group) >= 0) {
-            out.errors.push_back(
-                "Rocket tracks of '" + group + "' do not match its dimensions (expected " +
-                std::to_string(known.tracks[static_cast<std::size_t>(known.find(group))].dims) +
-                ")");
-            continue;
-        }
-        Track base = track_for_unknown(group, comps);
-        out.notes.push_back("track '" + group + "' is new: dims=" + std::to_string(base.dims) +
-                            " q=" + std::to_string(base.q));
-        RocketImport imp = track_from_rocket(base, comps, clock);
-        if (!imp.replaced) {
-            out.notes.push_back("track '" + group + "' has no keys: left out");
-            continue;
-        }
-        finish(std::move(imp));
+        out.errors.push_back("Rocket tracks of '" + group +
+                             "' do not match its dimensions (expected " +
+                             std::to_string(known.tracks[static_cast<std::size_t>(at)].dims) + ")");
     }
     return out;
 }

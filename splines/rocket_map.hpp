@@ -95,23 +95,19 @@ struct RocketImport {
 RocketImport track_from_rocket(const Track& base, std::span<const RocketTrack* const> components,
                                const Timeline& clock);
 
-// A track named NAME for Rocket tracks the demo does not know: the dims of
-// the components given, the largest q (0..15) every value fits.
-Track track_for_unknown(const std::string& name, std::span<const RocketTrack* const> components);
-
 // A whole import: every track of `known` whose Rocket names appear in
-// `rocket` takes their keys (the others keep theirs); Rocket tracks that are
-// no dimension of a known track become new tracks (NAME.x/.y[/.z/.w] or
-// NAME.0 .. NAME.n-1 with n > 4 complete are grouped into one), or with
-// new_tracks false (`known` is all a reader takes: the demo refuses a file
-// with other tracks) are left out, each with a note. Tracks come out built;
-// a track that does not build is an error (named) and left out.
+// `rocket` takes their keys (the others keep theirs). `known` is all a reader
+// takes (the demo refuses a file with other tracks), so Rocket tracks that
+// are no dimension of a known track are left out, each group (NAME.x/.y/..
+// or NAME.0 ..) with one note, or an error when NAME is a known track of
+// other dimensions. Tracks come out built; a track that does not build is an
+// error (named) and left out.
 struct RocketImportSet {
     TrackSet set;
     std::vector<std::string> notes;  // what was changed or could not be carried
     std::vector<std::string> errors; // tracks refused
 };
 RocketImportSet import_rocket(const TrackSet& known, const std::vector<RocketTrack>& rocket,
-                              const Timeline& clock, bool new_tracks = true);
+                              const Timeline& clock);
 
 } // namespace knot

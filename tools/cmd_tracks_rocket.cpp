@@ -148,7 +148,7 @@ int run_import(const ImportArgs& a) {
     for (const std::string& f : a.files)
         read_input(f, a.prefix, timeline, rocket);
     // Only the demo's tracks: a file with others would be refused by every command.
-    const RocketImportSet s = import_rocket(loaded.tracks, rocket, timeline, false);
+    const RocketImportSet s = import_rocket(loaded.tracks, rocket, timeline);
     print_notes(s.notes);
     if (!s.errors.empty()) {
         for (const std::string& e : s.errors)

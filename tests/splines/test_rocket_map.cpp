@@ -321,28 +321,39 @@ TEST_CASE("round trip tracks -> Rocket -> tracks: same values at every row, both
     CHECK(e.tracks[3].keys[1].value == -9.99755859375f);
 }
 
-TEST_CASE("import of unknown Rocket tracks: grouped by suffix, q from the values") {
-    const std::vector<RocketTrack> r = {
-        {"pos.x", {{0, 1.0f, 1}}},    {"pos.y", {{0, 2.0f, 1}}},
-        {"pos.z", {{0, 3.0f, 1}}},    {"fade", {{0, 0.5f, 0}, {4, 1.0f, 0}}},
-        {"lone.y", {{0, 3.0f, 0}}},   {"big", {{0, 1000.0f, 0}}},
-        {"bad:name", {{0, 1.0f, 0}}}, {"empty", {}}};
-    const RocketImportSet s = import_rocket(TrackSet{}, r, Timeline{});
-    REQUIRE(s.set.tracks.size() == 4);
-    CHECK(s.set.tracks[0].name == "pos");
-    CHECK(s.set.tracks[0].dims == 3);
-    CHECK(s.set.tracks[0].q == 13); // 3 * 2^13 = 24576 fits int16, 3 * 2^14 does not
-    CHECK(s.set.tracks[1].name == "fade");
-    CHECK(s.set.tracks[1].q == 14); // 1 * 2^15 does not fit
-    CHECK(s.set.tracks[1].keys[1].frame == 12);
-    CHECK(s.set.tracks[2].name == "lone.y");
-    CHECK(s.set.tracks[2].dims == 1);
-    CHECK(s.set.tracks[3].name == "big");
-    CHECK(s.set.tracks[3].q == 5); // 1000 * 32 = 32000
+TEST_CASE("import: Rocket tracks the demo does not read are left out, one note per group") {
+    const ParsedTracks p = parse_track_file("track fade q=8 interp=linear\n"
+                                            "  0   0\n"
+                                            "  30  1\n"
+                                            "track pos q=8 interp=linear\n"
+                                            "  0   5\n",
+                                            "known.tracks");
+    REQUIRE(p.ok());
+    const std::vector<RocketTrack> r = {{"fade", {{0, 0.5f, 0}, {4, 1.0f, 0}}},
+                                        {"pos.x", {{0, 1.0f, 1}}},
+                                        {"pos.y", {{0, 2.0f, 1}}},
+                                        {"lone.y", {{0, 3.0f, 0}}},
+                                        {"cam.x", {{0, 1.0f, 0}}},
+                                        {"cam.y", {{0, 1.0f, 0}}},
+                                        {"bad:name", {{0, 1.0f, 0}}}};
+    const RocketImportSet s = import_rocket(p.set, r, Timeline{});
+    // Only the known tracks come out: fade with the editor's keys (row 4 is
+    // frame 12), pos with its own (no Rocket track is named "pos").
+    REQUIRE(s.set.tracks.size() == 2);
+    CHECK(s.set.tracks[0].name == "fade");
+    REQUIRE(s.set.tracks[0].keys.size() == 2);
+    CHECK(s.set.tracks[0].keys[1].frame == 12);
+    CHECK(s.set.tracks[1].name == "pos");
+    CHECK(same_definition(s.set.tracks[1], p.set.tracks[1]));
+    // pos.x and pos.y would be a 2D "pos", which is 1D here.
     CHECK(s.errors == std::vector<std::string>{
-                          "Rocket track 'bad:name' has no valid knot name (expected letters, "
-                          "digits, '_', '.' or '-', starting with a letter or '_')"});
-    CHECK(has_note(s.notes, "track 'empty' has no keys: left out"));
+                          "Rocket tracks of 'pos' do not match its dimensions (expected 1)"});
+    CHECK(has_note(s.notes, "Rocket track 'lone.y' left out: the demo has no track of that name"));
+    CHECK(has_note(s.notes, "Rocket tracks of 'cam' left out: the demo has no track of that name"));
+    CHECK(
+        has_note(s.notes, "Rocket track 'bad:name' left out: the demo has no track of that name"));
+    CHECK(s.notes.size() == 4); // and "1 track with no keys in the Rocket data kept its own keys"
+    CHECK(has_note(s.notes, "1 track with no keys in the Rocket data kept its own keys"));
 }
 
 TEST_CASE(".track file names: PREFIX_NAME.track with -XX escapes") {
