@@ -207,7 +207,7 @@ class Parser {
         const Token& name = tokens_[1];
         if (!valid_track_name(name.text)) {
             error(line_no, name.column, "invalid track name " + quoted(name.text),
-                  "a name of letters, digits, '_', '.' or '-' starting with a letter");
+                  "a name of letters, digits, '_', '.' or '-' starting with a letter or '_'");
         } else if (const auto it = std::find(seen_.begin(), seen_.end(), name.text);
                    it != seen_.end()) {
             error(line_no, name.column,

@@ -192,7 +192,8 @@ void add_spline_command(CLI::App& app, Registry& registry) {
     sub->add_option("rows", args->rows,
                     "four rows (two for ramp) of comma-separated int16 values, one per dimension")
         ->required()
-        ->expected(2, 4);
+        ->type_name("ROW")
+        ->expected(-1); // one or more: the count is checked per kind (2..4 printed "x 2")
     sub->add_option("--t", args->ts,
                     "a parameter: a whole number is raw Q1.15, 0..32768 (32768 = 1.0); a hex word "
                     "like 0x4000 "

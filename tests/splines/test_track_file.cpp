@@ -198,7 +198,7 @@ TEST_CASE("the error table: every malformed line reported with its position") {
           "demo.tracks:2:1: error: track 'z' has no keys (expected at least one key line after "
           "the header)",
           "demo.tracks:3:7: error: invalid track name '9x' (expected a name of letters, digits, "
-          "'_', '.' or '-' starting with a letter)",
+          "'_', '.' or '-' starting with a letter or '_')",
           "demo.tracks:7:7: error: duplicate track 'y', first defined on line 5 (expected each "
           "track once)"}},
         {"track a dims=9\n 0 1\ntrack b q=16\n 0 1\ntrack c q=2 angle colour=red after=bounce "

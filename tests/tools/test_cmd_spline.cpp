@@ -104,7 +104,8 @@ TEST_CASE("knot spline: malformed arguments exit 2 with one line on stderr") {
     const Case cases[] = {
         {"spline hermite 0,0 50,100 10,20", "knot: expected 4 rows for hermite, got 3"},
         {"spline ramp 0 1 2", "knot: expected 2 rows for ramp, got 3"},
-        {"spline ramp 0", "knot: rows: At least 2 required but received 1"},
+        {"spline ramp 0", "knot: expected 2 rows for ramp, got 1"},
+        {"spline bezier 1 2 3 4 5", "knot: expected 4 rows for bezier, got 5"},
         {"spline hermit 0,0 50,100 10,20 15,25", "knot: unknown segment kind 'hermit'"},
         {"spline hermite 0,0 50,x 10,20 15,25", "knot: bad row '50,x': 'x' is not a whole number"},
         {"spline hermite 0,0 50,40000 10,20 15,25",
