@@ -62,4 +62,37 @@ if(KNOT_FUZZ)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_libraries(${target} PRIVATE knot_warnings)
   endforeach()
+
+  # The --music decoders: knot_fuzz_wav the WAV loader (SDL2) and knot's
+  # conversion, knot_fuzz_music all of decode_music (WAV, Ogg Vorbis through
+  # knot's page check and stb_vorbis, modules through libxmp). stb_vorbis is
+  # compiled in, so the fuzzer follows its coverage too; SDL2 and libxmp are
+  # Debian's libraries, not instrumented.
+  set(fuzz_music_sources ${PROJECT_SOURCE_DIR}/tools/music_file.cpp ${PROJECT_SOURCE_DIR}/tools/input_file.cpp
+      ${PROJECT_SOURCE_DIR}/tools/pcm.cpp ${PROJECT_SOURCE_DIR}/tools/decode_wav.cpp
+      ${PROJECT_SOURCE_DIR}/tools/decode_ogg.cpp ${PROJECT_SOURCE_DIR}/tools/decode_module.cpp
+      ${PROJECT_SOURCE_DIR}/tools/stb_vorbis.cpp)
+  # The per-file settings tools/CMakeLists.txt gives these files (stb_vorbis's
+  # silenced warnings, decode_wav's KNOT_HAVE_SDL_WAV), here too.
+  foreach(source IN LISTS fuzz_music_sources)
+    foreach(property COMPILE_OPTIONS COMPILE_DEFINITIONS)
+      get_source_file_property(value ${source} DIRECTORY ${PROJECT_SOURCE_DIR}/tools ${property})
+      if(value)
+        set_source_files_properties(${source} PROPERTIES ${property} "${value}")
+      endif()
+    endforeach()
+  endforeach()
+  add_executable(knot_fuzz_wav ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_wav.cpp ${fuzz_music_sources})
+  add_executable(knot_fuzz_music ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_music.cpp ${fuzz_music_sources})
+  foreach(target knot_fuzz_wav knot_fuzz_music)
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+    target_include_directories(${target} SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined
+                           -fno-sanitize-recover=all -g -O1)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${target} PRIVATE knot_warnings PkgConfig::XMP)
+    if(SDL2_FOUND)
+      target_link_libraries(${target} PRIVATE SDL2::SDL2)
+    endif()
+  endforeach()
 endif()

@@ -25,6 +25,36 @@ bool looks_like_wav(const std::string& bytes) {
 
 namespace {
 
+// A chunk's four-character name as it can be printed on one line.
+std::string printable(std::string id) {
+    for (char& c : id)
+        if (c < 32 || c > 126) c = '?';
+    return id;
+}
+
+// Throws when a chunk up to the data chunk claims more bytes than the file
+// holds after it. SDL allocates a chunk's claimed size before it reads (a
+// 600-byte file claiming 1.5 GB of data got a 1.5 GB allocation), so a size
+// is checked here, against the file's real size, before SDL sees it.
+void check_chunks(const std::string& bytes) {
+    const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
+    std::size_t at = 12; // after "RIFF", its size and "WAVE"
+    while (at <= bytes.size() && bytes.size() - at >= 8) {
+        const std::uint64_t length = static_cast<std::uint64_t>(b[at + 4]) |
+                                     static_cast<std::uint64_t>(b[at + 5]) << 8 |
+                                     static_cast<std::uint64_t>(b[at + 6]) << 16 |
+                                     static_cast<std::uint64_t>(b[at + 7]) << 24;
+        const std::size_t left = bytes.size() - at - 8;
+        if (length > left)
+            throw std::runtime_error("the WAV file is cut short (its '" +
+                                     printable(bytes.substr(at, 4)) + "' chunk at byte " +
+                                     std::to_string(at) + " claims " + std::to_string(length) +
+                                     " bytes, the file has " + std::to_string(left) + " after it)");
+        if (bytes.compare(at, 4, "data") == 0) return; // SDL reads no further
+        at += 8 + length + (length & 1);               // chunks are padded to even sizes
+    }
+}
+
 struct SdlWav {
     Uint8* data = nullptr;
     ~SdlWav() { SDL_FreeWAV(data); }
@@ -61,6 +91,7 @@ std::int16_t sample16(SDL_AudioFormat format, const Uint8* p) {
 } // namespace
 
 Pcm decode_wav(const std::string& bytes, std::int64_t max_frames) {
+    check_chunks(bytes);
     // A file whose data chunk is cut short is an error, not shorter music.
     SDL_SetHint(SDL_HINT_WAVE_TRUNCATION, "strict");
     SDL_RWops* rw = SDL_RWFromConstMem(bytes.data(), static_cast<int>(bytes.size()));

@@ -17,8 +17,6 @@ namespace knot::cli {
 
 namespace {
 
-constexpr std::int64_t kMaxFrames = kMaxMusicSeconds * kMusicRate;
-
 // "3:12" (minutes:seconds, rounded down) of a length in sample frames.
 std::string duration(std::int64_t frames) {
     const std::int64_t s = frames / kMusicRate;
@@ -100,24 +98,30 @@ MusicFile load_music_file(const std::string& path) {
     std::string bytes, why;
     if (!read_input_file(path, kMaxMusicFileBytes, "music file", bytes, why))
         throw std::runtime_error(path + ": cannot read the music file: " + why);
+    return decode_music(path, bytes);
+}
+
+MusicFile decode_music(const std::string& path, const std::string& bytes,
+                       std::int64_t max_seconds) {
+    const std::int64_t max_frames = max_seconds * kMusicRate;
     if (bytes.empty()) throw std::runtime_error(path + ": the music file is empty");
     MusicFile music;
     music.path = path;
     std::string what;
     try {
         if (looks_like_wav(bytes)) {
-            const Pcm pcm = decode_wav(bytes, kMaxFrames + 1);
-            music.pcm = to_soundtrack_pcm(pcm, kMaxFrames + 1);
+            const Pcm pcm = decode_wav(bytes, max_frames + 1);
+            music.pcm = to_soundtrack_pcm(pcm, max_frames + 1);
             what = "WAV, " + std::to_string(pcm.rate) + " Hz " +
                    (pcm.channels == 1   ? "mono"
                     : pcm.channels == 2 ? "stereo"
                                         : std::to_string(pcm.channels) + " channels");
         } else if (looks_like_ogg(bytes)) {
-            const Pcm pcm = decode_ogg(bytes, kMaxFrames + 1);
-            music.pcm = to_soundtrack_pcm(pcm, kMaxFrames + 1);
+            const Pcm pcm = decode_ogg(bytes, max_frames + 1);
+            music.pcm = to_soundtrack_pcm(pcm, max_frames + 1);
             what = "Ogg Vorbis, " + std::to_string(pcm.rate) + " Hz";
         } else if (looks_like_module(bytes)) {
-            ModuleMusic module = decode_module(bytes, kMaxFrames + 1);
+            ModuleMusic module = decode_module(bytes, max_frames + 1);
             music.pcm = std::move(module.pcm);
             const std::string title = clean_title(module.title);
             what = module_kind(module.type, path) + " module" +
@@ -134,16 +138,16 @@ MusicFile load_music_file(const std::string& path) {
     std::int64_t frames = static_cast<std::int64_t>(music.pcm.size() / 2);
     if (frames == 0)
         throw std::runtime_error(path + ": the music file holds no sound (" + what + ")");
-    if (frames > kMaxFrames) {
+    if (frames > max_frames) {
         music.cut = true;
-        frames = kMaxFrames;
+        frames = max_frames;
         music.pcm.resize(static_cast<std::size_t>(2 * frames));
         music.frames.resize(std::min(music.frames.size(),
                                      static_cast<std::size_t>(frames / synth::kSamplesPerFrame)));
     }
     music.summary =
         base_name(path) + ": " + what + ", " + duration(frames) +
-        (music.cut ? " (cut at " + duration(kMaxFrames) + ", the longest knot plays)" : "");
+        (music.cut ? " (cut at " + duration(max_frames) + ", the longest knot plays)" : "");
     return music;
 }
 

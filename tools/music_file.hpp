@@ -32,6 +32,11 @@ struct MusicFile {
 // file that cannot be read, is empty, is of an unknown format or does not decode.
 MusicFile load_music_file(const std::string& path);
 
+// load_music_file's decoding of the file's bytes, read already (the fuzzer
+// calls it with shorter max_seconds, to try more inputs a second).
+MusicFile decode_music(const std::string& path, const std::string& bytes,
+                       std::int64_t max_seconds = kMaxMusicSeconds);
+
 // load_music_file, remembered: the same path, size and modification time a
 // second time (the command checks the file before the player opens its
 // window, then the player makes its soundtrack) is not decoded again.

@@ -9,13 +9,38 @@
 namespace knot::cli {
 
 bool parse_rocket_address(const std::string& text, RocketAddress& out, std::string& why) {
+    // Checked first, so the messages below can quote the text on one line.
+    for (const char c : text)
+        if (c <= ' ' || c > '~') {
+            why = "the address has a space or a control character (expected [HOST:]PORT)";
+            return false;
+        }
     RocketAddress a;
     std::string port = text;
-    if (const std::size_t colon = text.rfind(':'); colon != std::string::npos) {
+    if (text.starts_with('[')) { // [IPv6]:PORT, the usual way to write one with a port
+        const std::size_t close = text.find(']');
+        if (close == std::string::npos || text.compare(close + 1, 1, ":") != 0) {
+            why = "'" + text + "' has no ]:PORT after an address in brackets (e.g. [::1]:1338)";
+            return false;
+        }
+        a.host = text.substr(1, close - 1);
+        port = text.substr(close + 2);
+    } else if (const std::size_t colon = text.rfind(':'); colon != std::string::npos) {
         a.host = text.substr(0, colon);
         port = text.substr(colon + 1);
+    }
+    if (port != text) {
         if (a.host.empty()) {
             why = "'" + text + "' has no host before ':' (expected [HOST:]PORT)";
+            return false;
+        }
+        // A DNS name is at most 253 characters; the resolver would only fail later.
+        if (a.host.size() > 253 ||
+            a.host.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                     "0123456789-._:%") != std::string::npos) {
+            why = "host '" + a.host.substr(0, 40) + (a.host.size() > 40 ? "..." : "") +
+                  "' is not a host name or address (letters, digits, '-', '.', at most 253 "
+                  "characters; IPv6 as [::1]:1338)";
             return false;
         }
     }

@@ -40,11 +40,15 @@ struct RocketTransport {
     virtual void close() = 0;
 };
 
-// [HOST:]PORT, default host 127.0.0.1; false with a reason for a bad port.
+// [HOST:]PORT, default host 127.0.0.1 (an IPv6 address also as [::1]:1338);
+// false with a one-line reason for a bad port or host.
 struct RocketAddress {
     std::string host = "127.0.0.1";
     std::uint16_t port = rocket::kDefaultPort;
-    std::string text() const { return host + ":" + std::to_string(port); }
+    std::string text() const {
+        return (host.find(':') == std::string::npos ? host : "[" + host + "]") + ":" +
+               std::to_string(port);
+    }
 };
 bool parse_rocket_address(const std::string& text, RocketAddress& out, std::string& why);
 

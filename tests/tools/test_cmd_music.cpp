@@ -122,6 +122,12 @@ TEST_CASE("a bad music file: one line naming it, exit 1, nothing written, no win
     const std::string page3 = "(page 3, byte " + std::to_string(pages[2]) + ")";
     std::string no_rate = wav;
     std::memset(&no_rate[24], 0, 4); // the sample rate field
+    // A data chunk claiming 1.5 GB, and a fmt chunk claiming 4 GB: SDL would
+    // allocate the claimed size before reading (the WAV fuzzer's first find).
+    std::string huge_data = wav;
+    huge_data.replace(40, 4, std::string("\x00\x02\x5e\x5e", 4)); // 0x5e5e0200
+    std::string huge_fmt = wav;
+    huge_fmt.replace(16, 4, std::string("\xff\xff\xff\xff", 4));
     const std::string mod = test_mod();
     struct Case {
         std::string name, bytes, why;
@@ -129,8 +135,19 @@ TEST_CASE("a bad music file: one line naming it, exit 1, nothing written, no win
     const std::vector<Case> cases = {
         {"empty.wav", "", "the music file is empty"},
         // SDL's own words follow "SDL: " (they differ between SDL versions).
-        {"header.wav", wav.substr(0, 30), "not a WAV file knot can read (SDL: "},
-        {"cut.wav", wav.substr(0, 100), "not a WAV file knot can read (SDL: "},
+        {"header.wav", wav.substr(0, 30),
+         "the WAV file is cut short (its 'fmt ' chunk at byte 12 claims 16 bytes, the file has 10 "
+         "after it)"},
+        {"cut.wav", wav.substr(0, 100),
+         "the WAV file is cut short (its 'data' chunk at byte 36 claims 200 bytes, the file has 56 "
+         "after it)"},
+        {"huge.wav", huge_data,
+         "the WAV file is cut short (its 'data' chunk at byte 36 claims 1583219200 bytes, the file "
+         "has 200 after it)"},
+        {"fmt.wav", huge_fmt,
+         "the WAV file is cut short (its 'fmt ' chunk at byte 12 claims 4294967295 bytes, the file "
+         "has 224 after it)"},
+        {"riff.wav", wav.substr(0, 12) + "fmt", "not a WAV file knot can read (SDL: "},
         {"rate.wav", no_rate, "not a WAV file knot can read (SDL: "},
         {"cut.ogg", ogg.substr(0, ogg.size() - 100), "the Ogg file is cut short " + page3},
         {"short.ogg", ogg.substr(0, 20), "the Ogg file is cut short (page 1, byte 0)"},

@@ -487,3 +487,48 @@ TEST_CASE("[HOST:]PORT") {
     CHECK_FALSE(parse_rocket_address("host:", a, why));
     CHECK_FALSE(parse_rocket_address("12x", a, why));
 }
+
+TEST_CASE("[HOST:]PORT as a hostile user writes it: one line each, the address kept unchanged") {
+    RocketAddress a;
+    a.host = "kept";
+    std::string why;
+    const std::string usage = " (expected [HOST:]PORT)";
+    const std::string port = " is not 1 .. 65535 (expected [HOST:]PORT, e.g. 1338)";
+    const std::string host = "' is not a host name or address (letters, digits, '-', '.', at most "
+                             "253 characters; IPv6 as [::1]:1338)";
+    const std::string long_host(300, 'a');
+    const std::pair<std::string, std::string> bad[] = {
+        {"", "port ''" + port},
+        {":", "':' has no host before ':'" + usage},
+        {"host:0", "port '0'" + port},
+        {"host:99999", "port '99999'" + port},
+        {"host:-1", "port '-1'" + port},
+        {"host:+1", "port '+1'" + port},
+        {"host:4294967297", "port '4294967297'" + port},
+        {long_host + ":1338", "host '" + std::string(40, 'a') + "..." + host},
+        {"a\nb:1338", "the address has a space or a control character" + usage},
+        {"a b:1338", "the address has a space or a control character" + usage},
+        {"a/b:1338", "host 'a/b" + host},
+        {"[::1]", "'[::1]' has no ]:PORT after an address in brackets (e.g. [::1]:1338)"},
+        {"[::1:1338", "'[::1:1338' has no ]:PORT after an address in brackets (e.g. [::1]:1338)"},
+        {"[]:1338", "'[]:1338' has no host before ':'" + usage},
+        {"[::1]:", "port ''" + port},
+    };
+    for (const auto& [text, reason] : bad) {
+        CAPTURE(text);
+        CHECK_FALSE(parse_rocket_address(text, a, why));
+        CHECK(why == reason);
+        CHECK(a.host == "kept");
+    }
+    REQUIRE(parse_rocket_address("[::1]:1338", a, why));
+    CHECK(a.host == "::1");
+    CHECK(a.port == 1338);
+    CHECK(a.text() == "[::1]:1338");
+    REQUIRE(parse_rocket_address("::1:9000", a, why)); // the last ':' ends the host
+    CHECK(a.host == "::1");
+    CHECK(a.port == 9000);
+    REQUIRE(parse_rocket_address(std::string(253, 'b') + ":1", a, why));
+    CHECK(a.host.size() == 253);
+    REQUIRE(parse_rocket_address("my-editor.local:65535", a, why));
+    CHECK(a.text() == "my-editor.local:65535");
+}

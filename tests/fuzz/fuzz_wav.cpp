@@ -1,0 +1,28 @@
+// libFuzzer entry point: arbitrary bytes as a WAV file (SDL2's loader, then
+// knot's sample conversion and resampling to 48000 Hz stereo). A refusal must
+// be a std::runtime_error with a reason; whatever loads must convert within
+// the frame limit.
+#include "tools/music_decoders.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    using namespace knot::cli;
+    const std::string bytes(reinterpret_cast<const char*>(data), size);
+    if (!looks_like_wav(bytes)) return 0;            // not "RIFF....WAVE": the music fuzzer's part
+    constexpr std::int64_t kFrames = 5 * kMusicRate; // 5 s: more inputs a second
+    try {
+        const Pcm pcm = decode_wav(bytes, kFrames + 1);
+        if (pcm.rate <= 0 || pcm.channels <= 0 || pcm.samples.size() % pcm.channels != 0)
+            std::abort();
+        const auto out = to_soundtrack_pcm(pcm, kFrames + 1);
+        if (out.size() > 2 * (kFrames + 1)) std::abort();
+    } catch (const std::runtime_error& e) {
+        if (std::string(e.what()).empty()) std::abort();
+    }
+    return 0;
+}
