@@ -148,8 +148,9 @@ OutputFile::OutputFile(const std::string& path, std::function<void()> wait)
         path_ = "stdout";
         return;
     case Plan::Kind::direct:
-        fd_ = p.fifo && on_wait ? open_fifo(p.target, on_wait)
-                                : ::open(p.target.c_str(), O_WRONLY | O_CLOEXEC | p.open_flags, 0666);
+        fd_ = p.fifo && on_wait
+                  ? open_fifo(p.target, on_wait)
+                  : ::open(p.target.c_str(), O_WRONLY | O_CLOEXEC | p.open_flags, 0666);
         if (fd_ < 0) throw error(path_, std::strerror(errno));
         return;
     case Plan::Kind::temp:

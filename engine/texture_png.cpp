@@ -39,9 +39,9 @@ Texture decode_texture_png(std::string_view bytes, const std::string& name) {
     const int size = static_cast<int>(bytes.size());
     auto unreadable = [&name] {
         const std::string why = stbi_failure_reason();
-        return std::runtime_error(name + ": not a readable PNG (" +
-                                  (why == "outofmem" ? "more image data than its size holds" : why) +
-                                  ")");
+        return std::runtime_error(
+            name + ": not a readable PNG (" +
+            (why == "outofmem" ? "more image data than its size holds" : why) + ")");
     };
     // The size from the header, before any pixel is decoded: a 16384 x 16384
     // image is refused without the gigabyte its pixels would take.

@@ -20,7 +20,8 @@ std::string label(const NamedPath& p) {
 
 bool same_file(const std::string& a, const std::string& b) {
     if (a == "-" || b == "-") return a == b;
-    struct stat sa {}, sb {};
+    struct stat sa {
+    }, sb{};
     const bool has_a = ::stat(a.c_str(), &sa) == 0, has_b = ::stat(b.c_str(), &sb) == 0;
     if (has_a && has_b)
         return S_ISREG(sa.st_mode) && S_ISREG(sb.st_mode) && sa.st_dev == sb.st_dev &&

@@ -8,8 +8,8 @@
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
-#include <utility>
 #include <unistd.h>
+#include <utility>
 
 namespace knot::cli {
 

@@ -4,8 +4,8 @@
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
-#include <utility>
 #include <unistd.h>
+#include <utility>
 
 namespace knot::cli {
 

@@ -209,9 +209,10 @@ TEST_CASE("a FIFO with no reader: on_wait is called while the open waits, and ca
     REQUIRE(::mkfifo(fifo.c_str(), 0644) == 0);
     struct Stop {};
     int waits = 0;
-    CHECK_THROWS_AS(OutputFile(fifo, [&] {
-                        if (++waits == 3) throw Stop{};
-                    }),
+    CHECK_THROWS_AS(OutputFile(fifo,
+                               [&] {
+                                   if (++waits == 3) throw Stop{};
+                               }),
                     Stop);
     CHECK(waits == 3);
     // A reader opens the FIFO while the open waits for one.

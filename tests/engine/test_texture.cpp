@@ -263,8 +263,8 @@ std::string rgb_png(std::uint32_t w, std::uint32_t h, const std::string& raw) {
     };
     auto chunk = [&](const std::string& type, const std::string& data) {
         const std::string body = type + data;
-        const auto crc = crc32(0, reinterpret_cast<const Bytef*>(body.data()),
-                               static_cast<uInt>(body.size()));
+        const auto crc =
+            crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()));
         return be32(static_cast<std::uint32_t>(data.size())) + body +
                be32(static_cast<std::uint32_t>(crc));
     };

@@ -92,7 +92,7 @@ TEST_CASE("eval_precise_batch is the rounded exact cubic for 1 to 6 dimensions, 
     if (batch_path(3) != BatchPath::avx2) MESSAGE("this CPU has no AVX2: only the scalar path ran");
     for (const BatchPath path : {BatchPath::scalar, BatchPath::avx2}) {
         const std::string path_name = batch_path_name(path);
-    CAPTURE(path_name);
+        CAPTURE(path_name);
         Rng rng(77);
         long long mismatches = 0, checked = 0;
         int wide_bases = 0; // exact only through the range check's bound (Segment::small)

@@ -33,9 +33,9 @@ TEST_CASE("knot bench --quick --json reports every figure, each positive") {
     REQUIRE(j.has("cpu"));
     REQUIRE(j["cpu"].type == Json::Type::string);
     CHECK(j["cpu"].str == knot::cli::cpu_model());
-    for (const char* k : {"precise_evals_per_s", "precise_scalar_evals_per_s",
-                          "truncating_evals_per_s", "float_evals_per_s", "precise_vs_float",
-                          "trackset_samples_per_s"})
+    for (const char* k :
+         {"precise_evals_per_s", "precise_scalar_evals_per_s", "truncating_evals_per_s",
+          "float_evals_per_s", "precise_vs_float", "trackset_samples_per_s"})
         check_positive(j["spline"], k);
     // The path the bench measured is the one this CPU takes for its 3D segments.
     REQUIRE(j["spline"].has("precise_path"));

@@ -243,9 +243,8 @@ TEST_CASE("an output that is an input or another output is a usage error; nothin
 
     // Reading the --tracks file and replacing it with the Rocket keys merged
     // in is an update, not a clash: the file is read whole first.
-    const auto update = run_knot("tracks import-rocket " + d + "my.rocket' --out " + d +
-                                     "my.tracks'" + in,
-                                 "clash");
+    const auto update = run_knot(
+        "tracks import-rocket " + d + "my.rocket' --out " + d + "my.tracks'" + in, "clash");
     CHECK(update.status == 0);
     CHECK(update.err.find("wrote " + dir + "/my.tracks") != std::string::npos);
 }
@@ -274,18 +273,17 @@ TEST_CASE("SIGTERM stops a render waiting for a FIFO's reader, and a --wav - who
         CAPTURE(flag);
         fs::remove_all(dir + "/fifo");
         REQUIRE(::mkfifo((dir + "/fifo").c_str(), 0644) == 0);
-        const int s =
-            bash("d='" + dir + "'\n" + kKnot + " render " + flag +
-                 " \"$d/fifo\" --from 0 --to 10 >/dev/null 2>\"$d/err\" &\n"
-                 "p=$!\n"
-                 "i=0; until grep -q '^SigBlk:.*[1-9a-f]' /proc/$p/status 2>/dev/null || "
-                 "[ $i -ge 2000 ]; do sleep 0.01; i=$((i+1)); done\n"
-                 "sleep 0.2\n"
-                 "kill -TERM $p\n"
-                 "i=0; while kill -0 $p 2>/dev/null && [ $i -lt 500 ]; do sleep 0.01; "
-                 "i=$((i+1)); done\n"
-                 "kill -KILL $p 2>/dev/null\n"
-                 "wait $p; echo $? >\"$d/status\"\n");
+        const int s = bash("d='" + dir + "'\n" + kKnot + " render " + flag +
+                           " \"$d/fifo\" --from 0 --to 10 >/dev/null 2>\"$d/err\" &\n"
+                           "p=$!\n"
+                           "i=0; until grep -q '^SigBlk:.*[1-9a-f]' /proc/$p/status 2>/dev/null || "
+                           "[ $i -ge 2000 ]; do sleep 0.01; i=$((i+1)); done\n"
+                           "sleep 0.2\n"
+                           "kill -TERM $p\n"
+                           "i=0; while kill -0 $p 2>/dev/null && [ $i -lt 500 ]; do sleep 0.01; "
+                           "i=$((i+1)); done\n"
+                           "kill -KILL $p 2>/dev/null\n"
+                           "wait $p; echo $? >\"$d/status\"\n");
         CHECK(s == 0);
         CHECK(read_file(dir + "/status") == "143\n");
         CHECK(read_file(dir + "/err") ==
@@ -295,20 +293,20 @@ TEST_CASE("SIGTERM stops a render waiting for a FIFO's reader, and a --wav - who
 
     // The reader takes the WAV's first bytes, then reads no more: the pipe
     // fills and knot's write waits.
-    const int s =
-        bash("d='" + dir + "'\n( " + kKnot +
-             " render --wav - --from 0 --to 2000 2>\"$d/err\" & echo $! >\"$d/pid\"; wait $!; "
-             "echo $? >\"$d/status2\" ) | { head -c 100 >/dev/null; echo >\"$d/got\"; exec sleep 30; } "
-             "&\n"
-             "reader=$!\n"
-             "wait_for \"$d/got\"\n"
-             "sleep 0.3\n"
-             "kill -TERM $(cat \"$d/pid\")\n"
-             "i=0; while [ ! -e \"$d/status2\" ] && [ $i -lt 500 ]; do sleep 0.01; i=$((i+1)); "
-             "done\n"
-             "kill -KILL $(cat \"$d/pid\") 2>/dev/null\n"
-             "kill $reader 2>/dev/null\n"
-             "wait\n");
+    const int s = bash(
+        "d='" + dir + "'\n( " + kKnot +
+        " render --wav - --from 0 --to 2000 2>\"$d/err\" & echo $! >\"$d/pid\"; wait $!; "
+        "echo $? >\"$d/status2\" ) | { head -c 100 >/dev/null; echo >\"$d/got\"; exec sleep 30; } "
+        "&\n"
+        "reader=$!\n"
+        "wait_for \"$d/got\"\n"
+        "sleep 0.3\n"
+        "kill -TERM $(cat \"$d/pid\")\n"
+        "i=0; while [ ! -e \"$d/status2\" ] && [ $i -lt 500 ]; do sleep 0.01; i=$((i+1)); "
+        "done\n"
+        "kill -KILL $(cat \"$d/pid\") 2>/dev/null\n"
+        "kill $reader 2>/dev/null\n"
+        "wait\n");
     CHECK(s == 0);
     REQUIRE(exists(dir + "/status2"));
     CHECK(read_file(dir + "/status2") == "143\n");
@@ -323,10 +321,9 @@ TEST_CASE("a read-only output file is refused, not replaced behind its back") {
     ::chmod(dir.c_str(), 0777);
     const std::string prefix =
         ::geteuid() == 0 ? "setpriv --reuid=nobody --regid=nogroup --clear-groups" : "";
-    for (const std::string& args :
-         {std::string("tracks dump --out '" + dir + "/ro.png'"),
-          "render --from 0 --to 0 --wav '" + dir + "/ro.png'",
-          "plot fade --from 0 --to 5 --out '" + dir + "/ro.png'"}) {
+    for (const std::string& args : {std::string("tracks dump --out '" + dir + "/ro.png'"),
+                                    "render --from 0 --to 0 --wav '" + dir + "/ro.png'",
+                                    "plot fade --from 0 --to 5 --out '" + dir + "/ro.png'"}) {
         CAPTURE(args);
         write_text(dir + "/ro.png", "protected");
         ::chmod((dir + "/ro.png").c_str(), 0444);

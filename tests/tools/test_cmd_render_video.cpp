@@ -165,7 +165,7 @@ TEST_CASE("render --video: no ffmpeg, an ffmpeg failing midway, an ffmpeg that c
         std::string tag;
         std::string script; // the whole text of the fake ffmpeg; empty: none on PATH
         int to;             // the last frame rendered
-        std::string err;    // knot's one line; BIN stands for the fake's folder, DIR for the output's
+        std::string err; // knot's one line; BIN stands for the fake's folder, DIR for the output's
     };
     const std::vector<BrokenFfmpeg> cases = {
         {"render_video_noffmpeg", "", 9,

@@ -176,9 +176,9 @@ TEST_CASE("import-rocket leaves out the Rocket tracks the demo does not read: it
                            "<track name=\"mine.z\"><key row=\"1\" value=\"1\" "
                            "interpolation=\"0\"/></track>"
                            "</tracks></sync>\n");
-    const auto r = run_knot("tracks import-rocket '" + dir + "/extra.rocket' --out '" + dir +
-                                "/extra.tracks'",
-                            "rocket_extra");
+    const auto r =
+        run_knot("tracks import-rocket '" + dir + "/extra.rocket' --out '" + dir + "/extra.tracks'",
+                 "rocket_extra");
     CHECK(r.status == 0);
     CHECK(r.err.find("knot: note: Rocket track 'my.column' left out: the demo has no track of "
                      "that name\n") != std::string::npos);
@@ -202,20 +202,19 @@ TEST_CASE("export-rocket --track-files writes every .track file or none") {
     // The last Rocket track's file (in the export's order) is a folder: it
     // cannot be written, and the 89 before it must not be left as half a set.
     std::filesystem::create_directories(dir + "/sync/sync_music.arp.pw.track");
-    const auto r = run_knot("tracks export-rocket --track-files '" + dir + "/sync'",
-                            "rocket_all_or_none");
+    const auto r =
+        run_knot("tracks export-rocket --track-files '" + dir + "/sync'", "rocket_all_or_none");
     CHECK(r.status == 1);
     CHECK(r.err.find("knot: cannot write " + dir +
-                     "/sync/sync_music.arp.pw.track: Is a directory\n") !=
-          std::string::npos);
+                     "/sync/sync_music.arp.pw.track: Is a directory\n") != std::string::npos);
     std::vector<std::string> names;
     for (const auto& e : std::filesystem::directory_iterator(dir + "/sync"))
         names.push_back(e.path().filename().string());
     CHECK(names == std::vector<std::string>{"sync_music.arp.pw.track"});
 
     std::filesystem::remove(dir + "/sync/sync_music.arp.pw.track");
-    const auto ok = run_knot("tracks export-rocket --track-files '" + dir + "/sync'",
-                             "rocket_all_or_none");
+    const auto ok =
+        run_knot("tracks export-rocket --track-files '" + dir + "/sync'", "rocket_all_or_none");
     CHECK(ok.status == 0);
     CHECK(ok.out.rfind("wrote 90 .track files", 0) == 0);
 }
