@@ -514,10 +514,11 @@ TEST_CASE("[HOST:]PORT as a hostile user writes it: one line each, the address k
         {"[]:1338", "'[]:1338' has no host before ':'" + usage},
         {"[::1]:", "port ''" + port},
     };
-    for (const auto& [text, reason] : bad) {
+    for (const auto& c : bad) {
+        const std::string& text = c.first; // not a structured binding: clang 14 cannot CAPTURE one
         CAPTURE(text);
         CHECK_FALSE(parse_rocket_address(text, a, why));
-        CHECK(why == reason);
+        CHECK(why == c.second);
         CHECK(a.host == "kept");
     }
     REQUIRE(parse_rocket_address("[::1]:1338", a, why));
