@@ -103,7 +103,7 @@ bool looks_like_ogg(const std::string& bytes) {
     return bytes.compare(0, 4, "OggS") == 0;
 }
 
-Pcm decode_ogg(const std::string& bytes, std::int64_t max_frames) {
+DecodedSound decode_ogg(const std::string& bytes, std::int64_t max_frames) {
     check_pages(bytes);
     int error = 0;
     const std::unique_ptr<stb_vorbis, Closer> v(
@@ -115,22 +115,19 @@ Pcm decode_ogg(const std::string& bytes, std::int64_t max_frames) {
     if (info.sample_rate == 0 || info.sample_rate > 1000000 || info.channels <= 0)
         throw std::runtime_error(
             "an Ogg Vorbis file with a rate or channel count knot does not play");
-    // Enough source frames for max_frames at 48000 Hz, and not many more.
-    const std::int64_t limit =
-        max_frames * static_cast<std::int64_t>(info.sample_rate) / kMusicRate + 2;
-    Pcm pcm{static_cast<int>(info.sample_rate), 2, {}};
+    Resampler resampler(static_cast<int>(info.sample_rate), 2, max_frames);
+    resampler.expect(stb_vorbis_stream_length_in_samples(v.get())); // from the last page
     std::vector<short> chunk(4096 * 2);
-    for (;;) {
+    while (!resampler.full()) {
         const int n = stb_vorbis_get_samples_short_interleaved(v.get(), 2, chunk.data(),
                                                                static_cast<int>(chunk.size()));
         if (n <= 0) break;
-        pcm.samples.insert(pcm.samples.end(), chunk.begin(), chunk.begin() + 2 * n);
-        if (static_cast<std::int64_t>(pcm.samples.size()) / 2 >= limit) break;
+        resampler.push(chunk.data(), n);
     }
     const int late = stb_vorbis_get_error(v.get());
     if (late != VORBIS__no_error && late != VORBIS_need_more_data)
         throw std::runtime_error("the Ogg Vorbis stream is broken: " + vorbis_error(late));
-    return pcm;
+    return {static_cast<int>(info.sample_rate), info.channels, resampler.finish()};
 }
 
 } // namespace knot::cli

@@ -45,13 +45,18 @@ void check_chunks(const std::string& bytes) {
                                      static_cast<std::uint64_t>(b[at + 6]) << 16 |
                                      static_cast<std::uint64_t>(b[at + 7]) << 24;
         const std::size_t left = bytes.size() - at - 8;
+        const bool data = bytes.compare(at, 4, "data") == 0;
+        if (data && length == 0xffffffff && left != length)
+            throw std::runtime_error(
+                "the WAV file's data size was never filled in (0xffffffff, "
+                "as in a WAV written to a pipe): rewrite it (sox in.wav out.wav)");
         if (length > left)
             throw std::runtime_error("the WAV file is cut short (its '" +
                                      printable(bytes.substr(at, 4)) + "' chunk at byte " +
                                      std::to_string(at) + " claims " + std::to_string(length) +
                                      " bytes, the file has " + std::to_string(left) + " after it)");
-        if (bytes.compare(at, 4, "data") == 0) return; // SDL reads no further
-        at += 8 + length + (length & 1);               // chunks are padded to even sizes
+        if (data) return;                // SDL reads no further
+        at += 8 + length + (length & 1); // chunks are padded to even sizes
     }
 }
 
@@ -90,7 +95,7 @@ std::int16_t sample16(SDL_AudioFormat format, const Uint8* p) {
 
 } // namespace
 
-Pcm decode_wav(const std::string& bytes, std::int64_t max_frames) {
+DecodedSound decode_wav(const std::string& bytes, std::int64_t max_frames) {
     check_chunks(bytes);
     // A file whose data chunk is cut short is an error, not shorter music.
     SDL_SetHint(SDL_HINT_WAVE_TRUNCATION, "strict");
@@ -106,18 +111,24 @@ Pcm decode_wav(const std::string& bytes, std::int64_t max_frames) {
         throw std::runtime_error("a WAV file without a rate or channels");
     const std::size_t width = SDL_AUDIO_BITSIZE(spec.format) / 8;
     const std::int64_t frames = width == 0 ? 0 : length / width / spec.channels;
-    const std::int64_t needed = max_frames * spec.freq / kMusicRate + 2;
-    Pcm pcm{spec.freq, spec.channels,
-            std::vector<std::int16_t>(
-                static_cast<std::size_t>(std::min(frames, needed) * spec.channels))};
-    for (std::size_t i = 0; i < pcm.samples.size(); ++i)
-        pcm.samples[i] = sample16(spec.format, wav.data + i * width);
-    return pcm;
+    // Converted a piece at a time, so only the 48000 Hz output is held whole.
+    Resampler resampler(spec.freq, spec.channels, max_frames);
+    resampler.expect(frames);
+    std::vector<std::int16_t> piece;
+    for (std::int64_t at = 0; at < frames && !resampler.full(); at += 4096) {
+        const std::int64_t n = std::min<std::int64_t>(4096, frames - at);
+        piece.resize(static_cast<std::size_t>(n * spec.channels));
+        const Uint8* from = wav.data + static_cast<std::size_t>(at * spec.channels) * width;
+        for (std::size_t i = 0; i < piece.size(); ++i)
+            piece[i] = sample16(spec.format, from + i * width);
+        resampler.push(piece.data(), n);
+    }
+    return {spec.freq, spec.channels, resampler.finish()};
 }
 
 #else
 
-Pcm decode_wav(const std::string&, std::int64_t) {
+DecodedSound decode_wav(const std::string&, std::int64_t) {
     throw std::runtime_error(
         "this knot was built without SDL2, which it reads WAV files with (install libsdl2-dev "
         "and build again)");

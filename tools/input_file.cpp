@@ -59,6 +59,7 @@ bool read_input_file(const std::string& path, long long max_bytes, const std::st
         return false;
     }
     bytes.clear();
+    bytes.reserve(static_cast<std::size_t>(st.st_size)); // not twice the file while it grows
     char buf[65536];
     for (;;) {
         const ssize_t n = ::read(fd, buf, sizeof buf);

@@ -13,18 +13,26 @@
 
 namespace knot::cli {
 
+// A WAV or Ogg file decoded and resampled (tools/pcm.hpp's Resampler, as it
+// is decoded) to at most max_frames of 48000 Hz stereo; rate and channels
+// are the file's own.
+struct DecodedSound {
+    int rate = 0;
+    int channels = 0;
+    std::vector<std::int16_t> pcm; // 48000 Hz interleaved stereo
+};
+
 // "RIFF....WAVE": any WAV SDL reads (PCM 8/16/24/32-bit, float, ADPCM, A-law,
-// mu-law), as 16-bit samples at the file's rate and channels, enough for
-// max_frames at 48000 Hz (the rest is not converted). A header that
-// does not hold together, or data cut short, is an error.
+// mu-law). A header that does not hold together, or data cut short, is an
+// error.
 bool looks_like_wav(const std::string& bytes);
-Pcm decode_wav(const std::string& bytes, std::int64_t max_frames);
+DecodedSound decode_wav(const std::string& bytes, std::int64_t max_frames);
 
 // "OggS": the pages must be whole, their checksums right and the last one the
 // end of the stream (so a truncated file is an error, not shorter music);
-// then Vorbis decoded to 16-bit stereo at the file's rate.
+// then Vorbis decoded to 16-bit stereo.
 bool looks_like_ogg(const std::string& bytes);
-Pcm decode_ogg(const std::string& bytes, std::int64_t max_frames);
+DecodedSound decode_ogg(const std::string& bytes, std::int64_t max_frames);
 
 // A module libxmp recognises (MOD, XM, S3M, IT and the others it knows).
 bool looks_like_module(const std::string& bytes);

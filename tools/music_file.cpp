@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <mutex>
+#include <new>
 #include <stdexcept>
 #include <sys/stat.h>
 
@@ -95,10 +96,14 @@ class MusicSoundtrack final : public Soundtrack {
 } // namespace
 
 MusicFile load_music_file(const std::string& path) {
-    std::string bytes, why;
-    if (!read_input_file(path, kMaxMusicFileBytes, "music file", bytes, why))
-        throw std::runtime_error(path + ": cannot read the music file: " + why);
-    return decode_music(path, bytes);
+    try {
+        std::string bytes, why;
+        if (!read_input_file(path, kMaxMusicFileBytes, "music file", bytes, why))
+            throw std::runtime_error(path + ": cannot read the music file: " + why);
+        return decode_music(path, bytes);
+    } catch (const std::bad_alloc&) { // a memory limit (ulimit -v) lower than the file needs
+        throw std::runtime_error(path + ": not enough memory to read and decode the music file");
+    }
 }
 
 MusicFile decode_music(const std::string& path, const std::string& bytes,
@@ -110,16 +115,16 @@ MusicFile decode_music(const std::string& path, const std::string& bytes,
     std::string what;
     try {
         if (looks_like_wav(bytes)) {
-            const Pcm pcm = decode_wav(bytes, max_frames + 1);
-            music.pcm = to_soundtrack_pcm(pcm, max_frames + 1);
-            what = "WAV, " + std::to_string(pcm.rate) + " Hz " +
-                   (pcm.channels == 1   ? "mono"
-                    : pcm.channels == 2 ? "stereo"
-                                        : std::to_string(pcm.channels) + " channels");
+            DecodedSound wav = decode_wav(bytes, max_frames + 1);
+            music.pcm = std::move(wav.pcm);
+            what = "WAV, " + std::to_string(wav.rate) + " Hz " +
+                   (wav.channels == 1   ? "mono"
+                    : wav.channels == 2 ? "stereo"
+                                        : std::to_string(wav.channels) + " channels");
         } else if (looks_like_ogg(bytes)) {
-            const Pcm pcm = decode_ogg(bytes, max_frames + 1);
-            music.pcm = to_soundtrack_pcm(pcm, max_frames + 1);
-            what = "Ogg Vorbis, " + std::to_string(pcm.rate) + " Hz";
+            DecodedSound ogg = decode_ogg(bytes, max_frames + 1);
+            music.pcm = std::move(ogg.pcm);
+            what = "Ogg Vorbis, " + std::to_string(ogg.rate) + " Hz";
         } else if (looks_like_module(bytes)) {
             ModuleMusic module = decode_module(bytes, max_frames + 1);
             music.pcm = std::move(module.pcm);

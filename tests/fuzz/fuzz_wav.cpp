@@ -16,11 +16,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!looks_like_wav(bytes)) return 0;            // not "RIFF....WAVE": the music fuzzer's part
     constexpr std::int64_t kFrames = 5 * kMusicRate; // 5 s: more inputs a second
     try {
-        const Pcm pcm = decode_wav(bytes, kFrames + 1);
-        if (pcm.rate <= 0 || pcm.channels <= 0 || pcm.samples.size() % pcm.channels != 0)
+        const DecodedSound wav = decode_wav(bytes, kFrames + 1);
+        if (wav.rate <= 0 || wav.channels <= 0 || wav.pcm.size() % 2 != 0 ||
+            wav.pcm.size() > 2 * (kFrames + 1))
             std::abort();
-        const auto out = to_soundtrack_pcm(pcm, kFrames + 1);
-        if (out.size() > 2 * (kFrames + 1)) std::abort();
     } catch (const std::runtime_error& e) {
         if (std::string(e.what()).empty()) std::abort();
     }

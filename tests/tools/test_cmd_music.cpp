@@ -128,6 +128,10 @@ TEST_CASE("a bad music file: one line naming it, exit 1, nothing written, no win
     huge_data.replace(40, 4, std::string("\x00\x02\x5e\x5e", 4)); // 0x5e5e0200
     std::string huge_fmt = wav;
     huge_fmt.replace(16, 4, std::string("\xff\xff\xff\xff", 4));
+    // A WAV written to a pipe: its sizes never filled in (as ffmpeg and sox leave them).
+    std::string piped = wav;
+    piped.replace(4, 4, std::string(4, '\xff'));
+    piped.replace(40, 4, std::string(4, '\xff'));
     const std::string mod = test_mod();
     struct Case {
         std::string name, bytes, why;
@@ -147,6 +151,9 @@ TEST_CASE("a bad music file: one line naming it, exit 1, nothing written, no win
         {"fmt.wav", huge_fmt,
          "the WAV file is cut short (its 'fmt ' chunk at byte 12 claims 4294967295 bytes, the file "
          "has 224 after it)"},
+        {"piped.wav", piped,
+         "the WAV file's data size was never filled in (0xffffffff, as in a WAV written to a "
+         "pipe): rewrite it (sox in.wav out.wav)"},
         {"riff.wav", wav.substr(0, 12) + "fmt", "not a WAV file knot can read (SDL: "},
         {"rate.wav", no_rate, "not a WAV file knot can read (SDL: "},
         {"cut.ogg", ogg.substr(0, ogg.size() - 100), "the Ogg file is cut short " + page3},

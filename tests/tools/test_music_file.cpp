@@ -10,9 +10,18 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <iostream>
 #include <string>
 #include <vector>
+
+#include <malloc.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace knot;
 using namespace knot::cli;
@@ -48,6 +57,30 @@ double model(const std::vector<int>& src, int rate, std::int64_t i) {
     const double f = p - std::floor(p);
     const double a = src[n], b = src[std::min(n + 1, src.size() - 1)];
     return a * (1 - f) + b * f;
+}
+
+// load_music_file(path) in a fresh process (this test binary again, its heap
+// empty) whose address space may grow by at most `extra` bytes past its size
+// when it starts the load: 0 when it loaded, 1 when it was refused with one
+// line naming the file, 2 for anything else. The child runs the test case
+// "a load within a memory limit" below.
+[[maybe_unused]] int load_within(const std::string& path, long long extra) { // unused under ASan
+    std::cout.flush(); // nothing of the parent's output left to print twice
+    std::fflush(nullptr);
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        ::setenv("KNOT_TEST_LOAD_PATH", path.c_str(), 1);
+        ::setenv("KNOT_TEST_LOAD_EXTRA", std::to_string(extra).c_str(), 1);
+        if (std::freopen("/dev/null", "w", stdout) == nullptr) ::_exit(4); // doctest's banner
+        ::execl("/proc/self/exe", "/proc/self/exe", "-tc=a load within a memory limit", nullptr);
+        ::_exit(4);
+    }
+    int status = 0;
+    REQUIRE(pid > 0);
+    REQUIRE(::waitpid(pid, &status, 0) == pid);
+    REQUIRE(WIFEXITED(status));
+    REQUIRE(WEXITSTATUS(status) <= 2);
+    return WEXITSTATUS(status);
 }
 
 } // namespace
@@ -213,6 +246,96 @@ TEST_CASE("to_soundtrack_pcm: a constant stays constant at any rate; max_frames 
         CHECK(to_soundtrack_pcm(in, 100).size() == 200);
     }
 }
+
+TEST_CASE("Resampler: pushed in pieces of any size, the double model's samples; max_frames stops "
+          "it") {
+    // Samples are multiples of 32, so at these rates (fractions in sixths,
+    // fifths, eightieths) outputs never land halfway (checked below).
+    std::vector<int> left, right;
+    std::vector<std::int16_t> both;
+    for (int n = 0; n < 5000; ++n) {
+        left.push_back(32 * static_cast<int>(std::lround(625 * std::sin(n * 0.0627))));
+        right.push_back(32 * ((n * 7919) % 301 - 150));
+        both.push_back(static_cast<std::int16_t>(left.back()));
+        both.push_back(static_cast<std::int16_t>(right.back()));
+    }
+    for (const int rate : {8000, 44100, 88200}) {
+        CAPTURE(rate);
+        Resampler r(rate, 2, 1 << 30);
+        std::int64_t at = 0;
+        for (const std::int64_t piece : {1, 3, 2047, 2049, 1, 10000}) {
+            const std::int64_t n = std::min<std::int64_t>(piece, 5000 - at);
+            r.push(both.data() + 2 * at, n);
+            at += n;
+        }
+        const std::vector<std::int16_t> out = r.finish();
+        const std::int64_t frames = 5000LL * 48000 / rate;
+        REQUIRE(out.size() == static_cast<std::size_t>(2 * frames));
+        for (std::int64_t i = 0; i < frames; ++i)
+            for (int side = 0; side < 2; ++side) {
+                const double v = model(side == 0 ? left : right, rate, i);
+                REQUIRE(std::abs(v - std::floor(v) - 0.5) > 1e-6);
+                REQUIRE(out[static_cast<std::size_t>(2 * i + side)] ==
+                        static_cast<int>(std::floor(v + 0.5)));
+            }
+        Resampler cut(rate, 2, 1000);
+        cut.push(both.data(), 5000);
+        CHECK(cut.full());
+        const std::vector<std::int16_t> first = cut.finish();
+        REQUIRE(first.size() == 2000);
+        CHECK(std::equal(first.begin(), first.end(), out.begin()));
+    }
+}
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define KNOT_TEST_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define KNOT_TEST_ASAN 1
+#endif
+
+// AddressSanitizer reserves its own memory outside any such limit: not there.
+#if !defined(KNOT_TEST_ASAN)
+TEST_CASE("a load within a memory limit") { // load_within's child; nothing to do otherwise
+    const char* path = std::getenv("KNOT_TEST_LOAD_PATH");
+    const char* extra = std::getenv("KNOT_TEST_LOAD_EXTRA");
+    if (path == nullptr || extra == nullptr) return;
+    ::mallopt(M_MMAP_THRESHOLD, 64 << 10); // large allocations are mappings the limit counts
+    long long pages = 0;
+    std::ifstream("/proc/self/statm") >> pages; // the address space's size, in pages
+    const rlim_t limit = static_cast<rlim_t>(pages * ::sysconf(_SC_PAGESIZE) + std::atoll(extra));
+    const rlimit r{limit, limit};
+    if (::setrlimit(RLIMIT_AS, &r) != 0) ::_exit(3);
+    try {
+        (void)load_music_file(path);
+        ::_exit(0);
+    } catch (const std::runtime_error& e) {
+        const std::string what = e.what();
+        ::_exit(what.rfind(std::string(path) + ": ", 0) == 0 && what.find('\n') == std::string::npos
+                    ? 1
+                    : 2);
+    } catch (...) {
+        ::_exit(2);
+    }
+}
+
+TEST_CASE("a WAV at a rate far above 48000 Hz is resampled as it is decoded, not held whole") {
+    // 32 MiB of 8-bit mono at 2147483647 Hz: 700 output frames. The file's
+    // bytes and SDL's copy of them take 64 MiB; converting all of it to
+    // 16 bits before resampling took 64 MiB more.
+    const std::string path =
+        write_music("fast.wav", wav_file(1, 1, 2147483647, 8, std::string(32 << 20, '\xc0')));
+    const long long mib = 1 << 20;
+    CHECK(load_within(path, 96 * mib) == 0);
+    CHECK(load_within(path, 40 * mib) == 1); // the limit does bite: SDL's copy fails
+    CHECK(load_within(path, 16 * mib) == 1); // reading the file fails: named too
+    const MusicFile m = load_music_file(path);
+    CHECK(m.pcm.size() == 2 * ((32LL << 20) * 48000 / 2147483647));
+    CHECK(m.pcm.front() == 16384);
+}
+#endif
 
 TEST_CASE("a MOD the test builds: order and row at hand-computed frames, silence before the first "
           "note and after the end") {
