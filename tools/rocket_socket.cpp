@@ -61,10 +61,10 @@ class TcpTransport final : public RocketTransport {
         socklen_t len = sizeof err;
         if (n < 0 || ::getsockopt(fd_, SOL_SOCKET, SO_ERROR, &err, &len) != 0 || err != 0) {
             why = std::strerror(n < 0 ? errno : err);
-            close();
             // The next address of the name, if any: RocketEditor listens on
             // IPv4 only, and "localhost" is ::1 before 127.0.0.1 on many systems.
-            if (next_ < candidates_.size() && connect_next(why)) return State::connecting;
+            if (try_next(why)) return State::connecting;
+            close();
             return State::closed;
         }
         return State::open;

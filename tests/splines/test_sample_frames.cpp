@@ -146,6 +146,13 @@ TEST_CASE("eval_precise_batch is the rounded exact cubic for 1 to 6 dimensions, 
 
 TEST_CASE("the batch path: AVX2 for 1 to 4 dimensions where the CPU has it, scalar otherwise") {
     const BatchPath wide = batch_path(1);
+#if defined(__x86_64__)
+    // The CPU's own answer, asked here rather than through the code under test.
+    __builtin_cpu_init();
+    CHECK((wide == BatchPath::avx2) == (__builtin_cpu_supports("avx2") != 0));
+#else
+    CHECK(wide == BatchPath::scalar);
+#endif
     for (int dims = 1; dims <= 4; ++dims)
         CHECK(batch_path(dims) == wide);
     for (int dims = 5; dims <= kMaxDims; ++dims)
