@@ -259,7 +259,23 @@ int run_render(const RenderArgs& a) {
     const Demo& demo = *loaded.demo;
     std::unique_ptr<Y4mWriter> video;
     std::unique_ptr<VideoExport> mp4; // --video: ffmpeg starts here, before the first frame
-    Progress progress(p.frames, stderr_is_terminal());
+    // The sound is made whole (about 0.5 s for the demo) on a bar of its
+    // own: before the pictures for --video (ffmpeg takes it first), after
+    // them for --wav.
+    const bool bars = stderr_is_terminal();
+    Progress sound_progress(p.to - p.from + 1, bars, stderr, "frames of sound");
+    Progress progress(p.frames, bars);
+    std::vector<std::uint8_t> wav; // the sound of --video and --wav, made once
+    const auto make_sound = [&] {
+        if (!wav.empty()) return;
+        std::int64_t made = 0;
+        wav = soundtrack_wav(*sound, p.from, p.to, [&] {
+            check();
+            sound_progress.update(made++);
+        });
+        sound_progress.update(made);
+        sound_progress.finish();
+    };
     try {
         if (!a.y4m.empty())
             video = std::make_unique<Y4mWriter>(a.y4m, p.width, p.height, kFramesPerSecond,
@@ -268,16 +284,21 @@ int run_render(const RenderArgs& a) {
             mp4 = std::make_unique<VideoExport>(
                 ffmpeg, a.video, y4m_header(p.width, p.height, kFramesPerSecond, p.chroma),
                 p.frames, check);
-        if (mp4) mp4->send_sound(soundtrack_wav(*sound, p.from, p.to, check));
+        if (mp4) {
+            make_sound();
+            mp4->send_sound(wav);
+        }
         if (p.pictures) render_pictures(a, p, demo, video.get(), mp4.get(), interrupt, progress);
         if (mp4) mp4->finish(video_wait(*mp4, interrupt, progress));
         if (!a.wav.empty()) {
-            const std::vector<std::uint8_t> wav = soundtrack_wav(*sound, p.from, p.to, check);
+            progress.finish(); // the sound's bar on a line of its own
+            make_sound();
             OutputFile out(a.wav, check);
             out.write(wav.data(), wav.size());
             out.commit();
         }
     } catch (const Interrupted& stop) {
+        sound_progress.finish();
         progress.finish();
         video.reset(); // an unfinished video is removed, never left half-written
         mp4.reset();   // ffmpeg is killed and its file removed
@@ -285,6 +306,7 @@ int run_render(const RenderArgs& a) {
                      stop.signal);
         return 128 + stop.signal;
     } catch (const std::exception&) {
+        sound_progress.finish();
         progress.finish(); // the error goes on a line of its own
         throw;
     }

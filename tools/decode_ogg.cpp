@@ -97,6 +97,16 @@ struct Closer {
     void operator()(stb_vorbis* v) const { stb_vorbis_close(v); }
 };
 
+// All of stb_vorbis's memory (its setup tables, channel buffers and each
+// packet's scratch) comes from one buffer of this size, so a setup header
+// cannot make it allocate what its codebooks claim (a 5 KB header of 256
+// codebooks asks for 30 MiB; larger claims for gigabytes). Real files need
+// under 1 MiB: libvorbis (ffmpeg -c:a libvorbis, sox) at 1 to 16 channels,
+// 8 to 192 kHz, quality -1 to 10, needed at most 779 KB (6 channels, 48 kHz,
+// quality 10), stb_vorbis_info's setup and temp figures and the smallest
+// buffer that decodes agreeing. 16 MiB is 20 times that.
+constexpr int kVorbisMemory = 16 << 20;
+
 } // namespace
 
 bool looks_like_ogg(const std::string& bytes) {
@@ -106,9 +116,16 @@ bool looks_like_ogg(const std::string& bytes) {
 DecodedSound decode_ogg(const std::string& bytes, std::int64_t max_frames) {
     check_pages(bytes);
     int error = 0;
+    // Not zeroed: the pages stb_vorbis does not use are never touched.
+    const std::unique_ptr<char[]> memory(new char[kVorbisMemory]);
+    const stb_vorbis_alloc alloc{memory.get(), kVorbisMemory};
     const std::unique_ptr<stb_vorbis, Closer> v(
         stb_vorbis_open_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
-                               static_cast<int>(bytes.size()), &error, nullptr));
+                               static_cast<int>(bytes.size()), &error, &alloc));
+    if (!v && error == VORBIS_outofmem)
+        throw std::runtime_error("its Vorbis setup asks for more than " +
+                                 std::to_string(kVorbisMemory >> 20) +
+                                 " MiB of memory (real music needs under 1 MiB): a damaged file");
     if (!v)
         throw std::runtime_error("not an Ogg Vorbis file knot can read: " + vorbis_error(error));
     const stb_vorbis_info info = stb_vorbis_get_info(v.get());

@@ -1,11 +1,14 @@
 // The progress bar.
 #include "tools/progress.hpp"
 
+#include <utility>
+
 #include <unistd.h>
 
 namespace knot::cli {
 
-std::string progress_line(std::int64_t done, std::int64_t total, int bar_width, double fps) {
+std::string progress_line(std::int64_t done, std::int64_t total, int bar_width, double fps,
+                          const std::string& unit) {
     const std::int64_t safe_total = total > 0 ? total : 1;
     const std::int64_t filled = done * bar_width / safe_total;
     std::string line = "[";
@@ -15,7 +18,7 @@ std::string progress_line(std::int64_t done, std::int64_t total, int bar_width, 
     const std::string t = std::to_string(total);
     std::string d = std::to_string(done);
     if (d.size() < t.size()) d.insert(0, t.size() - d.size(), ' ');
-    line += d + "/" + t + " frames ";
+    line += d + "/" + t + " " + unit + " ";
     std::string pct = std::to_string(done * 100 / safe_total);
     if (pct.size() < 3) pct.insert(0, 3 - pct.size(), ' ');
     line += pct + "%";
@@ -27,9 +30,9 @@ bool stderr_is_terminal() {
     return ::isatty(STDERR_FILENO) == 1;
 }
 
-Progress::Progress(std::int64_t total, bool enabled, std::FILE* out)
-    : total_(total), enabled_(enabled), out_(out), start_(std::chrono::steady_clock::now()),
-      last_(start_) {}
+Progress::Progress(std::int64_t total, bool enabled, std::FILE* out, std::string unit)
+    : total_(total), enabled_(enabled), out_(out), unit_(std::move(unit)),
+      start_(std::chrono::steady_clock::now()), last_(start_) {}
 
 void Progress::update(std::int64_t done) {
     if (!enabled_) return;
@@ -38,7 +41,7 @@ void Progress::update(std::int64_t done) {
     last_ = now;
     const double secs = std::chrono::duration<double>(now - start_).count();
     const double fps = secs > 0 ? static_cast<double>(done) / secs : 0;
-    std::fprintf(out_, "\r%s", progress_line(done, total_, 40, fps).c_str());
+    std::fprintf(out_, "\r%s", progress_line(done, total_, 40, fps, unit_).c_str());
     std::fflush(out_);
     drawn_ = true;
 }

@@ -74,3 +74,25 @@ TEST_CASE("render --wav: an unwritable file fails first, with one line, nothing 
     }
     CHECK(std::filesystem::is_empty(dir));
 }
+
+TEST_CASE("render --wav on a terminal: the frames' bar, then the sound's, each to 100 % on a line "
+          "of its own") {
+    // script(1) (util-linux) runs knot with a terminal for its streams; the
+    // terminal ends each line with "\r\n". Without a terminal no bar is drawn
+    // (test_cmd_render.cpp). --video makes the sound first, on the same bar.
+    const std::string dir = fresh_dir("render_wav_bars");
+    const std::string tty = dir + "/tty.txt";
+    const std::string knot = std::string("'") + KNOT_BINARY + "' render --wav '" + dir +
+                             "/out.wav' --out '" + dir + "/frames' --from 0 --to 9";
+    REQUIRE(std::system(
+                ("script -qec \"" + knot + "\" /dev/null </dev/null >'" + tty + "'").c_str()) == 0);
+    const std::string out = read_file(tty);
+    const std::size_t frames = out.find("] 10/10 frames 100%");
+    const std::size_t sound = out.find("] 10/10 frames of sound 100%");
+    REQUIRE(frames != std::string::npos);
+    REQUIRE(sound != std::string::npos);
+    CHECK(out.find("\r\n", frames) < out.find("frames of sound")); // the frames' line ended first
+    CHECK(out.find("\r[" + std::string(40, ' ') + "]  0/10 frames of sound   0%") ==
+          out.find("\r\n", frames) + 2); // the sound's bar starts on the next line, empty
+    CHECK(out.find("\r\n", sound) < out.find("knot render:"));
+}

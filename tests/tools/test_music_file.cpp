@@ -9,6 +9,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -178,6 +179,91 @@ TEST_CASE(
     CHECK(b.pcm == std::vector<std::int16_t>{16384, -32768, 32767, 8192, -1, 32767});
 }
 
+namespace {
+
+// IMA ADPCM decoded as its definition says (the IMA's step and index
+// tables): each nibble moves the sample by step/8 plus step, step/2, step/4
+// for its bits 2, 1, 0, down for bit 3, clamped to 16 bits.
+std::vector<int> ima_decode(const std::string& data, int channels, int block_align) {
+    static const int steps[89] = {
+        7,     8,     9,     10,    11,    12,    13,    14,    16,    17,    19,   21,    23,
+        25,    28,    31,    34,    37,    41,    45,    50,    55,    60,    66,   73,    80,
+        88,    97,    107,   118,   130,   143,   157,   173,   190,   209,   230,  253,   279,
+        307,   337,   371,   408,   449,   494,   544,   598,   658,   724,   796,  876,   963,
+        1060,  1166,  1282,  1411,  1552,  1707,  1878,  2066,  2272,  2499,  2749, 3024,  3327,
+        3660,  4026,  4428,  4871,  5358,  5894,  6484,  7132,  7845,  8630,  9493, 10442, 11487,
+        12635, 13899, 15289, 16818, 18500, 20350, 22385, 24623, 27086, 29794, 32767};
+    static const int moves[8] = {-1, -1, -1, -1, 2, 4, 6, 8};
+    const auto byte = [&data](std::size_t i) { return static_cast<unsigned char>(data[i]); };
+    const int per_block = (block_align / channels - 4) * 2 + 1;
+    std::vector<int> out;
+    for (std::size_t b = 0; b + static_cast<std::size_t>(block_align) <= data.size();
+         b += static_cast<std::size_t>(block_align)) {
+        std::vector<std::vector<int>> ch(static_cast<std::size_t>(channels));
+        for (int c = 0; c < channels; ++c) {
+            const std::size_t h = b + 4 * static_cast<std::size_t>(c);
+            int sample = static_cast<std::int16_t>(byte(h) | byte(h + 1) << 8);
+            int index = byte(h + 2);
+            auto& s = ch[static_cast<std::size_t>(c)];
+            s.push_back(sample);
+            // Groups of 4 bytes (8 nibbles, low nibble first) take turns by channel.
+            for (int g = 0; 8 * g + 1 < per_block; ++g) {
+                const std::size_t at = b + 4 * static_cast<std::size_t>(channels) +
+                                       4 * static_cast<std::size_t>(g * channels + c);
+                for (int k = 0; k < 8; ++k) {
+                    const int n =
+                        (byte(at + static_cast<std::size_t>(k / 2)) >> (4 * (k % 2))) & 15;
+                    const int step = steps[index];
+                    int diff = step >> 3;
+                    if (n & 4) diff += step;
+                    if (n & 2) diff += step >> 1;
+                    if (n & 1) diff += step >> 2;
+                    sample = std::clamp(n & 8 ? sample - diff : sample + diff, -32768, 32767);
+                    index = std::clamp(index + moves[n & 7], 0, 88);
+                    s.push_back(sample);
+                }
+            }
+        }
+        for (int i = 0; i < per_block; ++i)
+            for (int c = 0; c < channels; ++c)
+                out.push_back(ch[static_cast<std::size_t>(c)][static_cast<std::size_t>(i)]);
+    }
+    return out;
+}
+
+} // namespace
+
+TEST_CASE("an IMA ADPCM WAV decodes to the format's definition, block for block, however SDL "
+          "is given it") {
+    // 200 stereo blocks of 2048 bytes (2041 sample frames each): more than
+    // one of the 256 KiB pieces SDL decodes at a time.
+    std::uint32_t seed = 99;
+    const auto next = [&seed] {
+        seed = seed * 1664525u + 1013904223u;
+        return seed >> 8;
+    };
+    std::string data;
+    for (int b = 0; b < 200; ++b) {
+        for (int c = 0; c < 2; ++c) {
+            put_le(data, next() & 0xffff, 2);
+            put_le(data, next() % 89, 1);
+            put_le(data, 0, 1);
+        }
+        for (int i = 8; i < 2048; ++i)
+            data += static_cast<char>(next() & 0xff);
+    }
+    const std::vector<int> expected = ima_decode(data, 2, 2048);
+    REQUIRE(expected.size() == 2 * 200 * 2041u);
+    const MusicFile music =
+        load_music_file(write_music("ima.wav", ima_adpcm_wav(2, 48000, 2048, data)));
+    REQUIRE(music.pcm.size() == expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        CAPTURE(i);
+        REQUIRE(music.pcm[i] == expected[i]);
+    }
+    CHECK(music.summary == "ima.wav: WAV, 48000 Hz stereo, 0:08");
+}
+
 TEST_CASE("a 4-channel WAV keeps its first two channels (front left, front right)") {
     std::vector<int> samples;
     for (int n = 0; n < 10; ++n)
@@ -233,6 +319,39 @@ TEST_CASE("damaged music files are refused with one line or played, never a cras
     }
     CHECK(refused > 0);
     CHECK(played + refused == 450);
+}
+
+TEST_CASE("an Ogg whose Vorbis setup claims huge codebooks is refused at stb_vorbis's memory cap, "
+          "in one line") {
+    // 256 codebooks of 1024 entries of 10 bits (a whole Huffman tree: ordered
+    // lengths, all 10), 30 dimensions and lookup type 1 with one value:
+    // stb_vorbis expands each to 1024 x 30 floats, 120 KiB, so the 4.7 KB
+    // header asks for 30 MiB. It stops at its 16 MiB.
+    VorbisBits b;
+    b.put(255, 8); // 256 codebooks
+    for (int c = 0; c < 256; ++c) {
+        b.put(0x564342, 24); // "BCV"
+        b.put(30, 16);       // dimensions
+        b.put(1024, 24);     // entries
+        b.put(1, 1);         // ordered lengths
+        b.put(9, 5);         // from length 10
+        b.put(1024, 11);     // 1024 entries of it (ilog(1024) = 11 bits)
+        b.put(1, 4);         // lookup type 1
+        b.put(0, 32);        // minimum value
+        b.put(0, 32);        // delta
+        b.put(0, 4);         // 1 bit a value
+        b.put(0, 1);         // not a sequence
+        b.put(0, 1);         // the one value (1024^(1/30) < 2)
+    }
+    const std::string path = write_music("codebooks.ogg", vorbis_headers(2, 44100, b.bytes));
+    try {
+        (void)load_music_file(path);
+        FAIL("loaded");
+    } catch (const std::runtime_error& e) {
+        CHECK(std::string(e.what()) ==
+              path + ": its Vorbis setup asks for more than 16 MiB of memory (real music needs "
+                     "under 1 MiB): a damaged file");
+    }
 }
 
 TEST_CASE("to_soundtrack_pcm: a constant stays constant at any rate; max_frames cuts") {
@@ -323,18 +442,37 @@ TEST_CASE("a load within a memory limit") { // load_within's child; nothing to d
 
 TEST_CASE("a WAV at a rate far above 48000 Hz is resampled as it is decoded, not held whole") {
     // 32 MiB of 8-bit mono at 2147483647 Hz: 700 output frames. The file's
-    // bytes and SDL's copy of them take 64 MiB; converting all of it to
-    // 16 bits before resampling took 64 MiB more.
+    // bytes take 32 MiB; SDL decodes 256 KiB of them at a time (a whole copy
+    // took 32 MiB more); converting all of it to 16 bits before resampling
+    // took 64 MiB more.
     const std::string path =
         write_music("fast.wav", wav_file(1, 1, 2147483647, 8, std::string(32 << 20, '\xc0')));
     const long long mib = 1 << 20;
-    CHECK(load_within(path, 96 * mib) == 0);
-    CHECK(load_within(path, 40 * mib) == 1); // the limit does bite: SDL's copy fails
-    CHECK(load_within(path, 16 * mib) == 1); // reading the file fails: named too
+    CHECK(load_within(path, 40 * mib) == 0);
+    CHECK(load_within(path, 16 * mib) == 1); // reading the file fails: named
     const MusicFile m = load_music_file(path);
     CHECK(m.pcm.size() == 2 * ((32LL << 20) * 48000 / 2147483647));
     CHECK(m.pcm.front() == 16384);
 }
+TEST_CASE("an IMA ADPCM WAV is decoded a piece at a time: SDL's copy, 4 times the data, is never "
+          "held whole") {
+    // 2 MiB of mono blocks of 1024 bytes, each the sample 16384 held (step
+    // index 0, nibbles 0: each moves it by 7 / 8 = 0), 2041 samples a block,
+    // at 2147483647 Hz: 2048 x 2041 x 48000 / 2147483647 = 93 output frames.
+    // SDL's whole decoded copy took 8 MiB besides the file's 2.
+    std::string block(1024, '\0');
+    block[1] = 0x40; // 16384
+    std::string data;
+    for (int b = 0; b < 2048; ++b)
+        data += block;
+    const std::string path = write_music("long_ima.wav", ima_adpcm_wav(1, 2147483647, 1024, data));
+    const long long mib = 1 << 20;
+    CHECK(load_within(path, 6 * mib) == 0);
+    const MusicFile m = load_music_file(path);
+    REQUIRE(m.pcm.size() == 2 * 93u);
+    CHECK(std::all_of(m.pcm.begin(), m.pcm.end(), [](std::int16_t s) { return s == 16384; }));
+}
+
 #endif
 
 TEST_CASE("a MOD the test builds: order and row at hand-computed frames, silence before the first "
@@ -368,6 +506,100 @@ TEST_CASE("a MOD the test builds: order and row at hand-computed frames, silence
     CHECK(!silent(frame_of(*sound, 48)));
     CHECK(!silent(frame_of(*sound, 431)));
     CHECK(silent(frame_of(*sound, 432)));
+}
+
+namespace {
+
+// A module built by the test, loaded: its length, where the song is at every
+// video frame (rows of `row_samples` sample frames at 48000 Hz), silence to
+// the sample frame `note` and sound within the tick from it.
+void check_module(const MusicFile& music, std::int64_t frames, std::int64_t row_samples, int speed,
+                  int bpm, std::int64_t note, std::int64_t tick) {
+    REQUIRE(music.pcm.size() == static_cast<std::size_t>(2 * frames));
+    const auto sound = make_music_soundtrack(std::make_shared<MusicFile>(music));
+    for (Frame k = 0; k * 960 < frames; ++k) {
+        CAPTURE(k);
+        const MusicPosition p = sound->position(k);
+        REQUIRE(p.order == 0);
+        REQUIRE(p.row == k * 960 / row_samples);
+        REQUIRE(p.speed == speed);
+        REQUIRE(p.bpm == bpm);
+    }
+    for (std::int64_t i = 0; i < 2 * note; ++i)
+        REQUIRE(music.pcm[static_cast<std::size_t>(i)] == 0);
+    bool loud = false;
+    for (std::int64_t i = 2 * note; i < 2 * (note + tick); ++i)
+        loud = loud || music.pcm[static_cast<std::size_t>(i)] != 0;
+    CHECK(loud);
+    CHECK(silent(frame_of(*sound, static_cast<Frame>((frames + 959) / 960))));
+}
+
+} // namespace
+
+TEST_CASE("an XM the test builds: 16 rows at speed 4 and 150 bpm, the note at row 5, centred") {
+    // A tick at 150 bpm is 2.5 / 150 s = 800 sample frames; a row 4 ticks,
+    // 3200; the song 16 rows, 51200 (1.07 s); row 5 starts at 16000.
+    const MusicFile music =
+        load_music_file(write_music("song.xm", xm_file("knot xm", 16, 4, 150, {{5, 49}})));
+    CHECK(music.summary == "song.xm: XM module 'knot xm', 0:01");
+    check_module(music, 51200, 3200, 4, 150, 16000, 800);
+    // Panned to the centre: both sides the same, sample for sample.
+    for (std::size_t i = 0; i < music.pcm.size(); i += 2)
+        REQUIRE(music.pcm[i] == music.pcm[i + 1]);
+}
+
+TEST_CASE("an S3M the test builds: 64 rows at speed 3 and tempo 100, the note at row 10, on the "
+          "left channel") {
+    // A tick at 100 bpm is 2.5 / 100 s = 1200 sample frames; a row 3 ticks,
+    // 3600; the pattern 64 rows, 230400 (4.8 s); row 10 starts at 36000.
+    const MusicFile music =
+        load_music_file(write_music("song.s3m", s3m_file("knot s3m", 3, 100, {{10, 0x40}})));
+    CHECK(music.summary == "song.s3m: S3M module 'knot s3m', 0:04");
+    check_module(music, 230400, 3600, 3, 100, 36000, 1200);
+    // Channel 0 is a left channel: louder on the left.
+    long long left = 0, right = 0;
+    for (std::size_t i = 0; i < music.pcm.size(); i += 2) {
+        left += std::abs(music.pcm[i]);
+        right += std::abs(music.pcm[i + 1]);
+    }
+    CHECK(left > 2 * right);
+}
+
+TEST_CASE("an IT the test builds: 32 rows at speed 5 and tempo 120, the note at row 7, centred") {
+    // A tick at 120 bpm is 2.5 / 120 s = 1000 sample frames; a row 5 ticks,
+    // 5000; the song 32 rows, 160000 (3.3 s); row 7 starts at 35000.
+    const MusicFile music =
+        load_music_file(write_music("song.it", it_file("knot it", 32, 5, 120, {{7, 60}})));
+    CHECK(music.summary == "song.it: IT module 'knot it', 0:03");
+    check_module(music, 160000, 5000, 5, 120, 35000, 1000);
+    for (std::size_t i = 0; i < music.pcm.size(); i += 2)
+        REQUIRE(music.pcm[i] == music.pcm[i + 1]);
+}
+
+TEST_CASE("a broken XM, S3M or IT is one line naming it; a module of no orders holds no sound") {
+    const std::string xm = xm_file("knot xm", 16, 4, 150, {{5, 49}});
+    const std::string s3m = s3m_file("knot s3m", 3, 100, {{10, 0x40}});
+    std::string no_patterns = xm, no_orders = xm;
+    no_patterns[70] = 0; // the pattern count
+    no_orders[64] = 0;   // the song length
+    struct Case {
+        std::string name, bytes, why;
+    };
+    const std::string broken = "libxmp cannot load it (a broken or truncated module)";
+    for (const Case& c :
+         {Case{"cut.xm", xm.substr(0, 345), broken}, Case{"header.xm", xm.substr(0, 100), broken},
+          Case{"patterns.xm", no_patterns, broken}, Case{"cut.s3m", s3m.substr(0, 200), broken},
+          Case{"cut.it", it_file("knot it", 32, 5, 120, {{7, 60}}).substr(0, 250), broken},
+          Case{"orders.xm", no_orders, "the music file holds no sound (XM module 'knot xm')"}}) {
+        const std::string path = write_music(c.name, c.bytes);
+        CAPTURE(path);
+        try {
+            (void)load_music_file(path);
+            FAIL("loaded");
+        } catch (const std::runtime_error& e) {
+            CHECK(std::string(e.what()) == path + ": " + c.why);
+        }
+    }
 }
 
 TEST_CASE("docs/music.md's timeline for a module at speed 6, 125 bpm: rows_per_beat=4 bpm=125 puts "

@@ -64,6 +64,7 @@ TEST_CASE("progress_line: bar, counts and percentage") {
     CHECK(progress_line(5, 10, 10) == "[#####     ]  5/10 frames  50%");
     CHECK(progress_line(0, 3000, 4) == "[    ]    0/3000 frames   0%");
     CHECK(progress_line(3000, 3000, 4, 301.6) == "[####] 3000/3000 frames 100%  302 fps");
+    CHECK(progress_line(3, 4, 4, -1, "frames of sound") == "[### ] 3/4 frames of sound  75%");
 }
 
 TEST_CASE("run_ordered: every item once, consumed in order, never more than the window in flight") {
