@@ -1,5 +1,6 @@
 // Output files (see atomic_file.hpp for the rules and why).
 #include "engine/atomic_file.hpp"
+#include "splines/shown_path.hpp"
 
 #include <atomic>
 #include <cerrno>
@@ -30,7 +31,7 @@ const mode_t kUmask = [] {
 }();
 
 std::runtime_error error(const std::string& path, const std::string& reason) {
-    return std::runtime_error("cannot write " + path + ": " + reason);
+    return std::runtime_error("cannot write " + shown_path(path) + ": " + reason);
 }
 
 // How one path is written.

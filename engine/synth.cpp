@@ -3,6 +3,7 @@
 // computed at the corners of 32-sample blocks counted from the note's start
 // and stepped linearly in between; oscillators and the filter run per sample.
 #include "engine/synth.hpp"
+#include "splines/shown_path.hpp"
 
 #include "engine/fixed_math.hpp"
 #include "engine/hash.hpp"
@@ -113,7 +114,7 @@ Renderer::Renderer(const Song& song, const TrackSet* tracks, EvalMode mode,
         Curve c;
         c.constant = p.value;
         if (p.track.empty()) return c;
-        const std::string where = score_name + ":" + std::to_string(p.line) + ":" +
+        const std::string where = shown_path(score_name) + ":" + std::to_string(p.line) + ":" +
                                   std::to_string(p.column) + ": error: ";
         const int index = tracks ? tracks->find(p.track) : -1;
         if (index < 0)

@@ -2,6 +2,7 @@
 // a power of two a side, else one clear error. (Reading the file is the
 // tools' business: tools/input_file.hpp.)
 #include "engine/texture.hpp"
+#include "splines/shown_path.hpp"
 
 #include <cstdlib>
 #include <stdexcept>
@@ -32,15 +33,15 @@ static void* capped_realloc(void* p, std::size_t n) {
 namespace knot {
 
 Texture decode_texture_png(std::string_view bytes, const std::string& name) {
-    if (bytes.empty()) throw std::runtime_error(name + ": the texture file is empty");
+    if (bytes.empty()) throw std::runtime_error(shown_path(name) + ": the texture file is empty");
     if (bytes.size() > kMaxTexturePngBytes)
-        throw std::runtime_error(name + ": the texture file is larger than 64 MiB");
+        throw std::runtime_error(shown_path(name) + ": the texture file is larger than 64 MiB");
     const auto* png = reinterpret_cast<const stbi_uc*>(bytes.data());
     const int size = static_cast<int>(bytes.size());
     auto unreadable = [&name] {
         const std::string why = stbi_failure_reason();
         return std::runtime_error(
-            name + ": not a readable PNG (" +
+            shown_path(name) + ": not a readable PNG (" +
             (why == "outofmem" ? "more image data than its size holds" : why) + ")");
     };
     // The size from the header, before any pixel is decoded: a 16384 x 16384
@@ -52,7 +53,8 @@ Texture decode_texture_png(std::string_view bytes, const std::string& name) {
         ++log2;
     if (w != h || (1 << log2) != w || log2 > kMaxTextureLog2)
         throw std::runtime_error(
-            name + ": a texture must be square with a power-of-two side of 1 to 1024 texels, not " +
+            shown_path(name) +
+            ": a texture must be square with a power-of-two side of 1 to 1024 texels, not " +
             std::to_string(w) + "x" + std::to_string(h));
     stbi_uc* data = stbi_load_from_memory(png, size, &w, &h, &channels, 3);
     if (data == nullptr) throw unreadable();

@@ -197,7 +197,7 @@ RocketExport export_rocket(const TrackSet& set, const Timeline& clock) {
         const std::vector<std::string> names = rocket_names(t);
         const std::size_t first = out.tracks.size();
         for (const std::string& n : names)
-            out.tracks.push_back({n, {}});
+            out.tracks.push_back({n, {}, {}});
         const bool resolved = t.built && t.resolved.size() == t.keys.size();
         std::vector<Frame> tangents, changed, params, inexact;
         std::int64_t last_row = std::numeric_limits<std::int64_t>::min();
@@ -348,13 +348,25 @@ RocketImportSet import_rocket(const TrackSet& known, const std::vector<RocketTra
             }
         return nullptr;
     };
-    const auto finish = [&](RocketImport imp) {
+    // "a.rocket:12, b.track: error: ...": where the Rocket tracks at fault were read.
+    const auto error = [&](const std::vector<const RocketTrack*>& comps, const std::string& what) {
+        std::vector<std::string> origins;
+        for (const RocketTrack* c : comps)
+            if (c != nullptr && !c->origin.empty() &&
+                std::find(origins.begin(), origins.end(), c->origin) == origins.end())
+                origins.push_back(c->origin);
+        std::string text;
+        for (const std::string& o : origins)
+            text += (text.empty() ? "" : ", ") + o;
+        out.errors.push_back(text + (text.empty() ? "error: " : ": error: ") + what);
+    };
+    const auto finish = [&](RocketImport imp, const std::vector<const RocketTrack*>& comps) {
         out.notes.insert(out.notes.end(), imp.notes.begin(), imp.notes.end());
         const std::vector<TrackIssue> issues = try_build_track(imp.track);
         if (issues.empty())
             out.set.tracks.push_back(std::move(imp.track));
         else
-            out.errors.push_back(TrackError(imp.track.name, issues.front()).what());
+            error(comps, TrackError(imp.track.name, issues.front()).what());
     };
     int kept = 0;
     for (const Track& base : known.tracks) {
@@ -368,7 +380,7 @@ RocketImportSet import_rocket(const TrackSet& known, const std::vector<RocketTra
             comps.push_back(find(n));
         RocketImport imp = track_from_rocket(base, comps, clock);
         kept += imp.replaced ? 0 : 1;
-        finish(std::move(imp));
+        finish(std::move(imp), comps);
     }
     if (kept > 0 && !known.tracks.empty())
         out.notes.push_back(std::to_string(kept) + " track" + (kept == 1 ? "" : "s") +
@@ -407,9 +419,8 @@ RocketImportSet import_rocket(const TrackSet& known, const std::vector<RocketTra
                                 group + "' left out: the demo has no track of that name");
             continue;
         }
-        out.errors.push_back("Rocket tracks of '" + group +
-                             "' do not match its dimensions (expected " +
-                             std::to_string(known.tracks[static_cast<std::size_t>(at)].dims) + ")");
+        error(comps, "Rocket tracks of '" + group + "' do not match its dimensions (expected " +
+                         std::to_string(known.tracks[static_cast<std::size_t>(at)].dims) + ")");
     }
     return out;
 }

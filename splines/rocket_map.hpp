@@ -27,6 +27,9 @@ struct RocketKey {
 struct RocketTrack {
     std::string name;
     std::vector<RocketKey> keys;
+    // Where the track was read, for messages ("sync_fade.track",
+    // "demo.rocket:12"); empty for an editor's track.
+    std::string origin;
 };
 
 // Sets (inserts or replaces) the key at key.row; removes the key at a row
@@ -101,7 +104,8 @@ RocketImport track_from_rocket(const Track& base, std::span<const RocketTrack* c
 // are no dimension of a known track are left out, each group (NAME.x/.y/..
 // or NAME.0 ..) with one note, or an error when NAME is a known track of
 // other dimensions. Tracks come out built; a track that does not build is an
-// error (named) and left out.
+// error (named, after the origin of its Rocket tracks: "ORIGIN: error: ...")
+// and left out.
 struct RocketImportSet {
     TrackSet set;
     std::vector<std::string> notes;  // what was changed or could not be carried

@@ -2,6 +2,7 @@
 // is trusted (the count against the size first).
 #include "splines/rocket_track_file.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 
@@ -56,11 +57,22 @@ std::string rocket_track_file_name(std::string_view prefix, std::string_view nam
     return out + ".track";
 }
 
-bool rocket_track_name_of_file(std::string_view file, std::string_view prefix, std::string& name,
+bool rocket_track_name_of_file(std::string_view path, std::string_view prefix, std::string& name,
                                std::string& why) {
     std::string head;
     encode(prefix, head);
     head += '_';
+    // The path's last components, one more than the prefix has folders.
+    std::size_t start = path.size() + 1; // just past a '/' after the path's end
+    for (auto n = std::count(head.begin(), head.end(), '/') + 1; n > 0; --n) {
+        const std::size_t slash = start < 2 ? std::string_view::npos : path.rfind('/', start - 2);
+        if (slash == std::string_view::npos) {
+            start = 0;
+            break;
+        }
+        start = slash + 1;
+    }
+    const std::string_view file = path.substr(start);
     const std::string_view tail = ".track";
     if (file.size() <= head.size() + tail.size() || file.substr(0, head.size()) != head ||
         file.substr(file.size() - tail.size()) != tail) {
@@ -97,6 +109,23 @@ std::vector<std::uint8_t> write_rocket_track(const RocketTrack& track) {
         out.push_back(k.type);
     }
     return out;
+}
+
+bool stays_inside_folder(std::string_view path) {
+    if (path.empty() || path[0] == '/') return false;
+    int depth = 0;
+    for (std::size_t start = 0; start <= path.size();) {
+        std::size_t end = path.find('/', start);
+        if (end == std::string_view::npos) end = path.size();
+        const std::string_view part = path.substr(start, end - start);
+        if (part == "..") {
+            if (--depth < 0) return false;
+        } else if (!part.empty() && part != ".") {
+            ++depth;
+        }
+        start = end + 1;
+    }
+    return true;
 }
 
 bool read_rocket_track(std::span<const std::uint8_t> b, RocketTrack& track, std::string& why) {

@@ -3,6 +3,7 @@
 // any problem is left out of the set (and its later build errors are not
 // reported, since its keys are incomplete).
 #include "splines/track_file.hpp"
+#include "splines/shown_path.hpp"
 
 #include "splines/decimal.hpp"
 #include "splines/orientation.hpp"
@@ -762,8 +763,8 @@ bool any_nonzero(const TrackValue& v, int dims) {
 } // namespace
 
 std::string Diagnostic::text() const {
-    return file + ":" + std::to_string(line) + ":" + std::to_string(column) +
-           ": error: " + message + " (expected " + expected + ")";
+    return shown_path(file) + ":" + std::to_string(line) + ":" + std::to_string(column) +
+           ": error: " + one_line(message) + " (expected " + one_line(expected) + ")";
 }
 
 ParsedTracks parse_track_file(std::string_view text, const std::string& filename,

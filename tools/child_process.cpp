@@ -1,5 +1,6 @@
 // Child processes (see child_process.hpp): fork, exec, pipes, poll, waitpid.
 #include "tools/child_process.hpp"
+#include "splines/shown_path.hpp"
 
 #include <cerrno>
 #include <csignal>
@@ -103,7 +104,8 @@ ChildProcess::ChildProcess(const std::string& program, const std::vector<std::st
         const pid_t parent = ::getpid();
         pid_ = ::fork();
         if (pid_ < 0)
-            throw std::runtime_error("cannot run " + program + ": " + std::strerror(errno));
+            throw std::runtime_error("cannot run " + shown_path(program) + ": " +
+                                     std::strerror(errno));
         if (pid_ == 0) {
             // First every source above every target, then into place (dup2
             // clears close-on-exec on the copy).
@@ -141,7 +143,8 @@ ChildProcess::ChildProcess(const std::string& program, const std::vector<std::st
             while (::waitpid(pid_, &st, 0) < 0 && errno == EINTR) {
             }
             status_ = 127;
-            throw std::runtime_error("cannot run " + program + ": " + std::strerror(child_errno));
+            throw std::runtime_error("cannot run " + shown_path(program) + ": " +
+                                     std::strerror(child_errno));
         }
     } catch (...) {
         close_all();

@@ -5,6 +5,7 @@
 #include "engine/atomic_file.hpp"
 #include "engine/png.hpp"
 #include "splines/orientation.hpp"
+#include "splines/shown_path.hpp"
 #include "splines/track.hpp"
 #include "tools/commands.hpp"
 #include "tools/output_clash.hpp"
@@ -287,7 +288,8 @@ void check_png_name(const std::string& out) {
     for (char c : ext)
         lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
     if (!ext.empty() && lower != ".png")
-        throw UsageError("--out " + out + ": knot plot writes PNG only (name the file .png)");
+        throw UsageError("--out " + shown_path(out) +
+                         ": knot plot writes PNG only (name the file .png)");
 }
 
 int run_plot(const PlotArgs& a) {
@@ -333,8 +335,8 @@ int run_plot(const PlotArgs& a) {
     }
     write_png(a.out, canvas.pixels(), canvas.width(), canvas.height(), canvas.width());
     if (a.out != "-") // else stdout is the PNG
-        std::printf("knot plot: %s (%dx%d, frames %d..%d)\n", a.out.c_str(), canvas.width(),
-                    canvas.height(), static_cast<int>(from), static_cast<int>(to));
+        std::printf("knot plot: %s (%dx%d, frames %d..%d)\n", shown_path(a.out).c_str(),
+                    canvas.width(), canvas.height(), static_cast<int>(from), static_cast<int>(to));
     return 0;
 }
 

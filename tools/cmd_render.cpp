@@ -8,6 +8,7 @@
 #include "engine/atomic_file.hpp"
 #include "engine/png.hpp"
 #include "engine/wav.hpp"
+#include "splines/shown_path.hpp"
 #include "tools/commands.hpp"
 #include "tools/frame_pipeline.hpp"
 #include "tools/interrupt.hpp"
@@ -69,12 +70,12 @@ std::string frame_name(Frame f) {
 void make_output_dir(const std::string& dir) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    if (ec) throw std::runtime_error("cannot write " + dir + ": " + ec.message());
+    if (ec) throw std::runtime_error("cannot write " + shown_path(dir) + ": " + ec.message());
     if (!std::filesystem::is_directory(dir, ec))
-        throw std::runtime_error("cannot write " + dir + ": " +
+        throw std::runtime_error("cannot write " + shown_path(dir) + ": " +
                                  std::make_error_code(std::errc::not_a_directory).message());
     if (::access(dir.c_str(), W_OK | X_OK) != 0)
-        throw std::runtime_error("cannot write " + dir + ": " + std::strerror(errno));
+        throw std::runtime_error("cannot write " + shown_path(dir) + ": " + std::strerror(errno));
 }
 
 // The soundtrack of frames from..to (every frame, whatever --step is), 960
@@ -119,7 +120,7 @@ RenderPlan plan_render(const RenderArgs& a) {
         inputs.push_back({"--texture", file});
     refuse_output_clashes(inputs, {{"--video", a.video}, {"--y4m", a.y4m}, {"--wav", a.wav}});
     if (!a.video.empty() && video_container(a.video).empty())
-        throw UsageError("--video '" + a.video +
+        throw UsageError("--video '" + shown_path(a.video) +
                          "': name the file .mp4, .m4v, .mov or .mkv (the name chooses the "
                          "container)");
     if (a.video == "-" && ::isatty(STDOUT_FILENO) == 1)
@@ -185,20 +186,23 @@ void print_summary(const RenderArgs& a, const RenderPlan& p, bool video) {
     const long long frames = static_cast<long long>(p.frames);
     const Frame end = p.frame(p.frames - 1);
     if (p.write_pngs && frames == 1)
-        std::printf("knot render: 1 frame, %s/%s\n", a.out.c_str(), frame_name(p.from).c_str());
+        std::printf("knot render: 1 frame, %s\n",
+                    shown_path(a.out + "/" + frame_name(p.from)).c_str());
     else if (p.write_pngs)
-        std::printf("knot render: %lld frames in %s (%s .. %s)\n", frames, a.out.c_str(),
-                    frame_name(p.from).c_str(), frame_name(end).c_str());
+        std::printf("knot render: %lld frames in %s (%s .. %s)\n", frames,
+                    shown_path(a.out).c_str(), frame_name(p.from).c_str(), frame_name(end).c_str());
     if (video)
         std::printf("knot render: %lld frame%s of video in %s\n", frames, frames == 1 ? "" : "s",
-                    a.y4m.c_str());
+                    shown_path(a.y4m).c_str());
     if (!a.video.empty())
         std::printf("knot render: %lld frame%s of video with sound (%dx%d H.264, AAC) in %s\n",
-                    frames, frames == 1 ? "" : "s", 3 * p.width, 3 * p.height, a.video.c_str());
+                    frames, frames == 1 ? "" : "s", 3 * p.width, 3 * p.height,
+                    shown_path(a.video).c_str());
     if (!a.wav.empty()) {
         const long long sound = static_cast<long long>(p.to - p.from + 1);
         std::printf("knot render: %lld frame%s of sound (%lld samples at 48000 Hz) in %s\n", sound,
-                    sound == 1 ? "" : "s", sound * synth::kSamplesPerFrame, a.wav.c_str());
+                    sound == 1 ? "" : "s", sound * synth::kSamplesPerFrame,
+                    shown_path(a.wav).c_str());
     }
 }
 
@@ -231,7 +235,7 @@ int run_trail(const RenderArgs& a) {
     }
     std::printf("knot render: trail of %zu frame%s (%d..%d every %d), linear | spline, in %s\n", n,
                 n == 1 ? "" : "s", static_cast<int>(range.from), static_cast<int>(range.to),
-                static_cast<int>(every), path.c_str());
+                static_cast<int>(every), shown_path(path).c_str());
     return 0;
 }
 

@@ -48,7 +48,7 @@ int run_check(const CheckArgs& a) {
         for (const std::string& e : out.errors)
             std::fprintf(stderr, "%s\n", e.c_str());
         const std::size_t n = out.errors.size();
-        std::fprintf(stderr, "%s: %zu error%s\n", a.file.c_str(), n, n == 1 ? "" : "s");
+        std::fprintf(stderr, "%s: %zu error%s\n", out.name.c_str(), n, n == 1 ? "" : "s");
         return 1;
     }
     // The keys of the tracks the file gives (the others are the built-in ones).
@@ -58,7 +58,7 @@ int run_check(const CheckArgs& a) {
             out.loaded->tracks.tracks[static_cast<std::size_t>(out.loaded->tracks.find(name))]
                 .keys.size());
     const std::size_t tracks = out.from_file.size();
-    std::printf("%s: OK, %zu track%s, %d key%s\n", a.file.c_str(), tracks, tracks == 1 ? "" : "s",
+    std::printf("%s: OK, %zu track%s, %d key%s\n", out.name.c_str(), tracks, tracks == 1 ? "" : "s",
                 keys, keys == 1 ? "" : "s");
     if (!out.note.empty()) std::printf("%s\n", out.note.c_str());
     return 0;

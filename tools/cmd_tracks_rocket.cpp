@@ -4,6 +4,7 @@
 #include "engine/atomic_file.hpp"
 #include "splines/rocket_map.hpp"
 #include "splines/rocket_track_file.hpp"
+#include "splines/shown_path.hpp"
 #include "splines/track_file.hpp"
 #include "tools/commands.hpp"
 #include "tools/output_clash.hpp"
@@ -40,22 +41,36 @@ std::vector<std::uint8_t> bytes_of(const std::string& s) {
 
 void print_notes(const std::vector<std::string>& notes) {
     for (const std::string& n : notes)
-        std::fprintf(stderr, "knot: note: %s\n", n.c_str());
+        std::fprintf(stderr, "knot: note: %s\n", one_line(n).c_str());
 }
 
 std::string ends(const std::string& s, std::size_t n) {
     return s.size() >= n ? s.substr(s.size() - n) : std::string{};
 }
 
+// A .track file goes into the --track-files folder, never beside or above it
+// (a prefix "../x" or "/tmp/x", a name with ".." in it).
+void refuse_outside(const std::string& prefix, const std::string& name, const std::string& what) {
+    const std::string file = rocket_track_file_name(prefix, name);
+    if (!stays_inside_folder(file))
+        throw UsageError(what + ": the .track file " + shown_path(file) +
+                         " would be outside the --track-files folder");
+}
+
 int run_export(const ExportArgs& a) {
     if (a.file.empty() && a.track_files.empty())
         throw UsageError("export-rocket needs FILE.rocket, --track-files DIR or both");
     if (!a.file.empty() && ends(a.file, 7) != ".rocket")
-        throw UsageError("export-rocket writes FILE.rocket, not '" + a.file + "'");
+        throw UsageError("export-rocket writes FILE.rocket, not '" + shown_path(a.file) + "'");
     refuse_output_clashes({{"--tracks", a.tracks}}, {{"", a.file}});
+    if (!a.track_files.empty())
+        refuse_outside(a.prefix, "NAME", "--prefix " + shown_path(a.prefix));
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
     const Timeline& clock = loaded.tracks.timeline; // the track file's timeline line
     const RocketExport e = export_rocket(loaded.tracks, clock);
+    if (!a.track_files.empty())
+        for (const RocketTrack& t : e.tracks)
+            refuse_outside(a.prefix, t.name, "the Rocket track name '" + t.name + "'");
     print_notes(e.notes);
     std::size_t keys = 0;
     for (const RocketTrack& t : e.tracks)
@@ -63,8 +78,9 @@ int run_export(const ExportArgs& a) {
     const std::int64_t rows = std::max(e.rows, frame_to_row(clock, demo_frame_count() - 1) + 1);
     if (!a.file.empty()) {
         write_file_atomic(a.file, bytes_of(write_rocket_xml(e.tracks, rows)));
-        std::printf("wrote %s: %zu Rocket tracks, %zu keys, %lld rows\n", a.file.c_str(),
-                    e.tracks.size(), keys, static_cast<long long>(rows));
+        std::printf("wrote %s: %zu Rocket tracks, %zu keys, %lld rows\n",
+                    shown_path(a.file).c_str(), e.tracks.size(), keys,
+                    static_cast<long long>(rows));
     }
     if (!a.track_files.empty()) {
         namespace fs = std::filesystem;
@@ -77,8 +93,9 @@ int run_export(const ExportArgs& a) {
             std::error_code ec;
             fs::create_directories(path.parent_path(), ec);
             if (ec)
-                throw std::runtime_error("cannot create folder " + path.parent_path().string() +
-                                         ": " + ec.message());
+                throw std::runtime_error("cannot create folder " +
+                                         shown_path(path.parent_path().string()) + ": " +
+                                         ec.message());
             files.push_back(std::make_unique<OutputFile>(path.string()));
             const std::vector<std::uint8_t> bytes = write_rocket_track(t);
             files.back()->write(bytes.data(), bytes.size());
@@ -86,16 +103,18 @@ int run_export(const ExportArgs& a) {
         for (const auto& f : files)
             f->commit();
         std::printf("wrote %zu .track files (%zu keys) into %s as %s\n", e.tracks.size(), keys,
-                    a.track_files.c_str(), rocket_track_file_name(a.prefix, "NAME").c_str());
+                    shown_path(a.track_files).c_str(),
+                    shown_path(rocket_track_file_name(a.prefix, "NAME")).c_str());
     }
     return 0;
 }
 
 void read_input(const std::string& path, const std::string& prefix, const Timeline& c,
                 std::vector<RocketTrack>& all) {
+    const std::string shown = shown_path(path);
     std::string bytes, why;
     if (!read_track_text(path, bytes, why))
-        throw std::runtime_error("cannot read " + path + ": " + why);
+        throw std::runtime_error("cannot read " + shown + ": " + why);
     std::vector<RocketTrack> got;
     if (ends(path, 7) == ".rocket") {
         RocketProject project;
@@ -107,7 +126,7 @@ void read_input(const std::string& path, const std::string& prefix, const Timeli
             std::fprintf(stderr,
                          "knot: note: %s is set to %s bpm, %s rows a beat; its rows are read with "
                          "the timeline's, %s bpm and %s rows a beat\n",
-                         path.c_str(),
+                         shown.c_str(),
                          project.bpm ? std::to_string(*project.bpm).c_str()
                                      : format_ratio(c.bpm).c_str(),
                          project.rows_per_beat ? std::to_string(*project.rows_per_beat).c_str()
@@ -116,20 +135,20 @@ void read_input(const std::string& path, const std::string& prefix, const Timeli
         got = std::move(project.tracks);
     } else if (ends(path, 6) == ".track") {
         RocketTrack t;
-        const std::string base = std::filesystem::path(path).filename().string();
-        if (!rocket_track_name_of_file(base, prefix, t.name, why))
-            throw std::runtime_error(path + ": error: " + why + " (see --prefix)");
+        t.origin = shown;
+        if (!rocket_track_name_of_file(path, prefix, t.name, why))
+            throw std::runtime_error(shown + ": error: " + why + " (see --prefix)");
         const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data());
         if (!read_rocket_track({data, bytes.size()}, t, why))
-            throw std::runtime_error(path + ": error: " + why);
+            throw std::runtime_error(shown + ": error: " + why);
         got.push_back(std::move(t));
     } else {
-        throw UsageError("import-rocket reads FILE.rocket or FILE.track, not '" + path + "'");
+        throw UsageError("import-rocket reads FILE.rocket or FILE.track, not '" + shown + "'");
     }
     for (RocketTrack& t : got) {
         for (const RocketTrack& seen : all)
             if (seen.name == t.name)
-                throw std::runtime_error(path + ": error: Rocket track '" + t.name +
+                throw std::runtime_error(shown + ": error: Rocket track '" + t.name +
                                          "' given twice (expected each track once)");
         all.push_back(std::move(t));
     }
@@ -152,21 +171,15 @@ int run_import(const ImportArgs& a) {
     print_notes(s.notes);
     if (!s.errors.empty()) {
         for (const std::string& e : s.errors)
-            std::fprintf(stderr, "knot: error: %s\n", e.c_str());
+            std::fprintf(stderr, "knot: %s\n", one_line(e).c_str());
         throw std::runtime_error(std::to_string(s.errors.size()) + " track" +
                                  (s.errors.size() == 1 ? "" : "s") +
                                  " could not be imported; nothing was written");
     }
-    const std::string text = write_track_file(s.set);
-    if (a.out.empty()) {
-        if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() ||
-            std::fflush(stdout) != 0)
-            throw std::runtime_error("cannot write the tracks to stdout");
-        return 0;
-    }
-    write_file_atomic(a.out, bytes_of(text));
-    std::fprintf(stderr, "knot: wrote %s: %zu tracks from %zu Rocket tracks\n", a.out.c_str(),
-                 s.set.tracks.size(), rocket.size());
+    write_file_atomic(a.out.empty() ? "-" : a.out, write_track_file(s.set));
+    if (a.out.empty()) return 0;
+    std::fprintf(stderr, "knot: wrote %s: %zu tracks from %zu Rocket tracks\n",
+                 shown_path(a.out).c_str(), s.set.tracks.size(), rocket.size());
     return 0;
 }
 

@@ -8,7 +8,7 @@ namespace knot::cli {
 
 InterruptGuard::InterruptGuard() {
     sigemptyset(&set_);
-    for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    for (const int sig : kStopSignals) {
         // Linux queues a blocked signal even when its action is "ignore", and
         // sigtimedwait would then take it: leave ignored signals alone.
         struct sigaction old {};

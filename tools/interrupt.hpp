@@ -10,13 +10,18 @@
 
 namespace knot::cli {
 
+inline constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM};
+
 struct Interrupted : std::runtime_error {
     explicit Interrupted(int sig) : std::runtime_error("interrupted"), signal(sig) {}
     int signal;
 };
 
-// While alive, SIGINT, SIGTERM and SIGHUP are blocked in this thread and in
-// every thread it starts afterwards, and a watcher thread records them. A
+// While alive, the signals whose default action ends knot (kStopSignals:
+// SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM) are blocked in
+// this thread and in every thread it starts afterwards, and a watcher thread
+// records them. (SIGPIPE and SIGXFSZ are ignored for good by main: a write
+// then fails with EPIPE or EFBIG and is reported like any write error.) A
 // signal that was ignored when knot started (nohup, `cmd &` in a script) stays
 // ignored, as shells expect: it is not blocked, so it is not recorded either.
 // Create it before the first temporary file, so no signal can end knot by its

@@ -1,4 +1,5 @@
 // The `knot` command: one CLI11 app, one subcommand per file (cmd_*.cpp).
+#include "splines/shown_path.hpp"
 #include "tools/commands.hpp"
 
 #include <CLI/CLI.hpp>
@@ -88,7 +89,8 @@ void refuse_empty_values(const CLI::App& app) {
 }
 
 int usage_error(const CLI::App& app, const char* what) {
-    std::fprintf(stderr, "knot: %s (see %s --help)\n", what, chosen_command(app).c_str());
+    std::fprintf(stderr, "knot: %s (see %s --help)\n", knot::one_line(what).c_str(),
+                 chosen_command(app).c_str());
     return 2;
 }
 
@@ -122,7 +124,7 @@ int run(int argc, char** argv) {
     } catch (const knot::cli::UsageError& e) {
         return usage_error(app, e.what());
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "knot: %s\n", e.what());
+        std::fprintf(stderr, "knot: %s\n", knot::one_line(e.what()).c_str());
         return 1;
     }
 }
@@ -133,5 +135,10 @@ int main(int argc, char** argv) {
     // A closed pipe is a write error to report ("write failed: Broken pipe",
     // exit 1, temporaries removed), not a silent death by SIGPIPE.
     std::signal(SIGPIPE, SIG_IGN);
+    // Likewise a file over the size limit (ulimit -f, a full quota's cousin):
+    // the write fails with EFBIG and is reported, instead of SIGXFSZ killing
+    // knot with a temporary file left behind. ffmpeg inherits this and
+    // reports the failed write itself.
+    std::signal(SIGXFSZ, SIG_IGN);
     return finish(run(argc, argv));
 }

@@ -1,5 +1,6 @@
 // Outputs that are inputs or each other (see output_clash.hpp).
 #include "tools/output_clash.hpp"
+#include "splines/shown_path.hpp"
 
 #include "tools/commands.hpp"
 
@@ -13,7 +14,7 @@ namespace knot::cli {
 namespace {
 
 std::string label(const NamedPath& p) {
-    return p.flag.empty() ? p.path : p.flag + " " + p.path;
+    return p.flag.empty() ? shown_path(p.path) : p.flag + " " + shown_path(p.path);
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 // The player's state and what its keys do, without SDL (see player_state.hpp).
 #include "tools/player_state.hpp"
+#include "splines/shown_path.hpp"
 
 #include "engine/draw2d.hpp"
 #include "engine/fixed_math.hpp"
@@ -311,9 +312,9 @@ void reload(PlayerState& s, long long now_ms) {
         s.messages.erase(std::remove_if(s.messages.begin(), s.messages.end(),
                                         [](const Message& m) { return m.error; }),
                          s.messages.end());
-        post(s, "reloaded " + s.args.tracks, false, now_ms);
+        post(s, "reloaded " + out.name, false, now_ms);
         if (!out.note.empty()) post(s, out.note, false, now_ms);
-        std::printf("knot play: reloaded %s\n", s.args.tracks.c_str());
+        std::printf("knot play: reloaded %s\n", out.name.c_str());
         std::fflush(stdout);
         return;
     }
@@ -342,8 +343,8 @@ void screenshot(PlayerState& s, Framebuffer& fb, long long now_ms) {
     if (!ec) path = full.lexically_normal();
     try {
         write_png(path.string(), fb);
-        post(s, "saved " + path.string(), false, now_ms);
-        std::printf("knot play: saved %s\n", path.string().c_str());
+        post(s, "saved " + shown_path(path.string()), false, now_ms);
+        std::printf("knot play: saved %s\n", shown_path(path.string()).c_str());
         std::fflush(stdout);
     } catch (const std::exception& ex) {
         post(s, ex.what(), true, now_ms);

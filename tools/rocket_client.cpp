@@ -60,7 +60,7 @@ RocketClient::RocketClient(RocketTransport& transport, RocketAddress address,
                            std::vector<std::string> names)
     : transport_(transport), address_(std::move(address)) {
     for (std::string& n : names)
-        tracks_.push_back({std::move(n), {}});
+        tracks_.push_back({std::move(n), {}, {}});
 }
 
 std::string RocketClient::state() const {

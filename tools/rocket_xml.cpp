@@ -2,6 +2,7 @@
 // read with expat's streaming callbacks, which see each element with its
 // position, so every error names the line and column of the element at fault.
 #include "tools/rocket_xml.hpp"
+#include "splines/shown_path.hpp"
 
 #include <expat.h>
 
@@ -47,7 +48,7 @@ void escape_attr(std::string_view s, std::string& out) {
 
 struct Reader {
     XML_Parser parser = nullptr;
-    const std::string* file = nullptr;
+    std::string file; // as messages show it
     RocketProject* out = nullptr;
     std::string error;
     // <sync>: the Qt editor. <rootElement>: RocketEditor since 2014 (its
@@ -61,7 +62,7 @@ struct Reader {
 
     void fail(std::string what, std::string expected) {
         if (!error.empty()) return;
-        error = *file + ":" + std::to_string(XML_GetCurrentLineNumber(parser)) + ":" +
+        error = file + ":" + std::to_string(XML_GetCurrentLineNumber(parser)) + ":" +
                 std::to_string(XML_GetCurrentColumnNumber(parser) + 1) + ": error: " + what +
                 " (expected " + expected + ")";
         XML_StopParser(parser, XML_FALSE);
@@ -154,7 +155,8 @@ struct Reader {
                          "each track once");
                     return;
                 }
-            out->tracks.push_back({track_name, {}});
+            out->tracks.push_back(
+                {track_name, {}, file + ":" + std::to_string(XML_GetCurrentLineNumber(parser))});
             in_track = true;
             return;
         }
@@ -254,11 +256,11 @@ bool read_rocket_xml(std::string_view text, const std::string& file, RocketProje
                      std::string& error) {
     out = RocketProject{};
     Reader r;
-    r.file = &file;
+    r.file = shown_path(file);
     r.out = &out;
     r.parser = XML_ParserCreate(nullptr);
     if (r.parser == nullptr) {
-        error = file + ": error: out of memory for the XML parser";
+        error = r.file + ": error: out of memory for the XML parser";
         return false;
     }
     XML_SetUserData(r.parser, &r);
@@ -272,14 +274,14 @@ bool read_rocket_xml(std::string_view text, const std::string& file, RocketProje
         text.size() <= static_cast<std::size_t>(std::numeric_limits<int>::max()) &&
         XML_Parse(r.parser, text.data(), static_cast<int>(text.size()), XML_TRUE) == XML_STATUS_OK;
     if (!parsed && r.error.empty()) {
-        r.error = file + ":" + std::to_string(XML_GetCurrentLineNumber(r.parser)) + ":" +
+        r.error = r.file + ":" + std::to_string(XML_GetCurrentLineNumber(r.parser)) + ":" +
                   std::to_string(XML_GetCurrentColumnNumber(r.parser) + 1) +
                   ": error: malformed XML: " + XML_ErrorString(XML_GetErrorCode(r.parser)) +
                   " (expected a Rocket project file)";
     }
     if (r.error.empty() && !r.in_tracks && r.tracks_depth == 0)
-        r.error =
-            file + ":1:1: error: no <tracks> element (expected <sync><tracks>...</tracks></sync>)";
+        r.error = r.file +
+                  ":1:1: error: no <tracks> element (expected <sync><tracks>...</tracks></sync>)";
     XML_ParserFree(r.parser);
     if (!r.error.empty()) {
         error = r.error;

@@ -1,5 +1,6 @@
 // Loading the demo's tracks.
 #include "tools/track_source.hpp"
+#include "splines/shown_path.hpp"
 
 #include "tools/input_file.hpp"
 
@@ -41,7 +42,7 @@ bool read_track_text(const std::string& path, std::string& text, std::string& wh
 
 LoadOutcome load_demo(const std::string& path, const UserTextures& textures) {
     LoadOutcome out;
-    out.name = path.empty() ? std::string(kDefaultTracksName) : path;
+    out.name = path.empty() ? std::string(kDefaultTracksName) : shown_path(path);
     TrackSet set;
     try {
         set = builtin_tracks();
@@ -53,12 +54,12 @@ LoadOutcome load_demo(const std::string& path, const UserTextures& textures) {
     if (!path.empty()) {
         std::string text, why;
         if (!read_track_text(path, text, why)) {
-            out.errors.push_back(path + ": error: cannot read the track file: " + why);
+            out.errors.push_back(out.name + ": error: cannot read the track file: " + why);
             return out;
         }
         // The file gives any of the demo's tracks; the others stay the demo's own.
         const std::vector<TrackSpec> schema = demo_schema();
-        ParsedTracks parsed = parse_track_file(text, out.name, &schema, MissingTracks::allowed);
+        ParsedTracks parsed = parse_track_file(text, path, &schema, MissingTracks::allowed);
         for (const Diagnostic& d : parsed.diagnostics)
             out.errors.push_back(d.text());
         if (!out.errors.empty()) return out;
@@ -70,9 +71,9 @@ LoadOutcome load_demo(const std::string& path, const UserTextures& textures) {
         if (static_cast<int>(out.from_file.size()) < out.total_tracks) {
             const std::size_t n = out.from_file.size();
             const int rest = out.total_tracks - static_cast<int>(n);
-            out.note = n == 0 ? path + ": note: no tracks in this file; all " +
+            out.note = n == 0 ? out.name + ": note: no tracks in this file; all " +
                                     std::to_string(rest) + " are the built-in ones"
-                              : path + ": note: " + std::to_string(n) + " of " +
+                              : out.name + ": note: " + std::to_string(n) + " of " +
                                     std::to_string(out.total_tracks) + " tracks from this file (" +
                                     some_names(out.from_file) + "), the other " +
                                     std::to_string(rest) +

@@ -25,7 +25,7 @@ struct LoadedDemo {
 struct LoadOutcome {
     std::optional<LoadedDemo> loaded; // set when there were no errors
     std::vector<std::string> errors;  // one line each: FILE:LINE:COL: error: ... (expected ...)
-    std::string name;                 // the file name, or the built-in tracks' name
+    std::string name; // the file name as shown (shown_path), or the built-in tracks'
     int key_count = 0;
     // A file gives any of the demo's tracks; the rest are the built-in ones.
     std::vector<std::string> from_file; // the tracks the file gave, in file order

@@ -1,5 +1,6 @@
 // Parsing and loading --texture NAME=FILE.png.
 #include "tools/user_textures.hpp"
+#include "splines/shown_path.hpp"
 
 #include "engine/texture.hpp"
 #include "tools/commands.hpp"
@@ -55,7 +56,7 @@ UserTextures load_user_textures(const std::vector<std::string>& specs) {
         std::string bytes, why;
         if (!read_input_file(file, static_cast<long long>(kMaxTexturePngBytes), "texture file",
                              bytes, why))
-            throw std::runtime_error(file + ": cannot read the texture file: " + why);
+            throw std::runtime_error(shown_path(file) + ": cannot read the texture file: " + why);
         out.emplace(name, decode_texture_png(bytes, file));
     }
     return out;

@@ -1,5 +1,6 @@
 // The MP4 export through ffmpeg (see video_export.hpp).
 #include "tools/video_export.hpp"
+#include "splines/shown_path.hpp"
 
 #include <cctype>
 #include <cerrno>
@@ -23,7 +24,8 @@ constexpr std::size_t kMaxQueued = 256 * 1024;
 std::string make_own_temp() {
     std::string name = (std::filesystem::temp_directory_path() / "knot-video-XXXXXX").string();
     const int fd = ::mkstemp(name.data());
-    if (fd < 0) throw std::runtime_error("cannot write " + name + ": " + std::strerror(errno));
+    if (fd < 0)
+        throw std::runtime_error("cannot write " + shown_path(name) + ": " + std::strerror(errno));
     ::close(fd);
     return name;
 }
@@ -135,7 +137,8 @@ void VideoExport::finish(const std::function<void()>& on_wait) {
         out_.on_wait = on_wait;
         std::FILE* in = std::fopen(own_temp_.c_str(), "rb");
         if (in == nullptr)
-            throw std::runtime_error("cannot read " + own_temp_ + ": " + std::strerror(errno));
+            throw std::runtime_error("cannot read " + shown_path(own_temp_) + ": " +
+                                     std::strerror(errno));
         std::vector<char> buf(1 << 16);
         std::size_t n;
         while ((n = std::fread(buf.data(), 1, buf.size(), in)) > 0)

@@ -164,6 +164,22 @@ TEST_CASE("folders, missing folders and empty names are refused before anything 
     CHECK(entries(d) == 0);
 }
 
+TEST_CASE("a name with a newline or an escape byte is shown quoted and escaped, on one line") {
+    const fs::path d = empty_dir("control_names");
+    CHECK(error_of((d / "no\ndir/x.png").string(), "x") ==
+          "cannot write \"" + d.string() + "/no\\ndir/x.png\": No such file or directory");
+    CHECK_THROWS_WITH_AS(
+        check_output_path((d / "a\x1b[2J/x").string()),
+        ("cannot write \"" + d.string() + "/a\\x1b[2J/x\": No such file or directory").c_str(),
+        std::runtime_error);
+    fs::create_directory(d / "tab\tdir");
+    CHECK(error_of((d / "tab\tdir").string(), "x") ==
+          "cannot write \"" + d.string() + "/tab\\tdir\": Is a directory");
+    // The file itself is written under its real name.
+    write_file_atomic((d / "new\nline").string(), std::string_view("ok"));
+    CHECK(read_all(d / "new\nline") == "ok");
+}
+
 TEST_CASE("a 250-character name works: the temporary's name is short") {
     const fs::path d = empty_dir("long");
     const std::string name(250, 'n');

@@ -226,8 +226,8 @@ TEST_CASE("import: Rocket keys replace a track's keys, other dimensions fill in"
     const Track base = parse_one("track cam dims=2 q=4 rocket=catmull-rom\n"
                                  "  0   1 -2\n"
                                  "  60  5 4\n");
-    RocketTrack x{"cam.x", {{0, 1.0f, 1}, {10, 3.0f, 2}, {20, 5.0f, 0}}};
-    RocketTrack y{"cam.y", {{0, -2.0f, 1}, {20, 4.0f, 0}}};
+    RocketTrack x{"cam.x", {{0, 1.0f, 1}, {10, 3.0f, 2}, {20, 5.0f, 0}}, ""};
+    RocketTrack y{"cam.y", {{0, -2.0f, 1}, {20, 4.0f, 0}}, ""};
     const RocketTrack* comps[2] = {&x, &y};
     const RocketImport imp = track_from_rocket(base, comps, Timeline{});
     CHECK(imp.replaced);
@@ -254,7 +254,7 @@ TEST_CASE("import: a dimension without editor keys keeps the file's values") {
     const Track base = parse_one("track cam dims=2 q=0 interp=linear\n"
                                  "  0   0 100\n"
                                  "  60  0 160\n");
-    RocketTrack x{"cam.x", {{10, 7.0f, 0}}};
+    RocketTrack x{"cam.x", {{10, 7.0f, 0}}, ""};
     const RocketTrack* comps[2] = {&x, nullptr};
     const RocketImport imp = track_from_rocket(base, comps, Timeline{});
     REQUIRE(imp.track.keys.size() == 1);
@@ -269,8 +269,8 @@ TEST_CASE("import: a dimension without editor keys keeps the file's values") {
 
 TEST_CASE("import reports clamped values, rows sharing a frame and differing types") {
     Track base = parse_one("track v dims=2 q=8\n 0 0 0\n");
-    RocketTrack x{"v.x", {{0, 300.0f, 0}, {1, 1.0f, 0}, {2, 2.0f, 0}}};
-    RocketTrack y{"v.y", {{0, 0.0f, 2}}};
+    RocketTrack x{"v.x", {{0, 300.0f, 0}, {1, 1.0f, 0}, {2, 2.0f, 0}}, ""};
+    RocketTrack y{"v.y", {{0, 0.0f, 2}}, ""};
     const RocketTrack* comps[2] = {&x, &y};
     const Timeline fast{
         50, {125, 1}, {32, 1}}; // rows 1 and 2: frames 1 and 2; row 0 and 1: 0 and 1
@@ -283,6 +283,25 @@ TEST_CASE("import reports clamped values, rows sharing a frame and differing typ
     const RocketImport imp2 = track_from_rocket(base, comps, faster);
     CHECK(has_note(imp2.notes, "track 'v' rows 0 and 1 land on one frame 0: row 1 left out"));
     CHECK(imp2.track.keys.size() == 2); // rows 0 and 2 (frame 1)
+}
+
+TEST_CASE("import: an error names where its Rocket track was read") {
+    const ParsedTracks p = parse_track_file("track fade q=8 interp=linear\n"
+                                            "  0   0\n"
+                                            "  30  1\n",
+                                            "known.tracks");
+    REQUIRE(p.ok());
+    // Row 2^31 - 1 is frame 6442450941 at 3 frames a row, past the frame
+    // limit: the key is left out, and fade has none.
+    const std::vector<RocketTrack> r = {{"fade", {{2147483647, 1.0f, 0}}, "in/sync_fade.track"}};
+    const RocketImportSet s = import_rocket(p.set, r, Timeline{});
+    CHECK(s.errors == std::vector<std::string>{"in/sync_fade.track: error: track 'fade': track "
+                                               "has no keys (expected at least one key)"});
+    // An editor's track has no origin.
+    const std::vector<RocketTrack> live = {{"fade", {{2147483647, 1.0f, 0}}, ""}};
+    CHECK(import_rocket(p.set, live, Timeline{}).errors ==
+          std::vector<std::string>{
+              "error: track 'fade': track has no keys (expected at least one key)"});
 }
 
 TEST_CASE("round trip tracks -> Rocket -> tracks: same values at every row, both modes") {
@@ -329,13 +348,13 @@ TEST_CASE("import: Rocket tracks the demo does not read are left out, one note p
                                             "  0   5\n",
                                             "known.tracks");
     REQUIRE(p.ok());
-    const std::vector<RocketTrack> r = {{"fade", {{0, 0.5f, 0}, {4, 1.0f, 0}}},
-                                        {"pos.x", {{0, 1.0f, 1}}},
-                                        {"pos.y", {{0, 2.0f, 1}}},
-                                        {"lone.y", {{0, 3.0f, 0}}},
-                                        {"cam.x", {{0, 1.0f, 0}}},
-                                        {"cam.y", {{0, 1.0f, 0}}},
-                                        {"bad:name", {{0, 1.0f, 0}}}};
+    const std::vector<RocketTrack> r = {{"fade", {{0, 0.5f, 0}, {4, 1.0f, 0}}, "a.rocket:3"},
+                                        {"pos.x", {{0, 1.0f, 1}}, "a.rocket:5"},
+                                        {"pos.y", {{0, 2.0f, 1}}, "sync_pos.y.track"},
+                                        {"lone.y", {{0, 3.0f, 0}}, ""},
+                                        {"cam.x", {{0, 1.0f, 0}}, ""},
+                                        {"cam.y", {{0, 1.0f, 0}}, ""},
+                                        {"bad:name", {{0, 1.0f, 0}}, ""}};
     const RocketImportSet s = import_rocket(p.set, r, Timeline{});
     // Only the known tracks come out: fade with the editor's keys (row 4 is
     // frame 12), pos with its own (no Rocket track is named "pos").
@@ -346,8 +365,10 @@ TEST_CASE("import: Rocket tracks the demo does not read are left out, one note p
     CHECK(s.set.tracks[1].name == "pos");
     CHECK(same_definition(s.set.tracks[1], p.set.tracks[1]));
     // pos.x and pos.y would be a 2D "pos", which is 1D here.
-    CHECK(s.errors == std::vector<std::string>{
-                          "Rocket tracks of 'pos' do not match its dimensions (expected 1)"});
+    // The error names where both were read.
+    CHECK(s.errors == std::vector<std::string>{"a.rocket:5, sync_pos.y.track: error: Rocket "
+                                               "tracks of 'pos' do not match its dimensions "
+                                               "(expected 1)"});
     CHECK(has_note(s.notes, "Rocket track 'lone.y' left out: the demo has no track of that name"));
     CHECK(has_note(s.notes, "Rocket tracks of 'cam' left out: the demo has no track of that name"));
     CHECK(
@@ -370,8 +391,40 @@ TEST_CASE(".track file names: PREFIX_NAME.track with -XX escapes") {
     CHECK(why == "bad escape in the name at byte 7 (expected '-' and two upper-case hex digits)");
 }
 
+TEST_CASE(".track file names in folders: a prefix's folders are matched against the path's") {
+    std::string name, why;
+    // What export writes for --prefix data/sync reads back with the same prefix.
+    CHECK(rocket_track_name_of_file("out/data/sync_cam.x.track", "data/sync", name, why));
+    CHECK(name == "cam.x");
+    CHECK(rocket_track_name_of_file("/abs/out/sync_a-3Ab.track", "sync", name, why));
+    CHECK(name == "a:b");
+    CHECK(rocket_track_name_of_file("data/sync_x.track", "data/sync", name, why));
+    CHECK(name == "x");
+    CHECK_FALSE(rocket_track_name_of_file("out/other/sync_x.track", "data/sync", name, why));
+    CHECK(why == "not named data/sync_NAME.track");
+    CHECK_FALSE(rocket_track_name_of_file("sync_x.track", "data/sync", name, why));
+    CHECK_FALSE(rocket_track_name_of_file("/sync_x.track", "data/sync", name, why));
+    CHECK_FALSE(rocket_track_name_of_file("out/", "sync", name, why));
+}
+
+TEST_CASE(".track paths that would leave their folder") {
+    CHECK(stays_inside_folder("sync_fade.track"));
+    CHECK(stays_inside_folder("data/sync_fade.track"));
+    CHECK(stays_inside_folder("a/../sync_fade.track"));
+    CHECK(stays_inside_folder("./sync_..x.track")); // ".." inside a name is no component
+    CHECK(stays_inside_folder("sync_a-3Ab.track"));
+    CHECK_FALSE(stays_inside_folder("../x_fade.track"));
+    CHECK_FALSE(stays_inside_folder("a/../../x_fade.track"));
+    CHECK(stays_inside_folder("sync_../../x.track")); // sync_.. is a folder: DIR/x.track
+    CHECK_FALSE(stays_inside_folder("/tmp/x_fade.track"));
+    CHECK_FALSE(stays_inside_folder(""));
+    CHECK(rocket_track_file_name("sync_", "../../x") == "sync__../../x.track");
+    CHECK_FALSE(stays_inside_folder(rocket_track_file_name("s", "/../../x")));
+    CHECK(stays_inside_folder(rocket_track_file_name("s", "a:..")));
+}
+
 TEST_CASE(".track bytes: little-endian count, then row, float, type per key") {
-    const RocketTrack t{"x", {{0, 1.0f, 0}, {258, -2.5f, 3}}};
+    const RocketTrack t{"x", {{0, 1.0f, 0}, {258, -2.5f, 3}}, ""};
     const std::vector<std::uint8_t> expected = {
         2, 0, 0, 0,                            // count
         0, 0, 0, 0, 0x00, 0x00, 0x80, 0x3F, 0, // row 0, 1.0f, step

@@ -335,3 +335,86 @@ TEST_CASE("a read-only output file is refused, not replaced behind its back") {
         fs::remove(dir + "/ro.png");
     }
 }
+
+TEST_CASE("a file-size limit (ulimit -f) fails the write: one line naming the output, exit 1, "
+          "no temporary") {
+    const std::string dir = fresh_dir("fsize");
+    // bash's ulimit -f counts 1024-byte blocks and sets RLIMIT_FSIZE in the
+    // child just before knot starts. Without knot ignoring SIGXFSZ the first
+    // write past the limit would kill it and leave its temporary behind.
+    struct Case {
+        std::string args, output;
+        int kib;
+    };
+    const Case cases[] = {
+        {"render --from 0 --to 3 --y4m \"$d/v.y4m\"", "/v.y4m", 8}, // 96000 bytes a frame
+        {"render --from 0 --to 200 --wav \"$d/w.wav\"", "/w.wav", 8},
+        {"plot fade --out \"$d/p.png\"", "/p.png", 8},
+        {"tracks dump --out \"$d/d.tracks\"", "/d.tracks", 8},
+        {"tracks export-rocket \"$d/r.rocket\"", "/r.rocket", 8},
+    };
+    for (const Case& c : cases) {
+        CAPTURE(c.args);
+        // stderr goes through cat, which the limit does not reach.
+        REQUIRE(bash("d='" + dir + "'\n( ulimit -f " + std::to_string(c.kib) + "; exec " + kKnot +
+                     " " + c.args +
+                     " 2>&1 >/dev/null ) | cat >\"$d/../fsize.err\"; echo "
+                     "${PIPESTATUS[0]} >\"$d/../fsize.status\"\n") == 0);
+        CHECK(read_file(dir + "/../fsize.status") == "1\n");
+        const std::string err = read_file(dir + "/../fsize.err");
+        // export-rocket's notes come first; the error is the last line.
+        const std::string last = err.substr(err.rfind('\n', err.size() - 2) + 1);
+        CHECK(last == "knot: cannot write " + dir + c.output + ": write failed: File too large\n");
+        CHECK_FALSE(exists(dir + c.output));
+        CHECK(fs::is_empty(dir)); // no temporary
+    }
+    // PNG frames into a folder: the first frame over 3 KiB fails; the ones
+    // before it are whole, and no temporary is left.
+    REQUIRE(bash("d='" + dir + "'\n( ulimit -f 3; exec " + kKnot +
+                 " render --jobs 1 --from 0 --to 40 --out \"$d/png\" ) >/dev/null 2>\"$d/err\"; "
+                 "echo $? >\"$d/../fsize.status\"\n") == 0);
+    CHECK(read_file(dir + "/../fsize.status") == "1\n");
+    const std::string err = read_file(dir + "/err");
+    CHECK(line_count(err) == 1);
+    CHECK(err.rfind("knot: cannot write " + dir + "/png/frame_000", 0) == 0);
+    CHECK(err.find(".png: write failed: File too large\n") != std::string::npos);
+    CHECK(temporaries_in(dir + "/png") == 0);
+    int frames = 0;
+    for (const auto& e : fs::directory_iterator(dir + "/png")) {
+        CHECK(fs::file_size(e.path()) <= 3 * 1024);
+        ++frames;
+    }
+    CHECK(frames > 0);
+    CHECK(frames < 41);
+}
+
+TEST_CASE("every kind of output to a full disk (/dev/full, or stdout on it): one line, exit 1") {
+    const std::string dir = fresh_dir("dev_full");
+    struct Case {
+        std::string args, shown;
+    };
+    std::vector<Case> cases = {
+        {"render --from 0 --to 1 --wav /dev/full", "/dev/full"},
+        {"render --from 0 --to 1 --y4m - >/dev/full", "stdout"},
+        {"render --from 0 --to 1 --wav - >/dev/full", "stdout"},
+        {"plot fade --from 0 --to 10 --out - >/dev/full", "stdout"},
+        {"tracks dump >/dev/full", "stdout"},
+        {"tracks export-rocket '" + dir + "/r.rocket' >/dev/full 2>/dev/null; " + kKnot +
+             " tracks import-rocket '" + dir + "/r.rocket' >/dev/full",
+         "stdout"},
+    };
+    if (std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {
+        cases.push_back({"render --from 0 --to 1 --video /dev/full", "/dev/full"});
+        cases.push_back({"render --from 0 --to 1 --video - >/dev/full", "stdout"});
+    }
+    for (const Case& c : cases) {
+        CAPTURE(c.args);
+        REQUIRE(bash(kKnot + " " + c.args + " 2>'" + dir + "/err'; echo $? >'" + dir +
+                     "/status'") == 0);
+        CHECK(read_file(dir + "/status") == "1\n");
+        const std::string err = read_file(dir + "/err");
+        const std::string last = err.substr(err.rfind('\n', err.size() - 2) + 1);
+        CHECK(last ==
+              "knot: cannot write " + c.shown + ": write failed: No space left on device\n");
+    }
+}

@@ -218,3 +218,74 @@ TEST_CASE("export-rocket --track-files writes every .track file or none") {
     CHECK(ok.status == 0);
     CHECK(ok.out.rfind("wrote 90 .track files", 0) == 0);
 }
+
+TEST_CASE("import-rocket errors name the file (and the line) the Rocket track came from") {
+    const std::string dir = knot::test::fresh_dir("cmd_rocket_origin");
+    // One key at row 2^31 - 1: frame 6442450941, past the frame limit, so it
+    // is left out (a note) and fade has no key left (an error).
+    const std::string key("\x01\x00\x00\x00\xff\xff\xff\x7f\x00\x00\x80\x3f\x00", 13);
+    knot::test::write_text(dir + "/sync_fade.track", key);
+    auto r = run_knot("tracks import-rocket '" + dir + "/sync_fade.track'", "rocket_origin_track");
+    CHECK(r.status == 1);
+    CHECK(r.out.empty());
+    CHECK(r.err.find("\nknot: " + dir +
+                     "/sync_fade.track: error: track 'fade': track has no keys (expected at "
+                     "least one key)\nknot: 1 track could not be imported; nothing was "
+                     "written\n") != std::string::npos);
+    knot::test::write_text(dir + "/fade.rocket", "<sync>\n"
+                                                 " <tracks>\n"
+                                                 "  <track name=\"light.dir.x\"/>\n"
+                                                 "  <track name=\"fade\">\n"
+                                                 "   <key row=\"2147483647\" value=\"1\" "
+                                                 "interpolation=\"0\"/>\n"
+                                                 "  </track>\n"
+                                                 " </tracks>\n"
+                                                 "</sync>\n");
+    r = run_knot("tracks import-rocket '" + dir + "/fade.rocket'", "rocket_origin_xml");
+    CHECK(r.status == 1);
+    CHECK(r.err.find("\nknot: " + dir +
+                     "/fade.rocket:4: error: track 'fade': track has no keys (expected at "
+                     "least one key)\n") != std::string::npos);
+}
+
+TEST_CASE("export-rocket --track-files never writes outside its folder") {
+    const std::string dir = knot::test::fresh_dir("cmd_rocket_outside");
+    const std::string out = dir + "/sync";
+    struct Case {
+        std::string prefix, err;
+    };
+    const Case cases[] = {
+        {"../x", "knot: --prefix ../x: the .track file ../x_NAME.track would be outside the "
+                 "--track-files folder (see knot tracks export-rocket --help)\n"},
+        {"a/../../x", "knot: --prefix a/../../x: the .track file a/../../x_NAME.track would be "
+                      "outside the --track-files folder (see knot tracks export-rocket --help)\n"},
+        {dir + "/abs", "knot: --prefix " + dir + "/abs: the .track file " + dir +
+                           "/abs_NAME.track would be outside the --track-files folder (see knot "
+                           "tracks export-rocket --help)\n"},
+    };
+    for (const Case& c : cases) {
+        CAPTURE(c.prefix);
+        const auto r =
+            run_knot("tracks export-rocket --track-files '" + out + "' --prefix '" + c.prefix + "'",
+                     "rocket_outside");
+        CHECK(r.status == 2);
+        CHECK(r.err == c.err);
+        CHECK(r.out.empty());
+    }
+    // Nothing was written, inside or out.
+    CHECK(std::distance(std::filesystem::directory_iterator(dir),
+                        std::filesystem::directory_iterator()) == 0);
+
+    // A prefix with a folder stays inside, and import reads it back with the same prefix.
+    auto r = run_knot("tracks export-rocket --track-files '" + out + "' --prefix data/demo",
+                      "rocket_prefix_folder");
+    REQUIRE(r.status == 0);
+    CHECK(r.out == "wrote 90 .track files (580 keys) into " + out + " as data/demo_NAME.track\n");
+    REQUIRE(knot::test::exists(out + "/data/demo_fade.track"));
+    REQUIRE(knot::test::exists(out + "/data/demo_morph.camera.pos.x.track"));
+    r = run_knot("tracks import-rocket --prefix data/demo '" + out + "/data/demo_fade.track' '" +
+                     out + "/data/demo_morph.camera.pos.x.track'",
+                 "rocket_prefix_folder_back");
+    CHECK(r.status == 0);
+    CHECK(r.err == "knot: note: 45 tracks with no keys in the Rocket data kept their own keys\n");
+}

@@ -8,9 +8,11 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace knot::test;
@@ -79,4 +81,61 @@ TEST_CASE("render interrupted while it makes the soundtrack: no WAV, exit 128 + 
         names.push_back(entry.path().filename().string());
     std::sort(names.begin(), names.end());
     CHECK(names == std::vector<std::string>{"err", "v.y4m"}); // the FIFO stays, nothing else
+}
+
+TEST_CASE("SIGQUIT, SIGUSR1, SIGUSR2 and SIGALRM stop a render as SIGTERM does") {
+    // Each of them ends a process by its default action; knot cleans up
+    // first. `env --default-signal=QUIT`: a script's background job starts
+    // with SIGQUIT ignored, and knot keeps an ignored signal ignored.
+    const std::pair<const char*, int> signals[] = {
+        {"QUIT", SIGQUIT}, {"USR1", SIGUSR1}, {"USR2", SIGUSR2}, {"ALRM", SIGALRM}};
+    for (const auto& [name, number] : signals) {
+        CAPTURE(name);
+        const std::string dir = fresh_dir(std::string("interrupt_") + name);
+        const std::string script =
+            "d='" + dir + "'\nenv --default-signal=QUIT '" + std::string(KNOT_BINARY) +
+            "' render --jobs 1 --out \"$d/frames\" --y4m \"$d/v.y4m\" --wav \"$d/w.wav\" "
+            ">/dev/null 2>\"$d/err\" &\n"
+            "p=$!\n"
+            "i=0; while [ ! -e \"$d/frames/frame_00001.png\" ] && [ $i -lt 2000 ]; do "
+            "sleep 0.01; i=$((i+1)); done\n"
+            "kill -" +
+            std::string(name) + " $p\nwait $p; echo $? >\"$d/status\"\n";
+        write_text(dir + "/../interrupt_sig.sh", script);
+        REQUIRE(std::system(("bash '" + dir + "/../interrupt_sig.sh'").c_str()) == 0);
+        CHECK(read_file(dir + "/status") == std::to_string(128 + number) + "\n");
+        CHECK(read_file(dir + "/err") == "knot render: interrupted (signal " +
+                                             std::to_string(number) +
+                                             "); the frames written are whole\n");
+        std::vector<std::string> names;
+        for (const auto& entry : std::filesystem::directory_iterator(dir))
+            names.push_back(entry.path().filename().string());
+        std::sort(names.begin(), names.end());
+        CHECK(names == std::vector<std::string>{"err", "frames", "status"}); // no video, no temp
+        for (const auto& entry : std::filesystem::directory_iterator(dir + "/frames"))
+            CHECK(entry.path().extension() == ".png");
+    }
+}
+
+TEST_CASE("SIGQUIT stops a render blocked on a --y4m - reader that stopped reading") {
+    const std::string dir = fresh_dir("interrupt_quit_pipe");
+    // The reader (sleep) never reads: the pipe fills during frame 0.
+    const std::string script =
+        "d='" + dir + "'\n( env --default-signal=QUIT '" + std::string(KNOT_BINARY) +
+        "' render --y4m - --jobs 1 --out \"$d/frames\" --from 0 --to 600 2>\"$d/err\" & "
+        "echo $! >\"$d/pid\"; wait $!; echo $? >\"$d/status\" ) | sleep 30 &\n"
+        "reader=$!\n"
+        "i=0; while [ ! -e \"$d/frames/frame_00002.png\" ] && [ $i -lt 2000 ]; do sleep 0.01; "
+        "i=$((i+1)); done\n"
+        "sleep 0.3\n"
+        "kill -QUIT $(cat \"$d/pid\")\n"
+        "i=0; while [ ! -e \"$d/status\" ] && [ $i -lt 1000 ]; do sleep 0.01; i=$((i+1)); done\n"
+        "kill $reader\nwait\n";
+    write_text(dir + "/../interrupt_quit_pipe.sh", script);
+    REQUIRE(std::system(("bash '" + dir + "/../interrupt_quit_pipe.sh'").c_str()) == 0);
+    CHECK(read_file(dir + "/status") == "131\n");
+    CHECK(read_file(dir + "/err") ==
+          "knot render: interrupted (signal 3); the frames written are whole\n");
+    for (const auto& entry : std::filesystem::directory_iterator(dir + "/frames"))
+        CHECK(entry.path().extension() == ".png");
 }

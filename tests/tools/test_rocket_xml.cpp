@@ -10,8 +10,8 @@ using namespace knot;
 using namespace knot::cli;
 
 TEST_CASE("the Qt editor's format, written") {
-    const std::vector<RocketTrack> tracks = {{"cam.x", {{0, 1.5f, 0}, {12, -0.1f, 3}}},
-                                             {"a&b\"<c>", {}}};
+    const std::vector<RocketTrack> tracks = {{"cam.x", {{0, 1.5f, 0}, {12, -0.1f, 3}}, ""},
+                                             {"a&b\"<c>", {}, ""}};
     CHECK(write_rocket_xml(tracks, 100) ==
           "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
           "<sync rows=\"100\">\n"
@@ -28,7 +28,8 @@ TEST_CASE("the Qt editor's format, written") {
 
 TEST_CASE("written projects read back to the same floats") {
     const std::vector<RocketTrack> tracks = {
-        {"x", {{0, 0.1f, 1}, {3, 3.4028235e38f, 2}, {7, -1e-30f, 0}}}, {"a&b", {{1, 2.0f, 3}}}};
+        {"x", {{0, 0.1f, 1}, {3, 3.4028235e38f, 2}, {7, -1e-30f, 0}}, ""},
+        {"a&b", {{1, 2.0f, 3}}, ""}};
     RocketProject p;
     std::string err;
     REQUIRE(read_rocket_xml(write_rocket_xml(tracks, 50), "t.rocket", p, err));
@@ -37,6 +38,9 @@ TEST_CASE("written projects read back to the same floats") {
     CHECK(p.tracks[0].keys == tracks[0].keys);
     CHECK(p.tracks[1].name == "a&b");
     CHECK(p.tracks[1].keys == tracks[1].keys);
+    // Each track knows its file and line, for the messages of import-rocket.
+    CHECK(p.tracks[0].origin == "t.rocket:4");
+    CHECK(p.tracks[1].origin == "t.rocket:9");
 }
 
 TEST_CASE("RocketEditor before 2014: <tracks> at the root, keys unsorted") {

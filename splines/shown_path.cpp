@@ -1,0 +1,84 @@
+// File names in messages (see shown_path.hpp).
+#include "splines/shown_path.hpp"
+
+#include <cstddef>
+
+namespace knot {
+
+namespace {
+
+// The length of the well-formed UTF-8 sequence at s[i] that is not a control
+// character (C0, DEL or C1), or 0.
+std::size_t plain_char(std::string_view s, std::size_t i) {
+    const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[i + k]); };
+    const unsigned char c = b(0);
+    if (c < 0x20 || c == 0x7f) return 0;
+    if (c < 0x80) return 1;
+    const std::size_t n = c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3
+                          : c >= 0xf0 && c <= 0xf4                        ? 4
+                                                                          : 0;
+    if (n == 0 || i + n > s.size()) return 0;
+    for (std::size_t k = 1; k < n; ++k)
+        if ((b(k) & 0xc0) != 0x80) return 0;
+    if (c == 0xc2 && b(1) < 0xa0) return 0;                 // C1 controls U+0080..U+009F
+    if (c == 0xe0 && b(1) < 0xa0) return 0;                 // overlong
+    if (c == 0xed && b(1) >= 0xa0) return 0;                // UTF-16 surrogates
+    if (c == 0xf0 && b(1) < 0x90) return 0;                 // overlong
+    if (c == 0xf4 && b(1) >= 0x90) return 0;                // past U+10FFFF
+    return n;
+}
+
+bool plain(std::string_view s) {
+    if (!s.empty() && s[0] == '"') return false;
+    for (std::size_t i = 0; i < s.size();) {
+        const std::size_t n = plain_char(s, i);
+        if (n == 0) return false;
+        i += n;
+    }
+    return true;
+}
+
+// s with every byte that plain_char refuses as a C escape; inside quotes also
+// the quote and the backslash, so the quoted text reads back unambiguously.
+std::string escaped(std::string_view s, bool quoted) {
+    static const char hex[] = "0123456789abcdef";
+    std::string out;
+    for (std::size_t i = 0; i < s.size();) {
+        const std::size_t n = plain_char(s, i);
+        const char c = s[i];
+        if (quoted && (c == '"' || c == '\\')) {
+            out += '\\';
+            out += c;
+        } else if (n > 0) {
+            out.append(s.substr(i, n));
+            i += n;
+            continue;
+        } else if (c == '\n') {
+            out += "\\n";
+        } else if (c == '\t') {
+            out += "\\t";
+        } else if (c == '\r') {
+            out += "\\r";
+        } else {
+            const auto u = static_cast<unsigned char>(c);
+            out += "\\x";
+            out += hex[u >> 4];
+            out += hex[u & 15];
+        }
+        ++i;
+    }
+    return out;
+}
+
+} // namespace
+
+std::string shown_path(std::string_view path) {
+    if (plain(path)) return std::string(path);
+    return '"' + escaped(path, true) + '"';
+}
+
+std::string one_line(std::string_view text) {
+    return escaped(text, false);
+}
+
+} // namespace knot
