@@ -24,10 +24,10 @@ TEST_CASE("shown_path: control bytes and bytes that are not UTF-8 are escaped in
     CHECK(shown_path("\x1b[31mred") == "\"\\x1b[31mred\"");
     CHECK(shown_path(std::string("nul\0x", 5)) == "\"nul\\x00x\"");
     CHECK(shown_path("del\x7f") == "\"del\\x7f\"");
-    CHECK(shown_path("c1\xC2\x9B") == "\"c1\\xc2\\x9b\"");     // U+009B, the 8-bit CSI
-    CHECK(shown_path("bad\xFFz") == "\"bad\\xffz\"");          // never in UTF-8
-    CHECK(shown_path("cut\xE2\x82") == "\"cut\\xe2\\x82\"");   // a sequence cut short
-    CHECK(shown_path("long\xC0\xAF") == "\"long\\xc0\\xaf\""); // an overlong '/'
+    CHECK(shown_path("c1\xC2\x9B") == "\"c1\\xc2\\x9b\"");            // U+009B, the 8-bit CSI
+    CHECK(shown_path("bad\xFFz") == "\"bad\\xffz\"");                 // never in UTF-8
+    CHECK(shown_path("cut\xE2\x82") == "\"cut\\xe2\\x82\"");          // a sequence cut short
+    CHECK(shown_path("long\xC0\xAF") == "\"long\\xc0\\xaf\"");        // an overlong '/'
     CHECK(shown_path("sur\xED\xA0\x80") == "\"sur\\xed\\xa0\\x80\""); // a UTF-16 surrogate
     // Inside the quotes a quote and a backslash are escaped, so the text reads back.
     CHECK(shown_path("q\"\\\n") == "\"q\\\"\\\\\\n\"");

@@ -26,7 +26,8 @@ TEST_CASE("a path with control characters stays on one line in every message tha
          q + "/a\\nb\": error: cannot read the track file: No such file or directory\n" + q +
              "/a\\nb\": 1 error\n"},
         {"tracks check '" + d + "/t\x1b.tracks'", 1, "",
-         q + "/t\\x1b.tracks\":2:7: error: unknown interpolation 'banana' (expected step, "
+         q +
+             "/t\\x1b.tracks\":2:7: error: unknown interpolation 'banana' (expected step, "
              "linear, smooth, hermite, bezier, catmull-rom, tcb, auto-clamped or ramp)\n" +
              q + "/t\\x1b.tracks\": 1 error\n"},
         {"tracks check '" + d + "/ok\n.tracks'", 0,
@@ -35,7 +36,8 @@ TEST_CASE("a path with control characters stays on one line in every message tha
              "in (knot tracks list shows them all)\n",
          ""},
         {"render --from 0 --to 0 --tracks '" + d + "/a\tb'", 1, "",
-         q + "/a\\tb\": error: cannot read the track file: No such file or directory\nknot: 1 "
+         q +
+             "/a\\tb\": error: cannot read the track file: No such file or directory\nknot: 1 "
              "error in " +
              q + "/a\\tb\"; nothing was done\n"},
         {"render --from 0 --to 0 --y4m '" + d + "/no\ndir/v.y4m'", 1, "",
@@ -71,8 +73,8 @@ TEST_CASE("a path with control characters stays on one line in every message tha
 TEST_CASE("an output that is its input, named with a newline: one line") {
     const std::string d = fresh_dir("ctl_clash");
     write_text(d + "/in\n.tracks", "track fade q=8\n  0 1\n");
-    const auto r = run_knot("render --from 0 --to 0 --tracks '" + d + "/in\n.tracks' --wav '" +
-                                d + "/in\n.tracks'",
+    const auto r = run_knot("render --from 0 --to 0 --tracks '" + d + "/in\n.tracks' --wav '" + d +
+                                "/in\n.tracks'",
                             "ctl_clash");
     CHECK(r.status == 2);
     CHECK(r.err == "knot: --wav \"" + d + "/in\\n.tracks\" is the input --tracks \"" + d +
