@@ -298,10 +298,11 @@ inline void fill_span(const RasterTarget& t, const Paint& style, const Setup& s,
     auto pixel = [&](int x, i64 tu, i64 tv) {
         const Pixel colour = pixel_colour<M>(style, v, tu, tv);
         if constexpr (M.z_test) {
-            if (v[plane_depth] > drow[x]) {
-                drow[x] = static_cast<std::int32_t>(v[plane_depth]);
-                crow[x] = colour;
-            }
+            // Selects rather than a branch: whether a pixel passes is data.
+            const std::int32_t old = drow[x];
+            const bool pass = v[plane_depth] > old;
+            drow[x] = pass ? static_cast<std::int32_t>(v[plane_depth]) : old;
+            crow[x] = pass ? colour : crow[x];
         } else {
             crow[x] = colour;
         }

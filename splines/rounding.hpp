@@ -21,9 +21,9 @@ constexpr std::int64_t div_round(std::int64_t num, std::int64_t den) {
 
 // floor(a / b), b > 0.
 constexpr std::int64_t floor_div(std::int64_t a, std::int64_t b) {
-    std::int64_t q = a / b;
-    if (a % b != 0 && a < 0) --q;
-    return q;
+    // With b > 0 the remainder is negative exactly when a / b rounded up;
+    // subtracting the comparison keeps data-dependent signs off the branch predictor.
+    return a / b - (a % b < 0);
 }
 
 // The same in 128 bits: den > 0, |num| < 2^126.
