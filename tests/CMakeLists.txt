@@ -1,11 +1,16 @@
 # tests: one doctest executable per module, each registered with CTest.
-# tests/<module>/*.cpp make knot_tests_<module>; main.cpp supplies doctest's main.
+# tests/<module>/*.cpp make knot_tests_<module>; main.cpp supplies doctest's
+# main, compiled once for all of them (doctest's implementation is the
+# slowest file of each test binary to compile).
+add_library(knot_doctest_main OBJECT main.cpp)
+target_link_libraries(knot_doctest_main PRIVATE doctest::doctest knot_warnings)
+
 function(knot_module_tests module)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(NOT sources)
     return()
   endif()
-  add_executable(knot_tests_${module} ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${sources})
+  add_executable(knot_tests_${module} $<TARGET_OBJECTS:knot_doctest_main> ${sources})
   target_link_libraries(knot_tests_${module} PRIVATE doctest::doctest knot_reference knot_warnings ${ARGN})
   target_compile_definitions(knot_tests_${module} PRIVATE
     KNOT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
