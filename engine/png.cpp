@@ -1,77 +1,119 @@
-// PNG output: stb_image_write's encoder with zlib's deflate at level 1 and a
-// fixed SUB row filter (its own deflate and adaptive filters cost 5x the
-// time), written by the one output writer (engine/atomic_file.hpp).
+// PNG output: RGB, the SUB row filter and zlib's deflate at level 1, into
+// buffers and a deflate state each thread keeps from frame to frame; written
+// by the one output writer (engine/atomic_file.hpp). Fresh buffers and a
+// fresh deflate state every frame cost a quarter of the time in page faults
+// and clearing; stb_image_write (which this replaced, and which the tests
+// compare it with byte for byte) copies every row twice more.
 #include "engine/png.hpp"
 
 #include "engine/atomic_file.hpp"
 
 #include <zlib.h>
 
-#include <cstdio>
-#include <cstdlib>
+#include <array>
+#include <limits>
+#include <new>
 #include <stdexcept>
-
-namespace {
-
-// stb_image_write's STBIW_ZLIB_COMPRESS hook; stb frees the result with free().
-unsigned char* knot_zlib_compress(unsigned char* data, int data_len, int* out_len, int quality) {
-    (void)quality; // stb passes its own level 8: speed matters more here
-    uLongf size = compressBound(static_cast<uLong>(data_len));
-    auto* out = static_cast<unsigned char*>(std::malloc(size));
-    if (out == nullptr) return nullptr;
-    if (compress2(out, &size, data, static_cast<uLong>(data_len), 1) != Z_OK) {
-        std::free(out);
-        return nullptr;
-    }
-    *out_len = static_cast<int>(size);
-    return out;
-}
-
-} // namespace
-
-#define STBIW_ZLIB_COMPRESS knot_zlib_compress
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#include <stb_image_write.h>
 
 namespace knot {
 
 namespace {
 
-// SUB predicts each byte from its left neighbour: as small as the adaptive
+// SUB predicts each byte from its left neighbour: as small as an adaptive
 // choice on rendered frames, at a fraction of the time.
-constexpr int kPngFilterSub = 1;
+constexpr unsigned char kPngFilterSub = 1;
+constexpr int kDeflateLevel = 1;
 
-void set_filter_once() {
-    static const bool done = [] {
-        stbi_write_force_png_filter = kPngFilterSub;
+struct Deflater {
+    z_stream z{};
+    bool ready = false;
+    std::vector<unsigned char> filtered, packed;
+
+    Deflater() = default;
+    Deflater(const Deflater&) = delete;
+    Deflater& operator=(const Deflater&) = delete;
+    ~Deflater() {
+        if (ready) deflateEnd(&z);
+    }
+
+    // The zlib stream of `filtered`, in `packed`; false when zlib fails.
+    bool pack() {
+        if (!ready) {
+            if (deflateInit(&z, kDeflateLevel) != Z_OK) return false;
+            ready = true;
+        } else if (deflateReset(&z) != Z_OK) {
+            return false;
+        }
+        packed.resize(deflateBound(&z, static_cast<uLong>(filtered.size())));
+        z.next_in = filtered.data();
+        z.avail_in = static_cast<uInt>(filtered.size());
+        z.next_out = packed.data();
+        z.avail_out = static_cast<uInt>(packed.size());
+        if (deflate(&z, Z_FINISH) != Z_STREAM_END) return false;
+        packed.resize(z.total_out);
         return true;
-    }();
-    (void)done;
+    }
+};
+
+thread_local Deflater deflater;
+
+void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+    for (int shift = 24; shift >= 0; shift -= 8)
+        out.push_back(static_cast<std::uint8_t>(v >> shift));
+}
+
+// A chunk: length, type, data, and the CRC-32 of type and data.
+void put_chunk(std::vector<std::uint8_t>& out, const char (&type)[5], const unsigned char* data,
+               std::size_t size) {
+    put_u32(out, static_cast<std::uint32_t>(size));
+    const std::size_t at = out.size();
+    out.insert(out.end(), type, type + 4);
+    out.insert(out.end(), data, data + size);
+    const uLong crc = crc32(crc32(0, nullptr, 0), out.data() + at, static_cast<uInt>(size + 4));
+    put_u32(out, static_cast<std::uint32_t>(crc));
 }
 
 } // namespace
 
 std::vector<std::uint8_t> encode_png(const Pixel* xrgb, int w, int h, int stride) {
-    if (xrgb == nullptr || w <= 0 || h <= 0 || stride < w)
+    // The filtered image is one zlib input (avail_in is 32 bits wide).
+    constexpr long long kMaxFiltered = std::numeric_limits<int>::max();
+    if (xrgb == nullptr || w <= 0 || h <= 0 || stride < w ||
+        static_cast<long long>(h) * (1 + 3LL * w) > kMaxFiltered)
         throw std::invalid_argument("encode_png: bad image size");
-    set_filter_once();
-    std::vector<unsigned char> rgb(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3);
-    unsigned char* out = rgb.data();
+    Deflater& d = deflater;
+    const std::size_t row_bytes = 1 + 3 * static_cast<std::size_t>(w);
+    d.filtered.resize(row_bytes * static_cast<std::size_t>(h));
+    unsigned char* out = d.filtered.data();
     for (int y = 0; y < h; ++y) {
         const Pixel* row = xrgb + static_cast<std::ptrdiff_t>(y) * stride;
+        *out++ = kPngFilterSub;
+        Pixel left = 0; // the bytes left of the first pixel count as 0
         for (int x = 0; x < w; ++x) {
             const Pixel p = row[x];
-            *out++ = static_cast<unsigned char>(p >> 16);
-            *out++ = static_cast<unsigned char>(p >> 8);
-            *out++ = static_cast<unsigned char>(p);
+            *out++ = static_cast<unsigned char>((p >> 16) - (left >> 16));
+            *out++ = static_cast<unsigned char>((p >> 8) - (left >> 8));
+            *out++ = static_cast<unsigned char>(p - left);
+            left = p;
         }
     }
-    int len = 0;
-    unsigned char* png = stbi_write_png_to_mem(rgb.data(), w * 3, w, h, 3, &len);
-    if (png == nullptr) throw std::runtime_error("encode_png: out of memory");
-    std::vector<std::uint8_t> bytes(png, png + len);
-    STBIW_FREE(png);
-    return bytes;
+    if (!d.pack()) throw std::bad_alloc(); // deflate fails only for want of memory
+
+    static constexpr std::array<unsigned char, 8> kSignature = {0x89, 'P',  'N',  'G',
+                                                                '\r', '\n', 0x1A, '\n'};
+    std::vector<std::uint8_t> png(kSignature.begin(), kSignature.end());
+    png.reserve(kSignature.size() + 25 + 12 + d.packed.size() + 12);
+    std::array<unsigned char, 13> ihdr{};
+    for (int i = 0; i < 4; ++i) {
+        ihdr[static_cast<std::size_t>(i)] = static_cast<unsigned char>(w >> (24 - 8 * i));
+        ihdr[static_cast<std::size_t>(4 + i)] = static_cast<unsigned char>(h >> (24 - 8 * i));
+    }
+    ihdr[8] = 8; // bits per channel
+    ihdr[9] = 2; // colour type RGB; compression, filter method and interlace stay 0
+    put_chunk(png, "IHDR", ihdr.data(), ihdr.size());
+    put_chunk(png, "IDAT", d.packed.data(), d.packed.size());
+    put_chunk(png, "IEND", nullptr, 0);
+    return png;
 }
 
 void write_png(const std::string& path, const Pixel* xrgb, int w, int h, int stride) {

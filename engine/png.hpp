@@ -1,4 +1,4 @@
-// PNG output: stb_image_write with zlib plugged in, written by OutputFile
+// PNG output: RGB, SUB filter, zlib level 1 (engine/png.cpp), written by OutputFile
 // (engine/atomic_file.hpp).
 #pragma once
 

@@ -4,14 +4,36 @@
 
 #include <doctest/doctest.h>
 
+#include <zlib.h>
+
+#include <cstdlib>
+
+// The reference encoder: stb_image_write with the same settings (zlib's
+// deflate at level 1 through its compression hook, the SUB filter forced).
+namespace {
+unsigned char* reference_zlib(unsigned char* data, int data_len, int* out_len, int) {
+    uLongf size = compressBound(static_cast<uLong>(data_len));
+    auto* out = static_cast<unsigned char*>(std::malloc(size));
+    if (out != nullptr && compress2(out, &size, data, static_cast<uLong>(data_len), 1) != Z_OK) {
+        std::free(out);
+        return nullptr;
+    }
+    *out_len = static_cast<int>(size);
+    return out;
+}
+} // namespace
+#define STBIW_ZLIB_COMPRESS reference_zlib
+#define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_ONLY_PNG
 #if defined(__GNUC__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wall"
 #pragma GCC diagnostic ignored "-Wextra"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 #endif
 #include <stb/stb_image.h>
+#include <stb/stb_image_write.h>
 #if defined(__GNUC__)
 #pragma GCC diagnostic pop
 #endif
@@ -68,6 +90,59 @@ TEST_CASE("a frame encodes to a PNG that decodes back exactly") {
     CHECK(bad == 0);
 }
 
+namespace {
+std::vector<std::uint8_t> reference_png(const Pixel* xrgb, int w, int h, int stride) {
+    std::vector<unsigned char> rgb;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const Pixel p = xrgb[static_cast<std::ptrdiff_t>(y) * stride + x];
+            rgb.insert(rgb.end(),
+                       {static_cast<unsigned char>(p >> 16), static_cast<unsigned char>(p >> 8),
+                        static_cast<unsigned char>(p)});
+        }
+    stbi_write_force_png_filter = 1; // SUB
+    int len = 0;
+    unsigned char* png = stbi_write_png_to_mem(rgb.data(), w * 3, w, h, 3, &len);
+    REQUIRE(png != nullptr);
+    std::vector<std::uint8_t> bytes(png, png + len);
+    std::free(png);
+    return bytes;
+}
+} // namespace
+
+TEST_CASE("encode_png writes the same bytes as stb_image_write with zlib level 1 and SUB") {
+    // Images of several sizes and kinds, each encoded twice in a row (the
+    // encoder keeps its deflate state and buffers between calls), with the
+    // unused top byte of the pixels set in some: it must not reach the file.
+    std::uint32_t seed = 12345;
+    auto next = [&seed] { return seed = seed * 1664525u + 1013904223u; };
+    struct Case {
+        int w, h, stride;
+        int kind; // 0 noise, 1 gradients, 2 flat with a few dots
+    };
+    for (const Case c :
+         {Case{1, 1, 1, 0}, Case{3, 2, 10, 0}, Case{320, 200, 320, 1}, Case{320, 200, 320, 0},
+          Case{17, 5, 19, 2}, Case{640, 212, 640, 1}, Case{1, 300, 4, 0}, Case{320, 200, 320, 2}}) {
+        CAPTURE(c.w);
+        CAPTURE(c.h);
+        CAPTURE(c.kind);
+        std::vector<Pixel> img(static_cast<std::size_t>(c.stride) * static_cast<std::size_t>(c.h));
+        for (std::size_t i = 0; i < img.size(); ++i) {
+            const auto x = static_cast<int>(i % static_cast<std::size_t>(c.stride));
+            const auto y = static_cast<int>(i / static_cast<std::size_t>(c.stride));
+            Pixel p = 0;
+            if (c.kind == 0) p = next();
+            if (c.kind == 1)
+                p = rgb(x % 256, y % 256, (x * y) % 256) | (i % 3 == 0 ? 0xFF000000u : 0);
+            if (c.kind == 2) p = (next() % 97 == 0) ? rgb(255, 0, 128) : rgb(16, 16, 40);
+            img[i] = p;
+        }
+        const auto expected = reference_png(img.data(), c.w, c.h, c.stride);
+        CHECK(encode_png(img.data(), c.w, c.h, c.stride) == expected);
+        CHECK(encode_png(img.data(), c.w, c.h, c.stride) == expected);
+    }
+}
+
 TEST_CASE("a sub-rectangle with a stride encodes only that rectangle") {
     std::vector<Pixel> img(10 * 4, rgb(1, 2, 3));
     img[1 * 10 + 2] = rgb(200, 100, 50);
@@ -82,6 +157,10 @@ TEST_CASE("a sub-rectangle with a stride encodes only that rectangle") {
     CHECK(rgb(px[3], px[4], px[5]) == rgb(1, 2, 3));
     stbi_image_free(px);
     CHECK_THROWS_AS(encode_png(img.data(), 0, 2, 10), std::invalid_argument);
+    CHECK_THROWS_AS(encode_png(img.data(), 3, 2, 2), std::invalid_argument);
+    CHECK_THROWS_AS(encode_png(nullptr, 3, 2, 10), std::invalid_argument);
+    // Over 2^31 bytes of filtered rows: refused before anything is read.
+    CHECK_THROWS_AS(encode_png(img.data(), 1 << 16, 1 << 15, 1 << 16), std::invalid_argument);
 }
 
 TEST_CASE("write_png writes the whole file under its name and leaves no temporary") {
