@@ -65,6 +65,13 @@ ModuleMusic decode_module(const std::string& bytes, std::int64_t max_frames) {
         out.type = mi.mod->type;
         out.title = mi.mod->name;
     }
+    // Room for the song as libxmp's scan of it times it, and 0.1 s (at most
+    // max_frames): grown by doubling, ten minutes of output (110 MiB) took
+    // up to twice that.
+    if (mi.num_sequences > 0 && mi.seq_data != nullptr && mi.seq_data[0].duration > 0)
+        out.pcm.reserve(static_cast<std::size_t>(
+            2 * std::min<std::int64_t>(max_frames, (std::int64_t{mi.seq_data[0].duration} + 100) *
+                                                       (kMusicRate / 1000))));
     xmp_frame_info fi{};
     std::int64_t frames = 0, rows = 0;
     int last_order = -1, last_row = -1;

@@ -16,6 +16,9 @@ namespace knot::cli {
 
 namespace {
 
+constexpr std::uint32_t kMaxVorbisRate = 1000000;
+constexpr int kMaxVorbisChannels = 16; // stb_vorbis's STB_VORBIS_MAX_CHANNELS, as it is built
+
 // Ogg's CRC-32: polynomial 0x04c11db7, not reflected, starting from 0.
 std::uint32_t ogg_crc(const unsigned char* p, std::size_t n) {
     static const std::array<std::uint32_t, 256> table = [] {
@@ -73,6 +76,27 @@ void check_pages(const std::string& bytes) {
             "the Ogg file is cut short (its last page does not end the stream)");
 }
 
+// The identification header's channels and rate, read before stb_vorbis
+// does (it calls a stream of 0 channels or at 0 Hz "not Vorbis"); throws for
+// those knot does not play. Anything else is left to stb_vorbis to judge.
+void check_identification(const std::string& bytes) {
+    const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
+    const std::size_t at = 27 + std::size_t{b[26]}; // the first page's first packet
+    if (b[26] == 0 || b[27] < 30 || bytes.compare(at, 7, "\x01vorbis") != 0) return;
+    const int channels = b[at + 11];
+    const std::uint32_t rate =
+        static_cast<std::uint32_t>(b[at + 12]) | static_cast<std::uint32_t>(b[at + 13]) << 8 |
+        static_cast<std::uint32_t>(b[at + 14]) << 16 | static_cast<std::uint32_t>(b[at + 15]) << 24;
+    if (channels == 0) throw std::runtime_error("an Ogg Vorbis file of 0 channels");
+    if (channels > kMaxVorbisChannels)
+        throw std::runtime_error("an Ogg Vorbis file of " + std::to_string(channels) +
+                                 " channels (knot reads at most " +
+                                 std::to_string(kMaxVorbisChannels) + ")");
+    if (rate == 0 || rate > kMaxVorbisRate)
+        throw std::runtime_error("an Ogg Vorbis file at " + std::to_string(rate) +
+                                 " Hz (knot plays 1 to " + std::to_string(kMaxVorbisRate) + " Hz)");
+}
+
 std::string vorbis_error(int code) {
     switch (code) {
     case VORBIS_outofmem:
@@ -115,6 +139,7 @@ bool looks_like_ogg(const std::string& bytes) {
 
 DecodedSound decode_ogg(const std::string& bytes, std::int64_t max_frames) {
     check_pages(bytes);
+    check_identification(bytes);
     int error = 0;
     // Not zeroed: the pages stb_vorbis does not use are never touched.
     const std::unique_ptr<char[]> memory(new char[kVorbisMemory]);
@@ -129,7 +154,7 @@ DecodedSound decode_ogg(const std::string& bytes, std::int64_t max_frames) {
     if (!v)
         throw std::runtime_error("not an Ogg Vorbis file knot can read: " + vorbis_error(error));
     const stb_vorbis_info info = stb_vorbis_get_info(v.get());
-    if (info.sample_rate == 0 || info.sample_rate > 1000000 || info.channels <= 0)
+    if (info.sample_rate == 0 || info.sample_rate > kMaxVorbisRate || info.channels <= 0)
         throw std::runtime_error(
             "an Ogg Vorbis file with a rate or channel count knot does not play");
     Resampler resampler(static_cast<int>(info.sample_rate), 2, max_frames);

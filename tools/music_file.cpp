@@ -12,7 +12,6 @@
 #include <mutex>
 #include <new>
 #include <stdexcept>
-#include <sys/stat.h>
 
 namespace knot::cli {
 
@@ -159,19 +158,10 @@ MusicFile decode_music(const std::string& path, const std::string& bytes,
 std::shared_ptr<const MusicFile> load_music(const std::string& path) {
     static std::mutex lock;
     static std::shared_ptr<const MusicFile> last;
-    static std::string last_key;
-    struct stat st {};
-    const std::string key = ::stat(path.c_str(), &st) == 0
-                                ? path + '\n' + std::to_string(st.st_size) + '\n' +
-                                      std::to_string(st.st_mtim.tv_sec) + '.' +
-                                      std::to_string(st.st_mtim.tv_nsec)
-                                : "";
     const std::lock_guard<std::mutex> hold(lock);
-    if (!key.empty() && key == last_key && last) return last;
-    auto music = std::make_shared<const MusicFile>(load_music_file(path));
-    last = music;
-    last_key = key;
-    return music;
+    if (last && last->path == path) return last;
+    last = std::make_shared<const MusicFile>(load_music_file(path));
+    return last;
 }
 
 std::unique_ptr<Soundtrack> make_music_soundtrack(std::shared_ptr<const MusicFile> music) {

@@ -37,9 +37,10 @@ MusicFile load_music_file(const std::string& path);
 MusicFile decode_music(const std::string& path, const std::string& bytes,
                        std::int64_t max_seconds = kMaxMusicSeconds);
 
-// load_music_file, remembered: the same path, size and modification time a
-// second time (the command checks the file before the player opens its
-// window, then the player makes its soundtrack) is not decoded again.
+// load_music_file, remembered: the same path a second time is not read
+// again. The command checks the file before the player opens its window (or
+// render writes anything), then makes its soundtrack from the same decoding,
+// so a file changed or broken in between cannot fail the run halfway.
 std::shared_ptr<const MusicFile> load_music(const std::string& path);
 
 // The file as a Soundtrack: frame k is the 960 sample frames from k * 960,

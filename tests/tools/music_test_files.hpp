@@ -1,7 +1,7 @@
 // Music files the tests write themselves, byte by byte from the formats'
 // definitions: a RIFF WAV of any format tag, rate, channels and bit depth,
-// an IMA ADPCM WAV, Ogg pages and Vorbis headers, and a 4-channel "M.K." Protracker MOD with one
-// looped 8-bit sample.
+// IMA and MS ADPCM WAVs, Ogg pages and Vorbis headers, and a 4-channel "M.K." Protracker MOD with
+// one looped 8-bit sample.
 #pragma once
 
 #include <cstdint>
@@ -20,51 +20,69 @@ inline void put_be16(std::string& out, std::uint32_t v) {
     out += static_cast<char>(v & 0xff);
 }
 
-// A WAV file: format tag 1 (PCM) or 3 (IEEE float), data as given.
-inline std::string wav_file(int tag, int channels, int rate, int bits, const std::string& data) {
+// A WAV file of a 'fmt ' chunk holding `fmt` and a data chunk holding `data`.
+inline std::string riff_wav(const std::string& fmt, const std::string& data) {
     std::string out = "RIFF";
-    put_le(out, static_cast<std::uint32_t>(36 + data.size()), 4);
+    put_le(out, static_cast<std::uint32_t>(4 + 8 + fmt.size() + 8 + data.size()), 4);
     out += "WAVEfmt ";
-    put_le(out, 16, 4);
-    put_le(out, static_cast<std::uint32_t>(tag), 2);
-    put_le(out, static_cast<std::uint32_t>(channels), 2);
-    put_le(out, static_cast<std::uint32_t>(rate), 4);
-    put_le(out, static_cast<std::uint32_t>(rate * channels * bits / 8), 4);
-    put_le(out, static_cast<std::uint32_t>(channels * bits / 8), 2);
-    put_le(out, static_cast<std::uint32_t>(bits), 2);
-    out += "data";
+    put_le(out, static_cast<std::uint32_t>(fmt.size()), 4);
+    out += fmt + "data";
     put_le(out, static_cast<std::uint32_t>(data.size()), 4);
     return out + data;
 }
 
-// An IMA ADPCM WAV (format tag 0x11, 4 bits a sample): `data` is whole
-// blocks of block_align bytes, each a 4-byte header a channel (first sample,
-// step index, 0) and then 4-byte groups of 8 samples, channel after channel.
+// A fmt chunk's first 16 bytes: format tag, channels, rate, bytes a second,
+// block size, bits a sample.
+inline std::string fmt_fields(int tag, int channels, int rate, std::int64_t byte_rate,
+                              int block_align, int bits) {
+    std::string fmt;
+    put_le(fmt, static_cast<std::uint32_t>(tag), 2);
+    put_le(fmt, static_cast<std::uint32_t>(channels), 2);
+    put_le(fmt, static_cast<std::uint32_t>(rate), 4);
+    put_le(fmt, static_cast<std::uint32_t>(byte_rate), 4);
+    put_le(fmt, static_cast<std::uint32_t>(block_align), 2);
+    put_le(fmt, static_cast<std::uint32_t>(bits), 2);
+    return fmt;
+}
+
+// A WAV file: format tag 1 (PCM) or 3 (IEEE float), data as given.
+inline std::string wav_file(int tag, int channels, int rate, int bits, const std::string& data) {
+    return riff_wav(fmt_fields(tag, channels, rate,
+                               static_cast<std::int64_t>(rate) * channels * bits / 8,
+                               channels * bits / 8, bits),
+                    data);
+}
+
+// An ADPCM WAV (4 bits a sample) of format tag 0x11 (IMA) or 2 (MS): `data`
+// is whole blocks of block_align bytes of per_block samples a channel;
+// `extra` follows the samples per block in the fmt chunk.
+inline std::string adpcm_wav(int tag, int channels, int rate, int block_align, int per_block,
+                             const std::string& extra, const std::string& data) {
+    std::string fmt =
+        fmt_fields(tag, channels, rate, static_cast<std::int64_t>(rate) * block_align / per_block,
+                   block_align, 4);
+    put_le(fmt, static_cast<std::uint32_t>(2 + extra.size()), 2); // extra bytes
+    put_le(fmt, static_cast<std::uint32_t>(per_block), 2);
+    return riff_wav(fmt + extra, data);
+}
+
+// An IMA ADPCM WAV: each block a 4-byte header a channel (first sample, step
+// index, 0) and then 4-byte groups of 8 samples, channel after channel.
 inline std::string ima_adpcm_wav(int channels, int rate, int block_align, const std::string& data) {
-    const int per_block = (block_align / channels - 4) * 2 + 1; // samples a channel
-    std::string out = "RIFF";
-    put_le(out, static_cast<std::uint32_t>(4 + 28 + 12 + 8 + data.size()), 4);
-    out += "WAVEfmt ";
-    put_le(out, 20, 4);
-    put_le(out, 0x11, 2);
-    put_le(out, static_cast<std::uint32_t>(channels), 2);
-    put_le(out, static_cast<std::uint32_t>(rate), 4);
-    put_le(out,
-           static_cast<std::uint32_t>(static_cast<std::int64_t>(rate) * block_align / per_block),
-           4);
-    put_le(out, static_cast<std::uint32_t>(block_align), 2);
-    put_le(out, 4, 2); // bits a sample
-    put_le(out, 2, 2); // extra bytes
-    put_le(out, static_cast<std::uint32_t>(per_block), 2);
-    out += "fact";
-    put_le(out, 4, 4);
-    put_le(
-        out,
-        static_cast<std::uint32_t>(data.size() / static_cast<std::size_t>(block_align) * per_block),
-        4);
-    out += "data";
-    put_le(out, static_cast<std::uint32_t>(data.size()), 4);
-    return out + data;
+    return adpcm_wav(0x11, channels, rate, block_align, (block_align / channels - 4) * 2 + 1, "",
+                     data);
+}
+
+// An MS ADPCM WAV with the 7 standard coefficient pairs: each block a 7-byte
+// header a channel (predictor, delta, sample 1, sample 2, each field channel
+// after channel) and then nibbles, high first, channel after channel.
+inline std::string ms_adpcm_wav(int channels, int rate, int block_align, const std::string& data) {
+    std::string pairs;
+    put_le(pairs, 7, 2);
+    for (const int c : {256, 0, 512, -256, 0, 0, 192, 64, 240, 0, 460, -208, 392, -232})
+        put_le(pairs, static_cast<std::uint32_t>(c) & 0xffff, 2);
+    return adpcm_wav(2, channels, rate, block_align,
+                     (block_align - 7 * channels) * 2 / channels + 2, pairs, data);
 }
 
 // 16-bit PCM WAV of interleaved samples.

@@ -181,6 +181,15 @@ TEST_CASE(
 
 namespace {
 
+// The tests' random bytes: a fixed-seed LCG (Numerical Recipes' constants).
+struct Lcg {
+    std::uint32_t seed;
+    std::uint32_t next() {
+        seed = seed * 1664525u + 1013904223u;
+        return seed >> 8;
+    }
+};
+
 // IMA ADPCM decoded as its definition says (the IMA's step and index
 // tables): each nibble moves the sample by step/8 plus step, step/2, step/4
 // for its bits 2, 1, 0, down for bit 3, clamped to 16 bits.
@@ -237,20 +246,16 @@ TEST_CASE("an IMA ADPCM WAV decodes to the format's definition, block for block,
           "is given it") {
     // 200 stereo blocks of 2048 bytes (2041 sample frames each): more than
     // one of the 256 KiB pieces SDL decodes at a time.
-    std::uint32_t seed = 99;
-    const auto next = [&seed] {
-        seed = seed * 1664525u + 1013904223u;
-        return seed >> 8;
-    };
+    Lcg r{99};
     std::string data;
     for (int b = 0; b < 200; ++b) {
         for (int c = 0; c < 2; ++c) {
-            put_le(data, next() & 0xffff, 2);
-            put_le(data, next() % 89, 1);
+            put_le(data, r.next() & 0xffff, 2);
+            put_le(data, r.next() % 89, 1);
             put_le(data, 0, 1);
         }
         for (int i = 8; i < 2048; ++i)
-            data += static_cast<char>(next() & 0xff);
+            data += static_cast<char>(r.next() & 0xff);
     }
     const std::vector<int> expected = ima_decode(data, 2, 2048);
     REQUIRE(expected.size() == 2 * 200 * 2041u);
@@ -262,6 +267,96 @@ TEST_CASE("an IMA ADPCM WAV decodes to the format's definition, block for block,
         REQUIRE(music.pcm[i] == expected[i]);
     }
     CHECK(music.summary == "ima.wav: WAV, 48000 Hz stereo, 0:08");
+}
+
+namespace {
+
+// MS ADPCM decoded as Microsoft's definition says: each sample predicted
+// from the last two by the block's coefficient pair, (s1 c1 + s2 c2) / 256,
+// plus the signed nibble times delta, clamped to 16 bits; delta adapts by
+// the table / 256, at least 16. The header's sample 2 comes out first.
+std::vector<int> ms_decode(const std::string& data, int channels, int block_align) {
+    static const int coefficients[7][2] = {{256, 0}, {512, -256}, {0, 0},     {192, 64},
+                                           {240, 0}, {460, -208}, {392, -232}};
+    static const int adapt[16] = {230, 230, 230, 230, 307, 409, 512, 614,
+                                  768, 614, 512, 409, 307, 230, 230, 230};
+    const auto byte = [&data](std::size_t i) { return static_cast<unsigned char>(data[i]); };
+    const auto s16 = [&](std::size_t i) {
+        return static_cast<std::int16_t>(byte(i) | byte(i + 1) << 8);
+    };
+    const std::size_t ch = static_cast<std::size_t>(channels);
+    std::vector<int> out;
+    for (std::size_t b = 0; b + static_cast<std::size_t>(block_align) <= data.size();
+         b += static_cast<std::size_t>(block_align)) {
+        std::vector<int> c1(ch), c2(ch), delta(ch), s1(ch), s2(ch);
+        for (std::size_t c = 0; c < ch; ++c) {
+            c1[c] = coefficients[byte(b + c)][0];
+            c2[c] = coefficients[byte(b + c)][1];
+            delta[c] = s16(b + ch + 2 * c);
+            s1[c] = s16(b + 3 * ch + 2 * c);
+            s2[c] = s16(b + 5 * ch + 2 * c);
+        }
+        for (std::size_t c = 0; c < ch; ++c)
+            out.push_back(s2[c]);
+        for (std::size_t c = 0; c < ch; ++c)
+            out.push_back(s1[c]);
+        std::size_t c = 0;
+        for (std::size_t i = b + 7 * ch; i < b + static_cast<std::size_t>(block_align); ++i)
+            for (const int nibble : {byte(i) >> 4, byte(i) & 15}) {
+                const int signed_nibble = nibble >= 8 ? nibble - 16 : nibble;
+                const int v =
+                    std::clamp((s1[c] * c1[c] + s2[c] * c2[c]) / 256 + signed_nibble * delta[c],
+                               -32768, 32767);
+                delta[c] = std::max(16, delta[c] * adapt[nibble] / 256);
+                REQUIRE(delta[c] <= 65535); // where the definition stops (the test keeps below)
+                s2[c] = s1[c];
+                s1[c] = v;
+                out.push_back(v);
+                c = (c + 1) % ch;
+            }
+    }
+    return out;
+}
+
+} // namespace
+
+TEST_CASE("an MS ADPCM WAV decodes to the format's definition, block for block, however SDL is "
+          "given it") {
+    // 1100 mono blocks of 256 bytes (500 samples each): more than one of the
+    // 256 KiB pieces. Nibbles whose delta shrinks (230) or grows little (307),
+    // so delta stays where the definition holds.
+    Lcg r{7};
+    static const int nibbles[9] = {0, 1, 2, 3, 4, 12, 13, 14, 15};
+    std::string data;
+    for (int b = 0; b < 1100; ++b) {
+        put_le(data, r.next() % 7, 1);         // predictor
+        put_le(data, 16 + r.next() % 2000, 2); // delta
+        put_le(data, r.next() & 0xffff, 2);    // sample 1
+        put_le(data, r.next() & 0xffff, 2);    // sample 2
+        for (int i = 7; i < 256; ++i)
+            data += static_cast<char>(nibbles[r.next() % 9] << 4 | nibbles[r.next() % 9]);
+    }
+    const std::vector<int> expected = ms_decode(data, 1, 256);
+    REQUIRE(expected.size() == 1100 * 500u);
+    const MusicFile music =
+        load_music_file(write_music("ms.wav", ms_adpcm_wav(1, 48000, 256, data)));
+    REQUIRE(music.pcm.size() == 2 * expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        CAPTURE(i);
+        REQUIRE(music.pcm[2 * i] == expected[i]);
+        REQUIRE(music.pcm[2 * i + 1] == expected[i]);
+    }
+}
+
+TEST_CASE("24- and 32-bit WAVs keep their top 16 bits") {
+    const std::string b24 =
+        wav_file(1, 1, 48000, 24, std::string("\x56\x34\x12\x00\x00\x80\xff\xff\x7f", 9));
+    CHECK(load_music_file(write_music("b24.wav", b24)).pcm ==
+          std::vector<std::int16_t>{0x1234, 0x1234, -32768, -32768, 32767, 32767});
+    const std::string b32 =
+        wav_file(1, 1, 48000, 32, std::string("\x78\x56\x34\x12\xff\xff\xff\xff", 8));
+    CHECK(load_music_file(write_music("b32.wav", b32)).pcm ==
+          std::vector<std::int16_t>{0x1234, 0x1234, -1, -1});
 }
 
 TEST_CASE("a 4-channel WAV keeps its first two channels (front left, front right)") {
@@ -351,6 +446,30 @@ TEST_CASE("an Ogg whose Vorbis setup claims huge codebooks is refused at stb_vor
         CHECK(std::string(e.what()) ==
               path + ": its Vorbis setup asks for more than 16 MiB of memory (real music needs "
                      "under 1 MiB): a damaged file");
+    }
+}
+
+TEST_CASE("an Ogg Vorbis file of 0 or 255 channels, or at 0 Hz, says so in one line") {
+    struct Case {
+        int channels;
+        std::uint32_t rate;
+        std::string why;
+    };
+    for (const Case& c :
+         {Case{0, 44100, "an Ogg Vorbis file of 0 channels"},
+          Case{17, 44100, "an Ogg Vorbis file of 17 channels (knot reads at most 16)"},
+          Case{255, 44100, "an Ogg Vorbis file of 255 channels (knot reads at most 16)"},
+          Case{2, 0, "an Ogg Vorbis file at 0 Hz (knot plays 1 to 1000000 Hz)"},
+          Case{2, 4000000000u,
+               "an Ogg Vorbis file at 4000000000 Hz (knot plays 1 to 1000000 Hz)"}}) {
+        const std::string path = write_music("id.ogg", vorbis_headers(c.channels, c.rate, ""));
+        CAPTURE(c.why);
+        try {
+            (void)load_music_file(path);
+            FAIL("loaded");
+        } catch (const std::runtime_error& e) {
+            CHECK(std::string(e.what()) == path + ": " + c.why);
+        }
     }
 }
 
@@ -534,18 +653,38 @@ void check_module(const MusicFile& music, std::int64_t frames, std::int64_t row_
     CHECK(silent(frame_of(*sound, static_cast<Frame>((frames + 959) / 960))));
 }
 
+// Panned to the centre: both sides the same, sample for sample.
+bool centred(const MusicFile& music) {
+    for (std::size_t i = 0; i < music.pcm.size(); i += 2)
+        if (music.pcm[i] != music.pcm[i + 1]) return false;
+    return true;
+}
+
 } // namespace
 
-TEST_CASE("an XM the test builds: 16 rows at speed 4 and 150 bpm, the note at row 5, centred") {
-    // A tick at 150 bpm is 2.5 / 150 s = 800 sample frames; a row 4 ticks,
-    // 3200; the song 16 rows, 51200 (1.07 s); row 5 starts at 16000.
-    const MusicFile music =
-        load_music_file(write_music("song.xm", xm_file("knot xm", 16, 4, 150, {{5, 49}})));
-    CHECK(music.summary == "song.xm: XM module 'knot xm', 0:01");
-    check_module(music, 51200, 3200, 4, 150, 16000, 800);
-    // Panned to the centre: both sides the same, sample for sample.
-    for (std::size_t i = 0; i < music.pcm.size(); i += 2)
-        REQUIRE(music.pcm[i] == music.pcm[i + 1]);
+TEST_CASE("an XM and an IT the test builds: length, position at every frame, the note where rows "
+          "x speed x 2.5 / bpm put it, centred") {
+    struct Case {
+        std::string name, bytes, summary;
+        std::int64_t frames, row; // sample frames
+        int speed, bpm;
+        std::int64_t note, tick; // sample frames
+    };
+    // XM: a tick at 150 bpm is 2.5 / 150 s = 800 sample frames; a row 4
+    // ticks, 3200; the song 16 rows, 51200 (1.07 s); row 5 starts at 16000.
+    // IT: a tick at 120 bpm is 1000 sample frames; a row 5 ticks, 5000; the
+    // song 32 rows, 160000 (3.3 s); row 7 starts at 35000.
+    for (const Case& c :
+         {Case{"song.xm", xm_file("knot xm", 16, 4, 150, {{5, 49}}),
+               "song.xm: XM module 'knot xm', 0:01", 51200, 3200, 4, 150, 16000, 800},
+          Case{"song.it", it_file("knot it", 32, 5, 120, {{7, 60}}),
+               "song.it: IT module 'knot it', 0:03", 160000, 5000, 5, 120, 35000, 1000}}) {
+        CAPTURE(c.name);
+        const MusicFile music = load_music_file(write_music(c.name, c.bytes));
+        CHECK(music.summary == c.summary);
+        check_module(music, c.frames, c.row, c.speed, c.bpm, c.note, c.tick);
+        CHECK(centred(music));
+    }
 }
 
 TEST_CASE("an S3M the test builds: 64 rows at speed 3 and tempo 100, the note at row 10, on the "
@@ -556,6 +695,9 @@ TEST_CASE("an S3M the test builds: 64 rows at speed 3 and tempo 100, the note at
         load_music_file(write_music("song.s3m", s3m_file("knot s3m", 3, 100, {{10, 0x40}})));
     CHECK(music.summary == "song.s3m: S3M module 'knot s3m', 0:04");
     check_module(music, 230400, 3600, 3, 100, 36000, 1200);
+    // Made in room for the song's length (0.1 s more), not grown by doubling
+    // (2400 values a tick: 614400).
+    CHECK(music.pcm.capacity() <= music.pcm.size() + 2 * 4800);
     // Channel 0 is a left channel: louder on the left.
     long long left = 0, right = 0;
     for (std::size_t i = 0; i < music.pcm.size(); i += 2) {
@@ -563,17 +705,6 @@ TEST_CASE("an S3M the test builds: 64 rows at speed 3 and tempo 100, the note at
         right += std::abs(music.pcm[i + 1]);
     }
     CHECK(left > 2 * right);
-}
-
-TEST_CASE("an IT the test builds: 32 rows at speed 5 and tempo 120, the note at row 7, centred") {
-    // A tick at 120 bpm is 2.5 / 120 s = 1000 sample frames; a row 5 ticks,
-    // 5000; the song 32 rows, 160000 (3.3 s); row 7 starts at 35000.
-    const MusicFile music =
-        load_music_file(write_music("song.it", it_file("knot it", 32, 5, 120, {{7, 60}})));
-    CHECK(music.summary == "song.it: IT module 'knot it', 0:03");
-    check_module(music, 160000, 5000, 5, 120, 35000, 1000);
-    for (std::size_t i = 0; i < music.pcm.size(); i += 2)
-        REQUIRE(music.pcm[i] == music.pcm[i + 1]);
 }
 
 TEST_CASE("a broken XM, S3M or IT is one line naming it; a module of no orders holds no sound") {
@@ -617,12 +748,16 @@ TEST_CASE("docs/music.md's timeline for a module at speed 6, 125 bpm: rows_per_b
     }
 }
 
-TEST_CASE("load_music remembers the last file until it changes") {
+TEST_CASE("load_music reads a path once: a file changed or broken after it was checked plays as it "
+          "was read") {
     const std::string path = write_music("again.wav", wav16(1, 48000, {1, 2, 3}));
     const auto a = load_music(path), b = load_music(path);
     CHECK(a.get() == b.get());
-    write_text(path, wav16(1, 48000, {4, 5, 6, 7}));
+    write_text(path, "no longer music");
     const auto c = load_music(path);
-    CHECK(c->pcm.size() == 8);
-    CHECK(c->pcm[0] == 4);
+    CHECK(c.get() == a.get());
+    REQUIRE(c->pcm.size() == 6);
+    CHECK(c->pcm[0] == 1);
+    const std::string other = write_music("other.wav", wav16(1, 48000, {4, 5, 6, 7}));
+    CHECK(load_music(other)->pcm.size() == 8); // another path is read
 }
