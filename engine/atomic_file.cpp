@@ -116,6 +116,21 @@ Plan plan_for(const std::string& path) {
     return p;
 }
 
+// The temporaries that exist now, for remove_temporaries(): one slot each,
+// holding the name's characters (owned by the OutputFile) or nothing. More
+// at once than the slots (export-rocket holds 90) go unlisted, not refused.
+constexpr std::size_t kTempSlots = 512;
+std::atomic<const char*> temp_slots[kTempSlots];
+static_assert(std::atomic<const char*>::is_always_lock_free, "a signal handler reads the slots");
+
+std::size_t list_temp(const char* name) {
+    for (std::size_t i = 0; i < kTempSlots; ++i) {
+        const char* empty = nullptr;
+        if (temp_slots[i].compare_exchange_strong(empty, name)) return i;
+    }
+    return kTempSlots;
+}
+
 std::string temp_name(const std::string& target) {
     static std::atomic<unsigned long> counter{0};
     return folder_of(target) + "/.knot-" + std::to_string(static_cast<long>(::getpid())) + "-" +
@@ -165,12 +180,13 @@ OutputFile::OutputFile(const std::string& path, std::function<void()> wait)
             temp_.clear();
             throw error(path_, std::strerror(err));
         }
+        slot_ = list_temp(temp_.c_str());
         // A file that was there keeps its mode; a new one gets 0666 less the umask.
         if (p.keep_mode && ::fchmod(fd_, p.mode) != 0) {
             const int err = errno;
             ::close(fd_);
-            ::unlink(temp_.c_str());
-            temp_.clear();
+            fd_ = -1;
+            drop_temp();
             throw error(path_, std::strerror(err));
         }
         return;
@@ -180,7 +196,14 @@ OutputFile::OutputFile(const std::string& path, std::function<void()> wait)
 OutputFile::~OutputFile() {
     if (done_ || is_stdout_) return;
     if (fd_ >= 0) ::close(fd_);
-    if (!temp_.empty()) ::unlink(temp_.c_str());
+    drop_temp();
+}
+
+void OutputFile::drop_temp() {
+    if (temp_.empty()) return;
+    ::unlink(temp_.c_str());
+    if (slot_ < kTempSlots) temp_slots[slot_].store(nullptr);
+    temp_.clear();
 }
 
 void OutputFile::fail(const char* what, int err) const {
@@ -231,7 +254,14 @@ void OutputFile::commit() {
         fail("close", err);
     }
     if (!temp_.empty() && ::rename(temp_.c_str(), target_.c_str()) != 0) fail("rename", errno);
+    // Forgotten after the rename: a signal in between unlinks a name that is gone.
+    if (!temp_.empty() && slot_ < kTempSlots) temp_slots[slot_].store(nullptr);
     done_ = true;
+}
+
+void remove_temporaries() noexcept {
+    for (std::atomic<const char*>& slot : temp_slots)
+        if (const char* name = slot.load()) ::unlink(name);
 }
 
 void check_output_path(const std::string& path) {

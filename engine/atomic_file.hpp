@@ -54,10 +54,12 @@ class OutputFile {
 
   private:
     void fail(const char* what, int err) const;
+    void drop_temp();    // removes the temporary and forgets it
     std::string path_;   // as given, for messages
     std::string target_; // the file a temporary is renamed over (a symlink's target)
     std::string temp_;   // empty when written directly
     int fd_ = -1;
+    std::size_t slot_ = 0; // the temporary's entry for remove_temporaries()
     bool is_stdout_ = false;
     bool regular_ = false; // a regular file: writes never wait for a reader
     bool done_ = false;
@@ -67,6 +69,12 @@ class OutputFile {
 // (a folder, a missing or read-only parent folder), creating nothing: for
 // commands that check every output before their first frame.
 void check_output_path(const std::string& path);
+
+// Removes the temporary of every OutputFile not yet committed, for a signal
+// handler about to end knot (tools/interrupt.hpp): async-signal-safe. It
+// must interrupt the thread that writes (or one that does not write): the
+// handler then never races a name being freed.
+void remove_temporaries() noexcept;
 
 // OutputFile + write + commit.
 void write_file_atomic(const std::string& path, const void* data, std::size_t size);

@@ -10,8 +10,8 @@ target_link_libraries(knot_reference INTERFACE glm::glm)
 # protocol codec, the client, live editing, the socket and .rocket files; the
 # soundtrack and the music files (--music): WAV through SDL2, Ogg Vorbis
 # through stb_vorbis, modules through libxmp, each decoder one file; the
-# child process and the ffmpeg export (--video) it runs.
-set(KNOT_TOOLS_CORE_SOURCES y4m.cpp progress.cpp json_writer.cpp cpu_model.cpp frame_pipeline.cpp plot_canvas.cpp track_source.cpp
+# child process and the ffmpeg export (--video) it runs; the signal handling.
+set(KNOT_TOOLS_CORE_SOURCES interrupt.cpp y4m.cpp progress.cpp json_writer.cpp cpu_model.cpp frame_pipeline.cpp plot_canvas.cpp track_source.cpp
     input_file.cpp player_state.cpp audio_clock.cpp rocket_protocol.cpp rocket_xml.cpp rocket_client.cpp
     rocket_live.cpp rocket_socket.cpp rocket_player.cpp soundtrack.cpp music_file.cpp pcm.cpp decode_wav.cpp
     decode_ogg.cpp decode_module.cpp stb_vorbis.cpp child_process.cpp video_export.cpp)

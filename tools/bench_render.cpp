@@ -1,8 +1,10 @@
 // Whole-demo render speed and memory: runs `knot render` itself as a child
 // process (the very command a user runs, started by tools/child_process.hpp),
-// timing it and reading its peak resident set.
+// timing it and reading its peak resident set. Its frames go to a folder of
+// its own under $TMPDIR (or /tmp), removed afterwards, a signal included.
 #include "tools/bench.hpp"
 #include "tools/child_process.hpp"
+#include "tools/interrupt.hpp"
 
 #include <chrono>
 #include <cstdlib>
@@ -14,10 +16,16 @@
 namespace knot::bench {
 
 RenderRun bench_render_run(int jobs, int last_frame) {
-    char pattern[] = "/tmp/knot-bench-XXXXXX";
-    if (mkdtemp(pattern) == nullptr)
+    // Watched before the folder exists, so no signal leaves it behind.
+    cli::InterruptGuard interrupt;
+    std::string dir;
+    try {
+        dir = (std::filesystem::temp_directory_path() / "knot-bench-XXXXXX").string();
+    } catch (const std::exception&) {
+        dir = "/tmp/knot-bench-XXXXXX";
+    }
+    if (mkdtemp(dir.data()) == nullptr)
         throw std::runtime_error("bench: cannot create a temporary folder");
-    const std::string dir = pattern;
     const std::vector<std::string> args = {"knot",   "render",
                                            "--out",  dir,
                                            "--jobs", std::to_string(jobs),
@@ -28,8 +36,12 @@ RenderRun bench_render_run(int jobs, int last_frame) {
     try {
         // Its stdout and stderr are read into memory, so no progress bar is drawn.
         cli::ChildProcess knot("/proc/self/exe", args, 0);
-        status = knot.wait([] {});
+        status = knot.wait([&interrupt] { interrupt.check(); });
         peak_kb = knot.peak_rss_kb();
+        interrupt.check(); // the child may have died of the same Ctrl-C first
+    } catch (const cli::Interrupted&) {
+        std::filesystem::remove_all(dir); // the child was killed, if it still ran
+        throw;
     } catch (const std::exception&) {
         std::filesystem::remove_all(dir);
         throw std::runtime_error("bench: cannot start knot render");

@@ -3,6 +3,7 @@
 #include "tools/bench.hpp"
 #include "tools/commands.hpp"
 #include "tools/cpu_model.hpp"
+#include "tools/interrupt.hpp"
 #include "tools/json_writer.hpp"
 #include "tools/parse_args.hpp"
 
@@ -161,7 +162,14 @@ void add_bench_command(CLI::App& app, Registry& registry) {
         "bench", "Measure spline, rasterizer, scene, PNG, render and synth speed");
     sub->add_flag("--json", args->json, "print one JSON object with every figure");
     sub->add_flag("--quick", args->quick, "finish in a few seconds (for smoke tests)");
-    registry.add(sub, [args] { return run_bench(*args); });
+    registry.add(sub, [args] {
+        try {
+            return run_bench(*args);
+        } catch (const Interrupted& stop) { // its temporary folder is removed
+            std::fprintf(stderr, "knot bench: interrupted (signal %d)\n", stop.signal);
+            return 128 + stop.signal;
+        }
+    });
 }
 
 } // namespace knot::cli

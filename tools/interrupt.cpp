@@ -1,10 +1,45 @@
 // The signal watcher of InterruptGuard (see interrupt.hpp).
 #include "tools/interrupt.hpp"
 
+#include "engine/atomic_file.hpp"
+
 #include <ctime>
 #include <pthread.h>
+#include <unistd.h>
 
 namespace knot::cli {
+
+namespace {
+
+pid_t knot_pid = 0;
+
+// A child between fork and exec (tools/child_process.cpp) runs this too: the
+// temporaries are the parent's, so the child leaves them alone.
+extern "C" void remove_temporaries_and_stop(int sig) {
+    if (::getpid() == knot_pid) remove_temporaries();
+    ::signal(sig, SIG_DFL);
+    ::raise(sig); // blocked until this handler returns, then the default action
+}
+
+} // namespace
+
+void remove_temporaries_on_stop_signals() {
+    knot_pid = ::getpid();
+    for (const int sig : kStopSignals) {
+        struct sigaction old {};
+        if (sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+        struct sigaction act {};
+        act.sa_handler = remove_temporaries_and_stop;
+        sigemptyset(&act.sa_mask);
+        sigaction(sig, &act, nullptr);
+    }
+}
+
+void restore_default_action(int sig) {
+    struct sigaction old {};
+    if (sigaction(sig, nullptr, &old) == 0 && old.sa_handler == remove_temporaries_and_stop)
+        ::signal(sig, SIG_DFL);
+}
 
 InterruptGuard::InterruptGuard() {
     sigemptyset(&set_);

@@ -12,6 +12,17 @@ namespace knot::cli {
 
 inline constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM};
 
+// For every command, and for a render before its InterruptGuard exists: a
+// signal of kStopSignals removes the temporaries of the outputs being written
+// (engine/atomic_file.hpp's remove_temporaries), then ends knot by its default
+// action as before (exit status 128 + signal). A signal ignored at start stays
+// ignored. Called once, first thing in main.
+void remove_temporaries_on_stop_signals();
+// Gives sig its default action back where the function above set it (not
+// where it is ignored): SDL turns SIGINT and SIGTERM into its quit event, so
+// that the player ends cleanly, only where a signal has no handler yet.
+void restore_default_action(int sig);
+
 struct Interrupted : std::runtime_error {
     explicit Interrupted(int sig) : std::runtime_error("interrupted"), signal(sig) {}
     int signal;

@@ -1,6 +1,7 @@
 // The `knot` command: one CLI11 app, one subcommand per file (cmd_*.cpp).
 #include "splines/shown_path.hpp"
 #include "tools/commands.hpp"
+#include "tools/interrupt.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -132,6 +133,7 @@ int run(int argc, char** argv) {
 } // namespace
 
 int main(int argc, char** argv) {
+    knot::cli::remove_temporaries_on_stop_signals();
     // A closed pipe is a write error to report ("write failed: Broken pipe",
     // exit 1, temporaries removed), not a silent death by SIGPIPE.
     std::signal(SIGPIPE, SIG_IGN);

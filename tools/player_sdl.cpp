@@ -7,6 +7,7 @@
 // device it comes from a 50 Hz WallClock on SDL_GetPerformanceCounter.
 #include "engine/synth.hpp"
 #include "tools/audio_clock.hpp"
+#include "tools/interrupt.hpp"
 #include "tools/player.hpp"
 #include "tools/player_state.hpp"
 #include "tools/rocket_player.hpp"
@@ -46,6 +47,9 @@ struct SdlSession {
         if (!asked && std::getenv("DISPLAY") == nullptr &&
             std::getenv("WAYLAND_DISPLAY") == nullptr)
             throw std::runtime_error(kNoDisplay);
+        // Ctrl-C and kill become SDL's quit event, as a window's close button.
+        cli::restore_default_action(SIGINT);
+        cli::restore_default_action(SIGTERM);
         if (SDL_Init(SDL_INIT_VIDEO) != 0)
             throw std::runtime_error(
                 std::string("cannot open a window (") + SDL_GetError() +

@@ -4,10 +4,12 @@
 #include "splines/segment.hpp"
 #include "tests/support/files.hpp"
 #include "tests/support/mini_json.hpp"
+#include "tests/tools/tools_test_util.hpp"
 #include "tools/cpu_model.hpp"
 
 #include <doctest/doctest.h>
 
+#include <filesystem>
 #include <string>
 
 using knot::test::Json;
@@ -65,4 +67,20 @@ TEST_CASE("knot bench rejects unknown flags with exit status 2") {
     const auto r = knot::test::run_knot("bench --fast", "bench_badflag");
     CHECK(r.status == 2);
     CHECK(r.out.empty());
+}
+
+TEST_CASE("knot bench stopped by a signal while it renders leaves no frames behind") {
+    const std::string dir = knot::test::fresh_dir("bench_signal");
+    // Its frames go under $TMPDIR; the signal comes once the first is there.
+    REQUIRE(knot::test::run_bash(
+                "d='" + dir + "'\nTMPDIR=\"$d\" '" + std::string(KNOT_BINARY) +
+                "' bench --quick >/dev/null 2>\"$d/../bench_signal.err\" &\n"
+                "p=$!\ni=0; until ls \"$d\"/knot-bench-*/frame_00000.png "
+                ">/dev/null 2>&1 || [ $i -ge 3000 ]; do sleep 0.01; "
+                "i=$((i+1)); done\n"
+                "kill -TERM $p\nwait $p; echo $? >\"$d/../bench_signal.status\"\n") == 0);
+    CHECK(knot::test::read_file(dir + "/../bench_signal.status") == "143\n");
+    CHECK(knot::test::read_file(dir + "/../bench_signal.err") ==
+          "knot bench: interrupted (signal 15)\n");
+    CHECK(std::filesystem::is_empty(dir));
 }

@@ -7,6 +7,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -20,17 +21,6 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kKnot = std::string("'") + KNOT_BINARY + "'";
-
-// Runs a bash script; returns its exit status. The script has
-// `wait_for FILE`: up to 20 s until FILE exists.
-int bash(const std::string& script) {
-    const std::string path = std::string(KNOT_TEST_OUTPUT_DIR) + "/script.sh";
-    write_text(path, "wait_for() { i=0; while [ ! -e \"$1\" ] && [ $i -lt 2000 ]; do sleep 0.01; "
-                     "i=$((i+1)); done; }\n" +
-                         script);
-    const int raw = std::system(("bash '" + path + "'").c_str());
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-}
 
 int temporaries_in(const std::string& dir) {
     int n = 0;
@@ -51,8 +41,8 @@ TEST_CASE("a write error on stdout fails the command") {
           "plot fade --from 0 --to 5 --out '" + dir + "/p.png'",
           "render --from 0 --to 0 --out '" + dir + "/f'"}) {
         CAPTURE(args);
-        REQUIRE(bash(kKnot + " " + args + " >/dev/full 2>'" + dir + "/err'; echo $? >'" + dir +
-                     "/status'") == 0);
+        REQUIRE(run_bash(kKnot + " " + args + " >/dev/full 2>'" + dir + "/err'; echo $? >'" + dir +
+                         "/status'") == 0);
         CHECK(read_file(dir + "/status") == "1\n");
         CHECK(read_file(dir + "/err") ==
               "knot: cannot write stdout: write failed: No space left on device\n");
@@ -96,18 +86,18 @@ TEST_CASE("render --y4m to a folder fails before the first frame") {
 
 TEST_CASE("a reader that stops reading: knot says Broken pipe, exits 1 and leaves no temporary") {
     const std::string dir = fresh_dir("broken_pipe");
-    REQUIRE(bash("set -o pipefail; " + kKnot + " tracks sample 2>'" + dir +
-                 "/sample.err' | head -c 10 >/dev/null; "
-                 "echo ${PIPESTATUS[0]} >'" +
-                 dir + "/sample.status'") == 0);
+    REQUIRE(run_bash("set -o pipefail; " + kKnot + " tracks sample 2>'" + dir +
+                     "/sample.err' | head -c 10 >/dev/null; "
+                     "echo ${PIPESTATUS[0]} >'" +
+                     dir + "/sample.status'") == 0);
     CHECK(read_file(dir + "/sample.status") == "1\n");
     CHECK(read_file(dir + "/sample.err") ==
           "knot: cannot write stdout: write failed: Broken pipe\n");
 
     // The issue's case: a y4m stream cut after the header and a quarter of a frame.
-    REQUIRE(bash(kKnot + " render --y4m - --out '" + dir + "/frames' --from 0 --to 600 2>'" + dir +
-                 "/render.err' | head -c 24448 >/dev/null; echo ${PIPESTATUS[0]} >'" + dir +
-                 "/render.status'") == 0);
+    REQUIRE(run_bash(kKnot + " render --y4m - --out '" + dir + "/frames' --from 0 --to 600 2>'" +
+                     dir + "/render.err' | head -c 24448 >/dev/null; echo ${PIPESTATUS[0]} >'" +
+                     dir + "/render.status'") == 0);
     CHECK(read_file(dir + "/render.status") == "1\n");
     CHECK(read_file(dir + "/render.err") ==
           "knot: cannot write stdout: write failed: Broken pipe\n");
@@ -118,41 +108,41 @@ TEST_CASE("SIGTERM stops a render whose --y4m - reader has stopped reading") {
     const std::string dir = fresh_dir("blocked_pipe");
     // The reader (sleep) never reads: the pipe fills during frame 0 and the
     // write blocks. The signal must end knot while the reader still lives.
-    const int s =
-        bash("d='" + dir +
-             "'\n"
-             "( " +
-             kKnot +
-             " render --y4m - --jobs 1 --out \"$d/frames\" --from 0 --to 600 2>\"$d/err\" & "
-             "echo $! >\"$d/pid\"; wait $!; echo $? >\"$d/status\" ) | sleep 30 &\n"
-             "reader=$!\n"
-             "wait_for \"$d/frames/frame_00002.png\"\n"
-             "sleep 0.3\n"
-             "kill -TERM $(cat \"$d/pid\")\n"
-             "wait_for \"$d/status\"\n"
-             "if kill -0 $reader 2>/dev/null; then echo alive >\"$d/reader\"; kill $reader; fi\n"
-             "wait\n");
+    const int s = run_bash(
+        "d='" + dir +
+        "'\n"
+        "( " +
+        kKnot +
+        " render --y4m - --jobs 1 --out \"$d/frames\" --from 0 --to 600 2>\"$d/err\" & "
+        "echo $! >\"$d/pid\"; wait $!; echo $? >\"$d/status\" ) | sleep 30 &\n"
+        "reader=$!\n"
+        "wait_for \"$d/frames/frame_00002.png\"\n"
+        "sleep 0.3\n"
+        "kill -TERM $(cat \"$d/pid\")\n"
+        "wait_for \"$d/status\"\n"
+        "if kill -0 $reader 2>/dev/null; then echo alive >\"$d/reader\"; kill $reader; fi\n"
+        "wait\n");
     CHECK(s == 0);
     CHECK(read_file(dir + "/status") == "143\n");
     CHECK(read_file(dir + "/reader") == "alive\n");
-    CHECK(read_file(dir + "/err") ==
-          "knot render: interrupted (signal 15); the frames written are whole\n");
+    CHECK(read_file(dir + "/err") == interrupted_message(SIGTERM));
     CHECK(temporaries_in(dir + "/frames") == 0);
 }
 
 TEST_CASE("a signal ignored at start (nohup, a script's background job) stays ignored") {
     const std::string dir = fresh_dir("nohup");
     // SIGHUP ignored as nohup does: the hang-up comes as soon as a frame is on disk.
-    const int s = bash("d='" + dir +
-                       "'\n"
-                       "trap '' HUP INT\n" +
-                       kKnot +
-                       " render --jobs 1 --out \"$d/frames\" --from 0 --to 40 --y4m \"$d/v.y4m\" "
-                       ">/dev/null 2>\"$d/err\" &\n"
-                       "p=$!\n"
-                       "wait_for \"$d/frames/frame_00000.png\"\n"
-                       "kill -HUP $p; kill -INT $p\n"
-                       "wait $p; echo $? >\"$d/status\"\n");
+    const int s =
+        run_bash("d='" + dir +
+                 "'\n"
+                 "trap '' HUP INT\n" +
+                 kKnot +
+                 " render --jobs 1 --out \"$d/frames\" --from 0 --to 40 --y4m \"$d/v.y4m\" "
+                 ">/dev/null 2>\"$d/err\" &\n"
+                 "p=$!\n"
+                 "wait_for \"$d/frames/frame_00000.png\"\n"
+                 "kill -HUP $p; kill -INT $p\n"
+                 "wait $p; echo $? >\"$d/status\"\n");
     CHECK(s == 0);
     CHECK(read_file(dir + "/status") == "0\n");
     CHECK(read_file(dir + "/err") == "");
@@ -273,27 +263,27 @@ TEST_CASE("SIGTERM stops a render waiting for a FIFO's reader, and a --wav - who
         CAPTURE(flag);
         fs::remove_all(dir + "/fifo");
         REQUIRE(::mkfifo((dir + "/fifo").c_str(), 0644) == 0);
-        const int s = bash("d='" + dir + "'\n" + kKnot + " render " + flag +
-                           " \"$d/fifo\" --from 0 --to 10 >/dev/null 2>\"$d/err\" &\n"
-                           "p=$!\n"
-                           "i=0; until grep -q '^SigBlk:.*[1-9a-f]' /proc/$p/status 2>/dev/null || "
-                           "[ $i -ge 2000 ]; do sleep 0.01; i=$((i+1)); done\n"
-                           "sleep 0.2\n"
-                           "kill -TERM $p\n"
-                           "i=0; while kill -0 $p 2>/dev/null && [ $i -lt 500 ]; do sleep 0.01; "
-                           "i=$((i+1)); done\n"
-                           "kill -KILL $p 2>/dev/null\n"
-                           "wait $p; echo $? >\"$d/status\"\n");
+        const int s =
+            run_bash("d='" + dir + "'\n" + kKnot + " render " + flag +
+                     " \"$d/fifo\" --from 0 --to 10 >/dev/null 2>\"$d/err\" &\n"
+                     "p=$!\n"
+                     "i=0; until grep -q '^SigBlk:.*[1-9a-f]' /proc/$p/status 2>/dev/null || "
+                     "[ $i -ge 2000 ]; do sleep 0.01; i=$((i+1)); done\n"
+                     "sleep 0.2\n"
+                     "kill -TERM $p\n"
+                     "i=0; while kill -0 $p 2>/dev/null && [ $i -lt 500 ]; do sleep 0.01; "
+                     "i=$((i+1)); done\n"
+                     "kill -KILL $p 2>/dev/null\n"
+                     "wait $p; echo $? >\"$d/status\"\n");
         CHECK(s == 0);
         CHECK(read_file(dir + "/status") == "143\n");
-        CHECK(read_file(dir + "/err") ==
-              "knot render: interrupted (signal 15); the frames written are whole\n");
+        CHECK(read_file(dir + "/err") == interrupted_message(SIGTERM));
     }
     CHECK(temporaries_in(dir) == 0);
 
     // The reader takes the WAV's first bytes, then reads no more: the pipe
     // fills and knot's write waits.
-    const int s = bash(
+    const int s = run_bash(
         "d='" + dir + "'\n( " + kKnot +
         " render --wav - --from 0 --to 2000 2>\"$d/err\" & echo $! >\"$d/pid\"; wait $!; "
         "echo $? >\"$d/status2\" ) | { head -c 100 >/dev/null; echo >\"$d/got\"; exec sleep 30; } "
@@ -310,8 +300,7 @@ TEST_CASE("SIGTERM stops a render waiting for a FIFO's reader, and a --wav - who
     CHECK(s == 0);
     REQUIRE(exists(dir + "/status2"));
     CHECK(read_file(dir + "/status2") == "143\n");
-    CHECK(read_file(dir + "/err") ==
-          "knot render: interrupted (signal 15); the frames written are whole\n");
+    CHECK(read_file(dir + "/err") == interrupted_message(SIGTERM));
 }
 
 TEST_CASE("a read-only output file is refused, not replaced behind its back") {
@@ -356,10 +345,10 @@ TEST_CASE("a file-size limit (ulimit -f) fails the write: one line naming the ou
     for (const Case& c : cases) {
         CAPTURE(c.args);
         // stderr goes through cat, which the limit does not reach.
-        REQUIRE(bash("d='" + dir + "'\n( ulimit -f " + std::to_string(c.kib) + "; exec " + kKnot +
-                     " " + c.args +
-                     " 2>&1 >/dev/null ) | cat >\"$d/../fsize.err\"; echo "
-                     "${PIPESTATUS[0]} >\"$d/../fsize.status\"\n") == 0);
+        REQUIRE(run_bash("d='" + dir + "'\n( ulimit -f " + std::to_string(c.kib) + "; exec " +
+                         kKnot + " " + c.args +
+                         " 2>&1 >/dev/null ) | cat >\"$d/../fsize.err\"; echo "
+                         "${PIPESTATUS[0]} >\"$d/../fsize.status\"\n") == 0);
         CHECK(read_file(dir + "/../fsize.status") == "1\n");
         const std::string err = read_file(dir + "/../fsize.err");
         // export-rocket's notes come first; the error is the last line.
@@ -370,7 +359,8 @@ TEST_CASE("a file-size limit (ulimit -f) fails the write: one line naming the ou
     }
     // PNG frames into a folder: the first frame over 3 KiB fails; the ones
     // before it are whole, and no temporary is left.
-    REQUIRE(bash("d='" + dir + "'\n( ulimit -f 3; exec " + kKnot +
+    REQUIRE(
+        run_bash("d='" + dir + "'\n( ulimit -f 3; exec " + kKnot +
                  " render --jobs 1 --from 0 --to 40 --out \"$d/png\" ) >/dev/null 2>\"$d/err\"; "
                  "echo $? >\"$d/../fsize.status\"\n") == 0);
     CHECK(read_file(dir + "/../fsize.status") == "1\n");
@@ -409,8 +399,8 @@ TEST_CASE("every kind of output to a full disk (/dev/full, or stdout on it): one
     }
     for (const Case& c : cases) {
         CAPTURE(c.args);
-        REQUIRE(bash(kKnot + " " + c.args + " 2>'" + dir + "/err'; echo $? >'" + dir +
-                     "/status'") == 0);
+        REQUIRE(run_bash(kKnot + " " + c.args + " 2>'" + dir + "/err'; echo $? >'" + dir +
+                         "/status'") == 0);
         CHECK(read_file(dir + "/status") == "1\n");
         const std::string err = read_file(dir + "/err");
         const std::string last = err.substr(err.rfind('\n', err.size() - 2) + 1);

@@ -34,8 +34,7 @@ TEST_CASE("render interrupted by SIGTERM leaves only whole frames and no video")
                             status + "\"'";
     REQUIRE(std::system(cmd.c_str()) == 0);
     CHECK(read_file(status) == "143\n");
-    CHECK(read_file(dir + ".err") ==
-          "knot render: interrupted (signal 15); the frames written are whole\n");
+    CHECK(read_file(dir + ".err") == interrupted_message(SIGTERM));
     CHECK_FALSE(std::filesystem::exists(dir + ".y4m"));
     auto is_frame_name = [](const std::string& n) {
         if (n.size() != 15 || n.rfind("frame_", 0) != 0 || n.substr(11) != ".png") return false;
@@ -74,8 +73,7 @@ TEST_CASE("render interrupted while it makes the soundtrack: no WAV, exit 128 + 
     write_text(dir + "/../interrupt_wav.sh", script);
     REQUIRE(std::system(("bash '" + dir + "/../interrupt_wav.sh'").c_str()) == 0);
     CHECK(read_file(dir + "/../interrupt_wav.status") == "143\n");
-    CHECK(read_file(dir + "/err") ==
-          "knot render: interrupted (signal 15); the frames written are whole\n");
+    CHECK(read_file(dir + "/err") == interrupted_message(SIGTERM));
     std::vector<std::string> names;
     for (const auto& entry : std::filesystem::directory_iterator(dir))
         names.push_back(entry.path().filename().string());
@@ -92,21 +90,13 @@ TEST_CASE("SIGQUIT, SIGUSR1, SIGUSR2 and SIGALRM stop a render as SIGTERM does")
     for (const auto& [name, number] : signals) {
         CAPTURE(name);
         const std::string dir = fresh_dir(std::string("interrupt_") + name);
-        const std::string script =
-            "d='" + dir + "'\nenv --default-signal=QUIT '" + std::string(KNOT_BINARY) +
-            "' render --jobs 1 --out \"$d/frames\" --y4m \"$d/v.y4m\" --wav \"$d/w.wav\" "
-            ">/dev/null 2>\"$d/err\" &\n"
-            "p=$!\n"
-            "i=0; while [ ! -e \"$d/frames/frame_00001.png\" ] && [ $i -lt 2000 ]; do "
-            "sleep 0.01; i=$((i+1)); done\n"
-            "kill -" +
-            std::string(name) + " $p\nwait $p; echo $? >\"$d/status\"\n";
-        write_text(dir + "/../interrupt_sig.sh", script);
-        REQUIRE(std::system(("bash '" + dir + "/../interrupt_sig.sh'").c_str()) == 0);
+        REQUIRE(run_bash("d='" + dir + "'\nenv --default-signal=QUIT '" + std::string(KNOT_BINARY) +
+                         "' render --jobs 1 --out \"$d/frames\" --y4m \"$d/v.y4m\" --wav "
+                         "\"$d/w.wav\" >/dev/null 2>\"$d/err\" &\n"
+                         "p=$!\nwait_for \"$d/frames/frame_00001.png\"\nkill -" +
+                         std::string(name) + " $p\nwait $p; echo $? >\"$d/status\"\n") == 0);
         CHECK(read_file(dir + "/status") == std::to_string(128 + number) + "\n");
-        CHECK(read_file(dir + "/err") == "knot render: interrupted (signal " +
-                                             std::to_string(number) +
-                                             "); the frames written are whole\n");
+        CHECK(read_file(dir + "/err") == interrupted_message(number));
         std::vector<std::string> names;
         for (const auto& entry : std::filesystem::directory_iterator(dir))
             names.push_back(entry.path().filename().string());
@@ -120,22 +110,15 @@ TEST_CASE("SIGQUIT, SIGUSR1, SIGUSR2 and SIGALRM stop a render as SIGTERM does")
 TEST_CASE("SIGQUIT stops a render blocked on a --y4m - reader that stopped reading") {
     const std::string dir = fresh_dir("interrupt_quit_pipe");
     // The reader (sleep) never reads: the pipe fills during frame 0.
-    const std::string script =
-        "d='" + dir + "'\n( env --default-signal=QUIT '" + std::string(KNOT_BINARY) +
-        "' render --y4m - --jobs 1 --out \"$d/frames\" --from 0 --to 600 2>\"$d/err\" & "
-        "echo $! >\"$d/pid\"; wait $!; echo $? >\"$d/status\" ) | sleep 30 &\n"
-        "reader=$!\n"
-        "i=0; while [ ! -e \"$d/frames/frame_00002.png\" ] && [ $i -lt 2000 ]; do sleep 0.01; "
-        "i=$((i+1)); done\n"
-        "sleep 0.3\n"
-        "kill -QUIT $(cat \"$d/pid\")\n"
-        "i=0; while [ ! -e \"$d/status\" ] && [ $i -lt 1000 ]; do sleep 0.01; i=$((i+1)); done\n"
-        "kill $reader\nwait\n";
-    write_text(dir + "/../interrupt_quit_pipe.sh", script);
-    REQUIRE(std::system(("bash '" + dir + "/../interrupt_quit_pipe.sh'").c_str()) == 0);
+    REQUIRE(run_bash(
+                "d='" + dir + "'\n( env --default-signal=QUIT '" + std::string(KNOT_BINARY) +
+                "' render --y4m - --jobs 1 --out \"$d/frames\" --from 0 --to 600 "
+                "2>\"$d/err\" & echo $! >\"$d/pid\"; wait $!; echo $? >\"$d/status\" ) | "
+                "sleep 30 &\n"
+                "reader=$!\nwait_for \"$d/frames/frame_00002.png\"\nsleep 0.3\n"
+                "kill -QUIT $(cat \"$d/pid\")\nwait_for \"$d/status\"\nkill $reader\nwait\n") == 0);
     CHECK(read_file(dir + "/status") == "131\n");
-    CHECK(read_file(dir + "/err") ==
-          "knot render: interrupted (signal 3); the frames written are whole\n");
+    CHECK(read_file(dir + "/err") == interrupted_message(SIGQUIT));
     for (const auto& entry : std::filesystem::directory_iterator(dir + "/frames"))
         CHECK(entry.path().extension() == ".png");
 }

@@ -4,6 +4,7 @@
 
 #include "tests/support/files.hpp"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -68,6 +69,23 @@ inline std::vector<std::string> words(const std::string& line) {
         if (i > s) out.push_back(line.substr(s, i - s));
     }
     return out;
+}
+
+// Runs a bash script; returns its exit status. The script has
+// `wait_for FILE`: up to 20 s until FILE exists.
+inline int run_bash(const std::string& script) {
+    const std::string path = std::string(KNOT_TEST_OUTPUT_DIR) + "/script.sh";
+    write_text(path, "wait_for() { i=0; while [ ! -e \"$1\" ] && [ $i -lt 2000 ]; do sleep 0.01; "
+                     "i=$((i+1)); done; }\n" +
+                         script);
+    const int raw = std::system(("bash '" + path + "'").c_str());
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+// What knot render says when a signal stops it.
+inline std::string interrupted_message(int sig) {
+    return "knot render: interrupted (signal " + std::to_string(sig) +
+           "); the frames written are whole\n";
 }
 
 // The built-in tracks, as `knot tracks dump` writes them.
