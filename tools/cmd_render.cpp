@@ -22,6 +22,7 @@
 #include "tools/video_export.hpp"
 #include "tools/y4m.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -29,6 +30,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <sys/stat.h>
 #include <system_error>
 #include <thread>
 #include <unistd.h>
@@ -100,6 +102,56 @@ struct RenderPlan {
     Frame frame(std::int64_t index) const { return static_cast<Frame>(from + index * step); }
 };
 
+std::vector<NamedPath> render_inputs(const RenderArgs& a) {
+    std::vector<NamedPath> inputs = {{"--tracks", a.tracks}, {"--music", a.music}};
+    for (const std::string& file : user_texture_files(a.textures))
+        inputs.push_back({"--texture", file});
+    return inputs;
+}
+
+// Whether name is frame_NNNNN.png of a frame the plan renders.
+bool planned_frame_name(const RenderPlan& p, const std::string& name) {
+    if (name.size() != 15 || name.find_first_not_of("0123456789", 6) != 11) return false;
+    const Frame f = static_cast<Frame>(std::stoi(name.substr(6, 5)));
+    return f >= p.from && f <= p.to && (f - p.from) % p.step == 0 && frame_name(f) == name;
+}
+
+// The frames --out DIR will write that are another path of the command line:
+// one named like it (--tracks DIR/frame_00001.png, --y4m DIR/frame_00000.png)
+// or an existing frame that is the same file (a symlink or hard link to it).
+// They go first among the outputs, so a clash is refused like any other.
+void add_frames_named(const RenderPlan& p, const std::string& dir,
+                      const std::vector<NamedPath>& inputs, std::vector<NamedPath>& outputs) {
+    std::vector<NamedPath> frames;
+    const auto add = [&](const std::string& name) {
+        const NamedPath frame{"--out", dir + "/" + name};
+        if (std::none_of(frames.begin(), frames.end(),
+                         [&](const NamedPath& f) { return f.path == frame.path; }))
+            frames.push_back(frame);
+    };
+    std::vector<std::pair<dev_t, ino_t>> files; // the named paths that are regular files
+    const std::vector<NamedPath>* lists[] = {&inputs, &outputs};
+    for (const std::vector<NamedPath>* list : lists)
+        for (const NamedPath& named : *list) {
+            if (named.path.empty() || named.path == "-") continue;
+            const std::string name = std::filesystem::path(named.path).filename().string();
+            if (planned_frame_name(p, name)) add(name);
+            struct stat st {};
+            if (::stat(named.path.c_str(), &st) == 0 && S_ISREG(st.st_mode))
+                files.emplace_back(st.st_dev, st.st_ino);
+        }
+    std::error_code ec;
+    if (!files.empty())
+        for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+            const std::string name = entry.path().filename().string();
+            struct stat st {};
+            if (!planned_frame_name(p, name) || ::stat(entry.path().c_str(), &st) != 0) continue;
+            for (const auto& [dev, ino] : files)
+                if (st.st_dev == dev && st.st_ino == ino) add(name);
+        }
+    outputs.insert(outputs.begin(), frames.begin(), frames.end());
+}
+
 RenderPlan plan_render(const RenderArgs& a) {
     const Frame count = demo_frame_count();
     const FrameRange range = parse_frame_range(a.from, a.to, count - 1);
@@ -115,10 +167,6 @@ RenderPlan plan_render(const RenderArgs& a) {
         throw UsageError("--y4m -: stdout is a terminal; redirect it to a file or a pipe");
     if (!a.video.empty() && p.step != 1)
         throw UsageError("--video takes every frame: it cannot be used with --step");
-    std::vector<NamedPath> inputs = {{"--tracks", a.tracks}, {"--music", a.music}};
-    for (const std::string& file : user_texture_files(a.textures))
-        inputs.push_back({"--texture", file});
-    refuse_output_clashes(inputs, {{"--video", a.video}, {"--y4m", a.y4m}, {"--wav", a.wav}});
     if (!a.video.empty() && video_container(a.video).empty())
         throw UsageError("--video '" + shown_path(a.video) +
                          "': name the file .mp4, .m4v, .mov or .mkv (the name chooses the "
@@ -128,6 +176,10 @@ RenderPlan plan_render(const RenderArgs& a) {
     // With only --y4m, --wav or --video the PNG frames are not written unless --out asks for them.
     p.write_pngs = (a.y4m.empty() && a.wav.empty() && a.video.empty()) || a.out_option->count() > 0;
     p.pictures = p.write_pngs || !a.y4m.empty() || !a.video.empty();
+    const std::vector<NamedPath> inputs = render_inputs(a);
+    std::vector<NamedPath> outputs = {{"--video", a.video}, {"--y4m", a.y4m}, {"--wav", a.wav}};
+    if (p.write_pngs) add_frames_named(p, a.out, inputs, outputs);
+    refuse_output_clashes(inputs, outputs);
     p.chroma = a.chroma == "420jpeg" ? Chroma::c420jpeg : Chroma::c444;
     p.options = RenderOptions{a.interp == "linear" ? EvalMode::linear : EvalMode::spline, a.falcon};
     if (a.compare) {
@@ -216,12 +268,13 @@ int run_trail(const RenderArgs& a) {
                          std::to_string(range.to) + " every " + std::to_string(every) + " is " +
                          std::to_string(n) + " frames; at most " + std::to_string(kMaxTrailFrames) +
                          " overlay well (a shorter range or a larger --every)");
-    const LoadedDemo loaded = load_demo_or_fail(a.tracks, load_user_textures(a.textures));
-    make_output_dir(a.out);
     char name[48];
     std::snprintf(name, sizeof name, "trail_%05d_%05d.png", static_cast<int>(range.from),
                   static_cast<int>(range.to));
     const std::string path = a.out + "/" + name;
+    refuse_output_clashes(render_inputs(a), {{"--out", path}});
+    const LoadedDemo loaded = load_demo_or_fail(a.tracks, load_user_textures(a.textures));
+    make_output_dir(a.out);
     InterruptGuard interrupt;
     try {
         const Still still = trail_still(*loaded.demo, range.from, range.to, every, a.falcon,

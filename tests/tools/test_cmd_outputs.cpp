@@ -408,3 +408,52 @@ TEST_CASE("every kind of output to a full disk (/dev/full, or stdout on it): one
               "knot: cannot write " + c.shown + ": write failed: No space left on device\n");
     }
 }
+
+TEST_CASE("a PNG frame --out writes is a clash too: named like another path, or linked to one") {
+    const std::string dir = fresh_dir("frame_clash");
+    const std::string tracks = "track fade q=8\n  0 1\n";
+    write_text(dir + "/frame_00001.png", tracks);
+    write_text(dir + "/in.tracks", tracks);
+    fs::create_symlink("in.tracks", dir + "/frame_00002.png"); // a frame that is the input
+    struct Case {
+        std::string args, err;
+    };
+    const Case cases[] = {
+        {"--from 0 --to 1 --tracks '" + dir + "/frame_00001.png'",
+         "knot: --out " + dir + "/frame_00001.png is the input --tracks " + dir +
+             "/frame_00001.png: knot never writes over its inputs (see knot render --help)\n"},
+        {"--from 2 --to 2 --tracks '" + dir + "/in.tracks'",
+         "knot: --out " + dir + "/frame_00002.png is the input --tracks " + dir +
+             "/in.tracks: knot never writes over its inputs (see knot render --help)\n"},
+        {"--from 0 --to 0 --y4m '" + dir + "/frame_00000.png'",
+         "knot: --out " + dir + "/frame_00000.png and --y4m " + dir +
+             "/frame_00000.png are the same file: each output needs its own (see knot render "
+             "--help)\n"},
+        {"--from 0 --to 0 --wav '" + dir + "/./frame_00000.png'",
+         "knot: --out " + dir + "/frame_00000.png and --wav " + dir +
+             "/./frame_00000.png are the same file: each output needs its own (see knot render "
+             "--help)\n"},
+        {"--trail --from 780 --to 920 --tracks '" + dir + "/trail_00780_00920.png'",
+         "knot: --out " + dir + "/trail_00780_00920.png is the input --tracks " + dir +
+             "/trail_00780_00920.png: knot never writes over its inputs (see knot render "
+             "--help)\n"},
+    };
+    write_text(dir + "/trail_00780_00920.png", tracks);
+    for (const Case& c : cases) {
+        CAPTURE(c.args);
+        const auto r = run_knot("render --out '" + dir + "' " + c.args, "frame_clash");
+        CHECK(r.status == 2);
+        CHECK(r.err == c.err);
+    }
+    // Nothing was written: the inputs are as they were, no frame 0 appeared.
+    CHECK(read_file(dir + "/frame_00001.png") == tracks);
+    CHECK(read_file(dir + "/in.tracks") == tracks);
+    CHECK(fs::is_symlink(dir + "/frame_00002.png"));
+    CHECK_FALSE(exists(dir + "/frame_00000.png"));
+    // A frame outside the range is no clash: frame 1 stays, frames 3 and 4 are written.
+    const auto r = run_knot("render --out '" + dir + "' --from 3 --to 4 --tracks '" + dir +
+                                "/frame_00001.png'",
+                            "frame_clash_ok");
+    CHECK(r.status == 0);
+    CHECK(read_file(dir + "/frame_00001.png") == tracks);
+}
