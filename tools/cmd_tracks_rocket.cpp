@@ -68,9 +68,30 @@ int run_export(const ExportArgs& a) {
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
     const Timeline& clock = loaded.tracks.timeline; // the track file's timeline line
     const RocketExport e = export_rocket(loaded.tracks, clock);
+    namespace fs = std::filesystem;
+    // All the .track files or none: every one is written whole to its
+    // temporary before the first is renamed into place (a full disk leaves no
+    // half set), and before FILE.rocket, so that a folder that cannot be
+    // written leaves no .rocket either.
+    std::vector<std::unique_ptr<OutputFile>> files;
     if (!a.track_files.empty())
-        for (const RocketTrack& t : e.tracks)
+        for (const RocketTrack& t : e.tracks) {
             refuse_outside(a.prefix, t.name, "the Rocket track name '" + t.name + "'");
+            const fs::path path =
+                fs::path(a.track_files) / rocket_track_file_name(a.prefix, t.name);
+            // Each .track file is an output like FILE.rocket (distinct names for distinct tracks).
+            refuse_output_clashes({{"--tracks", a.tracks}},
+                                  {{"", a.file}, {"--track-files", path.string()}});
+            std::error_code ec;
+            fs::create_directories(path.parent_path(), ec);
+            if (ec)
+                throw std::runtime_error("cannot create folder " +
+                                         shown_path(path.parent_path().string()) + ": " +
+                                         ec.message());
+            files.push_back(std::make_unique<OutputFile>(path.string()));
+            const std::vector<std::uint8_t> bytes = write_rocket_track(t);
+            files.back()->write(bytes.data(), bytes.size());
+        }
     print_notes(e.notes);
     std::size_t keys = 0;
     for (const RocketTrack& t : e.tracks)
@@ -83,23 +104,6 @@ int run_export(const ExportArgs& a) {
                     static_cast<long long>(rows));
     }
     if (!a.track_files.empty()) {
-        namespace fs = std::filesystem;
-        // All the files or none: every one is written whole to its temporary
-        // before the first is renamed into place (a full disk leaves no half set).
-        std::vector<std::unique_ptr<OutputFile>> files;
-        for (const RocketTrack& t : e.tracks) {
-            const fs::path path =
-                fs::path(a.track_files) / rocket_track_file_name(a.prefix, t.name);
-            std::error_code ec;
-            fs::create_directories(path.parent_path(), ec);
-            if (ec)
-                throw std::runtime_error("cannot create folder " +
-                                         shown_path(path.parent_path().string()) + ": " +
-                                         ec.message());
-            files.push_back(std::make_unique<OutputFile>(path.string()));
-            const std::vector<std::uint8_t> bytes = write_rocket_track(t);
-            files.back()->write(bytes.data(), bytes.size());
-        }
         for (const auto& f : files)
             f->commit();
         std::printf("wrote %zu .track files (%zu keys) into %s as %s\n", e.tracks.size(), keys,

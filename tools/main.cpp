@@ -13,6 +13,9 @@
 #include <sstream>
 #include <string>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 namespace {
 
 #if defined(KNOT_HAVE_PLAYER)
@@ -130,9 +133,26 @@ int run(int argc, char** argv) {
     }
 }
 
+// A closed stdin, stdout or stderr (`2>&-`) would be the number of the next
+// file knot opens, and what it prints would land in that file (notes in a
+// .track file). Each is held by /dev/null opened the wrong way round: a
+// print to it still fails (EBADF, reported for stdout), and no output takes
+// its number.
+void hold_closed_standard_streams() {
+    for (int fd = 0; fd <= 2; ++fd) {
+        if (::fcntl(fd, F_GETFD) >= 0 || errno != EBADF) continue;
+        const int held = ::open("/dev/null", fd == 0 ? O_WRONLY : O_RDONLY);
+        if (held > fd) {
+            ::dup2(held, fd);
+            ::close(held);
+        }
+    }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
+    hold_closed_standard_streams();
     knot::cli::remove_temporaries_on_stop_signals();
     // A closed pipe is a write error to report ("write failed: Broken pipe",
     // exit 1, temporaries removed), not a silent death by SIGPIPE.

@@ -457,3 +457,31 @@ TEST_CASE("a PNG frame --out writes is a clash too: named like another path, or 
     CHECK(r.status == 0);
     CHECK(read_file(dir + "/frame_00001.png") == tracks);
 }
+
+TEST_CASE("a closed stderr or stdout is never the number of an output file") {
+    const std::string dir = fresh_dir("closed_streams");
+    // export-rocket's notes go to stderr while its .track files are open.
+    REQUIRE(run_bash(kKnot + " tracks export-rocket --track-files '" + dir +
+                     "/t' >/dev/null 2>&-; echo $? >'" + dir + "/status'") == 0);
+    CHECK(read_file(dir + "/status") == "0\n");
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(dir + "/t")) {
+        CAPTURE(e.path());
+        const std::string bytes = read_file(e.path().string());
+        REQUIRE(bytes.size() >= 4);
+        const std::size_t keys = static_cast<unsigned char>(bytes[0]) |
+                                 static_cast<std::size_t>(static_cast<unsigned char>(bytes[1]))
+                                     << 8;
+        CHECK(bytes.size() == 4 + 9 * keys); // the count, then 9 bytes a key: nothing else
+        ++files;
+    }
+    CHECK(files == 90);
+    // stdout closed: the summary cannot be printed (exit 1), the PNG is whole.
+    REQUIRE(run_bash(kKnot + " plot fade --from 0 --to 10 --out '" + dir + "/p.png' >&- 2>'" + dir +
+                     "/err'; echo $? >'" + dir + "/status'") == 0);
+    CHECK(read_file(dir + "/status") == "1\n");
+    CHECK(read_file(dir + "/err") ==
+          "knot: cannot write stdout: write failed: Bad file descriptor\n");
+    CHECK(read_file(dir + "/p.png").substr(1, 3) == "PNG");
+    CHECK(read_file(dir + "/p.png").find("knot plot:") == std::string::npos);
+}

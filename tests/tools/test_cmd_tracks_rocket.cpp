@@ -289,3 +289,27 @@ TEST_CASE("export-rocket --track-files never writes outside its folder") {
     CHECK(r.status == 0);
     CHECK(r.err == "knot: note: 45 tracks with no keys in the Rocket data kept their own keys\n");
 }
+
+TEST_CASE("export-rocket: the .track files are checked before FILE.rocket is written") {
+    const std::string dir = knot::test::fresh_dir("cmd_rocket_order");
+    knot::test::write_text(dir + "/file", "");
+    auto r =
+        run_knot("tracks export-rocket '" + dir + "/x.rocket' --track-files '" + dir + "/file'",
+                 "rocket_order_file");
+    CHECK(r.status == 1);
+    CHECK(r.err == "knot: cannot create folder " + dir + "/file: Not a directory\n");
+    CHECK_FALSE(knot::test::exists(dir + "/x.rocket"));
+    // A .track file that is the --tracks input is refused like any output.
+    knot::test::write_text(dir + "/sync_fade.track", "track fade q=8\n  0 1\n");
+    r = run_knot("tracks export-rocket --track-files '" + dir + "' --tracks '" + dir +
+                     "/sync_fade.track'",
+                 "rocket_order_input");
+    CHECK(r.status == 2);
+    CHECK(r.err == dir +
+                       "/sync_fade.track: note: 1 of 47 tracks from this file (fade), the other 46 "
+                       "built in (knot tracks list shows them all)\nknot: --track-files " +
+                       dir + "/sync_fade.track is the input --tracks " + dir +
+                       "/sync_fade.track: knot never writes over its inputs (see knot tracks "
+                       "export-rocket --help)\n");
+    CHECK(knot::test::read_file(dir + "/sync_fade.track") == "track fade q=8\n  0 1\n");
+}
