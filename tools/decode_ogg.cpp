@@ -8,6 +8,7 @@
 #define STB_VORBIS_HEADER_ONLY
 #include <stb_vorbis.h>
 
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <stdexcept>
@@ -158,7 +159,11 @@ DecodedSound decode_ogg(const std::string& bytes, std::int64_t max_frames) {
         throw std::runtime_error(
             "an Ogg Vorbis file with a rate or channel count knot does not play");
     Resampler resampler(static_cast<int>(info.sample_rate), 2, max_frames);
-    resampler.expect(stb_vorbis_stream_length_in_samples(v.get())); // from the last page
+    // Room for the length the last page claims, but no more than 64 frames
+    // a byte of the file (music at 8 kbps has 8): a small file claiming
+    // hours gets no 110 MiB; a real one longer than that grows.
+    resampler.expect(std::min<std::int64_t>(stb_vorbis_stream_length_in_samples(v.get()),
+                                            64 * static_cast<std::int64_t>(bytes.size())));
     std::vector<short> chunk(4096 * 2);
     while (!resampler.full()) {
         const int n = stb_vorbis_get_samples_short_interleaved(v.get(), 2, chunk.data(),

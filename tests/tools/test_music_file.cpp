@@ -38,6 +38,16 @@ std::string write_music(const std::string& name, const std::string& bytes) {
     return path;
 }
 
+// load_music_file's one-line refusal of path, or "loaded".
+std::string refusal(const std::string& path) {
+    try {
+        (void)load_music_file(path);
+        return "loaded";
+    } catch (const std::runtime_error& e) {
+        return e.what();
+    }
+}
+
 std::vector<std::int16_t> frame_of(Soundtrack& s, Frame k) {
     std::vector<std::int16_t> out(kValues, 12345);
     s.render_frame(k, out.data());
@@ -348,6 +358,31 @@ TEST_CASE("an MS ADPCM WAV decodes to the format's definition, block for block, 
     }
 }
 
+TEST_CASE("a WAV with an odd-sized or 5000-byte fmt chunk and other chunks before its data decodes "
+          "sample for sample") {
+    // SDL reads at most 1046 bytes of a fmt chunk; the pieces it is given
+    // copy that much of it, padded to an even size as chunks are.
+    std::vector<int> samples;
+    for (int n = 0; n < 3000; ++n)
+        samples.push_back((n * 7717) % 60001 - 30000);
+    std::string data;
+    for (const int v : samples)
+        put_le(data, static_cast<std::uint32_t>(v) & 0xffff, 2);
+    for (const std::size_t extra : {std::size_t{1}, std::size_t{5000}}) {
+        CAPTURE(extra);
+        std::string fmt = fmt_fields(1, 1, 48000, 96000, 2, 16) + std::string(extra, '\x55');
+        std::string wav = riff_wav(fmt, data);
+        // A LIST chunk of 3 bytes (and its pad byte) between fmt and data.
+        const std::size_t at = wav.find("data");
+        wav.insert(at, std::string("LIST\x03\0\0\0abc\0", 12));
+        if (extra % 2) wav.insert(at, 1, '\0'); // the odd fmt chunk's pad byte
+        const MusicFile music = load_music_file(write_music("chunks.wav", wav));
+        REQUIRE(music.pcm.size() == 2 * samples.size());
+        for (std::size_t i = 0; i < samples.size(); ++i)
+            REQUIRE(music.pcm[2 * i] == samples[i]);
+    }
+}
+
 TEST_CASE("24- and 32-bit WAVs keep their top 16 bits") {
     const std::string b24 =
         wav_file(1, 1, 48000, 24, std::string("\x56\x34\x12\x00\x00\x80\xff\xff\x7f", 9));
@@ -439,14 +474,9 @@ TEST_CASE("an Ogg whose Vorbis setup claims huge codebooks is refused at stb_vor
         b.put(0, 1);         // the one value (1024^(1/30) < 2)
     }
     const std::string path = write_music("codebooks.ogg", vorbis_headers(2, 44100, b.bytes));
-    try {
-        (void)load_music_file(path);
-        FAIL("loaded");
-    } catch (const std::runtime_error& e) {
-        CHECK(std::string(e.what()) ==
-              path + ": its Vorbis setup asks for more than 16 MiB of memory (real music needs "
-                     "under 1 MiB): a damaged file");
-    }
+    CHECK(refusal(path) == path +
+                               ": its Vorbis setup asks for more than 16 MiB of memory (real music "
+                               "needs under 1 MiB): a damaged file");
 }
 
 TEST_CASE("an Ogg Vorbis file of 0 or 255 channels, or at 0 Hz, says so in one line") {
@@ -464,13 +494,25 @@ TEST_CASE("an Ogg Vorbis file of 0 or 255 channels, or at 0 Hz, says so in one l
                "an Ogg Vorbis file at 4000000000 Hz (knot plays 1 to 1000000 Hz)"}}) {
         const std::string path = write_music("id.ogg", vorbis_headers(c.channels, c.rate, ""));
         CAPTURE(c.why);
-        try {
-            (void)load_music_file(path);
-            FAIL("loaded");
-        } catch (const std::runtime_error& e) {
-            CHECK(std::string(e.what()) == path + ": " + c.why);
-        }
+        CHECK(refusal(path) == path + ": " + c.why);
     }
+}
+
+TEST_CASE("an Ogg whose last page claims 2^40 samples gets room for its bytes, not for 10 "
+          "minutes") {
+    std::string ogg = read_file(std::string(KNOT_TEST_DATA_DIR) + "/tools/data/tone.ogg");
+    const std::size_t last = ogg.rfind("OggS");
+    ogg.replace(last + 6, 8, std::string("\0\0\0\0\0\x01\0\0", 8)); // granule 2^40
+    std::string page = ogg.substr(last);
+    page.replace(22, 4, std::string(4, '\0'));
+    const std::uint32_t crc = ogg_crc(page);
+    for (int i = 0; i < 4; ++i)
+        ogg[last + 22 + static_cast<std::size_t>(i)] = static_cast<char>((crc >> (8 * i)) & 0xff);
+    const MusicFile music = load_music_file(write_music("granule.ogg", ogg));
+    CHECK(!music.pcm.empty());
+    CHECK(music.pcm.size() <= 2 * 24000u); // at most its 0.5 s at 48000 Hz
+    // 64 frames a byte of the file at most; the claim would have been 10 minutes.
+    CHECK(music.pcm.capacity() <= 2 * 64 * ogg.size());
 }
 
 TEST_CASE("to_soundtrack_pcm: a constant stays constant at any rate; max_frames cuts") {
@@ -724,12 +766,7 @@ TEST_CASE("a broken XM, S3M or IT is one line naming it; a module of no orders h
           Case{"orders.xm", no_orders, "the music file holds no sound (XM module 'knot xm')"}}) {
         const std::string path = write_music(c.name, c.bytes);
         CAPTURE(path);
-        try {
-            (void)load_music_file(path);
-            FAIL("loaded");
-        } catch (const std::runtime_error& e) {
-            CHECK(std::string(e.what()) == path + ": " + c.why);
-        }
+        CHECK(refusal(path) == path + ": " + c.why);
     }
 }
 
