@@ -392,19 +392,27 @@ TEST_CASE(".track file names: PREFIX_NAME.track with -XX escapes") {
 }
 
 TEST_CASE(".track file names in folders: a prefix's folders are matched against the path's") {
-    std::string name, why;
+    struct Case {
+        const char* path;
+        const char* prefix;
+        const char* name; // nullptr: not such a file
+    };
     // What export writes for --prefix data/sync reads back with the same prefix.
-    CHECK(rocket_track_name_of_file("out/data/sync_cam.x.track", "data/sync", name, why));
-    CHECK(name == "cam.x");
-    CHECK(rocket_track_name_of_file("/abs/out/sync_a-3Ab.track", "sync", name, why));
-    CHECK(name == "a:b");
-    CHECK(rocket_track_name_of_file("data/sync_x.track", "data/sync", name, why));
-    CHECK(name == "x");
-    CHECK_FALSE(rocket_track_name_of_file("out/other/sync_x.track", "data/sync", name, why));
-    CHECK(why == "not named data/sync_NAME.track");
-    CHECK_FALSE(rocket_track_name_of_file("sync_x.track", "data/sync", name, why));
-    CHECK_FALSE(rocket_track_name_of_file("/sync_x.track", "data/sync", name, why));
-    CHECK_FALSE(rocket_track_name_of_file("out/", "sync", name, why));
+    const Case cases[] = {{"out/data/sync_cam.x.track", "data/sync", "cam.x"},
+                          {"/abs/out/sync_a-3Ab.track", "sync", "a:b"},
+                          {"data/sync_x.track", "data/sync", "x"},
+                          {"out/other/sync_x.track", "data/sync", nullptr},
+                          {"sync_x.track", "data/sync", nullptr},
+                          {"/sync_x.track", "data/sync", nullptr},
+                          {"out/", "sync", nullptr}};
+    for (const Case& c : cases) {
+        CAPTURE(c.path);
+        std::string name, why;
+        const bool ok = rocket_track_name_of_file(c.path, c.prefix, name, why);
+        CHECK(ok == (c.name != nullptr));
+        CHECK((ok ? name : why) ==
+              (ok ? std::string(c.name) : "not named " + std::string(c.prefix) + "_NAME.track"));
+    }
 }
 
 TEST_CASE(".track paths that would leave their folder") {
