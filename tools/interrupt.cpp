@@ -23,9 +23,20 @@ extern "C" void remove_temporaries_and_stop(int sig) {
 
 } // namespace
 
+const std::vector<int>& stop_signals() {
+    static const std::vector<int> signals = [] {
+        std::vector<int> s = {SIGINT,    SIGTERM, SIGHUP,  SIGQUIT, SIGUSR1, SIGUSR2,  SIGALRM,
+                              SIGVTALRM, SIGPROF, SIGXCPU, SIGIO,   SIGPWR,  SIGSTKFLT};
+        for (int rt = SIGRTMIN; rt <= SIGRTMAX; ++rt) // glibc keeps those below SIGRTMIN
+            s.push_back(rt);
+        return s;
+    }();
+    return signals;
+}
+
 void remove_temporaries_on_stop_signals() {
     knot_pid = ::getpid();
-    for (const int sig : kStopSignals) {
+    for (const int sig : stop_signals()) {
         struct sigaction old {};
         if (sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
         struct sigaction act {};
@@ -43,7 +54,7 @@ void restore_default_action(int sig) {
 
 InterruptGuard::InterruptGuard() {
     sigemptyset(&set_);
-    for (const int sig : kStopSignals) {
+    for (const int sig : stop_signals()) {
         // Linux queues a blocked signal even when its action is "ignore", and
         // sigtimedwait would then take it: leave ignored signals alone.
         struct sigaction old {};

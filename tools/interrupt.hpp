@@ -7,13 +7,19 @@
 #include <csignal>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 namespace knot::cli {
 
-inline constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM};
+// The signals that end knot by their default action and come from outside
+// its own code: Ctrl-C and kill (INT, TERM, HUP, QUIT), the user signals, the
+// timers (ALRM, VTALRM, PROF), a CPU-time limit (XCPU: `ulimit -S -t`), IO,
+// PWR, STKFLT and the real-time signals. Not the faults (SEGV, BUS, FPE,
+// ILL, TRAP, SYS), which a blocked signal cannot stand for.
+const std::vector<int>& stop_signals();
 
 // For every command, and for a render before its InterruptGuard exists: a
-// signal of kStopSignals removes the temporaries of the outputs being written
+// signal of stop_signals() removes the temporaries of the outputs being written
 // (engine/atomic_file.hpp's remove_temporaries), then ends knot by its default
 // action as before (exit status 128 + signal). A signal ignored at start stays
 // ignored. Called once, first thing in main.
@@ -28,15 +34,12 @@ struct Interrupted : std::runtime_error {
     int signal;
 };
 
-// While alive, the signals whose default action ends knot (kStopSignals:
-// SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM) are blocked in
-// this thread and in every thread it starts afterwards, and a watcher thread
-// records them. (SIGPIPE and SIGXFSZ are ignored for good by main: a write
-// then fails with EPIPE or EFBIG and is reported like any write error.) A
-// signal that was ignored when knot started (nohup, `cmd &` in a script) stays
-// ignored, as shells expect: it is not blocked, so it is not recorded either.
-// Create it before the first temporary file, so no signal can end knot by its
-// default action while a temporary exists.
+// While alive, the signals of stop_signals() are blocked in this thread and in every thread it
+// starts afterwards, and a watcher thread records them. (SIGPIPE and SIGXFSZ are ignored for good
+// by main: a write then fails with EPIPE or EFBIG and is reported like any write error.) A signal
+// that was ignored when knot started (nohup, `cmd &` in a script) stays ignored, as shells expect:
+// it is not blocked, so it is not recorded either. Create it before the first temporary file, so no
+// signal can end knot by its default action while a temporary exists.
 class InterruptGuard {
   public:
     InterruptGuard();

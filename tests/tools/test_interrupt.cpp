@@ -43,7 +43,7 @@ int child_signalled_mid_write(const std::string& dir, int sig, bool ignore) {
 } // namespace
 
 TEST_CASE("a stop signal mid-write removes the temporary, then ends the process by it") {
-    for (const int sig : knot::cli::kStopSignals) {
+    for (const int sig : knot::cli::stop_signals()) {
         CAPTURE(sig);
         const std::string dir = knot::test::fresh_dir("stop_signal_" + std::to_string(sig));
         const int status = child_signalled_mid_write(dir, sig, false);

@@ -122,3 +122,20 @@ TEST_CASE("SIGQUIT stops a render blocked on a --y4m - reader that stopped readi
     for (const auto& entry : std::filesystem::directory_iterator(dir + "/frames"))
         CHECK(entry.path().extension() == ".png");
 }
+
+TEST_CASE("a CPU-time limit (ulimit -S -t 1) stops a long render like a signal: 128 + SIGXCPU") {
+    const std::string dir = fresh_dir("interrupt_cpu");
+    // The soft limit sends SIGXCPU after one second of CPU time, thousands
+    // of frames before the end; its default action would dump core and leave
+    // the video's temporary behind.
+    REQUIRE(run_bash("d='" + dir + "'\n( ulimit -S -t 1; exec '" + std::string(KNOT_BINARY) +
+                     "' render --jobs 1 --out \"$d/frames\" --y4m \"$d/v.y4m\" ) >/dev/null "
+                     "2>\"$d/err\"; echo $? >\"$d/status\"\n") == 0);
+    CHECK(read_file(dir + "/status") == std::to_string(128 + SIGXCPU) + "\n");
+    CHECK(read_file(dir + "/err") == interrupted_message(SIGXCPU));
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+        names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    CHECK(names == std::vector<std::string>{"err", "frames", "status"}); // no video, no temp
+}
