@@ -69,6 +69,11 @@ std::string frame_name(Frame f) {
     return buf;
 }
 
+// DIR/NAME, with no doubled slash when DIR ends in one ("out/").
+std::string in_folder(const std::string& dir, const std::string& name) {
+    return (std::filesystem::path(dir) / name).string();
+}
+
 void make_output_dir(const std::string& dir) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
@@ -124,7 +129,7 @@ void add_frames_named(const RenderPlan& p, const std::string& dir,
                       const std::vector<NamedPath>& inputs, std::vector<NamedPath>& outputs) {
     std::vector<NamedPath> frames;
     const auto add = [&](const std::string& name) {
-        const NamedPath frame{"--out", dir + "/" + name};
+        const NamedPath frame{"--out", in_folder(dir, name)};
         if (std::none_of(frames.begin(), frames.end(),
                          [&](const NamedPath& f) { return f.path == frame.path; }))
             frames.push_back(frame);
@@ -219,7 +224,7 @@ void render_pictures(const RenderArgs& a, const RenderPlan& p, const Demo& demo,
                 render_frame(demo, f, p.options, fb);
             }
             if (p.write_pngs)
-                write_file_atomic(a.out + "/" + frame_name(f),
+                write_file_atomic(in_folder(a.out, frame_name(f)),
                                   encode_png(pixels, p.width, p.height, p.width));
             std::vector<std::uint8_t> yuv;
             if (video || mp4) append_y4m_frame(pixels, p.width, p.height, p.width, p.chroma, yuv);
@@ -239,7 +244,7 @@ void print_summary(const RenderArgs& a, const RenderPlan& p, bool video) {
     const Frame end = p.frame(p.frames - 1);
     if (p.write_pngs && frames == 1)
         std::printf("knot render: 1 frame, %s\n",
-                    shown_path(a.out + "/" + frame_name(p.from)).c_str());
+                    shown_path(in_folder(a.out, frame_name(p.from))).c_str());
     else if (p.write_pngs)
         std::printf("knot render: %lld frames in %s (%s .. %s)\n", frames,
                     shown_path(a.out).c_str(), frame_name(p.from).c_str(), frame_name(end).c_str());
@@ -271,7 +276,7 @@ int run_trail(const RenderArgs& a) {
     char name[48];
     std::snprintf(name, sizeof name, "trail_%05d_%05d.png", static_cast<int>(range.from),
                   static_cast<int>(range.to));
-    const std::string path = a.out + "/" + name;
+    const std::string path = in_folder(a.out, name);
     refuse_output_clashes(render_inputs(a), {{"--out", path}});
     const LoadedDemo loaded = load_demo_or_fail(a.tracks, load_user_textures(a.textures));
     make_output_dir(a.out);

@@ -44,6 +44,8 @@ TEST_CASE("a path with control characters stays on one line in every message tha
          "knot: cannot write " + q + "/no\\ndir/v.y4m\": No such file or directory\n"},
         {"render --from 0 --to 0 --out '" + d + "/f\nx'", 0,
          "knot render: 1 frame, " + q + "/f\\nx/frame_00000.png\"\n", ""},
+        {"render --from 0 --to 0 --out '" + d + "/slash/'", 0,
+         "knot render: 1 frame, " + d + "/slash/frame_00000.png\n", ""}, // no doubled slash
         {"render --from 0 --to 0 --wav '" + d + "/w\n.wav'", 0,
          "knot render: 1 frame of sound (960 samples at 48000 Hz) in " + q + "/w\\n.wav\"\n", ""},
         {"render --from 0 --to 0 --texture 'morph.checks=" + d + "/t\n.png'", 1, "",
