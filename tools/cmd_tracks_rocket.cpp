@@ -51,10 +51,8 @@ std::string ends(const std::string& s, std::size_t n) {
 // A .track file goes into the --track-files folder, never beside or above it
 // (a prefix "../x" or "/tmp/x", a name with ".." in it).
 void refuse_outside(const std::string& prefix, const std::string& name, const std::string& what) {
-    const std::string file = rocket_track_file_name(prefix, name);
-    if (!stays_inside_folder(file))
-        throw UsageError(what + ": the .track file " + shown_path(file) +
-                         " would be outside the --track-files folder");
+    if (!stays_inside_folder(rocket_track_file_name(prefix, name)))
+        throw UsageError(what + " puts .track files outside the --track-files folder");
 }
 
 int run_export(const ExportArgs& a) {

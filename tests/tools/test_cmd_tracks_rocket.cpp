@@ -255,16 +255,15 @@ TEST_CASE("export-rocket --track-files never writes outside its folder") {
         std::string prefix, err;
     };
     const Case cases[] = {
-        {"../x", "knot: --prefix ../x: the .track file ../x_NAME.track would be outside the "
-                 "--track-files folder (see knot tracks export-rocket --help)\n"},
-        {"a/../../x", "knot: --prefix a/../../x: the .track file a/../../x_NAME.track would be "
-                      "outside the --track-files folder (see knot tracks export-rocket --help)\n"},
-        // Not under the test's folder: the prefix is path-encoded as Rocket does
-        // (a '-' in the build folder's name would show as "-2D").
-        {"/knotabs/x", "knot: --prefix /knotabs/x: the .track file /knotabs/x_NAME.track would be "
-                       "outside the --track-files folder (see knot tracks export-rocket --help)\n"},
-        {"/a-b/x", "knot: --prefix /a-b/x: the .track file /a-2Db/x_NAME.track would be outside "
-                   "the --track-files folder (see knot tracks export-rocket --help)\n"},
+        {"../x", "knot: --prefix ../x puts .track files outside the --track-files folder (see "
+                 "knot tracks export-rocket --help)\n"},
+        {"a/../../x", "knot: --prefix a/../../x puts .track files outside the --track-files "
+                      "folder (see knot tracks export-rocket --help)\n"},
+        // Named as given, not path-encoded as Rocket names its files ('-' as "-2D").
+        {"/knotabs/x", "knot: --prefix /knotabs/x puts .track files outside the --track-files "
+                       "folder (see knot tracks export-rocket --help)\n"},
+        {"/a-b/x", "knot: --prefix /a-b/x puts .track files outside the --track-files folder "
+                   "(see knot tracks export-rocket --help)\n"},
     };
     for (const Case& c : cases) {
         CAPTURE(c.prefix);
