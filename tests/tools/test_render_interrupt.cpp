@@ -17,6 +17,19 @@
 
 using namespace knot::test;
 
+namespace {
+
+// The names in a folder, sorted.
+std::vector<std::string> sorted_names(const std::string& dir) {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+        names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+} // namespace
+
 TEST_CASE("render interrupted by SIGTERM leaves only whole frames and no video") {
     const std::string dir = fresh_dir("interrupt");
     const std::string status = dir + "/../interrupt.status";
@@ -74,11 +87,8 @@ TEST_CASE("render interrupted while it makes the soundtrack: no WAV, exit 128 + 
     REQUIRE(std::system(("bash '" + dir + "/../interrupt_wav.sh'").c_str()) == 0);
     CHECK(read_file(dir + "/../interrupt_wav.status") == "143\n");
     CHECK(read_file(dir + "/err") == interrupted_message(SIGTERM));
-    std::vector<std::string> names;
-    for (const auto& entry : std::filesystem::directory_iterator(dir))
-        names.push_back(entry.path().filename().string());
-    std::sort(names.begin(), names.end());
-    CHECK(names == std::vector<std::string>{"err", "v.y4m"}); // the FIFO stays, nothing else
+    CHECK(sorted_names(dir) ==
+          std::vector<std::string>{"err", "v.y4m"}); // the FIFO stays, nothing else
 }
 
 TEST_CASE("SIGQUIT, SIGUSR1, SIGUSR2 and SIGALRM stop a render as SIGTERM does") {
@@ -97,11 +107,8 @@ TEST_CASE("SIGQUIT, SIGUSR1, SIGUSR2 and SIGALRM stop a render as SIGTERM does")
                          std::string(name) + " $p\nwait $p; echo $? >\"$d/status\"\n") == 0);
         CHECK(read_file(dir + "/status") == std::to_string(128 + number) + "\n");
         CHECK(read_file(dir + "/err") == interrupted_message(number));
-        std::vector<std::string> names;
-        for (const auto& entry : std::filesystem::directory_iterator(dir))
-            names.push_back(entry.path().filename().string());
-        std::sort(names.begin(), names.end());
-        CHECK(names == std::vector<std::string>{"err", "frames", "status"}); // no video, no temp
+        CHECK(sorted_names(dir) ==
+              std::vector<std::string>{"err", "frames", "status"}); // no video, no temp
         for (const auto& entry : std::filesystem::directory_iterator(dir + "/frames"))
             CHECK(entry.path().extension() == ".png");
     }
@@ -133,9 +140,6 @@ TEST_CASE("a CPU-time limit (ulimit -S -t 1) stops a long render like a signal: 
                      "2>\"$d/err\"; echo $? >\"$d/status\"\n") == 0);
     CHECK(read_file(dir + "/status") == std::to_string(128 + SIGXCPU) + "\n");
     CHECK(read_file(dir + "/err") == interrupted_message(SIGXCPU));
-    std::vector<std::string> names;
-    for (const auto& entry : std::filesystem::directory_iterator(dir))
-        names.push_back(entry.path().filename().string());
-    std::sort(names.begin(), names.end());
-    CHECK(names == std::vector<std::string>{"err", "frames", "status"}); // no video, no temp
+    CHECK(sorted_names(dir) ==
+          std::vector<std::string>{"err", "frames", "status"}); // no video, no temp
 }
