@@ -3,6 +3,7 @@
 #include "tools/music_file.hpp"
 
 #include "engine/synth.hpp"
+#include "splines/shown_path.hpp"
 #include "tools/input_file.hpp"
 #include "tools/music_decoders.hpp"
 
@@ -98,17 +99,18 @@ MusicFile load_music_file(const std::string& path) {
     try {
         std::string bytes, why;
         if (!read_input_file(path, kMaxMusicFileBytes, "music file", bytes, why))
-            throw std::runtime_error(path + ": cannot read the music file: " + why);
+            throw std::runtime_error(shown_path(path) + ": cannot read the music file: " + why);
         return decode_music(path, bytes);
     } catch (const std::bad_alloc&) { // a memory limit (ulimit -v) lower than the file needs
-        throw std::runtime_error(path + ": not enough memory to read and decode the music file");
+        throw std::runtime_error(shown_path(path) +
+                                 ": not enough memory to read and decode the music file");
     }
 }
 
 MusicFile decode_music(const std::string& path, const std::string& bytes,
                        std::int64_t max_seconds) {
     const std::int64_t max_frames = max_seconds * kMusicRate;
-    if (bytes.empty()) throw std::runtime_error(path + ": the music file is empty");
+    if (bytes.empty()) throw std::runtime_error(shown_path(path) + ": the music file is empty");
     MusicFile music;
     music.path = path;
     std::string what;
@@ -137,11 +139,12 @@ MusicFile decode_music(const std::string& path, const std::string& bytes,
                 "not a music file knot reads (WAV, Ogg Vorbis, or a MOD, XM, S3M or IT module)");
         }
     } catch (const std::runtime_error& e) {
-        throw std::runtime_error(path + ": " + e.what());
+        throw std::runtime_error(shown_path(path) + ": " + e.what());
     }
     std::int64_t frames = static_cast<std::int64_t>(music.pcm.size() / 2);
     if (frames == 0)
-        throw std::runtime_error(path + ": the music file holds no sound (" + what + ")");
+        throw std::runtime_error(shown_path(path) + ": the music file holds no sound (" + what +
+                                 ")");
     if (frames > max_frames) {
         music.cut = true;
         frames = max_frames;
@@ -150,7 +153,7 @@ MusicFile decode_music(const std::string& path, const std::string& bytes,
                                      static_cast<std::size_t>(frames / synth::kSamplesPerFrame)));
     }
     music.summary =
-        base_name(path) + ": " + what + ", " + duration(frames) +
+        shown_path(base_name(path)) + ": " + what + ", " + duration(frames) +
         (music.cut ? " (cut at " + duration(max_frames) + ", the longest knot plays)" : "");
     return music;
 }

@@ -15,6 +15,7 @@ TEST_CASE("a path with control characters stays on one line in every message tha
     // The test folder's own name is plain, so it shows as it is.
     write_text(d + "/t\x1b.tracks", "track fade q=8\n  0 1 banana\n");
     write_text(d + "/ok\n.tracks", "track fade q=8\n  0 1\n");
+    write_text(d + "/e\t.ogg", "");
     struct Case {
         std::string args;
         int status;
@@ -53,6 +54,10 @@ TEST_CASE("a path with control characters stays on one line in every message tha
         {"render --texture 'a\nb'", 2, "",
          "knot: --texture 'a\\nb': expected NAME=FILE.png (NAME one of morph.checks, "
          "tunnel.wall, chrome.map) (see knot render --help)\n"},
+        {"render --from 0 --to 0 --music '" + d + "/m\n.xm' --wav '" + d + "/m.wav'", 1, "",
+         "knot: " + q + "/m\\n.xm\": cannot read the music file: No such file or directory\n"},
+        {"render --from 0 --to 0 --music '" + d + "/e\t.ogg' --wav '" + d + "/e.wav'", 1, "",
+         "knot: " + q + "/e\\t.ogg\": the music file is empty\n"},
         {"plot fade --from 0 --to 10 --out '" + d + "/p\n.png'", 0,
          "knot plot: " + q + "/p\\n.png\" (960x540, frames 0..10)\n", ""},
         {"tracks dump --out '" + d + "/x\ty/t'", 1, "",
