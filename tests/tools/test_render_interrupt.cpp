@@ -97,7 +97,10 @@ TEST_CASE("SIGQUIT, SIGUSR1, SIGUSR2 and SIGALRM stop a render as SIGTERM does")
     // with SIGQUIT ignored, and knot keeps an ignored signal ignored.
     const std::pair<const char*, int> signals[] = {
         {"QUIT", SIGQUIT}, {"USR1", SIGUSR1}, {"USR2", SIGUSR2}, {"ALRM", SIGALRM}};
-    for (const auto& [name, number] : signals) {
+    for (const auto& signal : signals) {
+        // Not a structured binding: clang 14 cannot capture one in CAPTURE's lambda.
+        const char* const name = signal.first;
+        const int number = signal.second;
         CAPTURE(name);
         const std::string dir = fresh_dir(std::string("interrupt_") + name);
         REQUIRE(run_bash("d='" + dir + "'\nenv --default-signal=QUIT '" + std::string(KNOT_BINARY) +
