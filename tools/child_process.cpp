@@ -155,14 +155,26 @@ ChildProcess::ChildProcess(const std::string& program, const std::vector<std::st
 ChildProcess::~ChildProcess() {
     for (Input& in : inputs_)
         close_fd(in.fd);
-    if (pid_ > 0 && status_ < 0) {
-        ::kill(pid_, SIGKILL);
-        int st = 0;
-        while (::waitpid(pid_, &st, 0) < 0 && errno == EINTR) {
-        }
-    }
+    if (pid_ > 0 && status_ < 0) kill_group();
     close_fd(out_fd_);
     close_fd(err_fd_);
+}
+
+bool ChildProcess::exited() const {
+    siginfo_t info{};
+    return ::waitid(P_PID, static_cast<id_t>(pid_), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
+           info.si_pid == pid_;
+}
+
+void ChildProcess::kill_group() {
+    // The group first: programs the child started would hold its pipes open.
+    // Its id is the child's, which is ours until it is waited for below.
+    ::kill(-pid_, SIGKILL);
+    ::kill(pid_, SIGKILL);
+    int st = 0;
+    while (::waitpid(pid_, &st, 0) < 0 && errno == EINTR) {
+    }
+    status_ = WIFEXITED(st) ? WEXITSTATUS(st) : WIFSIGNALED(st) ? 128 + WTERMSIG(st) : 1;
 }
 
 void ChildProcess::close_fd(int& fd) {
@@ -191,23 +203,25 @@ void ChildProcess::close_input(int input) {
     if (in.at == in.bytes.size()) close_fd(in.fd);
 }
 
-void ChildProcess::read_from(int& fd, std::string& into, std::size_t keep) {
+bool ChildProcess::read_from(int& fd, std::string& into, std::size_t keep) {
     char buf[65536];
     const ssize_t n = ::read(fd, buf, sizeof buf);
     if (n == 0) {
         close_fd(fd); // end of file: the child closed it or exited
-        return;
+        return true;
     }
     if (n < 0) {
-        if (errno != EAGAIN && errno != EINTR) close_fd(fd);
-        return;
+        if (errno == EAGAIN || errno == EINTR) return false;
+        close_fd(fd);
+        return true;
     }
     into.append(buf, static_cast<std::size_t>(n));
     if (keep > 0 && into.size() > keep) into.erase(0, into.size() - keep);
+    return true;
 }
 
 // One poll round: writes what the inputs take, reads what the outputs have.
-void ChildProcess::step(int timeout_ms) {
+bool ChildProcess::step(int timeout_ms) {
     std::vector<pollfd> fds;
     std::vector<int> which; // index into inputs_, or -1 stdout, -2 stderr
     for (std::size_t i = 0; i < inputs_.size(); ++i) {
@@ -225,13 +239,14 @@ void ChildProcess::step(int timeout_ms) {
         which.push_back(-2);
     }
     const int r = ::poll(fds.data(), fds.size(), timeout_ms);
-    if (r <= 0) return;
+    if (r <= 0) return false;
+    bool moved = false;
     for (std::size_t k = 0; k < fds.size(); ++k) {
         if (fds[k].revents == 0) continue;
         if (which[k] == -1) {
-            read_from(out_fd_, out_, 0);
+            moved = read_from(out_fd_, out_, 0) || moved;
         } else if (which[k] == -2) {
-            read_from(err_fd_, err_, kKeepErr);
+            moved = read_from(err_fd_, err_, kKeepErr) || moved;
         } else {
             Input& in = inputs_[static_cast<std::size_t>(which[k])];
             const ssize_t n = ::write(in.fd, in.bytes.data() + in.at, in.bytes.size() - in.at);
@@ -241,12 +256,15 @@ void ChildProcess::step(int timeout_ms) {
                 close_fd(in.fd);
                 in.bytes.clear();
                 in.at = 0;
+                moved = true;
                 continue;
             }
             in.at += static_cast<std::size_t>(n);
             if (in.at == in.bytes.size() && in.close_when_done) close_fd(in.fd);
+            moved = true;
         }
     }
+    return moved;
 }
 
 bool ChildProcess::pump(const std::function<bool()>& until, const std::function<void()>& on_wait) {
@@ -260,13 +278,28 @@ bool ChildProcess::run(const std::function<bool()>& until, const std::function<v
         ::clock_gettime(CLOCK_MONOTONIC, &t);
         return static_cast<long long>(t.tv_sec) * 1000 + t.tv_nsec / 1000000;
     };
-    long long last = clock_ms();
+    long long last = clock_ms(), moved_at = last;
     for (;;) {
         if (until()) return true;
-        if (broken_ && stop_when_broken) return false;
-        step(50);
+        if (stalled_ || (broken_ && stop_when_broken)) return false;
+        // Exited, yet its pipes are open (a program it started holds them):
+        // what it wrote is there to read, and no input will be read again.
+        if (exited()) {
+            for (int i = 0; i < 64 && step(0); ++i) {
+            }
+            return until();
+        }
+        const bool moved = step(50);
+        const long long now = clock_ms();
+        if (moved) {
+            moved_at = now;
+        } else if (stall_ms_ > 0 && now - moved_at >= stall_ms_) {
+            kill_group();
+            stalled_ = true;
+            return false;
+        }
         // on_wait at least every 50 ms, whether or not bytes moved.
-        if (const long long now = clock_ms(); now - last >= 50) {
+        if (now - last >= 50) {
             last = now;
             on_wait();
         }
@@ -285,23 +318,35 @@ int ChildProcess::wait(const std::function<void()>& on_wait) {
             return out_fd_ < 0 && err_fd_ < 0;
         },
         on_wait, false);
-    // Both outputs are at their end: the child is exiting (or has closed them
-    // and goes on, which on_wait can still interrupt).
+    if (status_ >= 0) return status_; // stalled: killed and waited for
+    // Both outputs are at their end or the child has exited: it is exiting
+    // (or has closed them and goes on, which on_wait or the stall limit can
+    // still interrupt).
+    long long waited = 0;
     for (;;) {
-        int st = 0;
-        struct rusage usage {};
-        const pid_t r = ::wait4(pid_, &st, WNOHANG, &usage);
-        if (r == pid_) {
+        if (exited()) {
+            ::kill(-pid_, SIGKILL); // whatever it left running in its group
+            int st = 0;
+            struct rusage usage {};
+            pid_t r;
+            while ((r = ::wait4(pid_, &st, 0, &usage)) < 0 && errno == EINTR) {
+            }
+            if (r != pid_) {
+                status_ = 1;
+                return status_;
+            }
             peak_rss_kb_ = usage.ru_maxrss;
             status_ = WIFEXITED(st) ? WEXITSTATUS(st) : WIFSIGNALED(st) ? 128 + WTERMSIG(st) : 1;
             return status_;
         }
-        if (r < 0 && errno != EINTR) {
-            status_ = 1;
+        if (stall_ms_ > 0 && waited >= stall_ms_) {
+            kill_group();
+            stalled_ = true;
             return status_;
         }
         on_wait();
         sleep_ms(10);
+        waited += 10;
     }
 }
 

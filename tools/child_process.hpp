@@ -43,8 +43,18 @@ class ChildProcess {
     // every 50 ms while nothing moves, and may throw to give up.
     bool pump(const std::function<bool()>& until, const std::function<void()>& on_wait);
     // Closes every input, reads to the end and waits for the child: its exit
-    // status, or 128 + the signal that killed it.
+    // status, or 128 + the signal that killed it. Once the child has exited,
+    // what is left of its process group (a program it started in the
+    // background, holding its pipes open) is killed rather than waited for.
     int wait(const std::function<void()>& on_wait);
+
+    // A child that stops moving is given up: once, for `ms` milliseconds,
+    // it has taken no byte of input, printed nothing and not exited while
+    // pump() or wait() waits on it, its process group is killed (SIGKILL),
+    // stalled() is true, pump() returns false and wait() 128 + 9. 0 (the
+    // default) waits for ever (on_wait can still give up).
+    void set_stall_limit(long long ms) { stall_ms_ = ms; }
+    bool stalled() const { return stalled_; }
 
     // The child's peak resident memory in KiB, once waited for.
     long peak_rss_kb() const { return peak_rss_kb_; }
@@ -62,8 +72,10 @@ class ChildProcess {
     };
     bool run(const std::function<bool()>& until, const std::function<void()>& on_wait,
              bool stop_when_broken);
-    void step(int timeout_ms);
-    void read_from(int& fd, std::string& into, std::size_t keep);
+    bool step(int timeout_ms); // true when a byte moved or a pipe closed
+    bool read_from(int& fd, std::string& into, std::size_t keep);
+    bool exited() const; // the child has exited (not yet waited for)
+    void kill_group();   // SIGKILL to the child's process group, then waited for
     void close_fd(int& fd);
 
     pid_t pid_ = -1;
@@ -71,6 +83,8 @@ class ChildProcess {
     int out_fd_ = -1, err_fd_ = -1;
     std::string out_, err_;
     bool broken_ = false; // an input's reader went away with bytes queued
+    long long stall_ms_ = 0;
+    bool stalled_ = false;
     int status_ = -1;     // set once waited for
     long peak_rss_kb_ = 0;
 };

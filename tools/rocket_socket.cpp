@@ -1,9 +1,10 @@
 // POSIX sockets for the Rocket client: a non-blocking connect polled each
 // frame (to each address the host resolved to in turn, until one answers; one
 // that gives no answer within a second is left for the next),
-// reads of whatever arrived, writes queued when the socket is full.
+// reads of what arrived (a frame's worth at most), writes queued when the socket is full.
 #include "tools/rocket_socket.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
@@ -83,10 +84,11 @@ class TcpTransport final : public RocketTransport {
         }
         if (!flush(why)) return false;
         std::uint8_t buf[4096];
-        for (;;) {
-            const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
+        for (std::size_t got = 0; got < kRocketReceiveMax;) {
+            const ssize_t n = ::recv(fd_, buf, std::min(sizeof buf, kRocketReceiveMax - got), 0);
             if (n > 0) {
                 into.insert(into.end(), buf, buf + n);
+                got += static_cast<std::size_t>(n);
                 continue;
             }
             if (n == 0) {
@@ -98,6 +100,7 @@ class TcpTransport final : public RocketTransport {
             why = std::strerror(errno);
             return false;
         }
+        return true; // the rest next frame
     }
 
     bool send(std::span<const std::uint8_t> bytes, std::string& why) override {

@@ -12,6 +12,12 @@
 
 namespace knot::cli {
 
+// What one receive() takes from the socket at most (a frame's worth): an
+// editor sending without pause cannot hold a frame up or fill knot's memory;
+// the rest waits in the socket, and TCP slows the editor down. RocketEditor
+// sends every key it has on connecting, 14 bytes each: 4681 keys a frame.
+inline constexpr std::size_t kRocketReceiveMax = 64 * 1024;
+
 // A transport to address. A host name that is not a numeric address is
 // resolved once, here (before the player starts), never during a frame.
 // Each address the host resolves to is tried in turn until one answers.

@@ -30,12 +30,15 @@ std::string make_own_temp() {
     return name;
 }
 
-// The last line ffmpeg printed (its error), or "".
+// The last line ffmpeg printed (its error), or "": at most kMaxLine bytes
+// of it, so a program printing garbage (no line breaks) gives one short line.
+constexpr std::size_t kMaxLine = 200;
 std::string last_line(const std::string& text) {
     std::size_t end = text.find_last_not_of(" \t\r\n");
     if (end == std::string::npos) return "";
     const std::size_t nl = text.find_last_of("\r\n", end);
     const std::size_t start = nl == std::string::npos ? 0 : nl + 1;
+    if (end + 1 - start > kMaxLine) return text.substr(start, kMaxLine) + "...";
     return text.substr(start, end + 1 - start);
 }
 
@@ -87,14 +90,15 @@ std::string video_container(const std::string& path) {
 
 VideoExport::VideoExport(const std::string& ffmpeg, const std::string& path,
                          const std::string& y4m_header, std::int64_t frames,
-                         std::function<void()> on_wait)
-    : path_(path), out_(path, std::move(on_wait)), frames_(frames) {
+                         std::function<void()> on_wait, long long stall_ms)
+    : path_(path), stall_ms_(stall_ms), out_(path, std::move(on_wait)), frames_(frames) {
     target_ = out_.temp_path();
     if (target_.empty()) target_ = own_temp_ = make_own_temp();
     try {
         std::vector<std::string> args = ffmpeg_video_args(target_, video_container(path));
         args.insert(args.begin(), kFfmpeg);
         ffmpeg_ = std::make_unique<ChildProcess>(ffmpeg, args, 2);
+        ffmpeg_->set_stall_limit(stall_ms);
     } catch (...) {
         if (!own_temp_.empty()) ::unlink(own_temp_.c_str());
         throw;
@@ -114,6 +118,12 @@ void VideoExport::send_sound(const std::vector<std::uint8_t>& wav) {
 
 void VideoExport::fail(const std::function<void()>& on_wait) {
     const int status = ffmpeg_->wait(on_wait); // it has stopped reading: let it finish its error
+    if (ffmpeg_->stalled())
+        throw std::runtime_error(
+            "ffmpeg failed: no progress for " +
+            (stall_ms_ % 1000 == 0 ? std::to_string(stall_ms_ / 1000) + " s"
+                                   : std::to_string(stall_ms_) + " ms") +
+            " (it neither read its input, printed anything nor exited); it was killed");
     std::string why = last_line(ffmpeg_->err());
     // ffmpeg names the file it writes, our temporary; the user knows it by its own name.
     for (std::size_t at = why.find(target_); !target_.empty() && at != std::string::npos;

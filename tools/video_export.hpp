@@ -27,6 +27,12 @@ inline constexpr const char* kFfmpeg = "ffmpeg";
 inline constexpr const char* kFfmpegMissing =
     "ffmpeg not found on PATH: install the Debian package ffmpeg";
 
+// How long ffmpeg may go without taking a byte, printing a line or exiting
+// before it is taken for hung and killed (an encoder at work prints its
+// progress ten times a second; the faststart pass at the end moves a file of
+// a few hundred MB).
+inline constexpr long long kFfmpegStallMs = 60'000;
+
 // ffmpeg's path on $PATH; throws std::runtime_error(kFfmpegMissing).
 std::string find_ffmpeg();
 
@@ -43,8 +49,11 @@ class VideoExport {
     // ffmpeg (a path from find_ffmpeg) and queues the y4m header; all before
     // the first frame. Throws std::runtime_error, leaving nothing behind.
     // on_wait runs while a FIFO waits for its reader (OutputFile) and may throw.
+    // An ffmpeg hung for stall_ms fails the export ("ffmpeg failed: no
+    // progress for 60 s ...").
     VideoExport(const std::string& ffmpeg, const std::string& path, const std::string& y4m_header,
-                std::int64_t frames, std::function<void()> on_wait);
+                std::int64_t frames, std::function<void()> on_wait,
+                long long stall_ms = kFfmpegStallMs);
     ~VideoExport();
     VideoExport(const VideoExport&) = delete;
     VideoExport& operator=(const VideoExport&) = delete;
@@ -65,6 +74,7 @@ class VideoExport {
   private:
     [[noreturn]] void fail(const std::function<void()>& on_wait);
     std::string path_; // as the user gave it, for messages
+    long long stall_ms_;
     OutputFile out_;
     std::string own_temp_; // ffmpeg's file when OutputFile writes straight through
     std::string target_;   // the file ffmpeg writes

@@ -170,6 +170,13 @@ TEST_CASE("render --video: no ffmpeg, an ffmpeg failing midway, an ffmpeg that c
     const std::vector<BrokenFfmpeg> cases = {
         {"render_video_noffmpeg", "", 9,
          "knot: ffmpeg not found on PATH: install the Debian package ffmpeg\n"},
+        // Exits before reading a byte: its status is all there is to tell.
+        {"render_video_exit1", "#!/bin/sh\nexit 1\n", 99, "knot: ffmpeg failed: exit status 1\n"},
+        // 100 KB of stderr with no line break: one line of its first 200 bytes.
+        {"render_video_flood",
+         "#!/bin/sh\nx=" + std::string(50, 'x') +
+             "\ni=0\nwhile [ $i -lt 2000 ]; do printf $x >&2; i=$((i+1)); done\nexit 1\n",
+         99, "knot: ffmpeg failed: " + std::string(200, 'x') + "...\n"},
         // Reads the y4m header, then dies while knot still writes frames (a broken pipe).
         {"render_video_fails",
          "#!/bin/sh\nread -r header\necho 'first line' >&2\necho 'fake: it broke' >&2\nexit 3\n",
@@ -207,6 +214,25 @@ TEST_CASE("render --video: no ffmpeg, an ffmpeg failing midway, an ffmpeg that c
         CHECK(r.out == "");
         CHECK(fs::is_empty(dir));
     }
+}
+
+TEST_CASE("render --video: an ffmpeg that exits leaving a program of its own on the pipes: the "
+          "failure at once, that program killed, nothing written") {
+    const std::string dir = fresh_dir("render_video_leftover");
+    const std::string bin = dir + "/../render_video_leftover_bin";
+    fs::remove_all(bin);
+    // Before, knot read ffmpeg's stdout and stderr (the background program
+    // holds them) until that program exited, after writing `late`; an endless
+    // one hung knot for good.
+    fake_ffmpeg(bin, "(/bin/sleep 1; echo late >'" + bin + "/late') &\nexit 1\n");
+    const auto r = run_knot_env("env PATH='" + bin + "'",
+                                "render --video '" + dir + "/v.mp4' --from 0 --to 99",
+                                "render_video_leftover");
+    CHECK(r.status == 1);
+    CHECK(r.err == "knot: ffmpeg failed: exit status 1\n");
+    CHECK(r.out == "");
+    CHECK(fs::is_empty(dir));
+    CHECK_FALSE(exists(bin + "/late"));
 }
 
 TEST_CASE(

@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 using namespace knot;
@@ -108,6 +109,16 @@ void handshake(ScriptedEditor& editor, Knot& k) {
     }
     CHECK(editor.read(expected.size(), k.pumper()) == expected);
     CHECK(k.client->phase() == RocketClient::Phase::connected);
+}
+
+// Polls a transport until it is connected (bounded).
+bool pump_until_open(RocketTransport& t) {
+    std::string why;
+    for (int i = 0; i < 300; ++i) {
+        if (t.poll(why) == RocketTransport::State::open) return true;
+        usleep(1000);
+    }
+    return false;
 }
 
 // Pumps until cond holds (bounded).
@@ -332,6 +343,35 @@ TEST_CASE("scripted editor: half a command is never applied") {
     REQUIRE(pump_until(k, [&] { return k.client->phase() == RocketClient::Phase::waiting; }));
     CHECK(same_definition(k.zoom(), k.file.tracks[0]));
     CHECK(contains(k.messages, "lost"));
+}
+
+TEST_CASE("an editor sending without pause: a frame reads a frame's worth, the rest waits") {
+    // Before, receive() read until the socket was empty: an editor writing
+    // as fast as knot read held the frame up and grew knot's memory.
+    ScriptedEditor editor;
+    RocketAddress a;
+    a.port = editor.port();
+    const std::unique_ptr<RocketTransport> t = make_tcp_transport(a);
+    std::string why;
+    REQUIRE(t->open(why));
+    REQUIRE(editor.accept([&] { t->poll(why); }));
+    REQUIRE(pump_until_open(*t));
+    const std::size_t total = 1 << 20; // SAVE_TRACKS bytes: far more than the socket holds
+    std::thread flood([&] { editor.write(Bytes(total, 5)); });
+    usleep(100 * 1000); // the socket's buffers fill up (hundreds of KiB)
+    Bytes got;
+    CHECK(t->receive(got, why));
+    CHECK(got.size() == kRocketReceiveMax);
+    for (int i = 0; i < 4000 && got.size() < total; ++i) {
+        const std::size_t before = got.size();
+        REQUIRE(t->receive(got, why));
+        CHECK(got.size() - before <= kRocketReceiveMax);
+        usleep(500);
+    }
+    CHECK(got.size() == total);
+    if (got.size() < total) editor.drop(); // lets the writer fail rather than block
+    flood.join();
+    CHECK(got == Bytes(total, 5));
 }
 
 TEST_CASE("scripted editor: a wrong greeting is not a Rocket editor") {

@@ -248,3 +248,35 @@ TEST_CASE("knot play --rocket without --tracks saves knot.tracks in the working 
     CHECK(saved.ok());
     CHECK(saved.set.tracks.size() == count);
 }
+
+TEST_CASE("knot play --rocket: SAVE_TRACKS into a folder that is gone fails in one line, the "
+          "player and the editor's keys go on, and a later save writes them") {
+    const std::string dir = knot::test::fresh_dir("rocket_player_gone");
+    const std::string path = dir + "/sub/play.tracks";
+    std::filesystem::create_directories(dir + "/sub");
+    knot::test::write_text(path, knot::test::dumped_tracks());
+    const std::vector<std::string> names = expected_names(dumped_set());
+    ScriptedEditor editor;
+    PlayArgs args;
+    args.tracks = path;
+    Player p(args, editor.port());
+    handshake(editor, p, names);
+    editor.write(ScriptedEditor::set_key(index_of(names, "torus.camera.zoom"), 300, 3.0f, 0));
+    REQUIRE(p.until([&] { return p.track("torus.camera.zoom").keys.size() == 1; }));
+    std::filesystem::remove_all(dir + "/sub");
+    editor.write(ScriptedEditor::save());
+    REQUIRE(p.until([&] { return p.said("rocket: SAVE_TRACKS failed: ", true); }));
+    CHECK(p.said("rocket: SAVE_TRACKS failed: cannot write " + path + ": No such file or directory",
+                 true));
+    CHECK_FALSE(p.s.quit);
+    CHECK(p.r->client.phase() == RocketClient::Phase::connected);
+    CHECK(std::filesystem::is_empty(dir)); // no temporary left
+    // The folder is back: the same keys are saved.
+    std::filesystem::create_directories(dir + "/sub");
+    editor.write(ScriptedEditor::save());
+    REQUIRE(p.until([&] { return p.said("rocket: saved ", false); }));
+    const ParsedTracks saved = parse_track_file(knot::test::read_file(path), path);
+    REQUIRE(saved.ok());
+    CHECK(saved.set.tracks[static_cast<std::size_t>(saved.set.find("torus.camera.zoom"))]
+              .keys.size() == 1);
+}
