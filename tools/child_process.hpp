@@ -85,7 +85,7 @@ class ChildProcess {
     bool broken_ = false; // an input's reader went away with bytes queued
     long long stall_ms_ = 0;
     bool stalled_ = false;
-    int status_ = -1;     // set once waited for
+    int status_ = -1; // set once waited for
     long peak_rss_kb_ = 0;
 };
 

@@ -51,8 +51,8 @@ TEST_CASE("VideoExport: an ffmpeg that never reads fails the export after the st
     ::chmod((bin + "/ffmpeg").c_str(), 0755);
     std::string what;
     try {
-        knot::cli::VideoExport mp4(bin + "/ffmpeg", dir + "/v.mp4", "YUV4MPEG2 W320 H200\n", 10,
-                                   [] {}, 300);
+        knot::cli::VideoExport mp4(
+            bin + "/ffmpeg", dir + "/v.mp4", "YUV4MPEG2 W320 H200\n", 10, [] {}, 300);
         mp4.write_frame(std::vector<std::uint8_t>(1 << 20, 0), [] {});
     } catch (const std::runtime_error& e) {
         what = e.what();
