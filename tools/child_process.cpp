@@ -21,6 +21,9 @@ namespace knot::cli {
 
 namespace {
 
+// What is kept of the child's output: its progress lines and its last words
+// (a program printing for ever must not fill knot's memory).
+constexpr std::size_t kKeepOut = 64 * 1024;
 constexpr std::size_t kKeepErr = 4096;
 
 bool is_executable(const std::string& path) {
@@ -221,7 +224,7 @@ bool ChildProcess::read_from(int& fd, std::string& into, std::size_t keep) {
 }
 
 // One poll round: writes what the inputs take, reads what the outputs have.
-bool ChildProcess::step(int timeout_ms) {
+ChildProcess::Moved ChildProcess::step(int timeout_ms) {
     std::vector<pollfd> fds;
     std::vector<int> which; // index into inputs_, or -1 stdout, -2 stderr
     for (std::size_t i = 0; i < inputs_.size(); ++i) {
@@ -239,14 +242,14 @@ bool ChildProcess::step(int timeout_ms) {
         which.push_back(-2);
     }
     const int r = ::poll(fds.data(), fds.size(), timeout_ms);
-    if (r <= 0) return false;
-    bool moved = false;
+    Moved moved;
+    if (r <= 0) return moved;
     for (std::size_t k = 0; k < fds.size(); ++k) {
         if (fds[k].revents == 0) continue;
         if (which[k] == -1) {
-            moved = read_from(out_fd_, out_, 0) || moved;
+            moved.output = read_from(out_fd_, out_, kKeepOut) || moved.output;
         } else if (which[k] == -2) {
-            moved = read_from(err_fd_, err_, kKeepErr) || moved;
+            moved.output = read_from(err_fd_, err_, kKeepErr) || moved.output;
         } else {
             Input& in = inputs_[static_cast<std::size_t>(which[k])];
             const ssize_t n = ::write(in.fd, in.bytes.data() + in.at, in.bytes.size() - in.at);
@@ -256,12 +259,12 @@ bool ChildProcess::step(int timeout_ms) {
                 close_fd(in.fd);
                 in.bytes.clear();
                 in.at = 0;
-                moved = true;
+                moved.input = true;
                 continue;
             }
             in.at += static_cast<std::size_t>(n);
             if (in.at == in.bytes.size() && in.close_when_done) close_fd(in.fd);
-            moved = true;
+            moved.input = true;
         }
     }
     return moved;
@@ -285,13 +288,15 @@ bool ChildProcess::run(const std::function<bool()>& until, const std::function<v
         // Exited, yet its pipes are open (a program it started holds them):
         // what it wrote is there to read, and no input will be read again.
         if (exited()) {
-            for (int i = 0; i < 64 && step(0); ++i) {
+            for (int i = 0; i < 64 && step(0).any(); ++i) {
             }
             return until();
         }
-        const bool moved = step(50);
+        const Moved moved = step(50);
         const long long now = clock_ms();
-        if (moved) {
+        // pump() waits for the child to take input: what it prints meanwhile
+        // (a hung program may print for ever) is no progress.
+        if (moved.input || (moved.output && !stop_when_broken)) {
             moved_at = now;
         } else if (stall_ms_ > 0 && now - moved_at >= stall_ms_) {
             kill_group();

@@ -49,8 +49,9 @@ class ChildProcess {
     int wait(const std::function<void()>& on_wait);
 
     // A child that stops moving is given up: once, for `ms` milliseconds,
-    // it has taken no byte of input, printed nothing and not exited while
-    // pump() or wait() waits on it, its process group is killed (SIGKILL),
+    // it has taken no byte of input while pump() waits on it (whatever it
+    // prints), or printed nothing and not exited while wait() waits on it,
+    // its process group is killed (SIGKILL),
     // stalled() is true, pump() returns false and wait() 128 + 9. 0 (the
     // default) waits for ever (on_wait can still give up).
     void set_stall_limit(long long ms) { stall_ms_ = ms; }
@@ -59,7 +60,8 @@ class ChildProcess {
     // The child's peak resident memory in KiB, once waited for.
     long peak_rss_kb() const { return peak_rss_kb_; }
 
-    // What the child wrote so far (stderr: only its last 4 KiB are kept).
+    // What the child wrote so far (only the last 64 KiB of stdout and 4 KiB
+    // of stderr are kept).
     std::string& out() { return out_; }
     const std::string& err() const { return err_; }
 
@@ -72,7 +74,12 @@ class ChildProcess {
     };
     bool run(const std::function<bool()>& until, const std::function<void()>& on_wait,
              bool stop_when_broken);
-    bool step(int timeout_ms); // true when a byte moved or a pipe closed
+    struct Moved {
+        bool input = false;  // a byte written to an input, or one broke
+        bool output = false; // a byte read from stdout or stderr, or one ended
+        bool any() const { return input || output; }
+    };
+    Moved step(int timeout_ms);
     bool read_from(int& fd, std::string& into, std::size_t keep);
     bool exited() const; // the child has exited (not yet waited for)
     void kill_group();   // SIGKILL to the child's process group, then waited for

@@ -123,7 +123,7 @@ void VideoExport::fail(const std::function<void()>& on_wait) {
             "ffmpeg failed: no progress for " +
             (stall_ms_ % 1000 == 0 ? std::to_string(stall_ms_ / 1000) + " s"
                                    : std::to_string(stall_ms_) + " ms") +
-            " (it neither read its input, printed anything nor exited); it was killed");
+            " (it took no input, or printed nothing and did not exit); it was killed");
     std::string why = last_line(ffmpeg_->err());
     // ffmpeg names the file it writes, our temporary; the user knows it by its own name.
     for (std::size_t at = why.find(target_); !target_.empty() && at != std::string::npos;

@@ -1,7 +1,7 @@
 // Child processes that misbehave as a broken ffmpeg would: one that stops
-// reading and never exits is killed after the stall limit, and one that
-// exits while a program it started in the background holds its pipes open
-// is waited for at once, that program killed with it.
+// reading and never exits (silent or printing) is killed after the stall
+// limit, and one that exits while a program it started in the background
+// holds its pipes open is waited for at once, that program killed with it.
 #include "tests/support/files.hpp"
 #include "tests/tools/tools_test_util.hpp"
 #include "tools/child_process.hpp"
@@ -20,12 +20,18 @@ using namespace knot::test;
 using knot::cli::ChildProcess;
 
 TEST_CASE("a child that stops reading and never exits is killed after the stall limit") {
-    ChildProcess child("/bin/sh", {"sh", "-c", "exec sleep 30"}, 1);
-    child.set_stall_limit(200);
-    child.send(0, std::vector<std::uint8_t>(1 << 20, 'y')); // far more than a pipe holds
-    CHECK_FALSE(child.pump([&] { return child.queued(0) == 0; }, [] {}));
-    CHECK(child.stalled());
-    CHECK(child.wait([] {}) == 128 + 9); // SIGKILL
+    // Silent, or printing for ever (before, its output counted as progress
+    // and filled knot's memory): it takes no input either way.
+    for (const char* script : {"exec sleep 30", "exec cat /dev/zero"}) {
+        CAPTURE(script);
+        ChildProcess child("/bin/sh", {"sh", "-c", script}, 1);
+        child.set_stall_limit(200);
+        child.send(0, std::vector<std::uint8_t>(1 << 20, 'y')); // far more than a pipe holds
+        CHECK_FALSE(child.pump([&] { return child.queued(0) == 0; }, [] {}));
+        CHECK(child.stalled());
+        CHECK(child.out().size() <= 64 * 1024);
+        CHECK(child.wait([] {}) == 128 + 9); // SIGKILL
+    }
 }
 
 TEST_CASE("a child that exits while its background program holds the pipes: its status at once, "
@@ -57,7 +63,7 @@ TEST_CASE("VideoExport: an ffmpeg that never reads fails the export after the st
     } catch (const std::runtime_error& e) {
         what = e.what();
     }
-    CHECK(what == "ffmpeg failed: no progress for 300 ms (it neither read its input, printed "
-                  "anything nor exited); it was killed");
+    CHECK(what == "ffmpeg failed: no progress for 300 ms (it took no input, or printed nothing "
+                  "and did not exit); it was killed");
     CHECK(std::filesystem::is_empty(dir)); // no v.mp4, no temporary
 }
