@@ -1,9 +1,9 @@
 // PNG output: RGB, the SUB row filter and zlib's deflate at level 1, into
 // buffers and a deflate state each thread keeps from frame to frame; written
-// by the one output writer (engine/atomic_file.hpp). Fresh buffers and a
-// fresh deflate state every frame cost a quarter of the time in page faults
-// and clearing; stb_image_write (which this replaced, and which the tests
-// compare it with byte for byte) copies every row twice more.
+// by the one output writer (engine/atomic_file.hpp). Fresh buffers of
+// 190-270 KB a frame cost page faults (glibc maps them, or trims them off the
+// heap again): `knot render` spent a third of its time in the kernel. The
+// bytes are stb_image_write's with the same settings (the tests compare them).
 #include "engine/png.hpp"
 
 #include "engine/atomic_file.hpp"
