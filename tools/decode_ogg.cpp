@@ -59,10 +59,7 @@ void check_pages(const std::string& bytes) {
         for (std::size_t s = 0; s < segments; ++s)
             length += b[at + 27 + s];
         if (size - at < length) throw std::runtime_error("the Ogg file is cut short" + where);
-        const std::uint32_t stored = static_cast<std::uint32_t>(b[at + 22]) |
-                                     static_cast<std::uint32_t>(b[at + 23]) << 8 |
-                                     static_cast<std::uint32_t>(b[at + 24]) << 16 |
-                                     static_cast<std::uint32_t>(b[at + 25]) << 24;
+        const std::uint32_t stored = read_le(bytes, at + 22, 4);
         std::string page = bytes.substr(at, length);
         for (int i = 22; i < 26; ++i)
             page[static_cast<std::size_t>(i)] = 0;
@@ -85,9 +82,7 @@ void check_identification(const std::string& bytes) {
     const std::size_t at = 27 + std::size_t{b[26]}; // the first page's first packet
     if (b[26] == 0 || b[27] < 30 || bytes.compare(at, 7, "\x01vorbis") != 0) return;
     const int channels = b[at + 11];
-    const std::uint32_t rate =
-        static_cast<std::uint32_t>(b[at + 12]) | static_cast<std::uint32_t>(b[at + 13]) << 8 |
-        static_cast<std::uint32_t>(b[at + 14]) << 16 | static_cast<std::uint32_t>(b[at + 15]) << 24;
+    const std::uint32_t rate = read_le(bytes, at + 12, 4);
     if (channels == 0) throw std::runtime_error("an Ogg Vorbis file of 0 channels");
     if (channels > kMaxVorbisChannels)
         throw std::runtime_error("an Ogg Vorbis file of " + std::to_string(channels) +

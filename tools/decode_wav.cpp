@@ -33,13 +33,6 @@ std::string printable(std::string id) {
     return id;
 }
 
-std::uint32_t le(const std::string& bytes, std::size_t at, int n) {
-    std::uint32_t v = 0;
-    for (int i = n - 1; i >= 0; --i)
-        v = v << 8 | static_cast<unsigned char>(bytes[at + static_cast<std::size_t>(i)]);
-    return v;
-}
-
 // Where the first 'fmt ' chunk and the data chunk are (as SDL finds them:
 // the first of each, fmt before data); found is false when there is no such
 // pair, and then SDL is left to say what is wrong with the file.
@@ -58,7 +51,7 @@ WavLayout check_chunks(const std::string& bytes) {
     bool fmt = false;
     std::size_t at = 12; // after "RIFF", its size and "WAVE"
     while (at <= bytes.size() && bytes.size() - at >= 8) {
-        const std::uint64_t length = le(bytes, at + 4, 4);
+        const std::uint64_t length = read_le(bytes, at + 4, 4);
         const std::size_t left = bytes.size() - at - 8;
         const bool data = bytes.compare(at, 4, "data") == 0;
         if (data && length == 0xffffffff && left != length)
@@ -191,7 +184,7 @@ DecodedSound decode_wav(const std::string& bytes, std::int64_t max_frames) {
     // SDL's environment variables, so the same file decodes the same anywhere.
     SDL_SetHintWithPriority(SDL_HINT_WAVE_TRUNCATION, "strict", SDL_HINT_OVERRIDE);
     SDL_SetHintWithPriority(SDL_HINT_WAVE_FACT_CHUNK, "ignore", SDL_HINT_OVERRIDE);
-    const std::size_t align = w.found && w.fmt_size >= 14 ? le(bytes, w.fmt_at + 12, 2) : 0;
+    const std::size_t align = w.found && w.fmt_size >= 14 ? read_le(bytes, w.fmt_at + 12, 2) : 0;
     if (align == 0) { // SDL says what is wrong (or reads it whole)
         SdlWav wav;
         sdl_load(bytes, wav);

@@ -13,6 +13,14 @@
 
 namespace knot::cli {
 
+// The n-byte little-endian number at b[at] (both formats store theirs so).
+inline std::uint32_t read_le(const std::string& b, std::size_t at, int n) {
+    std::uint32_t v = 0;
+    for (int i = n - 1; i >= 0; --i)
+        v = v << 8 | static_cast<unsigned char>(b[at + static_cast<std::size_t>(i)]);
+    return v;
+}
+
 // A WAV or Ogg file decoded and resampled (tools/pcm.hpp's Resampler, as it
 // is decoded) to at most max_frames of 48000 Hz stereo; rate and channels
 // are the file's own.
