@@ -15,6 +15,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -97,7 +98,10 @@ Plan plan_for(const std::string& path) {
         return p;
     }
     // A file the user may not write (chmod a-w) is protected, not replaced by
-    // a rename, which only needs the folder to be writable.
+    // a rename, which only needs the folder to be writable. access() lets
+    // root write anything, so a file no one may write is refused by its mode.
+    if ((st.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0)
+        throw error(path, "the file is read-only (no write permission for anyone)");
     if (::access(path.c_str(), W_OK) != 0) throw error(path, std::strerror(errno));
     if (st.st_nlink > 1) {
         p.kind = Plan::Kind::direct; // a rename would break the hard link
@@ -137,6 +141,48 @@ std::string temp_name(const std::string& target) {
            std::to_string(counter.fetch_add(1)) + ".tmp";
 }
 
+// Why no temporary could be made beside target: the folder's own fault
+// (missing, not writable, on a read-only file system) in plain words;
+// otherwise what failed, for a folder that refuses new files by its nature
+// (/proc/self: "No such file or directory" alone would be untrue of an
+// output that is there).
+std::string temp_failure(const std::string& target, int err) {
+    if (::access(folder_of(target).c_str(), W_OK | X_OK) != 0 &&
+        (errno == ENOENT || errno == ENOTDIR || errno == EACCES || errno == EROFS))
+        return std::strerror(errno);
+    return std::string("cannot create a temporary file beside it (") + std::strerror(err) + ")";
+}
+
+// Creates target's temporary (its name into `name`, which must stay as it is
+// while listed) and lists it for remove_temporaries(); returns the descriptor
+// and sets slot, or throws error(path, ...). Every signal is blocked from the
+// file's creation to its listing: a handler that ran in between would find
+// the file unlisted and leave it behind. A signal that comes meanwhile waits,
+// and is handled once the file is listed.
+int create_temp(const std::string& path, const std::string& target, std::string& name,
+                std::size_t& slot) {
+    sigset_t all, old;
+    sigfillset(&all);
+    pthread_sigmask(SIG_BLOCK, &all, &old);
+    int fd;
+    for (;;) {
+        name = temp_name(target);
+        fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd >= 0 || errno != EEXIST) break;
+    }
+    const int err = errno;
+    if (fd >= 0) {
+        if (detail::temp_window_hook != nullptr) detail::temp_window_hook();
+        slot = list_temp(name.c_str());
+    }
+    pthread_sigmask(SIG_SETMASK, &old, nullptr);
+    if (fd < 0) {
+        name.clear();
+        throw error(path, temp_failure(target, err));
+    }
+    return fd;
+}
+
 // A FIFO opened for writing blocks until a reader opens it, where no signal
 // check can run: it is tried without blocking until a reader is there.
 int open_fifo(const std::string& path, const std::function<void()>& on_wait) {
@@ -170,17 +216,7 @@ OutputFile::OutputFile(const std::string& path, std::function<void()> wait)
         if (fd_ < 0) throw error(path_, std::strerror(errno));
         return;
     case Plan::Kind::temp:
-        for (;;) {
-            temp_ = temp_name(p.target);
-            fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-            if (fd_ >= 0 || errno != EEXIST) break;
-        }
-        if (fd_ < 0) {
-            const int err = errno;
-            temp_.clear();
-            throw error(path_, std::strerror(err));
-        }
-        slot_ = list_temp(temp_.c_str());
+        fd_ = create_temp(path_, p.target, temp_, slot_);
         // A file that was there keeps its mode; a new one gets 0666 less the umask.
         if (p.keep_mode && ::fchmod(fd_, p.mode) != 0) {
             const int err = errno;
@@ -259,6 +295,10 @@ void OutputFile::commit() {
     done_ = true;
 }
 
+namespace detail {
+void (*temp_window_hook)() = nullptr;
+} // namespace detail
+
 void remove_temporaries() noexcept {
     for (std::atomic<const char*>& slot : temp_slots)
         if (const char* name = slot.load()) ::unlink(name);
@@ -272,8 +312,14 @@ void check_output_path(const std::string& path) {
             throw error(path, std::strerror(errno));
         return;
     }
-    const std::string folder = folder_of(p.target);
-    if (::access(folder.c_str(), W_OK | X_OK) != 0) throw error(path, std::strerror(errno));
+    // A temporary made and removed: a folder that refuses new files (/proc/self)
+    // is found here, not after a render's last frame.
+    std::string name;
+    std::size_t slot = kTempSlots;
+    const int fd = create_temp(path, p.target, name, slot);
+    ::close(fd);
+    ::unlink(name.c_str());
+    if (slot < kTempSlots) temp_slots[slot].store(nullptr);
 }
 
 void write_file_atomic(const std::string& path, const void* data, std::size_t size) {

@@ -12,10 +12,13 @@
 //       other names; the atomicity is given up, the link is kept.
 //   a device, a FIFO or a socket (/dev/null, /dev/stdout, a named pipe):
 //       written directly, never replaced by a regular file.
-//   a folder, or a file the user may not write (read-only): refused.
+//   a folder, or a file the user may not write (read-only): refused; a file
+//       no one may write (chmod a-w) is refused for root too.
 //   "-": standard output.
 // Every write error (a full disk, /dev/full, a closed pipe) throws; nothing
-// is silently short. Errors read "cannot write PATH: reason".
+// is silently short. Errors read "cannot write PATH: reason" ("cannot write
+// PATH: cannot create a temporary file beside it (reason)" when the folder
+// looks writable yet refuses new files, as /proc/self does).
 #pragma once
 
 #include <cstddef>
@@ -66,8 +69,10 @@ class OutputFile {
 };
 
 // Throws what OutputFile(path) would throw for a path that cannot be written
-// (a folder, a missing or read-only parent folder), creating nothing: for
-// commands that check every output before their first frame.
+// (a folder, a missing or read-only parent folder, a folder that refuses new
+// files), leaving nothing behind (a temporary file is made and removed; a
+// device or FIFO is not opened): for commands that check every output before
+// their first frame.
 void check_output_path(const std::string& path);
 
 // Removes the temporary of every OutputFile not yet committed, for a signal
@@ -75,6 +80,13 @@ void check_output_path(const std::string& path);
 // must interrupt the thread that writes (or one that does not write): the
 // handler then never races a name being freed.
 void remove_temporaries() noexcept;
+
+namespace detail {
+// A test seam (tests/engine/test_atomic_file.cpp): when set, called between
+// a temporary's creation and its listing for remove_temporaries(), where a
+// signal must not run its handler.
+extern void (*temp_window_hook)();
+} // namespace detail
 
 // OutputFile + write + commit.
 void write_file_atomic(const std::string& path, const void* data, std::size_t size);

@@ -43,6 +43,12 @@ void make_pipe(int fds[2], int nonblocking_end) {
     ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
 }
 
+long long clock_ms() {
+    timespec t{};
+    ::clock_gettime(CLOCK_MONOTONIC, &t);
+    return static_cast<long long>(t.tv_sec) * 1000 + t.tv_nsec / 1000000;
+}
+
 void sleep_ms(long ms) {
     const timespec t{0, ms * 1000 * 1000};
     ::nanosleep(&t, nullptr);
@@ -276,12 +282,8 @@ bool ChildProcess::pump(const std::function<bool()>& until, const std::function<
 
 bool ChildProcess::run(const std::function<bool()>& until, const std::function<void()>& on_wait,
                        bool stop_when_broken) {
-    auto clock_ms = [] {
-        timespec t{};
-        ::clock_gettime(CLOCK_MONOTONIC, &t);
-        return static_cast<long long>(t.tv_sec) * 1000 + t.tv_nsec / 1000000;
-    };
-    long long last = clock_ms(), moved_at = last;
+    long long last = clock_ms();
+    moved_at_ = last;
     for (;;) {
         if (until()) return true;
         if (stalled_ || (broken_ && stop_when_broken)) return false;
@@ -294,11 +296,13 @@ bool ChildProcess::run(const std::function<bool()>& until, const std::function<v
         }
         const Moved moved = step(50);
         const long long now = clock_ms();
-        // pump() waits for the child to take input: what it prints meanwhile
-        // (a hung program may print for ever) is no progress.
-        if (moved.input || (moved.output && !stop_when_broken)) {
-            moved_at = now;
-        } else if (stall_ms_ > 0 && now - moved_at >= stall_ms_) {
+        // Only input taken is progress: what the child prints meanwhile is
+        // not, for pump() (a hung program may print for ever) nor for wait(),
+        // where once its input has ended it has stall_ms to exit (an ffmpeg
+        // printing for ever after its stdin closed was waited on until Ctrl-C).
+        if (moved.input) {
+            moved_at_ = now;
+        } else if (stall_ms_ > 0 && now - moved_at_ >= stall_ms_) {
             kill_group();
             stalled_ = true;
             return false;
@@ -325,9 +329,8 @@ int ChildProcess::wait(const std::function<void()>& on_wait) {
         on_wait, false);
     if (status_ >= 0) return status_; // stalled: killed and waited for
     // Both outputs are at their end or the child has exited: it is exiting
-    // (or has closed them and goes on, which on_wait or the stall limit can
-    // still interrupt).
-    long long waited = 0;
+    // (or has closed them and goes on, which on_wait or the stall limit,
+    // counted on from the last input it took, can still interrupt).
     for (;;) {
         if (exited()) {
             ::kill(-pid_, SIGKILL); // whatever it left running in its group
@@ -344,14 +347,13 @@ int ChildProcess::wait(const std::function<void()>& on_wait) {
             status_ = WIFEXITED(st) ? WEXITSTATUS(st) : WIFSIGNALED(st) ? 128 + WTERMSIG(st) : 1;
             return status_;
         }
-        if (stall_ms_ > 0 && waited >= stall_ms_) {
+        if (stall_ms_ > 0 && clock_ms() - moved_at_ >= stall_ms_) {
             kill_group();
             stalled_ = true;
             return status_;
         }
         on_wait();
         sleep_ms(10);
-        waited += 10;
     }
 }
 

@@ -48,12 +48,13 @@ class ChildProcess {
     // background, holding its pipes open) is killed rather than waited for.
     int wait(const std::function<void()>& on_wait);
 
-    // A child that stops moving is given up: once, for `ms` milliseconds,
-    // it has taken no byte of input while pump() waits on it (whatever it
-    // prints), or printed nothing and not exited while wait() waits on it,
-    // its process group is killed (SIGKILL),
-    // stalled() is true, pump() returns false and wait() 128 + 9. 0 (the
-    // default) waits for ever (on_wait can still give up).
+    // A child that stops moving is given up: once it has taken no byte of
+    // input for `ms` milliseconds, while pump() waits on it or wait() waits
+    // for it to exit (whatever it prints: a program printing for ever after
+    // its input ended, as a broken ffmpeg may, is not waited on for ever),
+    // its process group is killed (SIGKILL), stalled() is true, pump()
+    // returns false and wait() 128 + 9. 0 (the default) waits for ever
+    // (on_wait can still give up).
     void set_stall_limit(long long ms) { stall_ms_ = ms; }
     bool stalled() const { return stalled_; }
 
@@ -91,6 +92,7 @@ class ChildProcess {
     std::string out_, err_;
     bool broken_ = false; // an input's reader went away with bytes queued
     long long stall_ms_ = 0;
+    long long moved_at_ = 0; // when the child last took input (CLOCK_MONOTONIC, ms)
     bool stalled_ = false;
     int status_ = -1; // set once waited for
     long peak_rss_kb_ = 0;

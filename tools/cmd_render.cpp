@@ -74,15 +74,16 @@ std::string in_folder(const std::string& dir, const std::string& name) {
     return (std::filesystem::path(dir) / name).string();
 }
 
-void make_output_dir(const std::string& dir) {
+// Makes the folder, then checks that `first`, the first file to go in it, can
+// be written (a folder that refuses new files is found before any frame).
+void make_output_dir(const std::string& dir, const std::string& first) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) throw std::runtime_error("cannot write " + shown_path(dir) + ": " + ec.message());
     if (!std::filesystem::is_directory(dir, ec))
         throw std::runtime_error("cannot write " + shown_path(dir) + ": " +
                                  std::make_error_code(std::errc::not_a_directory).message());
-    if (::access(dir.c_str(), W_OK | X_OK) != 0)
-        throw std::runtime_error("cannot write " + shown_path(dir) + ": " + std::strerror(errno));
+    check_output_path(first);
 }
 
 // The soundtrack of frames from..to (every frame, whatever --step is), 960
@@ -279,7 +280,7 @@ int run_trail(const RenderArgs& a) {
     const std::string path = in_folder(a.out, name);
     refuse_output_clashes(render_inputs(a), {{"--out", path}});
     const LoadedDemo loaded = load_demo_or_fail(a.tracks, load_user_textures(a.textures));
-    make_output_dir(a.out);
+    make_output_dir(a.out, path);
     InterruptGuard interrupt;
     try {
         const Still still = trail_still(*loaded.demo, range.from, range.to, every, a.falcon,
@@ -311,7 +312,7 @@ int run_render(const RenderArgs& a) {
         std::fprintf(stderr, "knot render: music %s\n", sound->describe().c_str());
     if (!a.video.empty()) check_output_path(a.video);
     if (!a.wav.empty()) check_output_path(a.wav);
-    if (p.write_pngs) make_output_dir(a.out);
+    if (p.write_pngs) make_output_dir(a.out, in_folder(a.out, frame_name(p.from)));
     // The signals are watched before the video's temporary file exists, so
     // none can end knot with the temporary left behind.
     InterruptGuard interrupt;

@@ -1,7 +1,8 @@
 // POSIX sockets for the Rocket client: a non-blocking connect polled each
 // frame (to each address the host resolved to in turn, until one answers; one
 // that gives no answer within a second is left for the next),
-// reads of what arrived (a frame's worth at most), writes queued when the socket is full.
+// reads of what arrived (a frame's worth at most), writes queued when the
+// socket is full (up to kRocketUnsentMax, then the editor is taken for gone).
 #include "tools/rocket_socket.hpp"
 
 #include <algorithm>
@@ -109,7 +110,10 @@ class TcpTransport final : public RocketTransport {
             return false;
         }
         outbox_.insert(outbox_.end(), bytes.begin(), bytes.end());
-        return flush(why);
+        if (!flush(why)) return false;
+        if (outbox_.size() <= kRocketUnsentMax) return true;
+        why = kRocketNotReading;
+        return false;
     }
 
     void close() override {

@@ -18,6 +18,15 @@ namespace knot::cli {
 // sends every key it has on connecting, 14 bytes each: 4681 keys a frame.
 inline constexpr std::size_t kRocketReceiveMax = 64 * 1024;
 
+// What may wait unsent for the editor (in knot, beyond what the socket's own
+// buffers hold) before it is taken for an editor that stopped reading and the
+// connection is dropped: knot's rows (5 bytes each time the row changes) must
+// not grow its memory for ever. A real editor reads them at once; 1 MiB is
+// over an hour of rows at 50 a second.
+inline constexpr std::size_t kRocketUnsentMax = 1024 * 1024;
+inline constexpr const char* kRocketNotReading =
+    "the editor stopped reading: more than 1 MiB waits unsent";
+
 // A transport to address. A host name that is not a numeric address is
 // resolved once, here (before the player starts), never during a frame.
 // Each address the host resolves to is tried in turn until one answers.

@@ -20,12 +20,18 @@ namespace {
 constexpr std::size_t kMaxQueued = 256 * 1024;
 
 // A temporary file of our own (for targets written straight through), in the
-// system's temporary folder: the target's folder may be /dev.
-std::string make_own_temp() {
-    std::string name = (std::filesystem::temp_directory_path() / "knot-video-XXXXXX").string();
+// system's temporary folder: the target's folder may be /dev. Its errors name
+// the output (path), which is what the user asked for.
+std::string make_own_temp(const std::string& path) {
+    std::error_code ec; // $TMPDIR naming no folder: /tmp, as mkstemp's users do
+    std::filesystem::path folder = std::filesystem::temp_directory_path(ec);
+    if (ec) folder = "/tmp";
+    std::string name = (folder / "knot-video-XXXXXX").string();
     const int fd = ::mkstemp(name.data());
     if (fd < 0)
-        throw std::runtime_error("cannot write " + shown_path(name) + ": " + std::strerror(errno));
+        throw std::runtime_error("cannot write " + shown_path(path) +
+                                 ": cannot create a temporary file in " +
+                                 shown_path(folder.string()) + " (" + std::strerror(errno) + ")");
     ::close(fd);
     return name;
 }
@@ -93,7 +99,7 @@ VideoExport::VideoExport(const std::string& ffmpeg, const std::string& path,
                          std::function<void()> on_wait, long long stall_ms)
     : path_(path), stall_ms_(stall_ms), out_(path, std::move(on_wait)), frames_(frames) {
     target_ = out_.temp_path();
-    if (target_.empty()) target_ = own_temp_ = make_own_temp();
+    if (target_.empty()) target_ = own_temp_ = make_own_temp(path);
     try {
         std::vector<std::string> args = ffmpeg_video_args(target_, video_container(path));
         args.insert(args.begin(), kFfmpeg);
@@ -123,7 +129,7 @@ void VideoExport::fail(const std::function<void()>& on_wait) {
             "ffmpeg failed: no progress for " +
             (stall_ms_ % 1000 == 0 ? std::to_string(stall_ms_ / 1000) + " s"
                                    : std::to_string(stall_ms_) + " ms") +
-            " (it took no input, or printed nothing and did not exit); it was killed");
+            " (it took no input, or did not exit once its input had ended); it was killed");
     std::string why = last_line(ffmpeg_->err());
     // ffmpeg names the file it writes, our temporary; the user knows it by its own name.
     for (std::size_t at = why.find(target_); !target_.empty() && at != std::string::npos;

@@ -27,10 +27,11 @@ inline constexpr const char* kFfmpeg = "ffmpeg";
 inline constexpr const char* kFfmpegMissing =
     "ffmpeg not found on PATH: install the Debian package ffmpeg";
 
-// How long ffmpeg may go without taking a byte, printing a line or exiting
-// before it is taken for hung and killed (an encoder at work prints its
-// progress ten times a second; the faststart pass at the end moves a file of
-// a few hundred MB).
+// How long ffmpeg may go without taking a byte (or, once its input has
+// ended, without exiting, whatever it prints) before it is taken for hung and
+// killed (an encoder at work takes a frame every few milliseconds; the tail
+// after the last frame, encoding the frames in flight and the faststart pass
+// moving a file of a few hundred MB, takes seconds).
 inline constexpr long long kFfmpegStallMs = 60'000;
 
 // ffmpeg's path on $PATH; throws std::runtime_error(kFfmpegMissing).

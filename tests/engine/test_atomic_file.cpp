@@ -278,3 +278,91 @@ TEST_CASE("an unwritable folder is a clear error") {
           "cannot write /nonexistent-knot-folder/frame.png: No such file or directory");
     CHECK_FALSE(fs::exists("/nonexistent-knot-folder"));
 }
+
+TEST_CASE("a folder that refuses new files: the error names the output and says why") {
+    // /proc/self/mem exists and root may write it, but /proc/self takes no
+    // new file; "No such file or directory" alone was untrue of the output.
+    const std::string want = "cannot write /proc/self/mem: cannot create a temporary file beside "
+                             "it (No such file or directory)";
+    CHECK(error_of("/proc/self/mem", "x") == want);
+    CHECK_THROWS_WITH_AS(check_output_path("/proc/self/mem"), want.c_str(), std::runtime_error);
+    // A missing folder is still said plainly.
+    CHECK(error_of("/proc/self/no/x", "x") == "cannot write /proc/self/no/x: No such file or "
+                                              "directory");
+}
+
+TEST_CASE("check_output_path finds what the write would, and leaves no temporary") {
+    const fs::path d = empty_dir("check_leaves_nothing");
+    check_output_path((d / "new.png").string());
+    CHECK(entries(d) == 0);
+}
+
+TEST_CASE("a file no one may write is refused, for root too (access() lets root write it)") {
+    const fs::path d = empty_dir("no_write_bits");
+    for (const mode_t mode : {0444, 0400, 0}) {
+        CAPTURE(mode);
+        const fs::path f = d / "ro";
+        put(f, "protected");
+        ::chmod(f.c_str(), mode);
+        const std::string want = "cannot write " + f.string() +
+                                 ": the file is read-only (no write permission for anyone)";
+        CHECK(error_of(f.string(), "new") == want);
+        CHECK_THROWS_WITH_AS(check_output_path(f.string()), want.c_str(), std::runtime_error);
+        CHECK(read_all(f) == "protected");
+        CHECK(entries(d) == 1); // no temporary
+        fs::remove(f);
+    }
+    // Through a symlink, and with a second hard link (written in place otherwise).
+    put(d / "target", "protected");
+    ::chmod((d / "target").c_str(), 0444);
+    fs::create_symlink("target", d / "link");
+    fs::create_hard_link(d / "target", d / "hard");
+    CHECK(error_of((d / "link").string(), "new")
+              .ends_with(": the file is read-only (no write "
+                         "permission for anyone)"));
+    CHECK(error_of((d / "hard").string(), "new")
+              .ends_with(": the file is read-only (no write "
+                         "permission for anyone)"));
+    CHECK(read_all(d / "target") == "protected");
+    // One write bit (here the owner's, who writes it) is enough.
+    ::chmod((d / "target").c_str(), 0200);
+    CHECK(error_of((d / "target").string(), "new") == "no error");
+}
+
+namespace {
+
+std::string g_window_folder;    // where the temporary is being made
+bool g_window_had_temp = false; // the temporary was there when the seam ran
+extern "C" void remove_on_signal(int) {
+    remove_temporaries(); // as knot's own handler does (tools/interrupt.cpp)
+}
+
+} // namespace
+
+TEST_CASE("a signal between a temporary's creation and its listing still removes it") {
+    // The seam raises the signal inside the window. Before, its handler ran
+    // there, found the temporary unlisted and left it behind; now the signal
+    // waits until the temporary is listed, and its handler removes it.
+    const fs::path d = empty_dir("signal_window");
+    struct sigaction act {
+    }, old{};
+    act.sa_handler = remove_on_signal;
+    sigemptyset(&act.sa_mask);
+    REQUIRE(sigaction(SIGUSR1, &act, &old) == 0);
+    detail::temp_window_hook = [] {
+        g_window_had_temp = entries(fs::path(g_window_folder)) == 1;
+        ::raise(SIGUSR1);
+    };
+    g_window_folder = d.string();
+    {
+        OutputFile out((d / "x.png").string());
+        detail::temp_window_hook = nullptr;
+        CHECK(g_window_had_temp); // the seam ran with the temporary there
+        CHECK_FALSE(out.temp_path().empty());
+        CHECK_FALSE(fs::exists(out.temp_path())); // the handler removed it
+        CHECK(entries(d) == 0);
+    }
+    detail::temp_window_hook = nullptr;
+    sigaction(SIGUSR1, &old, nullptr);
+    CHECK(entries(d) == 0);
+}

@@ -1,7 +1,8 @@
 // Child processes that misbehave as a broken ffmpeg would: one that stops
-// reading and never exits (silent or printing) is killed after the stall
-// limit, and one that exits while a program it started in the background
-// holds its pipes open is waited for at once, that program killed with it.
+// reading and never exits (silent or printing), or that prints for ever once
+// its input has ended, is killed after the stall limit, and one that exits while a program it
+// started in the background holds its pipes open is waited for at once, that program killed with
+// it.
 #include "tests/support/files.hpp"
 #include "tests/tools/tools_test_util.hpp"
 #include "tools/child_process.hpp"
@@ -9,6 +10,7 @@
 
 #include <doctest/doctest.h>
 
+#include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <stdexcept>
@@ -63,7 +65,63 @@ TEST_CASE("VideoExport: an ffmpeg that never reads fails the export after the st
     } catch (const std::runtime_error& e) {
         what = e.what();
     }
-    CHECK(what == "ffmpeg failed: no progress for 300 ms (it took no input, or printed nothing "
-                  "and did not exit); it was killed");
+    CHECK(what == "ffmpeg failed: no progress for 300 ms (it took no input, or did not exit once "
+                  "its input had ended); it was killed");
+    CHECK(std::filesystem::is_empty(dir)); // no v.mp4, no temporary
+}
+
+namespace {
+
+// An on_wait that gives up after 20 s, so that a wait the stall limit fails
+// to end fails the test instead of hanging it (the limits below are 300 ms).
+std::function<void()> give_up_after_20s() {
+    const auto start = std::chrono::steady_clock::now();
+    return [start] {
+        if (std::chrono::steady_clock::now() - start > std::chrono::seconds(20))
+            throw std::runtime_error("still waiting after 20 s");
+    };
+}
+
+// A program that reads its stdin to the end, then prints for ever.
+const char* const kPrintsForEver = "cat >/dev/null; exec yes frame=1";
+
+} // namespace
+
+TEST_CASE("a child that prints for ever once its input has ended is killed after the stall "
+          "limit") {
+    // Before, what it printed counted as progress while wait() waited for it
+    // to exit: knot waited until Ctrl-C.
+    ChildProcess child("/bin/sh", {"sh", "-c", kPrintsForEver}, 1);
+    child.set_stall_limit(300);
+    child.send(0, std::vector<std::uint8_t>(1000, 'y'));
+    int status = -1;
+    try {
+        status = child.wait(give_up_after_20s());
+    } catch (const std::runtime_error& e) {
+        FAIL(std::string(e.what()));
+    }
+    CHECK(status == 128 + 9); // SIGKILL
+    CHECK(child.stalled());
+    CHECK(child.out().find("frame=1\n") != std::string::npos); // it did print
+}
+
+TEST_CASE("VideoExport: an ffmpeg printing for ever after its input ended fails the export, "
+          "nothing left") {
+    const std::string dir = fresh_dir("video_prints_for_ever");
+    const std::string bin = fresh_dir("video_prints_for_ever_bin");
+    write_text(bin + "/ffmpeg", std::string("#!/bin/sh\n") + kPrintsForEver + "\n");
+    ::chmod((bin + "/ffmpeg").c_str(), 0755);
+    std::string what;
+    try {
+        knot::cli::VideoExport mp4(
+            bin + "/ffmpeg", dir + "/v.mp4", "YUV4MPEG2 W320 H200\n", 1, [] {}, 300);
+        mp4.send_sound(std::vector<std::uint8_t>(100, 0)); // fits the pipe: it need not read it
+        mp4.write_frame(std::vector<std::uint8_t>(1000, 0), [] {});
+        mp4.finish(give_up_after_20s());
+    } catch (const std::runtime_error& e) {
+        what = e.what();
+    }
+    CHECK(what == "ffmpeg failed: no progress for 300 ms (it took no input, or did not exit once "
+                  "its input had ended); it was killed");
     CHECK(std::filesystem::is_empty(dir)); // no v.mp4, no temporary
 }

@@ -303,26 +303,51 @@ TEST_CASE("SIGTERM stops a render waiting for a FIFO's reader, and a --wav - who
     CHECK(read_file(dir + "/err") == interrupted_message(SIGTERM));
 }
 
-TEST_CASE("a read-only output file is refused, not replaced behind its back") {
+TEST_CASE("a read-only output file is refused, not replaced behind its back, root or not") {
     const std::string dir = fresh_dir("read_only");
-    // Root may write anything: as root the command runs as nobody, in a
-    // folder anyone may write (so only the file's own mode protects it).
+    // Root may write anything, so the file's mode is checked by knot itself:
+    // run as the current user (root where the tests run as root), and, as
+    // root, as nobody too, in a folder anyone may write (so only the file's
+    // own mode protects it).
     ::chmod(dir.c_str(), 0777);
-    const std::string prefix =
-        ::geteuid() == 0 ? "setpriv --reuid=nobody --regid=nogroup --clear-groups" : "";
-    for (const std::string& args : {std::string("tracks dump --out '" + dir + "/ro.png'"),
-                                    "render --from 0 --to 0 --wav '" + dir + "/ro.png'",
-                                    "plot fade --from 0 --to 5 --out '" + dir + "/ro.png'"}) {
-        CAPTURE(args);
-        write_text(dir + "/ro.png", "protected");
-        ::chmod((dir + "/ro.png").c_str(), 0444);
-        const auto r = run_knot_env(prefix, args, "read_only");
-        CHECK(r.status == 1);
-        CHECK(r.err == "knot: cannot write " + dir + "/ro.png: Permission denied\n");
-        CHECK(read_file(dir + "/ro.png") == "protected");
-        CHECK(temporaries_in(dir) == 0);
-        fs::remove(dir + "/ro.png");
+    std::vector<std::string> users = {""};
+    if (::geteuid() == 0) users.push_back("setpriv --reuid=nobody --regid=nogroup --clear-groups");
+    for (const std::string& prefix : users) {
+        for (const std::string& args : {std::string("tracks dump --out '" + dir + "/ro.png'"),
+                                        "render --from 0 --to 0 --wav '" + dir + "/ro.png'",
+                                        "render --from 0 --to 0 --y4m '" + dir + "/ro.png'",
+                                        "plot fade --from 0 --to 5 --out '" + dir + "/ro.png'"}) {
+            CAPTURE(prefix);
+            CAPTURE(args);
+            write_text(dir + "/ro.png", "protected");
+            ::chmod((dir + "/ro.png").c_str(), 0444);
+            const auto r = run_knot_env(prefix, args, "read_only");
+            CHECK(r.status == 1);
+            CHECK(r.err == "knot: cannot write " + dir +
+                               "/ro.png: the file is read-only (no write permission for anyone)\n");
+            CHECK(read_file(dir + "/ro.png") == "protected");
+            CHECK(temporaries_in(dir) == 0);
+            fs::remove(dir + "/ro.png");
+        }
     }
+}
+
+TEST_CASE("a folder that refuses new files (/proc/self): the error names the output and why") {
+    const std::string why =
+        ": cannot create a temporary file beside it (No such file or directory)";
+    for (const char* args :
+         {"tracks dump --out /proc/self/mem", "render --from 0 --to 0 --wav /proc/self/mem",
+          "render --from 0 --to 0 --y4m /proc/self/mem",
+          "plot fade --from 0 --to 5 --out /proc/self/mem"}) {
+        CAPTURE(args);
+        const auto r = run_knot(args, "proc_self");
+        CHECK(r.status == 1);
+        CHECK(r.err == "knot: cannot write /proc/self/mem" + why + "\n");
+    }
+    // PNG frames into such a folder fail before the first frame, naming it.
+    const auto r = run_knot("render --from 0 --to 0 --out /proc/self", "proc_self");
+    CHECK(r.status == 1);
+    CHECK(r.err == "knot: cannot write /proc/self/frame_00000.png" + why + "\n");
 }
 
 TEST_CASE("a file-size limit (ulimit -f) fails the write: one line naming the output, exit 1, "

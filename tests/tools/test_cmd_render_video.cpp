@@ -235,6 +235,21 @@ TEST_CASE("render --video: an ffmpeg that exits leaving a program of its own on 
     CHECK_FALSE(exists(bin + "/late"));
 }
 
+TEST_CASE("render --video to a device whose temporary cannot be made: the error names the "
+          "output") {
+    // ffmpeg writes a file of knot's own in $TMPDIR, copied to the device at
+    // the end; that file's name (knot-video-XXXXXX) used to be the error's.
+    const std::string dir = fresh_dir("render_video_tmpdir");
+    const std::string bin = fake_ffmpeg(dir + "/bin", "exit 0\n");
+    fs::remove(bin + "/ran");
+    const auto r = run_knot_env("env TMPDIR=/proc/self PATH='" + bin + "'",
+                                "render --video /dev/null --from 0 --to 9", "render_video_tmpdir");
+    CHECK(r.status == 1);
+    CHECK(r.err == "knot: cannot write /dev/null: cannot create a temporary file in /proc/self (No "
+                   "such file or directory)\n");
+    CHECK_FALSE(exists(bin + "/ran"));
+}
+
 TEST_CASE(
     "render --video: an output that cannot be written fails before ffmpeg runs, nothing written") {
     const std::string dir = fresh_dir("render_video_bad");
@@ -243,7 +258,10 @@ TEST_CASE(
     std::vector<std::pair<std::string, std::string>> cases = {
         {dir, "knot: cannot write " + dir + ": Is a directory\n"},
         {dir + "/no/such/v.mp4",
-         "knot: cannot write " + dir + "/no/such/v.mp4: No such file or directory\n"}};
+         "knot: cannot write " + dir + "/no/such/v.mp4: No such file or directory\n"},
+        // A folder that refuses new files: said so, not "No such file or directory".
+        {"/proc/self/mem", "knot: cannot write /proc/self/mem: cannot create a temporary file "
+                           "beside it (No such file or directory)\n"}};
     if (::geteuid() != 0) { // root writes into a read-only folder anyway
         fs::create_directories(dir + "/ro");
         ::chmod((dir + "/ro").c_str(), 0555);

@@ -121,6 +121,18 @@ bool pump_until_open(RocketTransport& t) {
     return false;
 }
 
+// A transport connected to the editor, which has accepted it.
+std::unique_ptr<RocketTransport> connected_transport(ScriptedEditor& editor) {
+    RocketAddress a;
+    a.port = editor.port();
+    std::unique_ptr<RocketTransport> t = make_tcp_transport(a);
+    std::string why;
+    REQUIRE(t->open(why));
+    REQUIRE(editor.accept([&] { t->poll(why); }));
+    REQUIRE(pump_until_open(*t));
+    return t;
+}
+
 // Pumps until cond holds (bounded).
 template <class F> bool pump_until(Knot& k, F cond) {
     for (int i = 0; i < 300; ++i) {
@@ -349,13 +361,8 @@ TEST_CASE("an editor sending without pause: a frame reads a frame's worth, the r
     // Before, receive() read until the socket was empty: an editor writing
     // as fast as knot read held the frame up and grew knot's memory.
     ScriptedEditor editor;
-    RocketAddress a;
-    a.port = editor.port();
-    const std::unique_ptr<RocketTransport> t = make_tcp_transport(a);
+    const std::unique_ptr<RocketTransport> t = connected_transport(editor);
     std::string why;
-    REQUIRE(t->open(why));
-    REQUIRE(editor.accept([&] { t->poll(why); }));
-    REQUIRE(pump_until_open(*t));
     const std::size_t total = 1 << 20; // SAVE_TRACKS bytes: far more than the socket holds
     std::thread flood([&] { editor.write(Bytes(total, 5)); });
     usleep(100 * 1000); // the socket's buffers fill up (hundreds of KiB)
@@ -372,6 +379,46 @@ TEST_CASE("an editor sending without pause: a frame reads a frame's worth, the r
     if (got.size() < total) editor.drop(); // lets the writer fail rather than block
     flood.join();
     CHECK(got == Bytes(total, 5));
+}
+
+TEST_CASE("an editor that never reads: past kRocketUnsentMax unsent the send fails, knot's "
+          "memory stays flat") {
+    // Before, every send queued its bytes and succeeded: knot's queue grew by
+    // 5 bytes a row change for as long as it played.
+    ScriptedEditor editor;
+    const std::unique_ptr<RocketTransport> t = connected_transport(editor);
+    std::string why;
+    const Bytes chunk(64 * 1024, 3);
+    std::size_t sent = 0;
+    bool failed = false;
+    // 64 MiB: far more than the socket's buffers and the limit hold together.
+    while (!failed && sent < (std::size_t{64} << 20)) {
+        failed = !t->send(chunk, why);
+        sent += chunk.size();
+    }
+    CHECK(failed);
+    CHECK(why == kRocketNotReading);
+    CHECK(sent > kRocketUnsentMax);
+}
+
+TEST_CASE("scripted editor: an editor that never reads is dropped with one line, knot "
+          "reconnects") {
+    ScriptedEditor editor;
+    Knot k(editor.port());
+    handshake(editor, k);
+    // knot plays on, sending its row as it changes; the editor reads nothing.
+    RocketEvents ev;
+    std::uint32_t row = 0;
+    while (k.client->phase() == RocketClient::Phase::connected && row < 4'000'000)
+        k.client->playing_row(++row, k.now, ev);
+    CHECK(k.client->phase() == RocketClient::Phase::waiting);
+    CHECK(row > kRocketUnsentMax / 5); // the limit, not an error, ended it
+    REQUIRE(ev.messages.size() == 1);
+    CHECK(ev.messages[0] == "rocket: connection to 127.0.0.1:" + std::to_string(editor.port()) +
+                                " lost (" + kRocketNotReading +
+                                "); keeping the last keys, retrying every second");
+    // The editor is back (reading): the same handshake as after any loss.
+    handshake(editor, k);
 }
 
 TEST_CASE("scripted editor: a wrong greeting is not a Rocket editor") {

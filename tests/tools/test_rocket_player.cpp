@@ -18,8 +18,10 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
+#include <iterator>
 #include <memory>
 #include <string>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <vector>
 
@@ -105,6 +107,19 @@ void handshake(ScriptedEditor& editor, Player& p, const std::vector<std::string>
         expected.insert(expected.end(), b.begin(), b.end());
     }
     CHECK(editor.read(expected.size(), p.pumper()) == expected);
+}
+
+// A player of the --tracks file `path`, connected to the editor, which has
+// set one key (torus.camera.zoom, row 300): ready for SAVE_TRACKS.
+std::unique_ptr<Player> edited_player(ScriptedEditor& editor, const std::string& path) {
+    const std::vector<std::string> names = expected_names(dumped_set());
+    PlayArgs args;
+    args.tracks = path;
+    auto p = std::make_unique<Player>(args, editor.port());
+    handshake(editor, *p, names);
+    editor.write(ScriptedEditor::set_key(index_of(names, "torus.camera.zoom"), 300, 3.0f, 0));
+    REQUIRE(p->until([&] { return p->track("torus.camera.zoom").keys.size() == 1; }));
+    return p;
 }
 
 bool same_pixels(const Framebuffer& a, const Framebuffer& b) {
@@ -255,14 +270,9 @@ TEST_CASE("knot play --rocket: SAVE_TRACKS into a folder that is gone fails in o
     const std::string path = dir + "/sub/play.tracks";
     std::filesystem::create_directories(dir + "/sub");
     knot::test::write_text(path, knot::test::dumped_tracks());
-    const std::vector<std::string> names = expected_names(dumped_set());
     ScriptedEditor editor;
-    PlayArgs args;
-    args.tracks = path;
-    Player p(args, editor.port());
-    handshake(editor, p, names);
-    editor.write(ScriptedEditor::set_key(index_of(names, "torus.camera.zoom"), 300, 3.0f, 0));
-    REQUIRE(p.until([&] { return p.track("torus.camera.zoom").keys.size() == 1; }));
+    const std::unique_ptr<Player> edited = edited_player(editor, path);
+    Player& p = *edited;
     std::filesystem::remove_all(dir + "/sub");
     editor.write(ScriptedEditor::save());
     REQUIRE(p.until([&] { return p.said("rocket: SAVE_TRACKS failed: ", true); }));
@@ -279,4 +289,27 @@ TEST_CASE("knot play --rocket: SAVE_TRACKS into a folder that is gone fails in o
     REQUIRE(saved.ok());
     CHECK(saved.set.tracks[static_cast<std::size_t>(saved.set.find("torus.camera.zoom"))]
               .keys.size() == 1);
+}
+
+TEST_CASE(
+    "knot play --rocket: SAVE_TRACKS over a read-only --tracks file is refused, root or not") {
+    // Root may write any file (the tests run as root here): the file's mode
+    // is what protects it, and knot checks it itself.
+    const std::string dir = knot::test::fresh_dir("rocket_player_read_only");
+    const std::string path = dir + "/play.tracks";
+    const std::string text = knot::test::dumped_tracks();
+    knot::test::write_text(path, text);
+    ::chmod(path.c_str(), 0444);
+    ScriptedEditor editor;
+    const std::unique_ptr<Player> edited = edited_player(editor, path);
+    Player& p = *edited;
+    editor.write(ScriptedEditor::save());
+    REQUIRE(p.until([&] { return p.said("rocket: SAVE_TRACKS failed: ", true); }));
+    CHECK(p.said("rocket: SAVE_TRACKS failed: cannot write " + path +
+                     ": the file is read-only (no write permission for anyone)",
+                 true));
+    CHECK(p.r->client.phase() == RocketClient::Phase::connected);
+    CHECK(knot::test::read_file(path) == text);
+    CHECK(std::distance(std::filesystem::directory_iterator(dir),
+                        std::filesystem::directory_iterator()) == 1); // no temporary
 }
