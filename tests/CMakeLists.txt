@@ -74,9 +74,9 @@ if(KNOT_FUZZ)
   # compiled in, so the fuzzer follows its coverage too; SDL2 and libxmp are
   # Debian's libraries, not instrumented.
   set(fuzz_music_sources ${PROJECT_SOURCE_DIR}/tools/music_file.cpp ${PROJECT_SOURCE_DIR}/tools/input_file.cpp
-      ${PROJECT_SOURCE_DIR}/tools/pcm.cpp ${PROJECT_SOURCE_DIR}/tools/decode_wav.cpp
+      ${PROJECT_SOURCE_DIR}/tools/progress.cpp ${PROJECT_SOURCE_DIR}/tools/pcm.cpp ${PROJECT_SOURCE_DIR}/tools/decode_wav.cpp
       ${PROJECT_SOURCE_DIR}/tools/decode_ogg.cpp ${PROJECT_SOURCE_DIR}/tools/decode_module.cpp
-      ${PROJECT_SOURCE_DIR}/tools/stb_vorbis.cpp ${PROJECT_SOURCE_DIR}/splines/shown_path.cpp)
+      ${PROJECT_SOURCE_DIR}/tools/module_layout.cpp ${PROJECT_SOURCE_DIR}/tools/stb_vorbis.cpp ${PROJECT_SOURCE_DIR}/splines/shown_path.cpp)
   # The per-file settings tools/CMakeLists.txt gives these files (stb_vorbis's
   # silenced warnings, decode_wav's KNOT_HAVE_SDL_WAV), here too.
   foreach(source IN LISTS fuzz_music_sources)

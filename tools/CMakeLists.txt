@@ -14,7 +14,7 @@ target_link_libraries(knot_reference INTERFACE glm::glm)
 set(KNOT_TOOLS_CORE_SOURCES interrupt.cpp y4m.cpp progress.cpp json_writer.cpp cpu_model.cpp frame_pipeline.cpp plot_canvas.cpp track_source.cpp
     input_file.cpp player_state.cpp audio_clock.cpp rocket_protocol.cpp rocket_xml.cpp rocket_client.cpp
     rocket_live.cpp rocket_socket.cpp rocket_player.cpp soundtrack.cpp music_file.cpp pcm.cpp decode_wav.cpp
-    decode_ogg.cpp decode_module.cpp stb_vorbis.cpp child_process.cpp video_export.cpp)
+    decode_ogg.cpp decode_module.cpp module_layout.cpp stb_vorbis.cpp child_process.cpp video_export.cpp)
 list(TRANSFORM KNOT_TOOLS_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 add_library(knot_tools_core STATIC ${KNOT_TOOLS_CORE_SOURCES})
 target_include_directories(knot_tools_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -46,6 +46,7 @@ bool looks_like_module(const std::string& bytes) {
 }
 
 ModuleMusic decode_module(const std::string& bytes, std::int64_t max_frames) {
+    check_module_layout(bytes);
     Context x;
     if (x.c == nullptr) throw std::runtime_error("libxmp cannot start (out of memory)");
     const int loaded =

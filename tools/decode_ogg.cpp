@@ -17,7 +17,13 @@ namespace knot::cli {
 
 namespace {
 
-constexpr std::uint32_t kMaxVorbisRate = 1000000;
+// The rates knot plays, those of real music (8 to 192 kHz). stb_vorbis's
+// work grows with the samples decoded, so a small file claiming a rate far
+// above them costs as much as hours of real music: a crafted file claiming
+// 1 MHz, in tiny packets, took tens of seconds for its ten minutes, where
+// ten minutes of real 192 kHz music (ffmpeg's libvorbis) take 3 s of CPU.
+constexpr std::uint32_t kMinVorbisRate = 8000;
+constexpr std::uint32_t kMaxVorbisRate = 192000;
 constexpr int kMaxVorbisChannels = 16; // stb_vorbis's STB_VORBIS_MAX_CHANNELS, as it is built
 
 // Ogg's CRC-32: polynomial 0x04c11db7, not reflected, starting from 0.
@@ -88,9 +94,10 @@ void check_identification(const std::string& bytes) {
         throw std::runtime_error("an Ogg Vorbis file of " + std::to_string(channels) +
                                  " channels (knot reads at most " +
                                  std::to_string(kMaxVorbisChannels) + ")");
-    if (rate == 0 || rate > kMaxVorbisRate)
+    if (rate < kMinVorbisRate || rate > kMaxVorbisRate)
         throw std::runtime_error("an Ogg Vorbis file at " + std::to_string(rate) +
-                                 " Hz (knot plays 1 to " + std::to_string(kMaxVorbisRate) + " Hz)");
+                                 " Hz (knot plays " + std::to_string(kMinVorbisRate) + " to " +
+                                 std::to_string(kMaxVorbisRate) + " Hz)");
 }
 
 std::string vorbis_error(int code) {
@@ -150,7 +157,8 @@ DecodedSound decode_ogg(const std::string& bytes, std::int64_t max_frames) {
     if (!v)
         throw std::runtime_error("not an Ogg Vorbis file knot can read: " + vorbis_error(error));
     const stb_vorbis_info info = stb_vorbis_get_info(v.get());
-    if (info.sample_rate == 0 || info.sample_rate > kMaxVorbisRate || info.channels <= 0)
+    if (info.sample_rate < kMinVorbisRate || info.sample_rate > kMaxVorbisRate ||
+        info.channels <= 0)
         throw std::runtime_error(
             "an Ogg Vorbis file with a rate or channel count knot does not play");
     Resampler resampler(static_cast<int>(info.sample_rate), 2, max_frames);

@@ -1,8 +1,9 @@
 // The decoders behind --music, one file each at the edge of knot: WAV through
 // SDL2 (decode_wav.cpp), Ogg Vorbis through stb_vorbis (decode_ogg.cpp),
-// tracker modules through libxmp (decode_module.cpp). Each takes the whole
-// file in memory and throws std::runtime_error with a phrase saying what is
-// wrong (the caller puts the file's name in front).
+// tracker modules through libxmp (decode_module.cpp; module_layout.cpp
+// checks them first). Each takes the whole file in memory and throws
+// std::runtime_error with a phrase saying what is wrong (the caller puts the
+// file's name in front).
 #pragma once
 
 #include "tools/pcm.hpp"
@@ -44,6 +45,12 @@ DecodedSound decode_ogg(const std::string& bytes, std::int64_t max_frames);
 
 // A module libxmp recognises (MOD, XM, S3M, IT and the others it knows).
 bool looks_like_module(const std::string& bytes);
+
+// Throws "the XM module is cut short (...)" when a part an XM, S3M or IT
+// module's headers place (a pattern, an instrument, a sample's data) does
+// not lie inside the file: libxmp would play it silent or shorter
+// (tools/module_layout.cpp). Other formats pass.
+void check_module_layout(const std::string& bytes);
 
 // One tick of a module: where it starts and where the song is.
 struct ModuleTick {

@@ -6,6 +6,7 @@
 #include "splines/shown_path.hpp"
 #include "tools/input_file.hpp"
 #include "tools/music_decoders.hpp"
+#include "tools/progress.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -68,6 +69,30 @@ std::vector<MusicPosition> frame_positions(const std::vector<ModuleTick>& ticks,
     }
     return out;
 }
+
+// On a terminal, "decoding the music file song.xm ..." on stderr while the
+// file decodes (a long module takes seconds, before any progress bar), then
+// erased: what follows (a bar, the summary, an error) has the line.
+class DecodingNote {
+  public:
+    explicit DecodingNote(const std::string& path) {
+        if (!stderr_is_terminal()) return;
+        const std::string note = "decoding the music file " + shown_path(base_name(path)) + " ...";
+        width_ = static_cast<int>(note.size());
+        std::fprintf(stderr, "%s", note.c_str());
+        std::fflush(stderr);
+    }
+    DecodingNote(const DecodingNote&) = delete;
+    DecodingNote& operator=(const DecodingNote&) = delete;
+    ~DecodingNote() {
+        if (width_ == 0) return;
+        std::fprintf(stderr, "\r%*s\r", width_, "");
+        std::fflush(stderr);
+    }
+
+  private:
+    int width_ = 0;
+};
 
 class MusicSoundtrack final : public Soundtrack {
   public:
@@ -163,6 +188,7 @@ std::shared_ptr<const MusicFile> load_music(const std::string& path) {
     static std::shared_ptr<const MusicFile> last;
     const std::lock_guard<std::mutex> hold(lock);
     if (last && last->path == path) return last;
+    const DecodingNote note(path);
     last = std::make_shared<const MusicFile>(load_music_file(path));
     return last;
 }

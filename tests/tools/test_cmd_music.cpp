@@ -161,6 +161,11 @@ TEST_CASE("a bad music file: one line naming it, exit 1, nothing written, no win
         {"damaged.ogg", damaged_ogg, "an Ogg page is damaged (its checksum is wrong) " + page3},
         {"cut.mod", mod.substr(0, 1084 + 500),
          "libxmp cannot load it (a broken or truncated module)"},
+        // Cut inside its sample's 64 bytes at 682 (test_music_file.cpp says
+        // where the parts are): libxmp would play it with a shorter sample.
+        {"cut.xm", xm_file("knot xm", 16, 4, 150, {{5, 49}}).substr(0, 700),
+         "the XM module is cut short (sample 1 of instrument 1 at byte 682 needs 64 bytes, the "
+         "file has 18 after it)"},
         {"nothing.mod", mod.substr(0, 1000),
          "not a music file knot reads (WAV, Ogg Vorbis, or a MOD, XM, S3M or IT module)"},
         {"text.xm", "this is not a module\n",
@@ -209,6 +214,37 @@ TEST_CASE("a bad music file: one line naming it, exit 1, nothing written, no win
     for (const auto& e : std::filesystem::directory_iterator(dir))
         entries += e.path() != in;
     CHECK(entries == 0); // no temporary files either
+}
+
+TEST_CASE("--music on a terminal: a note while the file decodes, erased before the bar or the "
+          "error line") {
+    // script(1) gives knot a terminal (lines end in "\r\n"); without one
+    // there is no note (the exact stderr of the tests above).
+    const std::string dir = fresh_dir("music_note");
+    write_text(dir + "/song.mod", test_mod());
+    write_text(dir + "/cut.xm", xm_file("knot xm", 16, 4, 150, {{5, 49}}).substr(0, 700));
+    const std::string note = "decoding the music file ";
+    for (const std::string name : {"song.mod", "cut.xm"}) {
+        CAPTURE(name);
+        const std::string tty = dir + "/tty.txt";
+        const std::string knot = std::string("'") + KNOT_BINARY + "' render --music '" + dir + "/" +
+                                 name + "' --wav '" + dir + "/out.wav' --from 0 --to 0";
+        (void)std::system(
+            ("script -qec \"" + knot + "\" /dev/null </dev/null >'" + tty + "'").c_str());
+        const std::string out = read_file(tty);
+        const std::string shown = note + name + " ...";
+        // The note, then spaces over it, back at the start of the line.
+        CHECK(out.rfind(shown + "\r" + std::string(shown.size(), ' ') + "\r", 0) == 0);
+        const std::string after = out.substr(2 * shown.size() + 2);
+        CHECK(after.find(note) == std::string::npos);
+        if (name == "cut.xm")
+            CHECK(after ==
+                  "knot: " + dir +
+                      "/cut.xm: the XM module is cut short (sample 1 of "
+                      "instrument 1 at byte 682 needs 64 bytes, the file has 18 after it)\r\n");
+        else
+            CHECK(after.find("frames of sound 100%") != std::string::npos);
+    }
 }
 
 TEST_CASE("--music in the help of play and render; an empty --music is a usage error") {

@@ -4,6 +4,7 @@
 #include "splines/timeline.hpp"
 #include "tests/tools/music_test_files.hpp"
 #include "tests/tools/tools_test_util.hpp"
+#include "tools/music_decoders.hpp"
 #include "tools/music_file.hpp"
 #include "tools/pcm.hpp"
 
@@ -383,6 +384,33 @@ TEST_CASE("a WAV with an odd-sized or 5000-byte fmt chunk and other chunks befor
     }
 }
 
+TEST_CASE("a WAV's RIFF size is not read: smaller than its chunks, 0 or larger than the file, the "
+          "WAV plays its data chunk sample for sample") {
+    // Like the fact chunk's length, the RIFF size repeats what the chunks
+    // say; a recorder or converter that left it wrong leaves the sound whole
+    // (sox and ffmpeg play such files). The data chunk's size is what counts:
+    // a data chunk the file cannot hold is refused (the bad file tests).
+    std::vector<int> samples;
+    for (int n = 0; n < 1000; ++n)
+        samples.push_back(n * 61 - 30000);
+    const std::string good = wav16(1, 48000, samples);
+    REQUIRE(read_le(good, 4, 4) == good.size() - 8);
+    // 4: "WAVE" alone; 20: ends inside the fmt chunk; 36: before the data
+    // chunk's header.
+    for (const std::uint32_t riff :
+         {0u, 4u, 20u, 36u, static_cast<std::uint32_t>(good.size() - 9), 0xfffffff0u}) {
+        CAPTURE(riff);
+        std::string wav = good;
+        for (int i = 0; i < 4; ++i)
+            wav[4 + static_cast<std::size_t>(i)] = static_cast<char>((riff >> (8 * i)) & 0xff);
+        const MusicFile music = load_music_file(write_music("riff.wav", wav));
+        REQUIRE(music.pcm.size() == 2 * samples.size());
+        for (std::size_t i = 0; i < samples.size(); ++i)
+            REQUIRE(music.pcm[2 * i] == samples[i]);
+        CHECK(music.summary == "riff.wav: WAV, 48000 Hz mono, 0:00");
+    }
+}
+
 TEST_CASE("24- and 32-bit WAVs keep their top 16 bits") {
     const std::string b24 =
         wav_file(1, 1, 48000, 24, std::string("\x56\x34\x12\x00\x00\x80\xff\xff\x7f", 9));
@@ -479,7 +507,8 @@ TEST_CASE("an Ogg whose Vorbis setup claims huge codebooks is refused at stb_vor
                                "needs under 1 MiB): a damaged file");
 }
 
-TEST_CASE("an Ogg Vorbis file of 0 or 255 channels, or at 0 Hz, says so in one line") {
+TEST_CASE("an Ogg Vorbis file of 0 or 255 channels, or at a rate outside 8000..192000 Hz, says so "
+          "in one line") {
     struct Case {
         int channels;
         std::uint32_t rate;
@@ -489,12 +518,40 @@ TEST_CASE("an Ogg Vorbis file of 0 or 255 channels, or at 0 Hz, says so in one l
          {Case{0, 44100, "an Ogg Vorbis file of 0 channels"},
           Case{17, 44100, "an Ogg Vorbis file of 17 channels (knot reads at most 16)"},
           Case{255, 44100, "an Ogg Vorbis file of 255 channels (knot reads at most 16)"},
-          Case{2, 0, "an Ogg Vorbis file at 0 Hz (knot plays 1 to 1000000 Hz)"},
+          Case{2, 0, "an Ogg Vorbis file at 0 Hz (knot plays 8000 to 192000 Hz)"},
+          Case{2, 7999, "an Ogg Vorbis file at 7999 Hz (knot plays 8000 to 192000 Hz)"},
+          // Ten minutes at 1 MHz took stb_vorbis tens of seconds.
+          Case{2, 192001, "an Ogg Vorbis file at 192001 Hz (knot plays 8000 to 192000 Hz)"},
+          Case{2, 1000000, "an Ogg Vorbis file at 1000000 Hz (knot plays 8000 to 192000 Hz)"},
           Case{2, 4000000000u,
-               "an Ogg Vorbis file at 4000000000 Hz (knot plays 1 to 1000000 Hz)"}}) {
+               "an Ogg Vorbis file at 4000000000 Hz (knot plays 8000 to 192000 Hz)"}}) {
         const std::string path = write_music("id.ogg", vorbis_headers(c.channels, c.rate, ""));
         CAPTURE(c.why);
         CHECK(refusal(path) == path + ": " + c.why);
+    }
+    // The ends of the range play: tests/tools/data/tone.ogg (0.5 s at 48000
+    // Hz, 24000 sample frames) with its rate changed, its first page's
+    // checksum made again, lasts 24000 / rate seconds.
+    const std::string tone = read_file(std::string(KNOT_TEST_DATA_DIR) + "/tools/data/tone.ogg");
+    const std::size_t rate_at = 27 + static_cast<unsigned char>(tone[26]) + 12;
+    REQUIRE(read_le(tone, rate_at, 4) == 48000);
+    for (const std::uint32_t rate : {8000u, 192000u}) {
+        CAPTURE(rate);
+        std::string ogg = tone;
+        for (int i = 0; i < 4; ++i)
+            ogg[rate_at + static_cast<std::size_t>(i)] =
+                static_cast<char>((rate >> (8 * i)) & 0xff);
+        const std::size_t second = ogg.find("OggS", 4);
+        std::string page = ogg.substr(0, second);
+        page.replace(22, 4, std::string(4, '\0'));
+        const std::uint32_t crc = ogg_crc(page);
+        for (int i = 0; i < 4; ++i)
+            ogg[22 + static_cast<std::size_t>(i)] = static_cast<char>((crc >> (8 * i)) & 0xff);
+        const MusicFile music = load_music_file(write_music("rate.ogg", ogg));
+        CHECK(music.summary.find(": Ogg Vorbis, " + std::to_string(rate) + " Hz, 0:0") !=
+              std::string::npos);
+        // 24000 frames at `rate`, resampled to 48000 Hz: 24000 * 48000 / rate.
+        CHECK(music.pcm.size() / 2 == 24000u * 48000u / rate);
     }
 }
 
@@ -752,22 +809,130 @@ TEST_CASE("an S3M the test builds: 64 rows at speed 3 and tempo 100, the note at
 TEST_CASE("a broken XM, S3M or IT is one line naming it; a module of no orders holds no sound") {
     const std::string xm = xm_file("knot xm", 16, 4, 150, {{5, 49}});
     const std::string s3m = s3m_file("knot s3m", 3, 100, {{10, 0x40}});
-    std::string no_patterns = xm, no_orders = xm;
+    std::string no_patterns = xm, no_orders = xm, no_bpm = xm;
     no_patterns[70] = 0; // the pattern count
     no_orders[64] = 0;   // the song length
+    no_bpm[78] = 0;      // the bpm: libxmp refuses one under 32
     struct Case {
         std::string name, bytes, why;
     };
     const std::string broken = "libxmp cannot load it (a broken or truncated module)";
+    // Where the test files' parts are: see the next test case. With no
+    // pattern the pattern's header at 336 is read as instrument 1's: 9 bytes
+    // long, and 0x8080 samples (two empty cells, 0x80 each), whose headers
+    // (40 bytes each) would follow at 345.
     for (const Case& c :
-         {Case{"cut.xm", xm.substr(0, 345), broken}, Case{"header.xm", xm.substr(0, 100), broken},
-          Case{"patterns.xm", no_patterns, broken}, Case{"cut.s3m", s3m.substr(0, 200), broken},
-          Case{"cut.it", it_file("knot it", 32, 5, 120, {{7, 60}}).substr(0, 250), broken},
+         {Case{"cut.xm", xm.substr(0, 345),
+               "the XM module is cut short (pattern 1's data at byte 345 needs 34 bytes, the file "
+               "has 0 after it)"},
+          Case{"header.xm", xm.substr(0, 100),
+               "the XM module is cut short (the header at byte 60 needs 276 bytes, the file has "
+               "40 after it)"},
+          Case{"patterns.xm", no_patterns,
+               "the XM module is cut short (instrument 1's sample headers at byte 345 needs " +
+                   std::to_string(0x8080 * 40) + " bytes, the file has 401 after it)"},
+          Case{"bpm.xm", no_bpm, broken},
+          Case{"cut.s3m", s3m.substr(0, 200),
+               "the S3M module is cut short (instrument 1's sample at byte 272 needs 64 bytes, "
+               "the file ends at byte 200)"},
+          Case{"cut.it", it_file("knot it", 32, 5, 120, {{7, 60}}).substr(0, 250),
+               "the IT module is cut short (sample 1's header at byte 202 needs 80 bytes, the "
+               "file has 48 after it)"},
           Case{"orders.xm", no_orders, "the music file holds no sound (XM module 'knot xm')"}}) {
         const std::string path = write_music(c.name, c.bytes);
         CAPTURE(path);
         CHECK(refusal(path) == path + ": " + c.why);
     }
+}
+
+TEST_CASE("an XM, S3M or IT cut short inside an instrument or a sample's data is refused, naming "
+          "the part (libxmp plays it silent or shorter); one that fits, or an XM stopping where "
+          "an instrument would start, plays") {
+    const std::string xm = xm_file("knot xm", 16, 4, 150, {{5, 49}});
+    const std::string s3m = s3m_file("knot s3m", 3, 100, {{10, 0x40}});
+    const std::string it = it_file("knot it", 32, 5, 120, {{7, 60}});
+    // Where the parts of the test files are (music_test_files.hpp):
+    // XM: 60 + 276 bytes of header; the pattern's 9-byte header and 34 bytes
+    //   of cells (31 empty cells of 1 byte, the note's 3); instrument 1's
+    //   263-byte header at 379; its sample's 40-byte header at 642, the
+    //   sample's 64 bytes at 682.
+    // S3M: instrument 1's 80 bytes at 112 (pointer 7), the pattern (69
+    //   bytes) at 192, the sample's 64 bytes at 272 (pointer 17).
+    // IT: sample 1's 80-byte header at 202, the pattern (8 + 36 bytes) at
+    //   282, the sample's 64 bytes at 326.
+    REQUIRE(xm.size() == 682 + 64);
+    REQUIRE(s3m.size() == 272 + 64);
+    REQUIRE(it.size() == 326 + 64);
+    // ModPlug's ADPCM XM sample (byte 17 of its header 0xad): a 16-byte
+    // table and 2 samples a byte, 48 bytes for 64 samples.
+    std::string adpcm = xm;
+    adpcm[642 + 17] = '\xad';
+    // XM 1.03: instrument 1 (header and sample header) before the pattern,
+    // the sample data after both (at 682 again).
+    std::string old_xm =
+        xm.substr(0, 336) + xm.substr(379, 263 + 40) + xm.substr(336, 43) + xm.substr(682);
+    old_xm[58] = 3;
+    // 16-bit samples: 128 bytes for the 64 samples.
+    std::string wide_s3m = s3m, wide_it = it;
+    wide_s3m[112 + 31] = 5;     // looped, 16-bit
+    wide_it[202 + 18] = '\x13'; // a sample, 16-bit, looped
+    // IT 2.14 compressed (flag 8): its data is blocks, each its byte count
+    // in 2 bytes first. The sample's first bytes (64, 64) claim 0x4040.
+    std::string packed = it;
+    packed[202 + 18] = '\x19'; // a sample, compressed, looped
+    std::string packed_fits = packed;
+    packed_fits[326] = 62; // one block: 62 bytes, the rest of the file
+    packed_fits[327] = 0;
+    // A file cut short: the part that does not fit, where it starts, the
+    // bytes it needs and those the file has from there (-1: the file ends
+    // before it).
+    struct Cut {
+        std::string name, bytes, part;
+        int at, needs, has;
+    };
+    for (const Cut& c : {
+             Cut{"header.xm", xm.substr(0, 379 + 20), "instrument 1's header", 379, 29, 20},
+             Cut{"instrument.xm", xm.substr(0, 379 + 100), "instrument 1's header", 379, 263, 100},
+             Cut{"sample_header.xm", xm.substr(0, 642 + 39), "instrument 1's sample headers", 642,
+                 40, 39},
+             Cut{"sample.xm", xm.substr(0, 682 + 30), "sample 1 of instrument 1", 682, 64, 30},
+             Cut{"no_sample.xm", xm.substr(0, 682), "sample 1 of instrument 1", 682, 64, 0},
+             Cut{"adpcm.xm", adpcm.substr(0, 682 + 40), "sample 1 of instrument 1", 682, 48, 40},
+             Cut{"old.xm", old_xm.substr(0, 682 + 30), "the sample data", 682, 64, 30},
+             Cut{"sample.s3m", s3m.substr(0, 272 + 10), "instrument 1's sample", 272, 64, 10},
+             Cut{"no_sample.s3m", s3m.substr(0, 265), "instrument 1's sample", 272, 64, -1},
+             Cut{"wide.s3m", wide_s3m, "instrument 1's sample", 272, 128, 64},
+             Cut{"sample.it", it.substr(0, 326 + 20), "sample 1's data", 326, 64, 20},
+             Cut{"wide.it", wide_it, "sample 1's data", 326, 128, 64},
+             Cut{"packed.it", packed, "sample 1's compressed data", 328, 0x4040, 62},
+         }) {
+        const std::string path = write_music(c.name, c.bytes);
+        CAPTURE(path);
+        std::string kind = c.name.substr(c.name.find('.') + 1);
+        for (char& ch : kind)
+            if (ch >= 'a' && ch <= 'z') ch = static_cast<char>(ch - 'a' + 'A');
+        CHECK(refusal(path) ==
+              path + ": the " + kind + " module is cut short (" + c.part + " at byte " +
+                  std::to_string(c.at) + " needs " + std::to_string(c.needs) + " bytes, " +
+                  (c.has < 0 ? "the file ends at byte " + std::to_string(c.bytes.size())
+                             : "the file has " + std::to_string(c.has) + " after it") +
+                  ")");
+    }
+    // These fit, and play the whole song: 51200 and 160000 sample frames
+    // (see above). An XM may stop where an instrument would start: MOD2XM's
+    // files end so.
+    for (const auto& [name, bytes] : std::vector<std::pair<std::string, std::string>>{
+             {"stops.xm", xm.substr(0, 379)},
+             {"adpcm_whole.xm", adpcm.substr(0, 682 + 48)},
+             {"old_whole.xm", old_xm},
+             {"packed_fits.it", packed_fits}}) {
+        const std::string path = write_music(name, bytes);
+        CAPTURE(path);
+        CHECK(load_music_file(path).pcm.size() == 2 * (name.ends_with(".it") ? 160000u : 51200u));
+    }
+    // XM 1.03's order of parts holds the same song.
+    CHECK(load_music_file(write_music("old.xm", old_xm)).pcm ==
+          load_music_file(write_music("new.xm", xm)).pcm);
 }
 
 TEST_CASE("docs/music.md's timeline for a module at speed 6, 125 bpm: rows_per_beat=4 bpm=125 puts "
