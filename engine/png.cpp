@@ -1,18 +1,19 @@
-// PNG output: RGB, the SUB row filter and zlib's deflate at level 1, into
-// buffers and a deflate state each thread keeps from frame to frame; written
-// by the one output writer (engine/atomic_file.hpp). Fresh buffers of
-// 190-270 KB a frame cost page faults (glibc maps them, or trims them off the
-// heap again): `knot render` spent a third of its time in the kernel. The
-// bytes are stb_image_write's with the same settings (the tests compare them).
+// PNG output: RGB, the SUB row filter and knot's own deflate
+// (engine/deflate.hpp, about 2.5 times zlib's level 1 and a little smaller),
+// into buffers each thread keeps from frame to frame; written by the one
+// output writer (engine/atomic_file.hpp). Fresh buffers of 190-270 KB a frame
+// cost page faults (glibc maps them, or trims them off the heap again):
+// `knot render` spent a third of its time in the kernel. The framing is
+// stb_image_write's, and the rows its SUB-filtered rows (the tests compare).
 #include "engine/png.hpp"
 
 #include "engine/atomic_file.hpp"
+#include "engine/deflate.hpp"
 
 #include <zlib.h>
 
 #include <array>
 #include <limits>
-#include <new>
 #include <stdexcept>
 
 namespace knot {
@@ -22,40 +23,11 @@ namespace {
 // SUB predicts each byte from its left neighbour: as small as an adaptive
 // choice on rendered frames, at a fraction of the time.
 constexpr unsigned char kPngFilterSub = 1;
-constexpr int kDeflateLevel = 1;
 
-struct Deflater {
-    z_stream z{};
-    bool ready = false;
+struct Buffers {
     std::vector<unsigned char> filtered, packed;
-
-    Deflater() = default;
-    Deflater(const Deflater&) = delete;
-    Deflater& operator=(const Deflater&) = delete;
-    ~Deflater() {
-        if (ready) deflateEnd(&z);
-    }
-
-    // The zlib stream of `filtered`, in `packed`; false when zlib fails.
-    bool pack() {
-        if (!ready) {
-            if (deflateInit(&z, kDeflateLevel) != Z_OK) return false;
-            ready = true;
-        } else if (deflateReset(&z) != Z_OK) {
-            return false;
-        }
-        packed.resize(deflateBound(&z, static_cast<uLong>(filtered.size())));
-        z.next_in = filtered.data();
-        z.avail_in = static_cast<uInt>(filtered.size());
-        z.next_out = packed.data();
-        z.avail_out = static_cast<uInt>(packed.size());
-        if (deflate(&z, Z_FINISH) != Z_STREAM_END) return false;
-        packed.resize(z.total_out);
-        return true;
-    }
 };
-
-thread_local Deflater deflater;
+thread_local Buffers buffers;
 
 void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
     for (int shift = 24; shift >= 0; shift -= 8)
@@ -76,12 +48,12 @@ void put_chunk(std::vector<std::uint8_t>& out, const char (&type)[5], const unsi
 } // namespace
 
 std::vector<std::uint8_t> encode_png(const Pixel* xrgb, int w, int h, int stride) {
-    // The filtered image is one zlib input (avail_in is 32 bits wide).
+    // The filtered image is one deflate input, under 2^31 bytes.
     constexpr long long kMaxFiltered = std::numeric_limits<int>::max();
     if (xrgb == nullptr || w <= 0 || h <= 0 || stride < w ||
         static_cast<long long>(h) * (1 + 3LL * w) > kMaxFiltered)
         throw std::invalid_argument("encode_png: bad image size");
-    Deflater& d = deflater;
+    Buffers& d = buffers;
     const std::size_t row_bytes = 1 + 3 * static_cast<std::size_t>(w);
     d.filtered.resize(row_bytes * static_cast<std::size_t>(h));
     unsigned char* out = d.filtered.data();
@@ -97,7 +69,7 @@ std::vector<std::uint8_t> encode_png(const Pixel* xrgb, int w, int h, int stride
             left = p;
         }
     }
-    if (!d.pack()) throw std::bad_alloc(); // deflate fails only for want of memory
+    deflate_rows(d.filtered.data(), static_cast<std::size_t>(h), row_bytes, 3, d.packed);
 
     static constexpr std::array<unsigned char, 8> kSignature = {0x89, 'P',  'N',  'G',
                                                                 '\r', '\n', 0x1A, '\n'};

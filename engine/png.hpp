@@ -1,4 +1,4 @@
-// PNG output: RGB, SUB filter, zlib level 1 (engine/png.cpp), written by OutputFile
+// PNG output: RGB, SUB filter, knot's deflate (engine/png.cpp), written by OutputFile
 // (engine/atomic_file.hpp).
 #pragma once
 

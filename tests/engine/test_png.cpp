@@ -6,10 +6,11 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstdlib>
 
-// The reference encoder: stb_image_write with the same settings (zlib's
-// deflate at level 1 through its compression hook, the SUB filter forced).
+// The reference encoder: stb_image_write with the SUB filter forced (its
+// deflate through zlib's, by its compression hook).
 namespace {
 unsigned char* reference_zlib(unsigned char* data, int data_len, int* out_len, int) {
     uLongf size = compressBound(static_cast<uLong>(data_len));
@@ -110,10 +111,48 @@ std::vector<std::uint8_t> reference_png(const Pixel* xrgb, int w, int h, int str
 }
 } // namespace
 
-TEST_CASE("encode_png writes the same bytes as stb_image_write with zlib level 1 and SUB") {
+namespace {
+// The payload of the first chunk of `type`, and whether its CRC is right.
+struct Chunk {
+    std::vector<std::uint8_t> data;
+    bool crc_ok = false;
+};
+Chunk find_chunk(const std::vector<std::uint8_t>& png, const char* type) {
+    auto u32 = [&](std::size_t at) {
+        return std::uint32_t{png[at]} << 24 | std::uint32_t{png[at + 1]} << 16 |
+               std::uint32_t{png[at + 2]} << 8 | std::uint32_t{png[at + 3]};
+    };
+    for (std::size_t at = 8; at + 12 <= png.size();) {
+        const std::size_t len = u32(at);
+        REQUIRE(at + 12 + len <= png.size());
+        if (std::equal(type, type + 4, png.begin() + static_cast<std::ptrdiff_t>(at + 4))) {
+            const uLong crc = crc32(0, png.data() + at + 4, static_cast<uInt>(len + 4));
+            return {{png.begin() + static_cast<std::ptrdiff_t>(at + 8),
+                     png.begin() + static_cast<std::ptrdiff_t>(at + 8 + len)},
+                    crc == u32(at + 8 + len)};
+        }
+        at += 12 + len;
+    }
+    FAIL("no chunk " << type);
+    return {};
+}
+
+std::vector<std::uint8_t> inflate_all(const std::vector<std::uint8_t>& z, std::size_t size) {
+    std::vector<std::uint8_t> out(size + 1);
+    uLongf n = static_cast<uLongf>(out.size());
+    REQUIRE(uncompress(out.data(), &n, z.data(), static_cast<uLong>(z.size())) == Z_OK);
+    out.resize(n);
+    return out;
+}
+} // namespace
+
+TEST_CASE("encode_png frames its image as stb_image_write does, and its rows inflate to stb's "
+          "SUB-filtered rows") {
     // Images of several sizes and kinds, each encoded twice in a row (the
-    // encoder keeps its deflate state and buffers between calls), with the
-    // unused top byte of the pixels set in some: it must not reach the file.
+    // encoder keeps its buffers between calls), with the unused top byte of
+    // the pixels set in some: it must not reach the file. The signature,
+    // IHDR and IEND are byte for byte stb's; the IDAT is knot's own deflate
+    // (engine/deflate.hpp), so it is checked by zlib's inflate instead.
     std::uint32_t seed = 12345;
     auto next = [&seed] { return seed = seed * 1664525u + 1013904223u; };
     struct Case {
@@ -138,8 +177,18 @@ TEST_CASE("encode_png writes the same bytes as stb_image_write with zlib level 1
             img[i] = p;
         }
         const auto expected = reference_png(img.data(), c.w, c.h, c.stride);
-        CHECK(encode_png(img.data(), c.w, c.h, c.stride) == expected);
-        CHECK(encode_png(img.data(), c.w, c.h, c.stride) == expected);
+        const auto png = encode_png(img.data(), c.w, c.h, c.stride);
+        CHECK(encode_png(img.data(), c.w, c.h, c.stride) == png);
+        constexpr std::size_t kHead = 8 + 25; // signature and IHDR
+        REQUIRE(png.size() > kHead + 12);
+        CHECK(std::equal(png.begin(), png.begin() + kHead, expected.begin()));
+        CHECK(std::equal(png.end() - 12, png.end(), expected.end() - 12)); // IEND
+        const Chunk ours = find_chunk(png, "IDAT"), theirs = find_chunk(expected, "IDAT");
+        CHECK(ours.crc_ok);
+        REQUIRE(theirs.crc_ok);
+        const std::size_t rows =
+            static_cast<std::size_t>(c.h) * (1 + 3 * static_cast<std::size_t>(c.w));
+        CHECK(inflate_all(ours.data, rows) == inflate_all(theirs.data, rows));
     }
 }
 
