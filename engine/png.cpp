@@ -9,6 +9,7 @@
 
 #include "engine/atomic_file.hpp"
 #include "engine/deflate.hpp"
+#include "splines/byte_order.hpp"
 
 #include <zlib.h>
 
@@ -29,20 +30,15 @@ struct Buffers {
 };
 thread_local Buffers buffers;
 
-void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
-    for (int shift = 24; shift >= 0; shift -= 8)
-        out.push_back(static_cast<std::uint8_t>(v >> shift));
-}
-
 // A chunk: length, type, data, and the CRC-32 of type and data.
 void put_chunk(std::vector<std::uint8_t>& out, const char (&type)[5], const unsigned char* data,
                std::size_t size) {
-    put_u32(out, static_cast<std::uint32_t>(size));
+    append_be(out, static_cast<std::uint32_t>(size));
     const std::size_t at = out.size();
     out.insert(out.end(), type, type + 4);
     out.insert(out.end(), data, data + size);
     const uLong crc = crc32(crc32(0, nullptr, 0), out.data() + at, static_cast<uInt>(size + 4));
-    put_u32(out, static_cast<std::uint32_t>(crc));
+    append_be(out, static_cast<std::uint32_t>(crc));
 }
 
 } // namespace

@@ -2,6 +2,8 @@
 // is trusted (the count against the size first).
 #include "splines/rocket_track_file.hpp"
 
+#include "splines/byte_order.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -35,16 +37,6 @@ int hex_digit(char c) {
     if (c >= '0' && c <= '9') return c - '0';
     if (c >= 'A' && c <= 'F') return c - 'A' + 10;
     return -1;
-}
-
-void put_u32(std::uint32_t v, std::vector<std::uint8_t>& out) {
-    for (int shift = 0; shift < 32; shift += 8)
-        out.push_back(static_cast<std::uint8_t>(v >> shift));
-}
-
-std::uint32_t get_u32(std::span<const std::uint8_t> b, std::size_t at) {
-    return std::uint32_t{b[at]} | std::uint32_t{b[at + 1]} << 8 | std::uint32_t{b[at + 2]} << 16 |
-           std::uint32_t{b[at + 3]} << 24;
 }
 
 } // namespace
@@ -102,10 +94,10 @@ bool rocket_track_name_of_file(std::string_view path, std::string_view prefix, s
 std::vector<std::uint8_t> write_rocket_track(const RocketTrack& track) {
     std::vector<std::uint8_t> out;
     out.reserve(4 + track.keys.size() * kKeyBytes);
-    put_u32(static_cast<std::uint32_t>(track.keys.size()), out);
+    append_le(out, static_cast<std::uint32_t>(track.keys.size()));
     for (const RocketKey& k : track.keys) {
-        put_u32(static_cast<std::uint32_t>(k.row), out);
-        put_u32(std::bit_cast<std::uint32_t>(k.value), out);
+        append_le(out, static_cast<std::uint32_t>(k.row));
+        append_le(out, std::bit_cast<std::uint32_t>(k.value));
         out.push_back(k.type);
     }
     return out;
@@ -135,7 +127,7 @@ bool read_rocket_track(std::span<const std::uint8_t> b, RocketTrack& track, std:
               " bytes (expected at least the 4-byte key count)";
         return false;
     }
-    const auto count = static_cast<std::int32_t>(get_u32(b, 0));
+    const auto count = static_cast<std::int32_t>(read_le(b, 0));
     if (count < 0 || count > kMaxRocketTrackKeys) {
         why = "key count " + std::to_string(count) + " (expected 0 .. " +
               std::to_string(kMaxRocketTrackKeys) + ")";
@@ -151,8 +143,8 @@ bool read_rocket_track(std::span<const std::uint8_t> b, RocketTrack& track, std:
     for (std::int32_t i = 0; i < count; ++i) {
         const std::size_t at = 4 + static_cast<std::size_t>(i) * kKeyBytes;
         RocketKey k;
-        k.row = static_cast<std::int32_t>(get_u32(b, at));
-        k.value = std::bit_cast<float>(get_u32(b, at + 4));
+        k.row = static_cast<std::int32_t>(read_le(b, at));
+        k.value = std::bit_cast<float>(read_le(b, at + 4));
         k.type = b[at + 8];
         const std::string where = "key " + std::to_string(i) + " (byte " + std::to_string(at) + ")";
         if (k.row < 0 || (!track.keys.empty() && k.row <= track.keys.back().row)) {

@@ -134,15 +134,13 @@ std::int16_t sample16(SDL_AudioFormat format, const Uint8* p) {
     case AUDIO_S8:
         return static_cast<std::int16_t>(static_cast<std::int8_t>(p[0]) * 256);
     case AUDIO_S16LSB:
-        return static_cast<std::int16_t>(static_cast<std::uint16_t>(p[0] | p[1] << 8));
+        return static_cast<std::int16_t>(read_le(p, 0, 2));
     case AUDIO_S16MSB:
-        return static_cast<std::int16_t>(static_cast<std::uint16_t>(p[1] | p[0] << 8));
+        return static_cast<std::int16_t>(read_be(p, 0, 2));
     case AUDIO_S32LSB: // the top 16 bits (24-bit WAVs arrive as these)
-        return static_cast<std::int16_t>(static_cast<std::uint16_t>(p[2] | p[3] << 8));
+        return static_cast<std::int16_t>(read_le(p, 2, 2));
     case AUDIO_F32LSB: {
-        std::uint32_t bits =
-            static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
-            static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
+        const std::uint32_t bits = read_le(p, 0);
         float f = 0;
         std::memcpy(&f, &bits, sizeof f);
         if (!(f == f)) return 0; // NaN

@@ -6,6 +6,7 @@
 // file's name in front).
 #pragma once
 
+#include "splines/byte_order.hpp"
 #include "tools/pcm.hpp"
 
 #include <cstdint>
@@ -13,14 +14,6 @@
 #include <vector>
 
 namespace knot::cli {
-
-// The n-byte little-endian number at b[at] (both formats store theirs so).
-inline std::uint32_t read_le(const std::string& b, std::size_t at, int n) {
-    std::uint32_t v = 0;
-    for (int i = n - 1; i >= 0; --i)
-        v = v << 8 | static_cast<unsigned char>(b[at + static_cast<std::size_t>(i)]);
-    return v;
-}
 
 // A WAV or Ogg file decoded and resampled (tools/pcm.hpp's Resampler, as it
 // is decoded) to at most max_frames of 48000 Hz stereo; rate and channels

@@ -2,6 +2,8 @@
 // before anything of them is used.
 #include "tools/rocket_protocol.hpp"
 
+#include "splines/byte_order.hpp"
+
 #include <bit>
 #include <cmath>
 #include <stdexcept>
@@ -9,16 +11,6 @@
 namespace knot::rocket {
 
 namespace {
-
-void append_u32(std::uint32_t v, std::vector<std::uint8_t>& out) {
-    for (int shift = 24; shift >= 0; shift -= 8)
-        out.push_back(static_cast<std::uint8_t>(v >> shift));
-}
-
-std::uint32_t read_u32(std::span<const std::uint8_t> b, std::size_t at) {
-    return std::uint32_t{b[at]} << 24 | std::uint32_t{b[at + 1]} << 16 |
-           std::uint32_t{b[at + 2]} << 8 | std::uint32_t{b[at + 3]};
-}
 
 Decoded garbage(std::string why) {
     Decoded d;
@@ -39,13 +31,13 @@ void append_get_track(std::string_view name, std::vector<std::uint8_t>& out) {
                                 std::to_string(kMaxNameBytes) + " bytes, not " +
                                 std::to_string(name.size()));
     out.push_back(static_cast<std::uint8_t>(Command::get_track));
-    append_u32(static_cast<std::uint32_t>(name.size()), out);
+    append_be(out, static_cast<std::uint32_t>(name.size()));
     out.insert(out.end(), name.begin(), name.end());
 }
 
 void append_set_row(std::uint32_t row, std::vector<std::uint8_t>& out) {
     out.push_back(static_cast<std::uint8_t>(Command::set_row));
-    append_u32(row, out);
+    append_be(out, row);
 }
 
 GreetingStatus check_greeting(std::span<const std::uint8_t> received) {
@@ -87,14 +79,14 @@ Decoded decode_command(std::span<const std::uint8_t> b, std::uint32_t track_coun
     switch (c.command) {
     case Command::set_key:
     case Command::delete_key:
-        c.track = read_u32(b, 1);
-        c.row = read_u32(b, 5);
+        c.track = read_be(b, 1);
+        c.row = read_be(b, 5);
         if (c.track >= track_count)
             return garbage("key for track index " + std::to_string(c.track) + ", but only " +
                            std::to_string(track_count) + " track" +
                            (track_count == 1 ? " was" : "s were") + " asked for");
         if (c.command == Command::set_key) {
-            c.value = std::bit_cast<float>(read_u32(b, 9));
+            c.value = std::bit_cast<float>(read_be(b, 9));
             c.type = b[13];
             if (c.type >= kKeyTypeCount)
                 return garbage("key type " + std::to_string(c.type) + " at row " +
@@ -104,7 +96,7 @@ Decoded decode_command(std::span<const std::uint8_t> b, std::uint32_t track_coun
         }
         break;
     case Command::set_row:
-        c.row = read_u32(b, 1);
+        c.row = read_be(b, 1);
         break;
     case Command::pause:
         c.paused = b[1] != 0;
