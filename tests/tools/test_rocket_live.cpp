@@ -407,9 +407,11 @@ TEST_CASE("scripted editor: an editor that never reads is dropped with one line,
     Knot k(editor.port());
     handshake(editor, k);
     // knot plays on, sending its row as it changes; the editor reads nothing.
+    // Bounded at 64 MiB of rows, far more than the socket's buffers (4 MiB
+    // here) and the limit hold together.
     RocketEvents ev;
     std::uint32_t row = 0;
-    while (k.client->phase() == RocketClient::Phase::connected && row < 4'000'000)
+    while (k.client->phase() == RocketClient::Phase::connected && row < (64u << 20) / 5)
         k.client->playing_row(++row, k.now, ev);
     CHECK(k.client->phase() == RocketClient::Phase::waiting);
     CHECK(row > kRocketUnsentMax / 5); // the limit, not an error, ended it
