@@ -72,13 +72,18 @@ TEST_CASE("knot bench rejects unknown flags with exit status 2") {
 TEST_CASE("knot bench stopped by a signal while it renders leaves no frames behind") {
     const std::string dir = knot::test::fresh_dir("bench_signal");
     // Its frames go under $TMPDIR; the signal comes once the first is there.
+    // The render lasts a fraction of a second: on a loaded machine bench can
+    // finish before the signal lands (status 0, frames removed as usual), so
+    // up to ten tries are made for one that is interrupted.
     REQUIRE(knot::test::run_bash(
-                "d='" + dir + "'\nTMPDIR=\"$d\" '" + std::string(KNOT_BINARY) +
+                "d='" + dir + "'\nfor try in 1 2 3 4 5 6 7 8 9 10; do\nTMPDIR=\"$d\" '" +
+                std::string(KNOT_BINARY) +
                 "' bench --quick >/dev/null 2>\"$d/../bench_signal.err\" &\n"
                 "p=$!\ni=0; until ls \"$d\"/knot-bench-*/frame_00000.png "
                 ">/dev/null 2>&1 || [ $i -ge 3000 ]; do sleep 0.01; "
                 "i=$((i+1)); done\n"
-                "kill -TERM $p\nwait $p; echo $? >\"$d/../bench_signal.status\"\n") == 0);
+                "kill -TERM $p\nwait $p; s=$?; echo $s >\"$d/../bench_signal.status\"\n"
+                "[ $s = 0 ] && [ -z \"$(ls -A \"$d\")\" ] || break\ndone\n") == 0);
     CHECK(knot::test::read_file(dir + "/../bench_signal.status") == "143\n");
     CHECK(knot::test::read_file(dir + "/../bench_signal.err") ==
           "knot bench: interrupted (signal 15)\n");
