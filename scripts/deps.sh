@@ -46,14 +46,14 @@ knot_build() {
         cmake --build "$build" -j"$(nproc)" "$@"
         return
     fi
-    local log="$build/build.log"
+    local log="$build/build.log" start=$SECONDS
     if cmake --build "$build" -j"$(nproc)" "$@" >"$log" 2>&1; then
         local steps
         steps=$(grep -c '^\[[0-9]*/[0-9]*\]' "$log" || true)
         if [ "$steps" -eq 0 ]; then
             echo "knot: build up to date ($build)" >&2
         else
-            echo "knot: built $steps step(s) in $build (log: $log)" >&2
+            echo "knot: built $steps step(s) in $build in $((SECONDS - start)) s (log: $log)" >&2
         fi
     else
         grep -E 'error|FAILED' "$log" | head -n 20 >&2 || true
