@@ -1,6 +1,7 @@
 // The golden comparison itself: it must see a single changed pixel, refuse a
 // golden of the wrong size, and fail on a missing or corrupt golden.
 #include "tests/golden/golden.hpp"
+#include "tests/support/files.hpp"
 
 #include "engine/png.hpp"
 
@@ -22,7 +23,7 @@ knot::golden::Image pattern(int w, int h) {
 }
 
 std::string dir(const std::string& leaf) {
-    const std::string d = std::string(KNOT_TEST_OUTPUT_DIR) + "/golden_harness/" + leaf;
+    const std::string d = knot::test::output_dir() + "/golden_harness/" + leaf;
     std::filesystem::remove_all(d);
     std::filesystem::create_directories(d);
     return d;

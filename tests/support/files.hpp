@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -10,9 +11,21 @@
 
 namespace knot::test {
 
+// The tests' output folder. CTest gives each of its entries its own
+// (KNOT_TEST_OUTPUT in the environment, tests/CMakeLists.txt), so entries run
+// in parallel (ctest -j, a module split into several entries) never share a
+// file; a test binary run by hand writes into KNOT_TEST_OUTPUT_DIR.
+inline const std::string& output_dir() {
+    static const std::string dir = [] {
+        const char* env = std::getenv("KNOT_TEST_OUTPUT");
+        return std::string(env && *env ? env : KNOT_TEST_OUTPUT_DIR);
+    }();
+    return dir;
+}
+
 // A fresh (empty) folder under the tests' output folder.
 inline std::string fresh_dir(const std::string& name) {
-    const std::string dir = std::string(KNOT_TEST_OUTPUT_DIR) + "/" + name;
+    const std::string dir = output_dir() + "/" + name;
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;
@@ -26,6 +39,9 @@ inline std::string read_file(const std::string& path) {
     return ss.str();
 }
 
+// Running knot: only in the test modules that build it first (KNOT_BINARY,
+// tests/CMakeLists.txt: RUNS_KNOT), so the others never wait for its build.
+#ifdef KNOT_BINARY
 struct RunResult {
     int status = -1; // the exit status, or -1 when killed by a signal
     std::string out; // stdout
@@ -36,8 +52,8 @@ struct RunResult {
 // both streams; PREFIX is e.g. "env -u DISPLAY".
 inline RunResult run_knot_env(const std::string& prefix, const std::string& args,
                               const std::string& tag) {
-    const std::string base = std::string(KNOT_TEST_OUTPUT_DIR) + "/" + tag;
-    std::system(("mkdir -p '" + std::string(KNOT_TEST_OUTPUT_DIR) + "'").c_str());
+    const std::string base = output_dir() + "/" + tag;
+    std::filesystem::create_directories(output_dir());
     const std::string cmd = prefix + " '" + KNOT_BINARY + "' " + args + " >'" + base + ".out' 2>'" +
                             base + ".err' </dev/null";
     const int raw = std::system(cmd.c_str());
@@ -52,5 +68,6 @@ inline RunResult run_knot_env(const std::string& prefix, const std::string& args
 inline RunResult run_knot(const std::string& args, const std::string& tag = "run") {
     return run_knot_env("", args, tag);
 }
+#endif
 
 } // namespace knot::test

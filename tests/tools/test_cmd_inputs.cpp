@@ -150,7 +150,7 @@ TEST_CASE("tracks list: every track the demo reads, with dims, unit, scene and k
 
 TEST_CASE("scripts/demo: --help is its own, and an unknown option is refused before any build") {
     const std::string script = std::string(KNOT_TEST_DATA_DIR) + "/../scripts/demo";
-    const std::string out = std::string(KNOT_TEST_OUTPUT_DIR) + "/demo_script";
+    const std::string out = knot::test::output_dir() + "/demo_script";
     std::system(("env -u DISPLAY -u WAYLAND_DISPLAY '" + script + "' --help >'" + out +
                  ".out' 2>'" + out + ".err'")
                     .c_str());

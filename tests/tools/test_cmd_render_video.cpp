@@ -47,7 +47,7 @@ std::string fake_ffmpeg(const std::string& dir, const std::string& body) {
 // ffprobe's compact output, one map of key=value per stream.
 std::vector<std::map<std::string, std::string>> probe_streams(const std::string& file,
                                                               const std::string& tag) {
-    const std::string out = std::string(KNOT_TEST_OUTPUT_DIR) + "/" + tag + ".probe";
+    const std::string out = knot::test::output_dir() + "/" + tag + ".probe";
     const std::string cmd =
         "ffprobe -v error -show_entries "
         "stream=codec_type,codec_name,pix_fmt,width,height,r_frame_rate,nb_frames,duration,"
@@ -153,8 +153,8 @@ TEST_CASE("render --video -: the finished MP4 on stdout, and nothing else there"
     const auto r = run_knot("render --video - --from 0 --to 9", "render_video_stdout");
     REQUIRE(r.status == 0);
     CHECK(r.out.substr(4, 4) == "ftyp"); // an MP4 from its first byte
-    const auto streams = probe_streams(
-        std::string(KNOT_TEST_OUTPUT_DIR) + "/render_video_stdout.out", "render_video_stdout");
+    const auto streams =
+        probe_streams(knot::test::output_dir() + "/render_video_stdout.out", "render_video_stdout");
     REQUIRE(streams.size() == 2);
     CHECK(streams[0].at("nb_frames") == "10");
 }
@@ -365,7 +365,7 @@ TEST_CASE("render --video: the file name chooses the container; an unknown exten
     const auto mkv = run_knot("render --video '" + dir + "/v.mkv' --from 0 --to 4",
                               "render_video_container_mkv");
     REQUIRE(mkv.status == 0);
-    const std::string format = std::string(KNOT_TEST_OUTPUT_DIR) + "/render_video_container.format";
+    const std::string format = knot::test::output_dir() + "/render_video_container.format";
     REQUIRE(std::system(("ffprobe -v error -show_entries format=format_name -of csv=p=0 '" + dir +
                          "/v.mkv' >'" + format + "'")
                             .c_str()) == 0);

@@ -196,7 +196,7 @@ TEST_CASE("scripted editor: greeting, tracks, keys, rows, pause and save") {
     CHECK(editor.read(5, k.pumper()) == Bytes{3, 0, 0, 0, 21});
     editor.write(ScriptedEditor::save());
     REQUIRE(pump_until(k, [&] { return k.saves == 1; }));
-    const std::string dir = std::string(KNOT_TEST_OUTPUT_DIR) + "/rocket_live";
+    const std::string dir = knot::test::output_dir() + "/rocket_live";
     std::filesystem::create_directories(dir);
     const std::string path = dir + "/saved.tracks";
     const std::string note = save_rocket_tracks(k.playing, path);

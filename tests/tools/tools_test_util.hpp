@@ -74,7 +74,7 @@ inline std::vector<std::string> words(const std::string& line) {
 // Runs a bash script; returns its exit status. The script has
 // `wait_for FILE`: up to 20 s until FILE exists.
 inline int run_bash(const std::string& script) {
-    const std::string path = std::string(KNOT_TEST_OUTPUT_DIR) + "/script.sh";
+    const std::string path = knot::test::output_dir() + "/script.sh";
     write_text(path, "wait_for() { i=0; while [ ! -e \"$1\" ] && [ $i -lt 2000 ]; do sleep 0.01; "
                      "i=$((i+1)); done; }\n" +
                          script);
