@@ -5,6 +5,14 @@
 add_library(knot_doctest_main OBJECT main.cpp)
 target_link_libraries(knot_doctest_main PRIVATE doctest::doctest knot_warnings)
 
+# Release compiles the test code itself with -O1 instead of -O3: about a
+# quarter less compile time (six of the largest test files: 31.7 CPU s at
+# -O3, 23.1 at -O1) and the tests run as fast. What they test, knot's
+# libraries and the knot command, keeps Release's -O3; the other builds
+# (--opt, --sanitize) compile the tests as they compile everything.
+set(knot_test_options $<$<CONFIG:Release>:-O1>)
+target_compile_options(knot_doctest_main PRIVATE ${knot_test_options})
+
 # One CTest entry: knot_tests_MODULE with doctest's arguments ARGN, labelled
 # MODULE, writing into its own output folder (KNOT_TEST_OUTPUT, read by
 # tests/support/files.hpp), so entries that ctest -j runs side by side never
@@ -30,6 +38,7 @@ function(knot_module_tests module)
     return()
   endif()
   add_executable(knot_tests_${module} $<TARGET_OBJECTS:knot_doctest_main> ${sources})
+  target_compile_options(knot_tests_${module} PRIVATE ${knot_test_options})
   target_link_libraries(knot_tests_${module} PRIVATE doctest::doctest knot_reference knot_warnings
                         ${arg_UNPARSED_ARGUMENTS})
   target_compile_definitions(knot_tests_${module} PRIVATE
