@@ -458,8 +458,7 @@ void write_block(const Token* first, const Token* last, const Counts& counts, bo
 void deflate_rows(const unsigned char* data, std::size_t rows, std::size_t row_bytes,
                   std::size_t pixel_bytes, std::vector<unsigned char>& out) {
     if (data == nullptr || rows == 0 || row_bytes < 1 || pixel_bytes == 0 ||
-        (row_bytes - 1) % pixel_bytes != 0 || pixel_bytes > 8 ||
-        rows > (std::size_t{1} << 31) / row_bytes)
+        (row_bytes - 1) % pixel_bytes != 0 || rows > (std::size_t{1} << 31) / row_bytes)
         throw std::invalid_argument("deflate_rows: bad image shape");
     Scratch& s = scratch;
     tokenize(data, rows, row_bytes, pixel_bytes, s);
@@ -483,7 +482,7 @@ void deflate_rows(const unsigned char* data, std::size_t rows, std::size_t row_b
     const uLong sum = adler32(adler32(0L, Z_NULL, 0), data, static_cast<uInt>(total));
     for (int shift = 24; shift >= 0; shift -= 8)
         *w.out++ = static_cast<u8>(sum >> shift);
-    out.assign(begin, w.out);
+    out.insert(out.end(), begin, w.out);
 }
 
 } // namespace knot

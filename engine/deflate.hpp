@@ -13,7 +13,7 @@ namespace knot {
 
 // The zlib stream of `rows` rows of `row_bytes` bytes at `data`: each row a
 // PNG filter byte, then pixels of `pixel_bytes` bytes (row_bytes - 1 must be
-// a multiple of it), into `out` (resized to the stream). Throws
+// a multiple of it), appended to `out` (a PNG's IDAT chunk). Throws
 // std::invalid_argument when the sizes do not fit that shape.
 void deflate_rows(const unsigned char* data, std::size_t rows, std::size_t row_bytes,
                   std::size_t pixel_bytes, std::vector<unsigned char>& out);

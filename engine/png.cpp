@@ -26,18 +26,23 @@ namespace {
 constexpr unsigned char kPngFilterSub = 1;
 
 struct Buffers {
-    std::vector<unsigned char> filtered, packed;
+    std::vector<unsigned char> filtered;
 };
 thread_local Buffers buffers;
 
-// A chunk: length, type, data, and the CRC-32 of type and data.
-void put_chunk(std::vector<std::uint8_t>& out, const char (&type)[5], const unsigned char* data,
-               std::size_t size) {
-    append_be(out, static_cast<std::uint32_t>(size));
+// A chunk is its length, type, data, and the CRC-32 of type and data: begun
+// with a placeholder length, its data appended, then ended.
+std::size_t begin_chunk(std::vector<std::uint8_t>& out, const char (&type)[5]) {
     const std::size_t at = out.size();
+    append_be(out, 0);
     out.insert(out.end(), type, type + 4);
-    out.insert(out.end(), data, data + size);
-    const uLong crc = crc32(crc32(0, nullptr, 0), out.data() + at, static_cast<uInt>(size + 4));
+    return at;
+}
+
+void end_chunk(std::vector<std::uint8_t>& out, std::size_t at) {
+    const std::size_t size = out.size() - at - 8;
+    store_be(out.data() + at, static_cast<std::uint32_t>(size));
+    const uLong crc = crc32(crc32(0, nullptr, 0), out.data() + at + 4, static_cast<uInt>(size + 4));
     append_be(out, static_cast<std::uint32_t>(crc));
 }
 
@@ -65,22 +70,19 @@ std::vector<std::uint8_t> encode_png(const Pixel* xrgb, int w, int h, int stride
             left = p;
         }
     }
-    deflate_rows(d.filtered.data(), static_cast<std::size_t>(h), row_bytes, 3, d.packed);
-
     static constexpr std::array<unsigned char, 8> kSignature = {0x89, 'P',  'N',  'G',
                                                                 '\r', '\n', 0x1A, '\n'};
     std::vector<std::uint8_t> png(kSignature.begin(), kSignature.end());
-    png.reserve(kSignature.size() + 25 + 12 + d.packed.size() + 12);
-    std::array<unsigned char, 13> ihdr{};
-    for (int i = 0; i < 4; ++i) {
-        ihdr[static_cast<std::size_t>(i)] = static_cast<unsigned char>(w >> (24 - 8 * i));
-        ihdr[static_cast<std::size_t>(4 + i)] = static_cast<unsigned char>(h >> (24 - 8 * i));
-    }
-    ihdr[8] = 8; // bits per channel
-    ihdr[9] = 2; // colour type RGB; compression, filter method and interlace stay 0
-    put_chunk(png, "IHDR", ihdr.data(), ihdr.size());
-    put_chunk(png, "IDAT", d.packed.data(), d.packed.size());
-    put_chunk(png, "IEND", nullptr, 0);
+    std::size_t chunk = begin_chunk(png, "IHDR");
+    append_be(png, static_cast<std::uint32_t>(w));
+    append_be(png, static_cast<std::uint32_t>(h));
+    // 8 bits per channel, colour type RGB; compression, filter method and interlace 0.
+    png.insert(png.end(), {8, 2, 0, 0, 0});
+    end_chunk(png, chunk);
+    chunk = begin_chunk(png, "IDAT");
+    deflate_rows(d.filtered.data(), static_cast<std::size_t>(h), row_bytes, 3, png);
+    end_chunk(png, chunk);
+    end_chunk(png, begin_chunk(png, "IEND"));
     return png;
 }
 

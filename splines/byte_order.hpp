@@ -37,4 +37,10 @@ inline void append_be(std::vector<std::uint8_t>& out, std::uint32_t v, int n = 4
         out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
 }
 
+// The low n bytes (1..4) of v over the n bytes at p (a length filled in later).
+constexpr void store_be(std::uint8_t* p, std::uint32_t v, int n = 4) {
+    for (int i = 0; i < n; ++i)
+        p[i] = static_cast<std::uint8_t>(v >> (8 * (n - 1 - i)));
+}
+
 } // namespace knot

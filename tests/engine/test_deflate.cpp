@@ -152,6 +152,11 @@ TEST_CASE("deflate_rows: frames of many blocks, and state kept between calls") {
     CHECK(inflate_exact(z_big, big.size()) == big);
     CHECK(inflate_exact(pack(small, 13, 3), small.size()) == small);
     CHECK(pack(big, 1 + 1024 * 3, 3) == z_big); // the same bytes again after a different image
+    // The stream is appended to what the vector holds.
+    Bytes prefixed = {7, 8, 9};
+    deflate_rows(big.data(), 341, 1 + 1024 * 3, 3, prefixed);
+    CHECK(Bytes(prefixed.begin(), prefixed.begin() + 3) == Bytes{7, 8, 9});
+    CHECK(Bytes(prefixed.begin() + 3, prefixed.end()) == z_big);
 }
 
 TEST_CASE("deflate_rows compresses rendered-looking frames about as well as zlib at level 1") {

@@ -26,7 +26,7 @@ TEST_CASE("read_le and read_be assemble 1 to 4 bytes, high bytes unsigned") {
     CHECK(read_be(p, 2, 2) == 0x5678u);
 }
 
-TEST_CASE("append_le and append_be write the low bytes in their order") {
+TEST_CASE("append_le, append_be and store_be write the low bytes in their order") {
     std::vector<std::uint8_t> out;
     append_le(out, 0xA1B2C3D4u);
     append_be(out, 0xA1B2C3D4u);
@@ -39,4 +39,10 @@ TEST_CASE("append_le and append_be write the low bytes in their order") {
     CHECK(read_be(out, 4) == 0xA1B2C3D4u);
     CHECK(read_le(out, 8, 2) == 0x0102u);
     CHECK(read_be(out, 10, 2) == 0x0102u);
+    store_be(out.data() + 1, 0x0A0B0Cu, 3); // over bytes 1..3, the rest untouched
+    CHECK(out[0] == 0xD4);
+    CHECK(out[1] == 0x0A);
+    CHECK(out[2] == 0x0B);
+    CHECK(out[3] == 0x0C);
+    CHECK(out[4] == 0xA1);
 }
