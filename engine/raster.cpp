@@ -83,7 +83,8 @@ Bound make_bound(i64 n0, i64 dn, i64 d) {
 // value(i, j) = v0 + (gx * (16 i + 8 - x0) + gy * (16 j + 8 - y0)) / 16, with
 // gx, gy per pixel: a plane through the three vertex values.
 struct Plane {
-    i64 v0 = 0, gx = 0, gy = 0;
+    // No initializers: the Setup of every triangle is not zeroed (rep stos).
+    i64 v0, gx, gy;
 };
 
 // How a vertex value becomes a plane value: clamped to [lo, hi], given

@@ -86,6 +86,23 @@ void make_output_dir(const std::string& dir, const std::string& first) {
     check_output_path(first);
 }
 
+// Whether file names a place inside folder dir (at any depth), by the names
+// alone: "out/a.wav" and "./out/sub/a.wav" lie in "out/".
+bool lies_in(const std::string& file, const std::string& dir) {
+    if (file.empty() || file == "-") return false;
+    std::error_code ec;
+    const auto normal = [&ec](const std::string& path) {
+        std::filesystem::path n = std::filesystem::absolute(path, ec).lexically_normal();
+        return n.has_filename() ? n : n.parent_path(); // "out/" is "out"
+    };
+    const std::filesystem::path f = normal(file), d = normal(dir);
+    if (ec) return false;
+    auto fi = f.begin();
+    for (auto di = d.begin(); di != d.end(); ++di, ++fi)
+        if (fi == f.end() || *fi != *di) return false;
+    return fi != f.end();
+}
+
 // The soundtrack of frames from..to (every frame, whatever --step is), 960
 // stereo samples each, as the bytes of a WAV file; check may throw (a signal).
 std::vector<std::uint8_t> soundtrack_wav(Soundtrack& sound, Frame from, Frame to,
@@ -310,9 +327,14 @@ int run_render(const RenderArgs& a) {
         sound = make_soundtrack(*loaded.demo, p.options.mode, a.music);
     if (!a.music.empty() && load_music(a.music)->cut)
         std::fprintf(stderr, "knot render: music %s\n", sound->describe().c_str());
+    // --out's folder is made first when another output goes into it
+    // (`--out shots --wav shots/a.wav`), last otherwise, so that a refused
+    // --wav or --video leaves no new folder behind.
+    const bool out_first = p.write_pngs && (lies_in(a.wav, a.out) || lies_in(a.video, a.out));
+    if (out_first) make_output_dir(a.out, in_folder(a.out, frame_name(p.from)));
     if (!a.video.empty()) check_output_path(a.video);
     if (!a.wav.empty()) check_output_path(a.wav);
-    if (p.write_pngs) make_output_dir(a.out, in_folder(a.out, frame_name(p.from)));
+    if (p.write_pngs && !out_first) make_output_dir(a.out, in_folder(a.out, frame_name(p.from)));
     // The signals are watched before the video's temporary file exists, so
     // none can end knot with the temporary left behind.
     InterruptGuard interrupt;

@@ -84,6 +84,37 @@ TEST_CASE("render --y4m to a folder fails before the first frame") {
     CHECK(fs::is_empty(dir + "/video"));
 }
 
+TEST_CASE("--out's new folder holds a --wav or --video given inside it; a refused one leaves "
+          "no folder") {
+    const std::string dir = fresh_dir("out_holds_wav");
+    for (const std::string& out : {dir + "/shots", dir + "/deep/er/", dir + "/./dot/."}) {
+        CAPTURE(out);
+        const auto r = run_knot("render --from 0 --to 1 --out '" + out + "' --wav '" + out +
+                                    "/./a.wav' --y4m '" + out + "/v.y4m'",
+                                "out_holds_wav");
+        CHECK(r.status == 0);
+        CHECK(r.err == "");
+        CHECK(fs::is_regular_file(out + "/frame_00000.png"));
+        CHECK(fs::is_regular_file(out + "/frame_00001.png"));
+        CHECK(fs::file_size(out + "/a.wav") == 44 + 2 * 960 * 4);
+        CHECK(fs::is_regular_file(out + "/v.y4m"));
+    }
+    // A --wav outside --out still needs its own folder, and its refusal comes
+    // before --out's folder is made.
+    const auto r = run_knot("render --from 0 --to 1 --out '" + dir + "/frames' --wav '" + dir +
+                                "/missing/a.wav'",
+                            "out_holds_wav");
+    CHECK(r.status == 1);
+    CHECK(r.err == "knot: cannot write " + dir + "/missing/a.wav: No such file or directory\n");
+    CHECK_FALSE(fs::exists(dir + "/frames"));
+    // Only the folder itself is made: "shotsX/a.wav" is not inside "shots".
+    const auto near =
+        run_knot("render --from 0 --to 0 --out '" + dir + "/near' --wav '" + dir + "/nearby/a.wav'",
+                 "out_holds_wav");
+    CHECK(near.status == 1);
+    CHECK_FALSE(fs::exists(dir + "/near"));
+}
+
 TEST_CASE("a reader that stops reading: knot says Broken pipe, exits 1 and leaves no temporary") {
     const std::string dir = fresh_dir("broken_pipe");
     REQUIRE(run_bash("set -o pipefail; " + kKnot + " tracks sample 2>'" + dir +
