@@ -20,9 +20,17 @@ option(KNOT_LLVMPIPE_BENCH "Build bench/llvmpipe, the Mesa llvmpipe reference fo
 # Every frame must be bit-exact across compilers and optimisation levels:
 # no fused multiply-add contraction, never fast-math.
 add_compile_options(-ffp-contract=off -fno-fast-math)
+option(KNOT_TSAN "Build with ThreadSanitizer (not with KNOT_SANITIZE: the two cannot share a process)" OFF)
+if(KNOT_SANITIZE AND KNOT_TSAN)
+  message(FATAL_ERROR "KNOT_SANITIZE and KNOT_TSAN exclude each other: build them in two folders")
+endif()
 if(KNOT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+if(KNOT_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # Warnings are errors in the project's own code only (not in Debian's headers,

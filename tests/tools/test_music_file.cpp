@@ -76,7 +76,7 @@ double model(const std::vector<int>& src, int rate, std::int64_t i) {
 // when it starts the load: 0 when it loaded, 1 when it was refused with one
 // line naming the file, 2 for anything else. The child runs the test case
 // "a load within a memory limit" below.
-[[maybe_unused]] int load_within(const std::string& path, long long extra) { // unused under ASan
+[[maybe_unused]] int load_within(const std::string& path, long long extra) { // unused under ASan and TSan
     std::cout.flush(); // nothing of the parent's output left to print twice
     std::fflush(nullptr);
     const pid_t pid = ::fork();
@@ -625,16 +625,17 @@ TEST_CASE("Resampler: pushed in pieces of any size, the double model's samples; 
 }
 
 #if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define KNOT_TEST_ASAN 1
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define KNOT_TEST_SANITIZER_MEMORY 1
 #endif
 #endif
-#if defined(__SANITIZE_ADDRESS__)
-#define KNOT_TEST_ASAN 1
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define KNOT_TEST_SANITIZER_MEMORY 1
 #endif
 
-// AddressSanitizer reserves its own memory outside any such limit: not there.
-#if !defined(KNOT_TEST_ASAN)
+// Address and Thread Sanitizer reserve their own memory outside any such
+// limit: not there.
+#if !defined(KNOT_TEST_SANITIZER_MEMORY)
 TEST_CASE("a load within a memory limit") { // load_within's child; nothing to do otherwise
     const char* path = std::getenv("KNOT_TEST_LOAD_PATH");
     const char* extra = std::getenv("KNOT_TEST_LOAD_EXTRA");
