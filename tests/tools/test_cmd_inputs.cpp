@@ -7,6 +7,7 @@
 
 #include <doctest/doctest.h>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,35 @@ TEST_CASE("kernel files (/proc, /sys) are refused before they are read") {
     CHECK(render.err == "/proc/kmsg: error: cannot read the track file: it is a kernel file "
                         "(/proc, /sys), not a track "
                         "file\nknot: 1 error in /proc/kmsg; nothing was done\n");
+}
+
+TEST_CASE("a track or music file over its size limit is refused before it is read") {
+    // Sparse files: a byte past each limit costs no disk.
+    const std::string dir = fresh_dir("too_large");
+    const auto sparse = [&](const std::string& name, std::uintmax_t size) {
+        const std::string path = dir + "/" + name;
+        write_text(path, "");
+        std::filesystem::resize_file(path, size);
+        return path;
+    };
+    const std::string tracks = sparse("big.tracks", (std::uintmax_t{16} << 20) + 1);
+    const auto t = run_knot("tracks check '" + tracks + "'", "too_large");
+    CHECK(t.status == 1);
+    CHECK(t.err == tracks + ": error: cannot read the track file: it is larger than 16 MiB\n" +
+                       tracks + ": 1 error\n");
+    // Exactly at the limit is read: one line of 16 MiB of zero bytes, too long.
+    const std::string at_limit = sparse("limit.tracks", std::uintmax_t{16} << 20);
+    CHECK(run_knot("tracks check '" + at_limit + "'", "too_large").err ==
+          at_limit +
+              ":1:4097: error: line is 16777216 characters long (expected at most 4096 "
+              "characters a line)\n" +
+              at_limit + ": 1 error\n");
+    const std::string music = sparse("big.wav", (std::uintmax_t{128} << 20) + 1);
+    const auto m = run_knot(
+        "render --from 0 --to 0 --music '" + music + "' --wav '" + dir + "/o.wav'", "too_large");
+    CHECK(m.status == 1);
+    CHECK(m.err == "knot: " + music + ": cannot read the music file: it is larger than 128 MiB\n");
+    CHECK_FALSE(std::filesystem::exists(dir + "/o.wav"));
 }
 
 TEST_CASE("a --tracks file overrides only the tracks it gives; a note says which came from where") {

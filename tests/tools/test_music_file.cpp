@@ -76,7 +76,8 @@ double model(const std::vector<int>& src, int rate, std::int64_t i) {
 // when it starts the load: 0 when it loaded, 1 when it was refused with one
 // line naming the file, 2 for anything else. The child runs the test case
 // "a load within a memory limit" below.
-[[maybe_unused]] int load_within(const std::string& path, long long extra) { // unused under ASan and TSan
+[[maybe_unused]] int load_within(const std::string& path,
+                                 long long extra) { // unused under ASan and TSan
     std::cout.flush(); // nothing of the parent's output left to print twice
     std::fflush(nullptr);
     const pid_t pid = ::fork();
@@ -552,6 +553,32 @@ TEST_CASE("an Ogg Vorbis file of 0 or 255 channels, or at a rate outside 8000..1
               std::string::npos);
         // 24000 frames at `rate`, resampled to 48000 Hz: 24000 * 48000 / rate.
         CHECK(music.pcm.size() / 2 == 24000u * 48000u / rate);
+    }
+}
+
+TEST_CASE("an Ogg cut at a page's end or inside its segment table, and Opus in Ogg, say so in one "
+          "line") {
+    const std::string tone = read_file(std::string(KNOT_TEST_DATA_DIR) + "/tools/data/tone.ogg");
+    const std::size_t third = tone.rfind("OggS"); // the sound's page, after the two headers'
+    REQUIRE(third > 0);
+    REQUIRE(static_cast<unsigned char>(tone[third + 26]) > 3); // segments: more than 30 - 27
+    const std::string cases[][2] = {
+        // Whole pages, but not the stream's last (its flag 4 never came).
+        {tone.substr(0, third),
+         "the Ogg file is cut short (its last page does not end the stream)"},
+        // The third page's 27 header bytes whole, its segment table not.
+        {tone.substr(0, third + 30),
+         "the Ogg file is cut short (page 3, byte " + std::to_string(third) + ")"},
+        // Whole, well-formed pages of another codec.
+        {ogg_page({std::string("OpusHead\x01\x02\x38\x01\x80\xbb\0\0\0\0\0", 19)}, 2, 0) +
+             ogg_page({std::string("OpusTags\0\0\0\0\0\0\0\0", 16)}, 4, 1),
+         "not an Ogg Vorbis file knot can read: not Vorbis (Opus, FLAC and other codecs in Ogg "
+         "are not read)"},
+    };
+    for (const auto& c : cases) {
+        CAPTURE(c[1]);
+        const std::string path = write_music("refused.ogg", c[0]);
+        CHECK(refusal(path) == path + ": " + c[1]);
     }
 }
 
