@@ -556,6 +556,40 @@ TEST_CASE("an Ogg Vorbis file of 0 or 255 channels, or at a rate outside 8000..1
     }
 }
 
+TEST_CASE("music longer than the longest knot plays is cut there, and the summary says so") {
+    // 3 s of a 48000 Hz stereo ramp, cut at 2 s (decode_music's max_seconds,
+    // 10 minutes in the command).
+    std::vector<int> ramp;
+    for (int i = 0; i < 3 * 48000 * 2; ++i)
+        ramp.push_back(i % 20000 - 10000);
+    const MusicFile wav = decode_music("dir/long.wav", wav16(2, 48000, ramp), 2);
+    CHECK(wav.cut);
+    REQUIRE(wav.pcm.size() == 2u * 2 * 48000);
+    CHECK(std::equal(wav.pcm.begin(), wav.pcm.end(), ramp.begin()));
+    CHECK(wav.summary ==
+          "long.wav: WAV, 48000 Hz stereo, 0:02 (cut at 0:02, the longest knot plays)");
+    // Exactly 2 s is not cut.
+    ramp.resize(2 * 48000 * 2);
+    const MusicFile whole = decode_music("whole.wav", wav16(2, 48000, ramp), 2);
+    CHECK_FALSE(whole.cut);
+    CHECK(whole.summary == "whole.wav: WAV, 48000 Hz stereo, 0:02");
+    // A module's positions are cut with its sound: 432 frames of music
+    // (test_mod) at 2 s keep 100, each the same as uncut.
+    const MusicFile full = decode_music("test.mod", test_mod());
+    const MusicFile cut = decode_music("test.mod", test_mod(), 2);
+    CHECK_FALSE(full.cut);
+    CHECK(cut.cut);
+    REQUIRE(full.frames.size() == 432);
+    REQUIRE(cut.frames.size() == 100);
+    CHECK(cut.pcm.size() == 2u * 2 * 48000);
+    for (std::size_t k = 0; k < cut.frames.size(); ++k) {
+        CAPTURE(k);
+        CHECK(cut.frames[k].row == full.frames[k].row);
+        CHECK(cut.frames[k].order == full.frames[k].order);
+    }
+    CHECK(std::equal(cut.pcm.begin(), cut.pcm.end(), full.pcm.begin()));
+}
+
 TEST_CASE("an Ogg cut at a page's end or inside its segment table, and Opus in Ogg, say so in one "
           "line") {
     const std::string tone = read_file(std::string(KNOT_TEST_DATA_DIR) + "/tools/data/tone.ogg");
