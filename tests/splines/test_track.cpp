@@ -262,6 +262,74 @@ TEST_CASE("build checks keys") {
                                         "(expected -1 .. 1)");
 }
 
+TEST_CASE("build checks the track's own settings and every key's numbers, naming each") {
+    struct Case {
+        const char* what;
+        void (*spoil)(Track&);
+        std::string error;
+    };
+    const Case cases[] = {
+        {"no dimensions", [](Track& t) { t.dims = 0; },
+         "track 't': track has 0 dimensions (expected 1 .. 8)"},
+        {"nine dimensions", [](Track& t) { t.dims = 9; },
+         "track 't': track has 9 dimensions (expected 1 .. 8)"},
+        {"Q16", [](Track& t) { t.q = 16; },
+         "track 't': Q format 16 is not supported (expected q=0 .. q=15)"},
+        {"negative Q", [](Track& t) { t.q = -1; },
+         "track 't': Q format -1 is not supported (expected q=0 .. q=15)"},
+        {"angle in Q8", [](Track& t) { t.angle = true, t.q = 8; },
+         "track 't': an angle track has no Q format (expected q=0 with angle)"},
+        {"shortest without angle", [](Track& t) { t.shortest = true; },
+         "track 't': shortest applies to angle tracks only (expected angle together with "
+         "shortest)"},
+        {"rocket=hermite", [](Track& t) { t.rocket = Interp::hermite; },
+         "track 't': rocket=hermite is not a Rocket kind (expected rocket=linear, catmull-rom, "
+         "auto-clamped or tcb)"},
+        {"too many keys",
+         [](Track& t) {
+             t.keys.resize(kMaxKeysPerTrack + 1);
+             for (std::size_t i = 0; i < t.keys.size(); ++i)
+                 t.keys[i].frame = static_cast<Frame>(i);
+         },
+         "track 't': track has 65537 keys (expected at most 65536)"},
+        {"a frame past the limit", [](Track& t) { t.keys[1].frame = kFrameLimit + 1; },
+         "track 't' key 1: key frame 33554433 out of range (expected a frame within -33554432 .. "
+         "33554432)"},
+        {"an unknown interpolation", [](Track& t) { t.keys[0].interp = Interp::count; },
+         "track 't' key 0: unknown interpolation (expected one of the Interp values)"},
+        {"a hermite tangent past int16",
+         [](Track& t) { t.keys[0].interp = Interp::hermite, t.keys[0].tangent_in[0] = 40000; },
+         "track 't' key 0: tangent 40000 out of the 16-bit range (expected -32768 .. 32767)"},
+        {"a bezier handle past int16",
+         [](Track& t) { t.keys[0].interp = Interp::bezier, t.keys[0].tangent_out[0] = -40000; },
+         "track 't' key 0: handle -40000 out of the 16-bit range (expected -32768 .. 32767)"},
+        {"an angle past its limit",
+         [](Track& t) { t.angle = true, t.keys[1].value[0] = kAngleLimit + 1; },
+         // 2^30 + 1 binary angles, 65536 a turn: 5898240 + 0.0055 degrees
+         // (0.005 degrees is 0.91 units, the shortest decimal that reads back as 1).
+         "track 't' key 1: value 5898240.005 degrees out of range in dimension 1 (expected "
+         "-5898240 .. 5898240 degrees)"},
+        {"shortest beyond the limit",
+         [](Track& t) {
+             t.angle = t.shortest = true;
+             t.keys[0].value[0] = kAngleLimit - 100;
+             t.keys[1].value[0] = kAngleLimit - 100 + 200 - kAngleTurn; // 200 on, the short way
+         },
+         // 2^30 + 100 binary angles: 5898240 + 0.549 degrees, written as the
+         // shortest decimal that reads back as them (0.55 degrees: 100.1 units).
+         "track 't' key 1: shortest path takes the angle to 5898240.55 degrees (expected "
+         "unwrapped angles within -5898240 .. 5898240 degrees)"},
+    };
+    for (const Case& c : cases) {
+        const std::string what = c.what;
+        CAPTURE(what);
+        Track t = track1({{0, 0}, {10, 100}});
+        c.spoil(t);
+        CHECK_THROWS_WITH(build_track(t), c.error.c_str());
+        CHECK_FALSE(t.built);
+    }
+}
+
 TEST_CASE("automatic tangents beyond int16 are refused") {
     Track t = track1({{0, -32000}, {1, 32000}, {100, 32000}}, Interp::catmull_rom, true);
     CHECK_THROWS_WITH(build_track(t),
