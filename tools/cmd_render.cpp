@@ -86,21 +86,16 @@ void make_output_dir(const std::string& dir, const std::string& first) {
     check_output_path(first);
 }
 
-// Whether file names a place inside folder dir (at any depth), by the names
-// alone: "out/a.wav" and "./out/sub/a.wav" lie in "out/".
-bool lies_in(const std::string& file, const std::string& dir) {
+// Whether file is named as a file directly in folder dir, by the names alone
+// ("shots/a.wav" and "./shots/../shots/a.wav" are in "shots/").
+bool directly_in(const std::string& file, const std::string& dir) {
     if (file.empty() || file == "-") return false;
-    std::error_code ec;
-    const auto normal = [&ec](const std::string& path) {
-        std::filesystem::path n = std::filesystem::absolute(path, ec).lexically_normal();
-        return n.has_filename() ? n : n.parent_path(); // "out/" is "out"
-    };
-    const std::filesystem::path f = normal(file), d = normal(dir);
-    if (ec) return false;
-    auto fi = f.begin();
-    for (auto di = d.begin(); di != d.end(); ++di, ++fi)
-        if (fi == f.end() || *fi != *di) return false;
-    return fi != f.end();
+    std::error_code ef, ed;
+    const std::filesystem::path f = std::filesystem::absolute(file, ef).lexically_normal();
+    std::filesystem::path d = std::filesystem::absolute(dir, ed).lexically_normal();
+    if (ef || ed || !f.has_filename()) return false;
+    if (!d.has_filename()) d = d.parent_path(); // "shots/" is "shots"
+    return f.parent_path() == d;
 }
 
 // The soundtrack of frames from..to (every frame, whatever --step is), 960
@@ -327,10 +322,11 @@ int run_render(const RenderArgs& a) {
         sound = make_soundtrack(*loaded.demo, p.options.mode, a.music);
     if (!a.music.empty() && load_music(a.music)->cut)
         std::fprintf(stderr, "knot render: music %s\n", sound->describe().c_str());
-    // --out's folder is made first when another output goes into it
+    // --out's folder is made first when another output goes straight into it
     // (`--out shots --wav shots/a.wav`), last otherwise, so that a refused
-    // --wav or --video leaves no new folder behind.
-    const bool out_first = p.write_pngs && (lies_in(a.wav, a.out) || lies_in(a.video, a.out));
+    // --wav or --video elsewhere leaves no new folder behind.
+    const bool out_first =
+        p.write_pngs && (directly_in(a.wav, a.out) || directly_in(a.video, a.out));
     if (out_first) make_output_dir(a.out, in_folder(a.out, frame_name(p.from)));
     if (!a.video.empty()) check_output_path(a.video);
     if (!a.wav.empty()) check_output_path(a.wav);

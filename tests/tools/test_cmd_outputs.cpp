@@ -107,11 +107,18 @@ TEST_CASE("--out's new folder holds a --wav or --video given inside it; a refuse
     CHECK(r.status == 1);
     CHECK(r.err == "knot: cannot write " + dir + "/missing/a.wav: No such file or directory\n");
     CHECK_FALSE(fs::exists(dir + "/frames"));
-    // Only the folder itself is made: "shotsX/a.wav" is not inside "shots".
+    // Only the folder itself is made, and only for a file straight in it:
+    // "nearby/a.wav" is not in "near", nor is "near/sub/a.wav".
     const auto near =
         run_knot("render --from 0 --to 0 --out '" + dir + "/near' --wav '" + dir + "/nearby/a.wav'",
                  "out_holds_wav");
     CHECK(near.status == 1);
+    CHECK_FALSE(fs::exists(dir + "/near"));
+    const auto sub = run_knot("render --from 0 --to 0 --out '" + dir + "/near' --wav '" + dir +
+                                  "/near/sub/a.wav'",
+                              "out_holds_wav");
+    CHECK(sub.status == 1);
+    CHECK(sub.err == "knot: cannot write " + dir + "/near/sub/a.wav: No such file or directory\n");
     CHECK_FALSE(fs::exists(dir + "/near"));
 }
 
