@@ -5,6 +5,7 @@
 
 #include <doctest/doctest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -229,6 +230,51 @@ TEST_CASE("player: reload keeps the last good tracks and shows the first errors 
     REQUIRE(s.messages.size() == 1);
     CHECK(s.messages[0].text == "reloaded " + path);
     CHECK(!s.messages[0].error);
+}
+
+TEST_CASE("player: the track file is watched: a new modification time reloads it, at most every "
+          "quarter second; a file gone keeps the last good tracks") {
+    const std::string dir = fresh_dir("player_watch");
+    const std::string path = dir + "/demo.tracks";
+    const std::string good = std::string(default_tracks_text());
+    write_text(path, good);
+    namespace fs = std::filesystem;
+    const fs::file_time_type t0 = fs::last_write_time(path);
+    PlayerState s = state_for(path);
+    const Demo* first = s.loaded.demo.get();
+
+    watch_tracks(s, 250); // unchanged: nothing
+    CHECK(s.loaded.demo.get() == first);
+    CHECK(s.messages.empty());
+
+    // The same bytes with a new time (an editor's save): reloaded, but not
+    // before a quarter second has passed since the last look.
+    fs::last_write_time(path, t0 + std::chrono::seconds(1));
+    watch_tracks(s, 499);
+    CHECK(s.loaded.demo.get() == first);
+    watch_tracks(s, 500);
+    const Demo* second = s.loaded.demo.get();
+    CHECK(second != first);
+    REQUIRE(s.messages.size() == 1);
+    CHECK(s.messages[0].text == "reloaded " + path);
+    watch_tracks(s, 750); // nothing new
+    CHECK(s.loaded.demo.get() == second);
+    CHECK(s.messages.size() == 1);
+
+    // Removed (an editor that writes a new file and renames it has a moment
+    // without one): an error, the tracks stay; back again: reloaded.
+    fs::remove(path);
+    {
+        QuietStderr quiet;
+        watch_tracks(s, 1000);
+    }
+    CHECK(s.loaded.demo.get() == second);
+    CHECK(has_message(s, path, true));
+    write_text(path, good);
+    watch_tracks(s, 1250);
+    CHECK(s.loaded.demo.get() != second);
+    CHECK(s.messages.back().text == "reloaded " + path);
+    CHECK_FALSE(s.messages.back().error);
 }
 
 TEST_CASE("player: S saves under the shots folder, creating it, and names the full path") {
