@@ -291,6 +291,29 @@ TEST_CASE("knot play --rocket: SAVE_TRACKS into a folder that is gone fails in o
               .keys.size() == 1);
 }
 
+TEST_CASE("knot play --rocket: a key past the track's range is clamped, with a note on screen and "
+          "stderr") {
+    const std::string dir = knot::test::fresh_dir("rocket_player_clamp");
+    const std::string path = dir + "/play.tracks";
+    knot::test::write_text(path, knot::test::dumped_tracks());
+    ScriptedEditor editor;
+    const std::unique_ptr<Player> edited = edited_player(editor, path);
+    Player& p = *edited;
+    const Track& zoom = p.track("torus.camera.zoom");
+    REQUIRE(zoom.q == 8); // -128 .. 32767 / 256
+    const Frame frame = zoom.keys.at(0).frame;
+    const std::vector<std::string> names = expected_names(dumped_set());
+    editor.write(ScriptedEditor::set_key(index_of(names, "torus.camera.zoom"), 300, 1e6f, 0));
+    REQUIRE(p.until([&] { return p.said("clamped to", false); }));
+    CHECK(p.said("rocket: track 'torus.camera.zoom' row 300: value 1000000 in "
+                 "'torus.camera.zoom' out of range (-128 .. 127.996), clamped to 127.996",
+                 false));
+    REQUIRE(p.track("torus.camera.zoom").keys.size() == 1);
+    CHECK(p.track("torus.camera.zoom").keys[0].frame == frame);
+    CHECK(p.track("torus.camera.zoom").keys[0].value[0] == 32767);
+    CHECK(p.r->client.phase() == RocketClient::Phase::connected); // a bad key is no bad editor
+}
+
 TEST_CASE(
     "knot play --rocket: SAVE_TRACKS over a read-only --tracks file is refused, root or not") {
     // Root may write any file (the tests run as root here): the file's mode
