@@ -315,3 +315,64 @@ TEST_CASE("export-rocket: the .track files are checked before FILE.rocket is wri
                        "export-rocket --help)\n");
     CHECK(knot::test::read_file(dir + "/sync_fade.track") == "track fade q=8\n  0 1\n");
 }
+
+TEST_CASE("import-rocket: a project at another tempo is read on knot's timeline, with a note; a "
+          "track given twice is an error") {
+    const std::string dir = knot::test::fresh_dir("cmd_rocket_tempo");
+    const std::string fade = "<track name=\"fade\"><key row=\"10\" value=\"0.5\" "
+                             "interpolation=\"0\"/></track>";
+    knot::test::write_text(dir + "/tempo.rocket",
+                           "<rootElement><tracks rows=\"1000\" beatsPerMin=\"140\" "
+                           "rowsPerBeat=\"4\">" +
+                               fade + "</tracks></rootElement>\n");
+    const auto r =
+        run_knot("tracks import-rocket '" + dir + "/tempo.rocket' --out '" + dir + "/tempo.tracks'",
+                 "rocket_tempo");
+    CHECK(r.status == 0);
+    CHECK(r.err.find("knot: note: " + dir +
+                     "/tempo.rocket is set to 140 bpm, 4 rows a beat; its rows are read with the "
+                     "timeline's, 125 bpm and 8 rows a beat\n") != std::string::npos);
+    // Row 10 on knot's timeline (3 frames a row): frame 30.
+    const TrackSet set = parse_file(dir + "/tempo.tracks");
+    const Track& t = set.tracks[static_cast<std::size_t>(set.find("fade"))];
+    REQUIRE(t.keys.size() == 1);
+    CHECK(t.keys[0].frame == 30);
+    CHECK(t.keys[0].value[0] == 128);
+
+    // Knot's own tempo: no note. Only the bpm given: the note names the
+    // timeline's rows a beat for the one it lacks.
+    knot::test::write_text(dir + "/same.rocket",
+                           "<rootElement><tracks beatsPerMin=\"125\" rowsPerBeat=\"8\">" + fade +
+                               "</tracks></rootElement>\n");
+    const auto same = run_knot("tracks import-rocket '" + dir + "/same.rocket'", "rocket_tempo");
+    CHECK(same.status == 0);
+    CHECK(same.err.find("is set to") == std::string::npos);
+    knot::test::write_text(dir + "/bpm.rocket", "<rootElement><tracks beatsPerMin=\"90\">" + fade +
+                                                    "</tracks></rootElement>\n");
+    const auto bpm = run_knot("tracks import-rocket '" + dir + "/bpm.rocket'", "rocket_tempo");
+    CHECK(bpm.err.find("bpm.rocket is set to 90 bpm, 8 rows a beat; its rows are read with the "
+                       "timeline's, 125 bpm and 8 rows a beat\n") != std::string::npos);
+
+    // The same Rocket track from two inputs: which one is meant is not knot's guess.
+    knot::test::write_text(dir + "/again.rocket",
+                           "<sync>\n <tracks>\n  " + fade + "\n </tracks>\n</sync>\n");
+    const auto twice = run_knot("tracks import-rocket '" + dir + "/same.rocket' '" + dir +
+                                    "/again.rocket' --out '" + dir + "/twice.tracks'",
+                                "rocket_tempo");
+    CHECK(twice.status == 1);
+    CHECK(twice.err == "knot: " + dir +
+                           "/again.rocket:3: error: Rocket track 'fade' given twice (expected "
+                           "each track once; the first is at " +
+                           dir + "/same.rocket:1)\n");
+    // And from a .track file after a project: named by its file.
+    knot::test::write_text(dir + "/sync_fade.track", std::string("\0\0\0\0", 4));
+    const auto file =
+        run_knot("tracks import-rocket '" + dir + "/again.rocket' '" + dir + "/sync_fade.track'",
+                 "rocket_tempo");
+    CHECK(file.status == 1);
+    CHECK(file.err == "knot: " + dir +
+                          "/sync_fade.track: error: Rocket track 'fade' given twice (expected "
+                          "each track once; the first is at " +
+                          dir + "/again.rocket:3)\n");
+    CHECK_FALSE(std::filesystem::exists(dir + "/twice.tracks"));
+}
