@@ -452,6 +452,52 @@ TEST_CASE("tracks sample: an orientation track is kind orientation, dims 4, q 14
     CHECK(jt["raw"][0][1].as_int() == 0);
 }
 
+TEST_CASE(
+    "plot: a constant track is one flat line, mid-panel; more than 32 dimensions are refused") {
+    const std::string dir = fresh_dir("plot_flat");
+    // fade with one key: 0.5 at every frame, both paths.
+    std::vector<std::string> lines = split_lines(dumped_tracks());
+    const int start = find_line(lines, "track fade ");
+    REQUIRE(start >= 0);
+    std::size_t end = static_cast<std::size_t>(start) + 1;
+    while (end < lines.size() && lines[end].rfind("  ", 0) == 0)
+        ++end;
+    lines.erase(lines.begin() + start + 1, lines.begin() + static_cast<std::ptrdiff_t>(end));
+    lines.insert(lines.begin() + start + 1, "  0 0.5");
+    write_text(dir + "/flat.tracks", join_lines(lines));
+    const auto r = run_knot("plot fade --from 0 --to 99 --tracks '" + dir +
+                                "/flat.tracks' --out '" + dir + "/flat.png'",
+                            "plot_flat");
+    REQUIRE(r.status == 0);
+    const Image img = load_png(dir + "/flat.png");
+    REQUIRE(img.w == 960);
+    REQUIRE(img.px.size() == 960u * 540u);
+    // Every pixel of either path's colour in the value panel (rows 40..319,
+    // below the title and its legend) lies on one row or two (the line's
+    // width), across most of the width, in the middle of the panel: the axis
+    // is 0.5 less and more 10% (0.45 .. 0.55, its labels 0.46 .. 0.54).
+    int top = 540, bottom = -1, drawn = 0;
+    for (int y = 40; y < 320; ++y)
+        for (int x = 0; x < 960; ++x) {
+            const auto p = img.px[static_cast<std::size_t>(y) * 960 + static_cast<std::size_t>(x)];
+            if (p != 0xff8c28u && p != 0x3cc8ffu) continue;
+            top = std::min(top, y);
+            bottom = std::max(bottom, y);
+            ++drawn;
+        }
+    CHECK(drawn > 600);
+    CHECK(bottom - top <= 1);
+    CHECK(std::abs((top + bottom) / 2 - 180) <= 14); // the middle tenth of 40..319
+    std::string names;
+    for (int i = 0; i < 17; ++i)
+        names += "light.dir "; // 2 dimensions each: 34
+    const auto many = run_knot("plot " + names + "--out '" + dir + "/many.png'", "plot_flat");
+    CHECK(many.status == 2);
+    CHECK(many.err == "knot: too many panels: 34 dimensions, at most 32 in one plot (see knot plot "
+                      "--help)\n");
+    CHECK(!exists(dir + "/many.png"));
+}
+
 TEST_CASE("plot: an orientation track is one pair, its angular speed for both paths") {
     const std::string dir = fresh_dir("plot_orientation");
     const auto r = run_knot("plot morph.rot fade --out '" + dir + "/rot.png' --from 2200 --to 2899",
