@@ -107,6 +107,12 @@ if(KNOT_FUZZ)
   add_executable(knot_fuzz_rocket_xml ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_rocket_xml.cpp
                  ${PROJECT_SOURCE_DIR}/tools/rocket_xml.cpp)
   target_link_libraries(knot_fuzz_rocket_xml PRIVATE EXPAT::EXPAT)
+  # A Rocket editor's bytes after its greeting, into the client and the live tracks.
+  add_executable(knot_fuzz_rocket_live ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_rocket_live.cpp
+                 ${PROJECT_SOURCE_DIR}/tools/rocket_client.cpp
+                 ${PROJECT_SOURCE_DIR}/tools/rocket_protocol.cpp
+                 ${PROJECT_SOURCE_DIR}/tools/rocket_live.cpp
+                 ${PROJECT_SOURCE_DIR}/engine/atomic_file.cpp)
 
   # The --music decoders: knot_fuzz_wav the WAV loader (SDL2) and knot's
   # conversion, knot_fuzz_music all of decode_music (WAV, Ogg Vorbis through
@@ -137,7 +143,8 @@ if(KNOT_FUZZ)
   endforeach()
 
   foreach(target knot_fuzz_splines knot_fuzz_tracks knot_fuzz_score knot_fuzz_rocket_track
-                 knot_fuzz_rocket_xml knot_fuzz_music_core knot_fuzz_wav knot_fuzz_music)
+                 knot_fuzz_rocket_xml knot_fuzz_rocket_live knot_fuzz_music_core knot_fuzz_wav
+                 knot_fuzz_music)
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
     target_compile_options(${target} PRIVATE ${fuzz_compile})
     target_link_options(${target} PRIVATE ${fuzz_link})
