@@ -100,14 +100,12 @@ TEST_CASE("a --tracks file overrides only the tracks it gives; a note says which
 
     // The same frame as a full file whose fade track is the partial file's.
     std::vector<std::string> lines = split_lines(dumped_tracks());
-    const int start = find_line(lines, "track fade ");
-    REQUIRE(start >= 0);
-    std::size_t end = static_cast<std::size_t>(start) + 1;
-    while (end < lines.size() && lines[end].rfind("  ", 0) == 0)
-        ++end;
-    lines.erase(lines.begin() + start, lines.begin() + static_cast<std::ptrdiff_t>(end));
+    const auto [start, end] = track_lines(lines, "fade");
+    lines.erase(lines.begin() + static_cast<std::ptrdiff_t>(start),
+                lines.begin() + static_cast<std::ptrdiff_t>(end));
     const std::vector<std::string> fade_lines = split_lines(fade);
-    lines.insert(lines.begin() + start, fade_lines.begin(), fade_lines.end());
+    lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(start), fade_lines.begin(),
+                 fade_lines.end());
     write_text(dir + "/full.tracks", join_lines(lines));
     const auto part = run_knot("render --from 300 --to 300 --tracks '" + dir +
                                    "/part.tracks' --out '" + dir + "/p'",

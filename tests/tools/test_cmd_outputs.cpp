@@ -99,27 +99,18 @@ TEST_CASE("--out's new folder holds a --wav or --video given inside it; a refuse
         CHECK(fs::file_size(out + "/a.wav") == 44 + 2 * 960 * 4);
         CHECK(fs::is_regular_file(out + "/v.y4m"));
     }
-    // A --wav outside --out still needs its own folder, and its refusal comes
-    // before --out's folder is made.
-    const auto r = run_knot("render --from 0 --to 1 --out '" + dir + "/frames' --wav '" + dir +
-                                "/missing/a.wav'",
-                            "out_holds_wav");
-    CHECK(r.status == 1);
-    CHECK(r.err == "knot: cannot write " + dir + "/missing/a.wav: No such file or directory\n");
-    CHECK_FALSE(fs::exists(dir + "/frames"));
-    // Only the folder itself is made, and only for a file straight in it:
-    // "nearby/a.wav" is not in "near", nor is "near/sub/a.wav".
-    const auto near =
-        run_knot("render --from 0 --to 0 --out '" + dir + "/near' --wav '" + dir + "/nearby/a.wav'",
-                 "out_holds_wav");
-    CHECK(near.status == 1);
-    CHECK_FALSE(fs::exists(dir + "/near"));
-    const auto sub = run_knot("render --from 0 --to 0 --out '" + dir + "/near' --wav '" + dir +
-                                  "/near/sub/a.wav'",
-                              "out_holds_wav");
-    CHECK(sub.status == 1);
-    CHECK(sub.err == "knot: cannot write " + dir + "/near/sub/a.wav: No such file or directory\n");
-    CHECK_FALSE(fs::exists(dir + "/near"));
+    // A --wav elsewhere still needs its own folder, and is refused before
+    // --out's folder is made: outside it, beside it ("nearby" is not in
+    // "near"), or in a folder under it.
+    for (const std::string& wav :
+         {dir + "/missing/a.wav", dir + "/nearby/a.wav", dir + "/near/sub/a.wav"}) {
+        CAPTURE(wav);
+        const auto r = run_knot(
+            "render --from 0 --to 1 --out '" + dir + "/near' --wav '" + wav + "'", "out_holds_wav");
+        CHECK(r.status == 1);
+        CHECK(r.err == "knot: cannot write " + wav + ": No such file or directory\n");
+        CHECK_FALSE(fs::exists(dir + "/near"));
+    }
 }
 
 TEST_CASE("a reader that stops reading: knot says Broken pipe, exits 1 and leaves no temporary") {

@@ -457,13 +457,10 @@ TEST_CASE(
     const std::string dir = fresh_dir("plot_flat");
     // fade with one key: 0.5 at every frame, both paths.
     std::vector<std::string> lines = split_lines(dumped_tracks());
-    const int start = find_line(lines, "track fade ");
-    REQUIRE(start >= 0);
-    std::size_t end = static_cast<std::size_t>(start) + 1;
-    while (end < lines.size() && lines[end].rfind("  ", 0) == 0)
-        ++end;
-    lines.erase(lines.begin() + start + 1, lines.begin() + static_cast<std::ptrdiff_t>(end));
-    lines.insert(lines.begin() + start + 1, "  0 0.5");
+    const auto [start, end] = track_lines(lines, "fade");
+    lines.erase(lines.begin() + static_cast<std::ptrdiff_t>(start + 1),
+                lines.begin() + static_cast<std::ptrdiff_t>(end));
+    lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(start + 1), "  0 0.5");
     write_text(dir + "/flat.tracks", join_lines(lines));
     const auto r = run_knot("plot fade --from 0 --to 99 --tracks '" + dir +
                                 "/flat.tracks' --out '" + dir + "/flat.png'",

@@ -353,26 +353,27 @@ TEST_CASE("import-rocket: a project at another tempo is read on knot's timeline,
     CHECK(bpm.err.find("bpm.rocket is set to 90 bpm, 8 rows a beat; its rows are read with the "
                        "timeline's, 125 bpm and 8 rows a beat\n") != std::string::npos);
 
-    // The same Rocket track from two inputs: which one is meant is not knot's guess.
+    // The same Rocket track from two inputs (two projects, a project and a
+    // .track file): which one is meant is not knot's guess. The second is
+    // named by its line or its file, the first by where it was.
     knot::test::write_text(dir + "/again.rocket",
                            "<sync>\n <tracks>\n  " + fade + "\n </tracks>\n</sync>\n");
-    const auto twice = run_knot("tracks import-rocket '" + dir + "/same.rocket' '" + dir +
-                                    "/again.rocket' --out '" + dir + "/twice.tracks'",
-                                "rocket_tempo");
-    CHECK(twice.status == 1);
-    CHECK(twice.err == "knot: " + dir +
-                           "/again.rocket:3: error: Rocket track 'fade' given twice (expected "
-                           "each track once; the first is at " +
-                           dir + "/same.rocket:1)\n");
-    // And from a .track file after a project: named by its file.
     knot::test::write_text(dir + "/sync_fade.track", std::string("\0\0\0\0", 4));
-    const auto file =
-        run_knot("tracks import-rocket '" + dir + "/again.rocket' '" + dir + "/sync_fade.track'",
-                 "rocket_tempo");
-    CHECK(file.status == 1);
-    CHECK(file.err == "knot: " + dir +
-                          "/sync_fade.track: error: Rocket track 'fade' given twice (expected "
-                          "each track once; the first is at " +
-                          dir + "/again.rocket:3)\n");
+    const std::string cases[][3] = {
+        {"same.rocket", "again.rocket:3", "same.rocket:1"},
+        {"again.rocket", "sync_fade.track", "again.rocket:3"},
+    };
+    for (const auto& c : cases) {
+        const std::string second = c[1].substr(0, c[1].find(':'));
+        CAPTURE(second);
+        const auto r = run_knot("tracks import-rocket '" + dir + "/" + c[0] + "' '" + dir + "/" +
+                                    second + "' --out '" + dir + "/twice.tracks'",
+                                "rocket_tempo");
+        CHECK(r.status == 1);
+        CHECK(r.err == "knot: " + dir + "/" + c[1] +
+                           ": error: Rocket track 'fade' given twice (expected each track once; "
+                           "the first is at " +
+                           dir + "/" + c[2] + ")\n");
+    }
     CHECK_FALSE(std::filesystem::exists(dir + "/twice.tracks"));
 }

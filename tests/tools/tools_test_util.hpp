@@ -7,7 +7,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace knot::test {
@@ -54,6 +56,18 @@ inline int find_line(const std::vector<std::string>& lines, const std::string& p
     for (std::size_t i = 0; i < lines.size(); ++i)
         if (lines[i].rfind(prefix, 0) == 0) return static_cast<int>(i);
     return -1;
+}
+
+// Where track `name`'s lines are in a track file's lines: [first, end), its
+// "track NAME ..." line and the key lines under it; throws when it is not there.
+inline std::pair<std::size_t, std::size_t> track_lines(const std::vector<std::string>& lines,
+                                                       const std::string& name) {
+    const int start = find_line(lines, "track " + name + " ");
+    if (start < 0) throw std::runtime_error("no track " + name + " in the file");
+    std::size_t end = static_cast<std::size_t>(start) + 1;
+    while (end < lines.size() && lines[end].rfind("  ", 0) == 0)
+        ++end;
+    return {static_cast<std::size_t>(start), end};
 }
 
 // The whitespace-separated words of a line.
