@@ -562,6 +562,76 @@ TEST_CASE("retry timing: one attempt a second") {
     CHECK(attempts == std::vector<long long>{0, 1000, 2000, 3000});
 }
 
+namespace {
+
+// A transport that connects (or not) and then stays silent; `addresses` is
+// how many addresses the host resolved to, each tried in turn.
+struct Silent final : RocketTransport {
+    bool answers = false; // false: every connection stays connecting
+    int addresses = 1, tried = 0, sends = 0;
+    bool open(std::string&) override {
+        tried = 1;
+        return true;
+    }
+    State poll(std::string&) override { return answers ? State::open : State::connecting; }
+    bool try_next(std::string&) override {
+        if (tried >= addresses) return false;
+        ++tried;
+        return true;
+    }
+    bool receive(std::vector<std::uint8_t>&, std::string&) override { return true; }
+    bool send(std::span<const std::uint8_t>, std::string&) override {
+        ++sends;
+        return true;
+    }
+    void close() override {}
+};
+
+// The messages of updates at now = 0, 100, ... up to `until` ms.
+std::vector<std::pair<long long, std::string>> run_until(RocketClient& c, long long until) {
+    std::vector<std::pair<long long, std::string>> said;
+    for (long long now = 0; now <= until; now += 100)
+        for (const std::string& m : c.update(now).messages)
+            said.push_back({now, m});
+    return said;
+}
+
+} // namespace
+
+TEST_CASE("an address that never answers is left after a second; an editor that never greets is "
+          "dropped after five") {
+    RocketAddress a;
+    a.port = 4242;
+    {
+        // Two addresses, neither answering: the second is tried after a
+        // second, the connection dropped after two, then retried.
+        Silent t;
+        t.addresses = 2;
+        RocketClient c(t, a, {"zoom"});
+        const auto said = run_until(c, 2100);
+        REQUIRE(!said.empty());
+        CHECK(said[0].first == 2000);
+        CHECK(said[0].second ==
+              "rocket: no editor at 127.0.0.1:4242 (no answer within a second); playing the "
+              "file's tracks, retrying every second");
+        CHECK(c.phase() != RocketClient::Phase::connected);
+    }
+    {
+        // Connected, greeted by knot, then nothing: dropped at 5 s as an error.
+        Silent t;
+        t.answers = true;
+        RocketClient c(t, a, {"zoom"});
+        const auto said = run_until(c, 5100);
+        CHECK(t.sends >= 1); // knot's greeting went out
+        REQUIRE(said.size() == 1);
+        CHECK(said[0].first == 5000);
+        CHECK(said[0].second ==
+              "rocket: the editor at 127.0.0.1:4242 did not greet within 5 seconds; dropped; "
+              "keeping the last keys, retrying every second");
+        CHECK(c.phase() != RocketClient::Phase::greeting);
+    }
+}
+
 TEST_CASE("[HOST:]PORT") {
     RocketAddress a;
     std::string why;
