@@ -69,3 +69,19 @@ TEST_CASE("text draws glyph pixels and measures lines") {
     draw_text(*fb, -4, 196, "W", 7); // partly off screen: clipped, not wrapped
     CHECK(count(*fb, 7) == 4);       // the right stroke of W's rows 0..3
 }
+
+TEST_CASE("a newline starts the next line at the first one's x, one cell (times scale) down") {
+    auto lines = std::make_unique<Framebuffer>();
+    auto apart = std::make_unique<Framebuffer>();
+    for (const int scale : {1, 3}) {
+        CAPTURE(scale);
+        clear(*lines, 0);
+        clear(*apart, 0);
+        // The widest line's width, as text_width says.
+        CHECK(draw_text(*lines, 10, 20, "AB\nC", 9, scale) == 16 * scale);
+        draw_text(*apart, 10, 20, "AB", 9, scale);
+        draw_text(*apart, 10, 20 + 8 * scale, "C", 9, scale);
+        CHECK(lines->color == apart->color);
+        CHECK(count(*lines, 9) > 0);
+    }
+}
