@@ -325,12 +325,12 @@ int run_render(const RenderArgs& a) {
     // --out's folder is made first when another output goes straight into it
     // (`--out shots --wav shots/a.wav`), last otherwise, so that a refused
     // --wav or --video elsewhere leaves no new folder behind.
-    const bool out_first =
-        p.write_pngs && (directly_in(a.wav, a.out) || directly_in(a.video, a.out));
-    if (out_first) make_output_dir(a.out, in_folder(a.out, frame_name(p.from)));
+    const bool out_first = directly_in(a.wav, a.out) || directly_in(a.video, a.out);
+    const auto make_out = [&] { make_output_dir(a.out, in_folder(a.out, frame_name(p.from))); };
+    if (p.write_pngs && out_first) make_out();
     if (!a.video.empty()) check_output_path(a.video);
     if (!a.wav.empty()) check_output_path(a.wav);
-    if (p.write_pngs && !out_first) make_output_dir(a.out, in_folder(a.out, frame_name(p.from)));
+    if (p.write_pngs && !out_first) make_out();
     // The signals are watched before the video's temporary file exists, so
     // none can end knot with the temporary left behind.
     InterruptGuard interrupt;

@@ -150,8 +150,7 @@ void read_input(const std::string& path, const std::string& prefix, const Timeli
     for (RocketTrack& t : got) {
         for (const RocketTrack& seen : all)
             if (seen.name == t.name)
-                throw std::runtime_error((t.origin.empty() ? shown : t.origin) +
-                                         ": error: Rocket track '" + t.name +
+                throw std::runtime_error(t.origin + ": error: Rocket track '" + t.name +
                                          "' given twice (expected each track once; the first is "
                                          "at " +
                                          seen.origin + ")");

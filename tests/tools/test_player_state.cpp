@@ -269,7 +269,13 @@ TEST_CASE("player: the track file is watched: a new modification time reloads it
         watch_tracks(s, 1000);
     }
     CHECK(s.loaded.demo.get() == second);
-    CHECK(has_message(s, path, true));
+    // The error, then what plays (after the earlier note, still showing).
+    REQUIRE(s.messages.size() == 3);
+    CHECK(s.messages[1].text ==
+          path + ": error: cannot read the track file: No such file or directory");
+    CHECK(s.messages[2].text == "1 error; still playing the last good tracks");
+    CHECK(s.messages[1].error);
+    CHECK(s.messages[2].error);
     write_text(path, good);
     watch_tracks(s, 1250);
     CHECK(s.loaded.demo.get() != second);
