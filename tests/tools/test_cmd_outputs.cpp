@@ -14,6 +14,8 @@
 #include <vector>
 
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace knot::test;
 namespace fs = std::filesystem;
@@ -333,32 +335,52 @@ TEST_CASE("SIGTERM stops a render waiting for a FIFO's reader, and a --wav - who
 }
 
 TEST_CASE("a read-only output file is refused, not replaced behind its back, root or not") {
-    const std::string dir = fresh_dir("read_only");
     // Root may write anything, so the file's mode is checked by knot itself:
     // run as the current user (root where the tests run as root), and, as
     // root, as nobody too, in a folder anyone may write (so only the file's
-    // own mode protects it).
-    ::chmod(dir.c_str(), 0777);
-    std::vector<std::string> users = {""};
-    if (::geteuid() == 0) users.push_back("setpriv --reuid=nobody --regid=nogroup --clear-groups");
-    for (const std::string& prefix : users) {
+    // own mode protects it). Nobody's folder and copy of knot are under /tmp:
+    // the build may sit where only root can enter (a clone in /root).
+    struct Run {
+        std::string prefix, knot, dir;
+    };
+    std::vector<Run> runs = {{"", KNOT_BINARY, fresh_dir("read_only")}};
+    std::string nobody_home;
+    if (::geteuid() == 0) {
+        char name[] = "/tmp/knot-read-only-XXXXXX";
+        REQUIRE(::mkdtemp(name) != nullptr);
+        nobody_home = name;
+        ::chmod(name, 0755);
+        fs::copy_file(KNOT_BINARY, nobody_home + "/knot");
+        fs::create_directory(nobody_home + "/out");
+        runs.push_back({"setpriv --reuid=nobody --regid=nogroup --clear-groups",
+                        nobody_home + "/knot", nobody_home + "/out"});
+    }
+    for (const Run& run : runs) {
+        const std::string& dir = run.dir;
+        ::chmod(dir.c_str(), 0777);
         for (const std::string& args : {std::string("tracks dump --out '" + dir + "/ro.png'"),
                                         "render --from 0 --to 0 --wav '" + dir + "/ro.png'",
                                         "render --from 0 --to 0 --y4m '" + dir + "/ro.png'",
                                         "plot fade --from 0 --to 5 --out '" + dir + "/ro.png'"}) {
-            CAPTURE(prefix);
+            CAPTURE(run.prefix);
             CAPTURE(args);
             write_text(dir + "/ro.png", "protected");
             ::chmod((dir + "/ro.png").c_str(), 0444);
-            const auto r = run_knot_env(prefix, args, "read_only");
-            CHECK(r.status == 1);
-            CHECK(r.err == "knot: cannot write " + dir +
-                               "/ro.png: the file is read-only (no write permission for anyone)\n");
+            const std::string err = output_dir() + "/read_only.err";
+            const int raw = std::system((run.prefix + " '" + run.knot + "' " + args +
+                                         " >/dev/null 2>'" + err + "' </dev/null")
+                                            .c_str());
+            CHECK(WIFEXITED(raw));
+            CHECK(WEXITSTATUS(raw) == 1);
+            CHECK(read_file(err) == "knot: cannot write " + dir +
+                                        "/ro.png: the file is read-only (no write permission "
+                                        "for anyone)\n");
             CHECK(read_file(dir + "/ro.png") == "protected");
             CHECK(temporaries_in(dir) == 0);
             fs::remove(dir + "/ro.png");
         }
     }
+    if (!nobody_home.empty()) fs::remove_all(nobody_home);
 }
 
 TEST_CASE("a folder that refuses new files (/proc/self): the error names the output and why") {
