@@ -205,11 +205,16 @@ RocketExport export_rocket(const TrackSet& set, const Timeline& clock) {
         for (std::size_t i = 0; i < t.keys.size(); ++i) {
             const Key& k = t.keys[i];
             std::int64_t row = 0;
-            if (!frame_on_row(clock, k.frame, row))
+            if (!frame_on_row(clock, k.frame, row)) {
+                // The nearest row may lie past the frame limit (a key at the
+                // limit itself): the row before it reads back.
+                while (row_to_frame(clock, row) > kFrameLimit)
+                    --row;
                 out.notes.push_back("track '" + t.name + "' key at frame " +
                                     std::to_string(k.frame) + " is not on a row: exported at row " +
                                     std::to_string(row) + " (frame " +
                                     std::to_string(row_to_frame(clock, row)) + ")");
+            }
             if (row < 0) {
                 out.notes.push_back("track '" + t.name + "' key at frame " +
                                     std::to_string(k.frame) + " is before row 0: not exported");

@@ -60,7 +60,7 @@ bool number_like(std::string_view s) {
 } // namespace
 
 bool valid_track_name(std::string_view s) {
-    if (s.empty() || s.size() > 128) return false;
+    if (s.empty() || s.size() > kMaxTrackNameLength) return false;
     const auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
     if (!letter(s[0]) && s[0] != '_') return false;
     return std::all_of(s.begin(), s.end(), [&](char c) {
@@ -69,6 +69,16 @@ bool valid_track_name(std::string_view s) {
 }
 
 namespace {
+
+// What a key line starts with (a frame, seconds, beats or rows, perhaps
+// malformed): a digit, sign or point, perhaps after the b or r of beats and
+// rows; or a non-number meant as one. Anything else is no key at all.
+bool time_like(std::string_view s) {
+    if (not_a_number(s)) return true;
+    if (!s.empty() && (s[0] == 'b' || s[0] == 'r')) s.remove_prefix(1);
+    if (!s.empty() && (s[0] == '+' || s[0] == '-')) s.remove_prefix(1);
+    return !s.empty() && ((s[0] >= '0' && s[0] <= '9') || s[0] == '.');
+}
 
 // Quote a token for a message, cut short so garbage cannot make huge messages.
 std::string quoted(std::string_view s) {
@@ -88,6 +98,7 @@ class Parser {
     ParsedTracks run() {
         std::size_t pos = 0;
         if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos = 3; // a UTF-8 byte-order mark
+        if (!text_file()) return std::move(result_);
         int line_no = 0;
         while (pos < text_.size() && !stopped_) {
             std::size_t end = text_.find('\n', pos);
@@ -104,6 +115,24 @@ class Parser {
     }
 
   private:
+    // A UTF-16 file or a binary one (gzip, an image) is one error, not one
+    // "key outside a track" a line.
+    bool text_file() {
+        const bool utf16 = text_.substr(0, 2) == "\xFF\xFE" || text_.substr(0, 2) == "\xFE\xFF";
+        const std::size_t nul = text_.find('\0');
+        if (!utf16 && nul == std::string_view::npos) return true;
+        const std::size_t at = utf16 ? 0 : nul;
+        const auto line = static_cast<int>(
+            1 + std::count(text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+        const auto column = static_cast<int>(at - (text_.rfind('\n', at) + 1) + 1);
+        error(line, utf16 ? 1 : column,
+              utf16 ? "not a text file knot reads: UTF-16 (its byte-order mark)"
+                    : "not a text file: a NUL byte",
+              "UTF-8 text");
+        stopped_ = true;
+        return false;
+    }
+
     // One line however many are missing: an empty file is one error, not 32.
     void report_missing() {
         std::vector<const TrackSpec*> missing;
@@ -140,6 +169,7 @@ class Parser {
     }
 
     void line(std::string_view text, int line_no) {
+        if (!text.empty() && text.back() == '\r') text.remove_suffix(1); // CRLF counts as LF
         if (text.size() > kMaxLineLength) {
             error(line_no, static_cast<int>(kMaxLineLength) + 1,
                   "line is " + std::to_string(text.size()) + " characters long",
@@ -165,8 +195,11 @@ class Parser {
             header(line_no);
         else if (tokens_[0].text == "timeline")
             timeline(line_no);
-        else
+        else if (time_like(tokens_[0].text))
             key(line_no);
+        else
+            error(line_no, tokens_[0].column, "unknown line starting " + quoted(tokens_[0].text),
+                  "'track NAME ...', 'timeline ...' or a key: a time, then values");
     }
 
     // ---- headers -------------------------------------------------------
@@ -208,7 +241,8 @@ class Parser {
         const Token& name = tokens_[1];
         if (!valid_track_name(name.text)) {
             error(line_no, name.column, "invalid track name " + quoted(name.text),
-                  "a name of letters, digits, '_', '.' or '-' starting with a letter or '_'");
+                  "a name of at most " + std::to_string(kMaxTrackNameLength) +
+                      " letters, digits, '_', '.' or '-' starting with a letter or '_'");
         } else if (const auto it = std::find(seen_.begin(), seen_.end(), name.text);
                    it != seen_.end()) {
             error(line_no, name.column,
@@ -219,7 +253,7 @@ class Parser {
             seen_.emplace_back(name.text);
             seen_lines_.push_back(line_no);
         }
-        track_.name = std::string(name.text.substr(0, 128));
+        track_.name = std::string(name.text.substr(0, kMaxTrackNameLength));
         const TrackSpec* spec = nullptr;
         if (schema_ != nullptr && valid_track_name(name.text)) {
             for (const TrackSpec& s : *schema_)
@@ -474,8 +508,13 @@ class Parser {
             "a frame like 150, seconds like 3.5s, beats like b12.5 or rows like r96";
         const TimeResult r = parse_time(tok.text, timeline_);
         using S = TimeResult::Status;
-        if (r.status == S::malformed || r.status == S::too_long) {
+        if (r.status == S::malformed) {
             error(line_no, tok.column, "malformed time " + quoted(tok.text), expected);
+            return false;
+        }
+        if (r.status == S::too_long) {
+            error(line_no, tok.column, "time " + quoted(tok.text) + " has too many digits",
+                  "at most " + std::to_string(kMaxDecimalDigits) + " significant digits");
             return false;
         }
         if (r.status == S::off_grid) {

@@ -16,6 +16,7 @@ namespace knot {
 // reported as errors; after kMaxDiagnostics errors the parser stops.
 inline constexpr std::size_t kMaxLineLength = 4096;
 inline constexpr int kMaxTracks = 1024;
+inline constexpr std::size_t kMaxTrackNameLength = 128;
 inline constexpr int kMaxTotalKeys = 1 << 20;
 inline constexpr int kMaxDiagnostics = 100;
 

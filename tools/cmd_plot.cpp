@@ -91,7 +91,8 @@ class Panel {
             const int y = y_of(v);
             c_.fill_rect(b_.x, y, b_.w, 1, kGrid);
             const std::string label = tick_label(v, ystep);
-            c_.text(b_.x - 6 - text_width(label), y - 3, label, kText);
+            // A label wider than the margin runs into the panel rather than off the image.
+            c_.text(std::max(2, b_.x - 6 - text_width(label)), y - 3, label, kText);
         }
         const double xstep = std::max(1.0, nice_step(std::max(1, to_ - from_), 10));
         for (double f = std::ceil(from_ / xstep) * xstep; f <= to_; f += xstep) {

@@ -222,6 +222,28 @@ TEST_CASE("export reports lost tangents, keys off the rows and keys sharing a ro
     CHECK(e.notes == expected);
 }
 
+TEST_CASE("a key at the frame limit exports to the last row within it, and reads back") {
+    // 33554432 / 3 frames a row = row 11184810.67; the nearest, 11184811, is
+    // frame 33554433, past the limit.
+    const Track t = parse_one("track z q=8\n  0 1\n  33554432 2\n");
+    TrackSet set;
+    set.tracks.push_back(t);
+    const RocketExport e = export_rocket(set, Timeline{});
+    REQUIRE(e.tracks.size() == 1);
+    CHECK(e.tracks[0].keys == std::vector<RocketKey>{{0, 1.0f, 1}, {11184810, 2.0f, 1}});
+    CHECK(e.notes == std::vector<std::string>{
+                         "track 'z' key at frame 33554432 is not on a row: exported at row "
+                         "11184810 (frame 33554430)",
+                         "track 'z' keys at frames 0, 33554432 export as Rocket linear and come "
+                         "back as auto-clamped (the track's rocket= kind)"});
+    const RocketTrack back{"z", e.tracks[0].keys, ""};
+    const RocketTrack* comps[1] = {&back};
+    const RocketImport imp = track_from_rocket(t, comps, Timeline{});
+    CHECK(imp.notes.empty());
+    REQUIRE(imp.track.keys.size() == 2);
+    CHECK(imp.track.keys[1].frame == 33554430);
+}
+
 TEST_CASE("import: Rocket keys replace a track's keys, other dimensions fill in") {
     const Track base = parse_one("track cam dims=2 q=4 rocket=catmull-rom\n"
                                  "  0   1 -2\n"

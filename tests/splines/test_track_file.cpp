@@ -160,8 +160,8 @@ TEST_CASE("the error table: every malformed line reported with its position") {
         {"track a\n 0 1x\n 1 1.2.3\n x 1\n 1.5 1\n 0.01s 1\n 2 123456789012345\n",
          {"demo.tracks:2:4: error: malformed number '1x' (expected a decimal number like -12.5)",
           "demo.tracks:3:4: error: malformed number '1.2.3' (expected a decimal number like -12.5)",
-          "demo.tracks:4:2: error: malformed time 'x' (expected a frame like 150, seconds like "
-          "3.5s, beats like b12.5 or rows like r96)",
+          "demo.tracks:4:2: error: unknown line starting 'x' (expected 'track NAME ...', "
+          "'timeline ...' or a key: a time, then values)",
           "demo.tracks:5:2: error: malformed time '1.5' (expected a frame like 150, seconds like "
           "3.5s, beats like b12.5 or rows like r96)",
           "demo.tracks:6:2: error: time '0.01s' is not a whole frame: it falls between frames 0 "
@@ -197,8 +197,8 @@ TEST_CASE("the error table: every malformed line reported with its position") {
          {"demo.tracks:1:3: error: key outside a track (expected a 'track NAME' header first)",
           "demo.tracks:2:1: error: track 'z' has no keys (expected at least one key line after "
           "the header)",
-          "demo.tracks:3:7: error: invalid track name '9x' (expected a name of letters, digits, "
-          "'_', '.' or '-' starting with a letter or '_')",
+          "demo.tracks:3:7: error: invalid track name '9x' (expected a name of at most 128 "
+          "letters, digits, '_', '.' or '-' starting with a letter or '_')",
           "demo.tracks:7:7: error: duplicate track 'y', first defined on line 5 (expected each "
           "track once)"}},
         {"track a dims=9\n 0 1\ntrack b q=16\n 0 1\ntrack c q=2 angle colour=red after=bounce "

@@ -1,7 +1,7 @@
 // The track parser's limits and its messages for input a person gets wrong:
 // a byte-order mark, nan/inf, tiny and over-precise numbers, parameters just
 // outside their range, too many tracks or keys, repeated tcb parameters and
-// the wrong number of bezier handles.
+// the wrong number of bezier handles; lines that are no track file's at all.
 #include "splines/track_file.hpp"
 
 #include <doctest/doctest.h>
@@ -133,4 +133,55 @@ TEST_CASE("at most kMaxKeysPerTrack keys a track, reported once") {
     const ParsedTracks q = parse_track_file(ok, "demo.tracks");
     REQUIRE(q.ok());
     CHECK(q.set.tracks[0].keys.size() == static_cast<std::size_t>(kMaxKeysPerTrack));
+}
+
+TEST_CASE("a line that is no header and no key, a file that is not text") {
+    const std::string unknown = "unknown line starting 'trak' (expected 'track NAME ...', "
+                                "'timeline ...' or a key: a time, then values)";
+    CHECK(errors("trak a\n 0 1\n") ==
+          Lines{"demo.tracks:1:1: error: " + unknown,
+                "demo.tracks:2:2: error: key outside a track (expected a 'track NAME' header "
+                "first)"});
+    check_errors({
+        // After a good track: the typo is named, the track before it kept.
+        {"track a\n 0 1\n  trak b\n", "demo.tracks:3:3: error: " + unknown},
+        // Times of every unit and sign still read as keys, malformed or not.
+        {"track a\n b-1x 1\n", "demo.tracks:2:2: error: malformed time 'b-1x' (expected a frame "
+                               "like 150, seconds like 3.5s, beats like b12.5 or rows like r96)"},
+        {"track a\n inf 1\n", "demo.tracks:2:2: error: malformed time 'inf' (expected a frame "
+                              "like 150, seconds like 3.5s, beats like b12.5 or rows like r96)"},
+        {"track a\n 999999999999999 1\n",
+         "demo.tracks:2:2: error: time '999999999999999' has too many digits (expected at most "
+         "14 significant digits)"},
+        {"track a\n 99999999999999 1\n",
+         "demo.tracks:2:2: error: key frame 99999999999999 out of range (expected a frame within "
+         "-33554432 .. 33554432)"},
+        // UTF-16 (either byte order) and binary files: one error, at the
+        // byte-order mark or the first NUL byte.
+        {std::string("\xFF\xFEt\0r\0a\0c\0k\0", 12),
+         "demo.tracks:1:1: error: not a text file knot reads: UTF-16 (its byte-order mark) "
+         "(expected UTF-8 text)"},
+        {std::string("\xFE\xFF\0t\0r", 6),
+         "demo.tracks:1:1: error: not a text file knot reads: UTF-16 (its byte-order mark) "
+         "(expected UTF-8 text)"},
+        {std::string("track a\n 0 1\n\x1f\x8b\x08\0", 17),
+         "demo.tracks:3:4: error: not a text file: a NUL byte (expected UTF-8 text)"},
+    });
+}
+
+TEST_CASE("a CRLF line's CR does not count toward its length") {
+    const std::string key = " 0 1" + std::string(kMaxLineLength - 4, ' ');
+    REQUIRE(key.size() == kMaxLineLength);
+    CHECK(parse_track_file("track a\r\n" + key + "\r\n", "crlf.tracks").ok());
+    CHECK(errors("track a\n" + key + " \r\n") ==
+          Lines{"demo.tracks:2:4097: error: line is 4097 characters long (expected at most 4096 "
+                "characters a line)"});
+}
+
+TEST_CASE("a track name of 128 characters is taken, 129 is refused naming the limit") {
+    CHECK(parse_track_file("track " + std::string(128, 'a') + "\n 0 1\n", "x.tracks").ok());
+    CHECK(errors("track " + std::string(129, 'a') + "\n 0 1\n") ==
+          Lines{"demo.tracks:1:7: error: invalid track name "
+                "'aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa...' (expected a name of at most 128 "
+                "letters, digits, '_', '.' or '-' starting with a letter or '_')"});
 }

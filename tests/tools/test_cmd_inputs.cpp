@@ -70,13 +70,11 @@ TEST_CASE("a track or music file over its size limit is refused before it is rea
     CHECK(t.status == 1);
     CHECK(t.err == tracks + ": error: cannot read the track file: it is larger than 16 MiB\n" +
                        tracks + ": 1 error\n");
-    // Exactly at the limit is read: one line of 16 MiB of zero bytes, too long.
+    // Exactly at the limit is read: 16 MiB of zero bytes, no text.
     const std::string at_limit = sparse("limit.tracks", std::uintmax_t{16} << 20);
     CHECK(run_knot("tracks check '" + at_limit + "'", "too_large").err ==
-          at_limit +
-              ":1:4097: error: line is 16777216 characters long (expected at most 4096 "
-              "characters a line)\n" +
-              at_limit + ": 1 error\n");
+          at_limit + ":1:1: error: not a text file: a NUL byte (expected UTF-8 text)\n" + at_limit +
+              ": 1 error\n");
     const std::string music = sparse("big.wav", (std::uintmax_t{128} << 20) + 1);
     const auto m = run_knot(
         "render --from 0 --to 0 --music '" + music + "' --wav '" + dir + "/o.wav'", "too_large");

@@ -61,6 +61,21 @@ TEST_CASE("tracks check: a good file gives one OK line with the counts") {
     CHECK(r.err == "");
 }
 
+TEST_CASE("docs/tracks.md's example is a track file the demo takes") {
+    const std::string doc = read_file(std::string(KNOT_TEST_DATA_DIR) + "/../docs/tracks.md");
+    const std::size_t heading = doc.find("## An example");
+    REQUIRE(heading != std::string::npos);
+    const std::size_t open = doc.find("```\n", heading);
+    REQUIRE(open != std::string::npos);
+    const std::size_t close = doc.find("```", open + 4);
+    REQUIRE(close != std::string::npos);
+    const std::string dir = fresh_dir("tracks_doc_example");
+    write_text(dir + "/example.tracks", doc.substr(open + 4, close - open - 4));
+    const auto r = run_knot("tracks check '" + dir + "/example.tracks'", "tracks_doc_example");
+    CHECK(r.status == 0);
+    CHECK(r.out.rfind(dir + "/example.tracks: OK, 4 tracks, ", 0) == 0);
+}
+
 TEST_CASE("malformed track files: every command prints the error and changes nothing") {
     const std::vector<std::string> lines = split_lines(dumped_tracks());
     const int h = find_line(lines, "track fade ");

@@ -7,6 +7,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -107,6 +108,33 @@ TEST_CASE("export-rocket / import-rocket: .rocket and .track round trips, every 
     same_at_every_row(original, parse_file(dir + "/back2.tracks"));
     // The imported file is a demo track file.
     CHECK(run_knot("tracks check '" + dir + "/back2.tracks'", "rocket_check").status == 0);
+}
+
+TEST_CASE("import-rocket --out may be its own --tracks file: the Rocket keys merged into it") {
+    const std::string dir = knot::test::fresh_dir("cmd_rocket_merge");
+    const std::string mine = dir + "/mine.tracks";
+    knot::test::write_text(mine, "# my notes\ntrack fade q=8\n  0 1   # keep me?\n  30 0.5\n");
+    knot::test::write_text(dir + "/edit.rocket",
+                           "<sync rows=\"100\">\n <tracks>\n  <track name=\"fade\">\n"
+                           "   <key row=\"0\" value=\"0.25\" interpolation=\"0\"/>\n"
+                           "  </track>\n </tracks>\n</sync>\n");
+    const auto r = run_knot("tracks import-rocket '" + dir + "/edit.rocket' --tracks '" + mine +
+                                "' --out '" + mine + "'",
+                            "rocket_merge");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    // Read whole before it is replaced; written canonical, every track of
+    // the demo in it, the comments gone (docs/rocket.md says so).
+    const TrackSet merged = parse_file(mine);
+    CHECK(merged.tracks.size() ==
+          parse_track_file(knot::test::dumped_tracks(), "demo").set.tracks.size());
+    const auto fade = std::find_if(merged.tracks.begin(), merged.tracks.end(),
+                                   [](const Track& t) { return t.name == "fade"; });
+    REQUIRE(fade != merged.tracks.end());
+    REQUIRE(fade->keys.size() == 1);
+    CHECK(fade->keys[0].frame == 0);
+    CHECK(fade->keys[0].value[0] == 64); // 0.25 in q=8
+    CHECK(knot::test::read_file(mine).find("# my notes") == std::string::npos);
 }
 
 TEST_CASE("export-rocket of the demo itself reports what Rocket cannot carry") {
