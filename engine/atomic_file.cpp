@@ -39,11 +39,11 @@ std::runtime_error error(const std::string& path, const std::string& reason) {
 struct Plan {
     enum class Kind { to_stdout, direct, temp } kind = Kind::temp;
     std::string target; // direct: the path opened; temp: the path renamed over
-    int open_flags = 0; // direct only
     bool keep_mode = false;
     mode_t mode = 0;
     bool regular = true;
-    bool fifo = false; // direct only
+    bool fifo = false;    // direct only
+    bool copy_in = false; // temp only: at commit copied into target, not renamed over it
 };
 
 std::string folder_of(const std::string& path) {
@@ -103,11 +103,9 @@ Plan plan_for(const std::string& path) {
     if ((st.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0)
         throw error(path, "the file is read-only (no write permission for anyone)");
     if (::access(path.c_str(), W_OK) != 0) throw error(path, std::strerror(errno));
-    if (st.st_nlink > 1) {
-        p.kind = Plan::Kind::direct; // a rename would break the hard link
-        p.open_flags = O_TRUNC;
-        return p;
-    }
+    // A rename would split a file with other hard links from its other
+    // names: the temporary is copied into it instead.
+    p.copy_in = st.st_nlink > 1;
     if (link) {
         // The temporary goes beside the link's target and replaces it; the link stays.
         char* resolved = ::realpath(path.c_str(), nullptr);
@@ -115,7 +113,7 @@ Plan plan_for(const std::string& path) {
         p.target = resolved;
         std::free(resolved);
     }
-    p.keep_mode = true;
+    p.keep_mode = !p.copy_in;
     p.mode = st.st_mode & 07777;
     return p;
 }
@@ -202,6 +200,7 @@ OutputFile::OutputFile(const std::string& path, std::function<void()> wait)
     const Plan p = plan_for(path);
     target_ = p.target;
     regular_ = p.regular;
+    copy_in_ = p.copy_in;
     switch (p.kind) {
     case Plan::Kind::to_stdout:
         is_stdout_ = true;
@@ -210,9 +209,8 @@ OutputFile::OutputFile(const std::string& path, std::function<void()> wait)
         path_ = "stdout";
         return;
     case Plan::Kind::direct:
-        fd_ = p.fifo && on_wait
-                  ? open_fifo(p.target, on_wait)
-                  : ::open(p.target.c_str(), O_WRONLY | O_CLOEXEC | p.open_flags, 0666);
+        fd_ = p.fifo && on_wait ? open_fifo(p.target, on_wait)
+                                : ::open(p.target.c_str(), O_WRONLY | O_CLOEXEC, 0666);
         if (fd_ < 0) throw error(path_, std::strerror(errno));
         return;
     case Plan::Kind::temp:
@@ -289,10 +287,47 @@ void OutputFile::commit() {
         const int err = errno;
         fail("close", err);
     }
-    if (!temp_.empty() && ::rename(temp_.c_str(), target_.c_str()) != 0) fail("rename", errno);
+    if (copy_in_) {
+        copy_temp_in();
+    } else if (!temp_.empty() && ::rename(temp_.c_str(), target_.c_str()) != 0) {
+        fail("rename", errno);
+    }
     // Forgotten after the rename: a signal in between unlinks a name that is gone.
     if (!temp_.empty() && slot_ < kTempSlots) temp_slots[slot_].store(nullptr);
     done_ = true;
+}
+
+void OutputFile::copy_temp_in() {
+    // The finished file, copied over the old contents: only this copy (not
+    // the work that made the file) can leave the target short.
+    const int in = ::open(temp_.c_str(), O_RDONLY | O_CLOEXEC);
+    if (in < 0) fail("reopen", errno);
+    const int out = ::open(target_.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+    if (out < 0) {
+        const int err = errno;
+        ::close(in);
+        throw error(path_, std::strerror(err));
+    }
+    std::vector<char> buf(1 << 16);
+    int err = 0;
+    for (;;) {
+        const ssize_t n = ::read(in, buf.data(), buf.size());
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            err = n < 0 ? errno : 0;
+            break;
+        }
+        for (ssize_t at = 0; at < n && err == 0;) {
+            const ssize_t w = ::write(out, buf.data() + at, static_cast<std::size_t>(n - at));
+            if (w < 0 && errno != EINTR) err = errno;
+            if (w > 0) at += w;
+        }
+        if (err != 0) break;
+    }
+    ::close(in);
+    if (::close(out) != 0 && err == 0) err = errno;
+    ::unlink(temp_.c_str());
+    if (err != 0) fail("write", err);
 }
 
 namespace detail {

@@ -7,9 +7,10 @@
 //       was there keeps its permission bits.
 //   a symlink: followed; its target is written by the rules above (the link
 //       itself stays a link), a target that does not exist yet included.
-//   a regular file with more than one hard link: written in place (the file
-//       is truncated first), because a rename would silently split it from its
-//       other names; the atomicity is given up, the link is kept.
+//   a regular file with more than one hard link: written to a temporary as
+//       above, which commit copies into the file (a rename would silently
+//       split it from its other names), so every name sees the new contents;
+//       only that last copy, not the work before it, can leave the file short.
 //   a device, a FIFO or a socket (/dev/null, /dev/stdout, a named pipe):
 //       written directly, never replaced by a regular file.
 //   a folder, or a file the user may not write (read-only): refused; a file
@@ -58,6 +59,7 @@ class OutputFile {
   private:
     void fail(const char* what, int err) const;
     void drop_temp();    // removes the temporary and forgets it
+    void copy_temp_in(); // commit of a file with other hard links
     std::string path_;   // as given, for messages
     std::string target_; // the file a temporary is renamed over (a symlink's target)
     std::string temp_;   // empty when written directly
@@ -65,6 +67,7 @@ class OutputFile {
     std::size_t slot_ = 0; // the temporary's entry for remove_temporaries()
     bool is_stdout_ = false;
     bool regular_ = false; // a regular file: writes never wait for a reader
+    bool copy_in_ = false; // committed by copying into target_, not renaming
     bool done_ = false;
 };
 

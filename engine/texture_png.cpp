@@ -36,10 +36,17 @@ Texture decode_texture_png(std::string_view bytes, const std::string& name) {
     if (bytes.empty()) throw std::runtime_error(shown_path(name) + ": the texture file is empty");
     if (bytes.size() > kMaxTexturePngBytes)
         throw std::runtime_error(shown_path(name) + ": the texture file is larger than 64 MiB");
+    // stb_image keeps a file's failure reason (this thread's, in this file's
+    // copy of it) until the next failure: cleared, an earlier texture's
+    // reason is never reported for this one.
+    stbi__g_failure_reason = nullptr;
     const auto* png = reinterpret_cast<const stbi_uc*>(bytes.data());
     const int size = static_cast<int>(bytes.size());
     auto unreadable = [&name] {
-        const std::string why = stbi_failure_reason();
+        // stb_image leaves no reason for some refusals (a chunk length past
+        // the file's end): null, never a string.
+        const char* reason = stbi_failure_reason();
+        const std::string why = reason != nullptr ? reason : "corrupt data";
         return std::runtime_error(
             shown_path(name) + ": not a readable PNG (" +
             (why == "outofmem" ? "more image data than its size holds" : why) + ")");

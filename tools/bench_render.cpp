@@ -6,8 +6,10 @@
 #include "tools/child_process.hpp"
 #include "tools/interrupt.hpp"
 
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -25,7 +27,9 @@ RenderRun bench_render_run(int jobs, int last_frame) {
         dir = "/tmp/knot-bench-XXXXXX";
     }
     if (mkdtemp(dir.data()) == nullptr)
-        throw std::runtime_error("bench: cannot create a temporary folder");
+        throw std::runtime_error("bench: cannot create a temporary folder in " +
+                                 std::filesystem::path(dir).parent_path().string() + " (" +
+                                 std::strerror(errno) + ")");
     const std::vector<std::string> args = {"knot",   "render",
                                            "--out",  dir,
                                            "--jobs", std::to_string(jobs),
@@ -33,11 +37,13 @@ RenderRun bench_render_run(int jobs, int last_frame) {
     const auto start = std::chrono::steady_clock::now();
     int status = 1;
     long peak_kb = 0;
+    std::string why; // the child's last line on stderr: its error
     try {
         // Its stdout and stderr are read into memory, so no progress bar is drawn.
         cli::ChildProcess knot("/proc/self/exe", args, 0);
         status = knot.wait([&interrupt] { interrupt.check(); });
         peak_kb = knot.peak_rss_kb();
+        why = knot.err();
         interrupt.check(); // the child may have died of the same Ctrl-C first
     } catch (const cli::Interrupted&) {
         std::filesystem::remove_all(dir); // the child was killed, if it still ran
@@ -49,7 +55,13 @@ RenderRun bench_render_run(int jobs, int last_frame) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::filesystem::remove_all(dir);
-    if (status != 0) throw std::runtime_error("bench: knot render failed");
+    if (status != 0) {
+        while (!why.empty() && (why.back() == '\n' || why.back() == '\r'))
+            why.pop_back();
+        why.erase(0, why.find_last_of('\n') + 1); // npos + 1: all of it
+        if (why.rfind("knot: ", 0) == 0) why.erase(0, 6);
+        throw std::runtime_error("bench: knot render failed" + (why.empty() ? "" : ": " + why));
+    }
     RenderRun out;
     out.frames = last_frame + 1;
     out.seconds = seconds;

@@ -57,6 +57,8 @@ class ChildProcess {
     // (on_wait can still give up).
     void set_stall_limit(long long ms) { stall_ms_ = ms; }
     bool stalled() const { return stalled_; }
+    // True once an input's reader went away with bytes still queued for it.
+    bool input_broken() const { return broken_; }
 
     // The child's peak resident memory in KiB, once waited for.
     long peak_rss_kb() const { return peak_rss_kb_; }

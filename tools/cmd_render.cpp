@@ -181,16 +181,17 @@ RenderPlan plan_render(const RenderArgs& a) {
     p.jobs =
         a.jobs.empty() ? default_jobs() : static_cast<int>(parse_int(a.jobs, 1, 256, "--jobs"));
     p.to_stdout = a.y4m == "-";
-    if (p.to_stdout && ::isatty(STDOUT_FILENO) == 1)
-        throw UsageError("--y4m -: stdout is a terminal; redirect it to a file or a pipe");
+    for (const auto& [flag, value] :
+         {std::pair{"--y4m", &a.y4m}, std::pair{"--wav", &a.wav}, std::pair{"--video", &a.video}})
+        if (*value == "-" && ::isatty(STDOUT_FILENO) == 1)
+            throw UsageError(std::string(flag) +
+                             " -: stdout is a terminal; redirect it to a file or a pipe");
     if (!a.video.empty() && p.step != 1)
         throw UsageError("--video takes every frame: it cannot be used with --step");
     if (!a.video.empty() && video_container(a.video).empty())
         throw UsageError("--video '" + shown_path(a.video) +
                          "': name the file .mp4, .m4v, .mov or .mkv (the name chooses the "
                          "container)");
-    if (a.video == "-" && ::isatty(STDOUT_FILENO) == 1)
-        throw UsageError("--video -: stdout is a terminal; redirect it to a file or a pipe");
     // With only --y4m, --wav or --video the PNG frames are not written unless --out asks for them.
     p.write_pngs = (a.y4m.empty() && a.wav.empty() && a.video.empty()) || a.out_option->count() > 0;
     p.pictures = p.write_pngs || !a.y4m.empty() || !a.video.empty();
@@ -205,6 +206,15 @@ RenderPlan plan_render(const RenderArgs& a) {
         p.height = kStillHeight;
     }
     return p;
+}
+
+// A PNG of a guarded render: a frame name that is a FIFO with no reader (or a
+// slow one) waits for it, and a signal still stops the render meanwhile.
+void write_png_file(const std::string& path, const std::vector<std::uint8_t>& png,
+                    const InterruptGuard& interrupt) {
+    OutputFile out(path, [&interrupt] { interrupt.check(); });
+    out.write(png.data(), png.size());
+    out.commit();
 }
 
 // While ffmpeg works: Ctrl-C still stops it, and the bar shows the frames it has encoded.
@@ -237,8 +247,8 @@ void render_pictures(const RenderArgs& a, const RenderPlan& p, const Demo& demo,
                 render_frame(demo, f, p.options, fb);
             }
             if (p.write_pngs)
-                write_file_atomic(in_folder(a.out, frame_name(f)),
-                                  encode_png(pixels, p.width, p.height, p.width));
+                write_png_file(in_folder(a.out, frame_name(f)),
+                               encode_png(pixels, p.width, p.height, p.width), interrupt);
             std::vector<std::uint8_t> yuv;
             if (video || mp4) append_y4m_frame(pixels, p.width, p.height, p.width, p.chroma, yuv);
             return yuv;
@@ -297,8 +307,9 @@ int run_trail(const RenderArgs& a) {
     try {
         const Still still = trail_still(*loaded.demo, range.from, range.to, every, a.falcon,
                                         [&interrupt] { interrupt.check(); });
-        write_file_atomic(path,
-                          encode_png(still.pixels.data(), still.width, still.height, still.width));
+        write_png_file(path,
+                       encode_png(still.pixels.data(), still.width, still.height, still.width),
+                       interrupt);
     } catch (const Interrupted& stop) {
         std::fprintf(stderr, "knot render: interrupted (signal %d); no trail written\n",
                      stop.signal);
@@ -311,6 +322,9 @@ int run_trail(const RenderArgs& a) {
 }
 
 int run_render(const RenderArgs& a) {
+    if (a.out == "-")
+        throw UsageError("--out -: --out names the folder for the PNG frames (--y4m -, --wav - "
+                         "and --video - write to stdout)");
     if (a.trail) return run_trail(a);
     const RenderPlan p = plan_render(a);
     // Everything that can fail before the first frame fails here, with nothing written.

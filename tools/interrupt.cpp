@@ -77,6 +77,9 @@ InterruptGuard::~InterruptGuard() {
     stop_.store(true);
     watcher_.join();
     pthread_sigmask(SIG_SETMASK, &old_, nullptr);
+    // Taken by the watcher after the command's last check(): the command
+    // finished its work, but it was asked to stop, and must not exit 0.
+    if (const int s = signal_.load(); s != 0 && !thrown_.load()) ::raise(s);
 }
 
 } // namespace knot::cli

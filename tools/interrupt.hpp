@@ -39,7 +39,9 @@ struct Interrupted : std::runtime_error {
 // by main: a write then fails with EPIPE or EFBIG and is reported like any write error.) A signal
 // that was ignored when knot started (nohup, `cmd &` in a script) stays ignored, as shells expect:
 // it is not blocked, so it is not recorded either. Create it before the first temporary file, so no
-// signal can end knot by its default action while a temporary exists.
+// signal can end knot by its default action while a temporary exists. A signal that arrived
+// after the last check() is not lost: the destructor raises it again, and it ends knot by
+// remove_temporaries_on_stop_signals' handler (exit status 128 + signal).
 class InterruptGuard {
   public:
     InterruptGuard();
@@ -49,13 +51,17 @@ class InterruptGuard {
 
     // Throws Interrupted once a signal has arrived: call it between work items.
     void check() const {
-        if (const int s = signal_.load()) throw Interrupted(s);
+        if (const int s = signal_.load()) {
+            thrown_.store(true);
+            throw Interrupted(s);
+        }
     }
 
   private:
     sigset_t set_{};
     sigset_t old_{};
     std::atomic<int> signal_{0};
+    mutable std::atomic<bool> thrown_{false}; // check() has reported the signal
     std::atomic<bool> stop_{false};
     std::thread watcher_;
 };

@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace knot::cli {
 
@@ -19,20 +20,45 @@ std::string label(const NamedPath& p) {
 
 } // namespace
 
+namespace {
+
+// What a name stands for now: "-" is whatever stdout is (a file the shell
+// opened, a pipe), anything else what stat() finds.
+bool identity(const std::string& path, struct stat& st) {
+    return path == "-" ? ::fstat(STDOUT_FILENO, &st) == 0 : ::stat(path.c_str(), &st) == 0;
+}
+
+// The name a path will be created under: a symlink to nothing yet names the
+// file at the end of its chain (read as engine/atomic_file.cpp writes it).
+std::string created_name(const std::string& path) {
+    namespace fs = std::filesystem;
+    fs::path at = path;
+    std::error_code e;
+    for (int hops = 0; hops < 40 && fs::is_symlink(fs::symlink_status(at, e)); ++hops) {
+        const fs::path next = fs::read_symlink(at, e);
+        if (e) break;
+        at = next.is_absolute() ? next : at.parent_path() / next;
+    }
+    return at.string();
+}
+
+} // namespace
+
 bool same_file(const std::string& a, const std::string& b) {
-    if (a == "-" || b == "-") return a == b;
+    if (a == "-" && b == "-") return true;
     struct stat sa {
     }, sb{};
-    const bool has_a = ::stat(a.c_str(), &sa) == 0, has_b = ::stat(b.c_str(), &sb) == 0;
+    const bool has_a = identity(a, sa), has_b = identity(b, sb);
+    // One file, pipe or socket by two names (a hard link, a symlink,
+    // /dev/stdout beside "-"); a terminal or /dev/null takes both.
     if (has_a && has_b)
-        return S_ISREG(sa.st_mode) && S_ISREG(sb.st_mode) && sa.st_dev == sb.st_dev &&
-               sa.st_ino == sb.st_ino;
-    if (has_a != has_b) return false; // one exists, the other does not
+        return !S_ISCHR(sa.st_mode) && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+    if (has_a != has_b || a == "-" || b == "-") return false;
     // Neither exists yet: two outputs to be created under the same name.
     namespace fs = std::filesystem;
     std::error_code ea, eb;
-    const fs::path pa = fs::weakly_canonical(fs::absolute(a, ea), ea);
-    const fs::path pb = fs::weakly_canonical(fs::absolute(b, eb), eb);
+    const fs::path pa = fs::weakly_canonical(fs::absolute(created_name(a), ea), ea);
+    const fs::path pb = fs::weakly_canonical(fs::absolute(created_name(b), eb), eb);
     return !ea && !eb && pa == pb;
 }
 

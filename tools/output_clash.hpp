@@ -16,11 +16,13 @@ struct NamedPath {
     std::string path;
 };
 
-// True when a and b are one file: "-" (stdout) only matches "-"; existing
-// regular files match by device and inode (hard links, symlinks, "./x"
-// included); otherwise by their absolute, normalised paths, symlinks in
-// existing folders resolved. Devices and FIFOs never match (two outputs to
-// /dev/null are fine).
+// True when a and b are one file: "-" is stdout, so it matches "-" and
+// whatever stdout is (`--wav /dev/stdout`, or the file the shell redirected it
+// to); existing files, FIFOs and sockets match by device and inode (hard
+// links, symlinks, "./x" included); names not there yet by their absolute,
+// normalised paths, symlinks in existing folders and links to nothing yet
+// resolved. Character devices never match (two outputs to /dev/null or a
+// terminal are fine).
 bool same_file(const std::string& a, const std::string& b);
 
 // Throws UsageError naming the first output that is one of the inputs or

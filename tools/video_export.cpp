@@ -16,6 +16,9 @@ namespace knot::cli {
 
 namespace {
 
+// What fail() says of an ffmpeg that stopped reading its input and said nothing.
+const std::string kStoppedEarly = "it exited before it took every frame (exit status 0)";
+
 // A queue of about two frames: enough to keep ffmpeg busy, and memory stays flat.
 constexpr std::size_t kMaxQueued = 256 * 1024;
 
@@ -38,14 +41,29 @@ std::string make_own_temp(const std::string& path) {
 
 // The last line ffmpeg printed (its error), or "": at most kMaxLine bytes
 // of it, so a program printing garbage (no line breaks) gives one short line.
+// ffmpeg ends some errors with lines that only say that it failed
+// ("Error initializing output stream 0:1 --", "Conversion failed!"): the
+// line with the cause comes before them.
 constexpr std::size_t kMaxLine = 200;
+bool says_only_failed(const std::string& line) {
+    return line == "Conversion failed!" ||
+           (line.size() >= 3 && line.compare(line.size() - 3, 3, " --") == 0);
+}
+
 std::string last_line(const std::string& text) {
-    std::size_t end = text.find_last_not_of(" \t\r\n");
-    if (end == std::string::npos) return "";
-    const std::size_t nl = text.find_last_of("\r\n", end);
-    const std::size_t start = nl == std::string::npos ? 0 : nl + 1;
-    if (end + 1 - start > kMaxLine) return text.substr(start, kMaxLine) + "...";
-    return text.substr(start, end + 1 - start);
+    std::string line;
+    for (std::size_t end = text.find_last_not_of(" \t\r\n"); end != std::string::npos;) {
+        const std::size_t nl = text.find_last_of("\r\n", end);
+        const std::size_t start = nl == std::string::npos ? 0 : nl + 1;
+        const std::string here = text.substr(start, end + 1 - start);
+        if (line.empty()) line = here;
+        if (!says_only_failed(here)) {
+            line = here;
+            break;
+        }
+        end = nl == std::string::npos ? nl : text.find_last_not_of(" \t\r\n", nl);
+    }
+    return line.size() > kMaxLine ? line.substr(0, kMaxLine) + "..." : line;
 }
 
 // ffmpeg's arguments (after the program name): y4m on stdin, a WAV on
@@ -122,7 +140,7 @@ void VideoExport::send_sound(const std::vector<std::uint8_t>& wav) {
     ffmpeg_->close_input(1);
 }
 
-void VideoExport::fail(const std::function<void()>& on_wait) {
+void VideoExport::fail(const std::function<void()>& on_wait, const std::string& fallback) {
     const int status = ffmpeg_->wait(on_wait); // it has stopped reading: let it finish its error
     if (ffmpeg_->stalled())
         throw std::runtime_error(
@@ -135,20 +153,28 @@ void VideoExport::fail(const std::function<void()>& on_wait) {
     for (std::size_t at = why.find(target_); !target_.empty() && at != std::string::npos;
          at = why.find(target_, at + path_.size()))
         why.replace(at, target_.size(), path_);
-    throw std::runtime_error("ffmpeg failed: " +
-                             (why.empty() ? "exit status " + std::to_string(status) : why));
+    if (why.empty())
+        why = fallback.empty() || status != 0 ? "exit status " + std::to_string(status) : fallback;
+    throw std::runtime_error("ffmpeg failed: " + why);
 }
 
 void VideoExport::write_frame(const std::vector<std::uint8_t>& frame,
                               const std::function<void()>& on_wait) {
     ffmpeg_->send(0, frame);
-    if (!ffmpeg_->pump([this] { return ffmpeg_->queued(0) < kMaxQueued; }, on_wait)) fail(on_wait);
+    if (!ffmpeg_->pump([this] { return ffmpeg_->queued(0) < kMaxQueued; }, on_wait))
+        fail(on_wait, kStoppedEarly);
 }
 
 void VideoExport::finish(const std::function<void()>& on_wait) {
     if (ffmpeg_->wait(on_wait) != 0) fail(on_wait);
+    // An ffmpeg that says it succeeded yet took not every frame, or wrote
+    // nothing (a wrong program of that name), has not made the video.
+    if (ffmpeg_->input_broken()) fail(on_wait, kStoppedEarly);
+    std::error_code ec;
+    if (std::filesystem::file_size(target_, ec) == 0 || ec)
+        throw std::runtime_error("ffmpeg failed: it wrote no video (exit status 0)");
     if (!own_temp_.empty()) {
-        // A device, FIFO or hard link: the finished file goes through as bytes
+        // A device or FIFO: the finished file goes through as bytes
         // (on_wait: a reader that stopped reading must not keep a signal out).
         out_.on_wait = on_wait;
         std::FILE* in = std::fopen(own_temp_.c_str(), "rb");

@@ -73,7 +73,9 @@ class VideoExport {
     std::int64_t frames_done();
 
   private:
-    [[noreturn]] void fail(const std::function<void()>& on_wait);
+    // Throws "ffmpeg failed: " and its last line; where it printed none, the
+    // fallback (when it exited 0) or its exit status.
+    [[noreturn]] void fail(const std::function<void()>& on_wait, const std::string& fallback = "");
     std::string path_; // as the user gave it, for messages
     long long stall_ms_;
     OutputFile out_;

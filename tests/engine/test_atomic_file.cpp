@@ -117,14 +117,38 @@ TEST_CASE("a symlink to nothing yet: the file it names appears whole, or not at 
           "cannot write " + (d / "loop1").string() + ": Too many levels of symbolic links");
 }
 
-TEST_CASE("a file with two hard links is written in place, so both names see it") {
+TEST_CASE("a file with two hard links: both names see the new contents, and only once it is "
+          "whole") {
     const fs::path d = empty_dir("hardlink");
     put(d / "a", "old");
+    ::chmod((d / "a").c_str(), 0640);
     fs::create_hard_link(d / "a", d / "b");
-    write_file_atomic((d / "a").string(), "shared");
+    {
+        OutputFile out((d / "a").string());
+        out.write("sha");
+        // Until commit the file is as it was, beside the temporary.
+        CHECK(read_all(d / "b") == "old");
+        CHECK(entries(d) == 3);
+        out.write("red");
+        out.commit();
+    }
     CHECK(read_all(d / "b") == "shared");
     CHECK(fs::hard_link_count(d / "a") == 2);
+    CHECK((mode_of(d / "a") & 07777) == 0640);
     CHECK(entries(d) == 2);
+    // Never committed (an interrupted or failed write): untouched, no temporary.
+    {
+        OutputFile out((d / "b").string());
+        out.write("half");
+    }
+    CHECK(read_all(d / "a") == "shared");
+    CHECK(entries(d) == 2);
+    // Through a symlink to one of the names.
+    fs::create_symlink("a", d / "link");
+    write_file_atomic((d / "link").string(), "linked");
+    CHECK(read_all(d / "b") == "linked");
+    CHECK(fs::is_symlink(d / "link"));
+    CHECK(entries(d) == 3);
 }
 
 TEST_CASE("devices are written, never replaced, and every write error fails") {

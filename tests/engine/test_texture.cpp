@@ -303,6 +303,12 @@ TEST_CASE("a hostile texture PNG is refused without decoding its claims") {
     // stops at a bound instead of taking the memory the stream asks for.
     CHECK(error_of(rgb_png(1, 1, std::string(std::size_t{40} << 20, '\0'))) ==
           "t.png: not a readable PNG (more image data than its size holds)");
+    // An IDAT whose length runs past the file's end (4 GiB): stb_image
+    // refuses it without a reason of its own.
+    const std::string head = rgb_png(64, 64, std::string(64 * 193, '\0')).substr(0, 33);
+    REQUIRE(head.substr(12, 4) == "IHDR");
+    CHECK(error_of(head + "\xff\xff\xff\xf0IDAT" + std::string(100, '\0')) ==
+          "t.png: not a readable PNG (corrupt data)");
 }
 
 TEST_CASE("a user PNG texture from its bytes: exact texels, or one clear error naming it") {

@@ -74,7 +74,8 @@ bool load_png(const std::string& path, Image& out, std::string& why) {
     int w = 0, h = 0, comp = 0;
     unsigned char* data = stbi_load(path.c_str(), &w, &h, &comp, 3);
     if (data == nullptr) {
-        why = "golden " + path + " is not a readable PNG: " + stbi_failure_reason();
+        const char* reason = stbi_failure_reason(); // null for some refusals
+        why = "golden " + path + " is not a readable PNG: " + (reason ? reason : "corrupt data");
         return false;
     }
     out.w = w;

@@ -69,6 +69,14 @@ TEST_CASE("knot bench rejects unknown flags with exit status 2") {
     CHECK(r.out.empty());
 }
 
+TEST_CASE("knot bench whose render cannot write says why, in one line") {
+    // $TMPDIR where no folder can be made.
+    const auto r = knot::test::run_knot_env("env TMPDIR=/proc", "bench --quick", "bench_tmpdir");
+    CHECK(r.status == 1);
+    CHECK(r.err ==
+          "knot: bench: cannot create a temporary folder in /proc (No such file or directory)\n");
+}
+
 TEST_CASE("knot bench stopped by a signal while it renders leaves no frames behind") {
     const std::string dir = knot::test::fresh_dir("bench_signal");
     // Its frames go under $TMPDIR; the signal comes once the first is there.

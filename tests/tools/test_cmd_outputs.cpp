@@ -193,6 +193,7 @@ TEST_CASE("an output that is an input or another output is a usage error; nothin
     fs::create_symlink("my.tracks", dir + "/link.tracks");
     fs::create_hard_link(dir + "/my.tracks", dir + "/hard.tracks");
     write_text(dir + "/song.wav", "not touched");
+    fs::create_symlink("new.wav", dir + "/dangling.wav"); // to a file not there yet
     const std::string in = " --tracks " + d + "my.tracks'";
     struct Case {
         std::string args; // after knot
@@ -222,6 +223,14 @@ TEST_CASE("an output that is an input or another output is a usage error; nothin
         {"render --from 0 --to 1 --video " + d + "v.mp4' --y4m " + d + "../clash/v.mp4'",
          "--video DIR/v.mp4 and --y4m DIR/../clash/v.mp4 are the same file: each output needs "
          "its own (see knot render --help)"},
+        // A link to nothing yet names the file it will make.
+        {"render --from 0 --to 1 --y4m " + d + "dangling.wav' --wav " + d + "new.wav'",
+         "--y4m DIR/dangling.wav and --wav DIR/new.wav are the same file: each output needs its "
+         "own (see knot render --help)"},
+        // /dev/stdout is what "-" is (here the file run_knot sends stdout to).
+        {"render --from 0 --to 0 --y4m - --wav /dev/stdout",
+         "--y4m - and --wav /dev/stdout are the same file: each output needs its own (see knot "
+         "render --help)"},
         {"render --from 0 --to 0 --y4m - --wav -",
          "--y4m - and --wav - cannot both write to stdout (see knot render --help)"},
         {"render --from 0 --to 0 --video - --wav -",
@@ -259,8 +268,8 @@ TEST_CASE("an output that is an input or another output is a usage error; nothin
     for (const auto& e : fs::directory_iterator(dir))
         names.push_back(e.path().filename().string());
     std::sort(names.begin(), names.end());
-    CHECK(names == std::vector<std::string>{"hard.tracks", "link.tracks", "mine", "my.rocket",
-                                            "my.tracks", "song.wav"});
+    CHECK(names == std::vector<std::string>{"dangling.wav", "hard.tracks", "link.tracks", "mine",
+                                            "my.rocket", "my.tracks", "song.wav"});
 
     // Reading the --tracks file and replacing it with the Rocket keys merged
     // in is an update, not a clash: the file is read whole first.
@@ -290,13 +299,17 @@ TEST_CASE("SIGTERM stops a render waiting for a FIFO's reader, and a --wav - who
     // Nobody opens the FIFO. The signal comes once knot watches for signals
     // (its main thread blocks them: SigBlk in /proc), so it must be the
     // command that stops, not the signal's default action.
-    for (const std::string flag : {"--y4m", "--wav"}) {
-        CAPTURE(flag);
+    // A PNG frame's name may be a FIFO too (on one of two workers).
+    fs::create_directories(dir + "/frames");
+    REQUIRE(::mkfifo((dir + "/frames/frame_00002.png").c_str(), 0644) == 0);
+    for (const std::string output :
+         {"--y4m \"$d/fifo\"", "--wav \"$d/fifo\"", "--out \"$d/frames\" --jobs 2"}) {
+        CAPTURE(output);
         fs::remove_all(dir + "/fifo");
         REQUIRE(::mkfifo((dir + "/fifo").c_str(), 0644) == 0);
         const int s =
-            run_bash("d='" + dir + "'\n" + kKnot + " render " + flag +
-                     " \"$d/fifo\" --from 0 --to 10 >/dev/null 2>\"$d/err\" &\n"
+            run_bash("d='" + dir + "'\n" + kKnot + " render " + output +
+                     " --from 0 --to 10 >/dev/null 2>\"$d/err\" &\n"
                      "p=$!\n"
                      "i=0; until grep -q '^SigBlk:.*[1-9a-f]' /proc/$p/status 2>/dev/null || "
                      "[ $i -ge 2000 ]; do sleep 0.01; i=$((i+1)); done\n"
@@ -311,6 +324,7 @@ TEST_CASE("SIGTERM stops a render waiting for a FIFO's reader, and a --wav - who
         CHECK(read_file(dir + "/err") == interrupted_message(SIGTERM));
     }
     CHECK(temporaries_in(dir) == 0);
+    CHECK(temporaries_in(dir + "/frames") == 0);
 
     // The reader takes the WAV's first bytes, then reads no more: the pipe
     // fills and knot's write waits.
@@ -332,6 +346,27 @@ TEST_CASE("SIGTERM stops a render waiting for a FIFO's reader, and a --wav - who
     REQUIRE(exists(dir + "/status2"));
     CHECK(read_file(dir + "/status2") == "143\n");
     CHECK(read_file(dir + "/err") == interrupted_message(SIGTERM));
+}
+
+TEST_CASE("--wav - on a terminal and --out - are usage errors") {
+    const std::string dir = fresh_dir("tty_stdout");
+    CHECK(run_knot("render --out - --from 0 --to 0", "out_dash").err ==
+          "knot: --out -: --out names the folder for the PNG frames (--y4m -, --wav - and --video "
+          "- write to stdout) (see knot render --help)\n");
+    CHECK_FALSE(exists("-"));
+    // A terminal for stdout: script(1) gives the command one.
+    if (run_bash("command -v script >/dev/null") != 0) {
+        MESSAGE("script(1) not found: the terminal case is not run");
+        return;
+    }
+    for (const std::string flag : {"--y4m", "--wav", "--video"}) {
+        CAPTURE(flag);
+        REQUIRE(run_bash("script -qec \"" + kKnot + " render --from 0 --to 1 " + flag +
+                         " -; echo status=\\$?\" /dev/null >'" + dir + "/tty' </dev/null") == 0);
+        CHECK(read_file(dir + "/tty") == "knot: " + flag +
+                                             " -: stdout is a terminal; redirect it to a file "
+                                             "or a pipe (see knot render --help)\r\nstatus=2\r\n");
+    }
 }
 
 TEST_CASE("a read-only output file is refused, not replaced behind its back, root or not") {

@@ -187,6 +187,22 @@ TEST_CASE("render --video: no ffmpeg, an ffmpeg failing midway, an ffmpeg that c
          "#!/bin/sh\nread -r header\nfor a; do last=$a; done\necho \"Error opening output file "
          "$last.\" >&2\nexit 1\n",
          9, "knot: ffmpeg failed: Error opening output file DIR/v.mp4.\n"},
+        // Exits 0 at once, or after part of the stream, or takes it all and
+        // writes nothing: "success" that made no video is a failure.
+        {"render_video_exit0", "#!/bin/sh\nexit 0\n", 99,
+         "knot: ffmpeg failed: it exited before it took every frame (exit status 0)\n"},
+        {"render_video_part0", "#!/bin/sh\n/usr/bin/head -c 100 >/dev/null\nexit 0\n", 99,
+         "knot: ffmpeg failed: it exited before it took every frame (exit status 0)\n"},
+        {"render_video_nothing", "#!/bin/sh\n/usr/bin/cat >/dev/null\nexit 0\n", 9,
+         "knot: ffmpeg failed: it wrote no video (exit status 0)\n"},
+        // ffmpeg's lines that only say it failed come after the one with the cause.
+        {"render_video_trailer",
+         "#!/bin/sh\nread -r header\necho 'Could not write header for output file #0: No space "
+         "left on device' >&2\necho 'Error initializing output stream 0:1 --' >&2\necho "
+         "'Conversion failed!' >&2\nexit 1\n",
+         9,
+         "knot: ffmpeg failed: Could not write header for output file #0: No space left on "
+         "device\n"},
         // exec fails: ENOENT
         {"render_video_noexec", "#!/no/such/interpreter\n", 9,
          "knot: cannot run BIN/ffmpeg: No such file or directory\n"},

@@ -61,6 +61,46 @@ TEST_CASE("a stop signal ignored at start stays ignored: the write goes on and c
     CHECK(knot::test::read_file(dir + "/out.txt") == "half");
 }
 
+namespace {
+
+// Forks a child that holds an output and an InterruptGuard, is sent SIGTERM
+// (to the process, as kill does: the guard's watcher takes it), works on
+// past it, and calls check() at the end or not; returns its wait status.
+int child_with_late_signal(const std::string& dir, bool check_at_end) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        knot::cli::remove_temporaries_on_stop_signals();
+        knot::OutputFile out(dir + "/out.txt");
+        out.write("half");
+        try {
+            knot::cli::InterruptGuard guard;
+            ::kill(::getpid(), SIGTERM);
+            ::usleep(300 * 1000); // the watcher takes it within 20 ms
+            if (check_at_end) guard.check();
+        } catch (const knot::cli::Interrupted& stop) {
+            ::_exit(stop.signal == SIGTERM ? 8 : 9); // reported once, as the command does
+        }
+        ::_exit(7); // the signal was lost
+    }
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return status;
+}
+
+} // namespace
+
+TEST_CASE("a signal the InterruptGuard took after the last check() still ends knot by it") {
+    const std::string dir = knot::test::fresh_dir("guard_late_signal");
+    const int late = child_with_late_signal(dir, false);
+    CHECK(WIFSIGNALED(late));
+    CHECK(WTERMSIG(late) == SIGTERM);
+    CHECK(fs::is_empty(dir)); // the temporary removed by the handler
+    // Reported by check(): the command's own exit, the signal not raised again.
+    const int checked = child_with_late_signal(dir, true);
+    REQUIRE(WIFEXITED(checked));
+    CHECK(WEXITSTATUS(checked) == 8);
+}
+
 TEST_CASE("play: SIGTERM is SDL's quit event, so the player ends cleanly (status 0)") {
     if (knot::test::run_knot("--version", "version_signal").out.find("with the SDL2 player") ==
         std::string::npos)

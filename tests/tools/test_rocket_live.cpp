@@ -17,8 +17,10 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -364,8 +366,23 @@ TEST_CASE("an editor sending without pause: a frame reads a frame's worth, the r
     const std::unique_ptr<RocketTransport> t = connected_transport(editor);
     std::string why;
     const std::size_t total = 1 << 20; // SAVE_TRACKS bytes: far more than the socket holds
-    std::thread flood([&] { editor.write(Bytes(total, 5)); });
-    usleep(100 * 1000); // the socket's buffers fill up (hundreds of KiB)
+    std::atomic<std::size_t> sent{0};
+    std::thread flood([&] {
+        try {
+            for (std::size_t at = 0; at < total; at += 4096) {
+                editor.write(Bytes(4096, 5));
+                sent.fetch_add(4096);
+            }
+        } catch (const std::runtime_error&) { // dropped below, after a failed check
+        }
+    });
+    // Until the socket's buffers are full (hundreds of KiB; the writer then
+    // waits): a fixed sleep was too short on a loaded machine.
+    for (int i = 0; i < 200; ++i) {
+        const std::size_t before = sent.load();
+        usleep(50 * 1000);
+        if (before > 0 && sent.load() == before) break;
+    }
     Bytes got;
     CHECK(t->receive(got, why));
     CHECK(got.size() == kRocketReceiveMax);
