@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string_view>
+#include <unordered_map>
 
 namespace knot {
 
@@ -71,13 +73,16 @@ bool letter_suffix(const std::string& name) {
 
 } // namespace
 
-void set_rocket_key(RocketTrack& t, const RocketKey& key) {
+bool set_rocket_key(RocketTrack& t, const RocketKey& key) {
     const auto it = std::lower_bound(t.keys.begin(), t.keys.end(), key.row,
                                      [](const RocketKey& k, std::int64_t r) { return k.row < r; });
-    if (it != t.keys.end() && it->row == key.row)
+    if (it != t.keys.end() && it->row == key.row) {
         *it = key;
-    else
-        t.keys.insert(it, key);
+        return true;
+    }
+    if (t.keys.size() >= static_cast<std::size_t>(kMaxKeysPerTrack)) return false;
+    t.keys.insert(it, key);
+    return true;
 }
 
 bool delete_rocket_key(RocketTrack& t, std::int64_t row) {
@@ -264,6 +269,28 @@ RocketExport export_rocket(const TrackSet& set, const Timeline& clock) {
     return out;
 }
 
+namespace {
+
+// A note that may repeat for every key (an editor can send thousands): the
+// first one, and how many more there were like it.
+struct RepeatedNote {
+    std::string first;
+    std::size_t more = 0;
+    void add(std::string text) {
+        if (first.empty())
+            first = std::move(text);
+        else
+            ++more;
+    }
+    void emit(std::vector<std::string>& notes) const {
+        if (first.empty()) return;
+        notes.push_back(more == 0 ? first
+                                  : first + " (and " + std::to_string(more) + " more like it)");
+    }
+};
+
+} // namespace
+
 RocketImport track_from_rocket(const Track& base, std::span<const RocketTrack* const> components,
                                const Timeline& clock) {
     RocketImport out;
@@ -289,20 +316,20 @@ RocketImport track_from_rocket(const Track& base, std::span<const RocketTrack* c
     t.built = false;
     out.replaced = true;
     const std::string prefix = "track '" + base.name + "' ";
+    RepeatedNote beyond, one_frame, mixed_types, clamped;
     std::int64_t last_row = 0;
     for (const std::int64_t row : rows) {
         const std::int64_t frame = row_to_frame(clock, row);
         if (frame < -kFrameLimit || frame > kFrameLimit) {
-            out.notes.push_back(prefix + "row " + std::to_string(row) + " is frame " +
-                                std::to_string(frame) + ", beyond the frame limit " +
-                                std::to_string(kFrameLimit) + ": key left out");
+            beyond.add(prefix + "row " + std::to_string(row) + " is frame " +
+                       std::to_string(frame) + ", beyond the frame limit " +
+                       std::to_string(kFrameLimit) + ": key left out");
             continue;
         }
         if (!t.keys.empty() && frame == t.keys.back().frame) {
-            out.notes.push_back(prefix + "rows " + std::to_string(last_row) + " and " +
-                                std::to_string(row) + " land on one frame " +
-                                std::to_string(frame) + ": row " + std::to_string(row) +
-                                " left out");
+            one_frame.add(prefix + "rows " + std::to_string(last_row) + " and " +
+                          std::to_string(row) + " land on one frame " + std::to_string(frame) +
+                          ": row " + std::to_string(row) + " left out");
             continue;
         }
         last_row = row;
@@ -315,10 +342,10 @@ RocketImport track_from_rocket(const Track& base, std::span<const RocketTrack* c
             const RocketKey* k = c != nullptr ? key_at(*c, row) : nullptr;
             if (k != nullptr && type < 0) type = k->type;
             if (k != nullptr && k->type != type)
-                out.notes.push_back(prefix + "row " + std::to_string(row) + ": '" + c->name +
-                                    "' has key type " + std::to_string(k->type) + ", another " +
-                                    "dimension " + std::to_string(type) + "; using " +
-                                    std::to_string(type));
+                mixed_types.add(prefix + "row " + std::to_string(row) + ": '" + c->name +
+                                "' has key type " + std::to_string(k->type) + ", another " +
+                                "dimension " + std::to_string(type) + "; using " +
+                                std::to_string(type));
             if (c == nullptr || c->keys.empty()) {
                 key.value[d] = base_usable ? sample(sampled, key.frame, EvalMode::spline)[d] : 0;
                 continue;
@@ -326,16 +353,26 @@ RocketImport track_from_rocket(const Track& base, std::span<const RocketTrack* c
             const float v = k != nullptr ? k->value : static_cast<float>(rocket_value_at(*c, row));
             const RawFromRocket r = raw_from_rocket(base, v);
             if (r.clamped)
-                out.notes.push_back(
+                clamped.add(
                     prefix + "row " + std::to_string(row) + ": value " + float_text(v) + " in '" +
                     c->name + "' out of range (" + real_text(base, value_lo(base)) + " .. " +
                     real_text(base, value_hi(base)) + "), clamped to " + real_text(base, r.raw));
             key.value[d] = static_cast<std::int32_t>(r.raw);
         }
         key.interp = interp_of_rocket_type(base, type);
-        for (const Key& b : base.keys)
-            if (b.frame == key.frame && b.interp == key.interp) key.tcb = b.tcb;
+        // The base's keys are in frame order: its key at this frame, if any.
+        const auto b = std::lower_bound(base.keys.begin(), base.keys.end(), key.frame,
+                                        [](const Key& k, Frame f) { return k.frame < f; });
+        if (b != base.keys.end() && b->frame == key.frame && b->interp == key.interp)
+            key.tcb = b->tcb;
         t.keys.push_back(key);
+    }
+    for (const RepeatedNote* n : {&beyond, &one_frame, &mixed_types, &clamped})
+        n->emit(out.notes);
+    if (t.keys.empty()) { // every row left out: rather the track's own keys than none
+        out.notes.push_back(prefix + "has no Rocket key knot can use: it keeps its own keys");
+        out.track = base;
+        out.replaced = false;
     }
     return out;
 }
@@ -345,13 +382,19 @@ RocketImportSet import_rocket(const TrackSet& known, const std::vector<RocketTra
     RocketImportSet out;
     out.set.timeline = clock;
     std::vector<bool> used(rocket.size(), false);
+    // By name, the first of each: a project may hold hundreds of thousands.
+    std::unordered_map<std::string_view, std::size_t> index;
+    for (std::size_t i = 0; i < rocket.size(); ++i)
+        index.emplace(rocket[i].name, i);
+    const auto position = [&](const std::string& name) {
+        const auto it = index.find(name);
+        return it == index.end() ? rocket.size() : it->second;
+    };
     const auto find = [&](const std::string& name) -> const RocketTrack* {
-        for (std::size_t i = 0; i < rocket.size(); ++i)
-            if (rocket[i].name == name) {
-                used[i] = true;
-                return &rocket[i];
-            }
-        return nullptr;
+        const std::size_t i = position(name);
+        if (i == rocket.size()) return nullptr;
+        used[i] = true;
+        return &rocket[i];
     };
     // "a.rocket:12, b.track: error: ...": where the Rocket tracks at fault were read.
     const auto error = [&](const std::vector<const RocketTrack*>& comps, const std::string& what) {
@@ -391,7 +434,10 @@ RocketImportSet import_rocket(const TrackSet& known, const std::vector<RocketTra
         out.notes.push_back(std::to_string(kept) + " track" + (kept == 1 ? "" : "s") +
                             " with no keys in the Rocket data kept " +
                             (kept == 1 ? "its" : "their") + " own keys");
-    // Rocket tracks no known track claimed: grouped per dimension suffix.
+    // Rocket tracks no known track claimed: grouped per dimension suffix,
+    // the first few named.
+    constexpr std::size_t kLeftOutNamed = 8;
+    std::size_t left_out = 0;
     for (std::size_t i = 0; i < rocket.size(); ++i) {
         if (used[i]) continue;
         std::string group;
@@ -403,11 +449,9 @@ RocketImportSet import_rocket(const TrackSet& known, const std::vector<RocketTra
             for (int d = 0; d < (letters ? 4 : kMaxDims); ++d) {
                 const std::string n =
                     group + "." + (letters ? std::string(1, "xyzw"[d]) : std::to_string(d));
-                const auto it = std::find_if(rocket.begin(), rocket.end(),
-                                             [&](const RocketTrack& r) { return r.name == n; });
-                if (it == rocket.end() || used[static_cast<std::size_t>(it - rocket.begin())])
-                    break;
-                comps.push_back(&*it);
+                const std::size_t at = position(n);
+                if (at == rocket.size() || used[at]) break;
+                comps.push_back(&rocket[at]);
             }
             const std::size_t n = comps.size();
             if (!(letters ? n >= 2 : n >= 5)) comps.clear();
@@ -420,13 +464,18 @@ RocketImportSet import_rocket(const TrackSet& known, const std::vector<RocketTra
             used[static_cast<std::size_t>(c - rocket.data())] = true;
         const int at = known.find(group);
         if (at < 0) {
-            out.notes.push_back("Rocket track" + std::string(comps.size() == 1 ? " '" : "s of '") +
-                                group + "' left out: the demo has no track of that name");
+            if (++left_out <= kLeftOutNamed)
+                out.notes.push_back("Rocket track" +
+                                    std::string(comps.size() == 1 ? " '" : "s of '") + group +
+                                    "' left out: the demo has no track of that name");
             continue;
         }
         error(comps, "Rocket tracks of '" + group + "' do not match its dimensions (expected " +
                          std::to_string(known.tracks[static_cast<std::size_t>(at)].dims) + ")");
     }
+    if (left_out > kLeftOutNamed)
+        out.notes.push_back("and " + std::to_string(left_out - kLeftOutNamed) +
+                            " more Rocket tracks left out: the demo has no tracks of those names");
     return out;
 }
 

@@ -32,9 +32,10 @@ struct RocketTrack {
     std::string origin;
 };
 
-// Sets (inserts or replaces) the key at key.row; removes the key at a row
-// (false when there was none).
-void set_rocket_key(RocketTrack& track, const RocketKey& key);
+// Sets (inserts or replaces) the key at key.row: false, and nothing set, for
+// a new row of a track that has kMaxKeysPerTrack keys (a track file's limit).
+// Removes the key at a row (false when there was none).
+bool set_rocket_key(RocketTrack& track, const RocketKey& key);
 bool delete_rocket_key(RocketTrack& track, std::int64_t row);
 
 // Rocket's key types, indexed by type number; linear stands for the track's

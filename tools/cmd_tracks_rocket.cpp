@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace knot::cli {
@@ -111,8 +112,9 @@ int run_export(const ExportArgs& a) {
     return 0;
 }
 
+// Reads one file's Rocket tracks onto all; seen: each name's place in all.
 void read_input(const std::string& path, const std::string& prefix, const Timeline& c,
-                std::vector<RocketTrack>& all) {
+                std::vector<RocketTrack>& all, std::unordered_map<std::string, std::size_t>& seen) {
     const std::string shown = shown_path(path);
     std::string bytes, why;
     if (!read_track_text(path, bytes, why))
@@ -148,12 +150,10 @@ void read_input(const std::string& path, const std::string& prefix, const Timeli
         throw UsageError("import-rocket reads FILE.rocket or FILE.track, not '" + shown + "'");
     }
     for (RocketTrack& t : got) {
-        for (const RocketTrack& seen : all)
-            if (seen.name == t.name)
-                throw std::runtime_error(t.origin + ": error: Rocket track '" + t.name +
-                                         "' given twice (expected each track once; the first is "
-                                         "at " +
-                                         seen.origin + ")");
+        if (const auto [it, fresh] = seen.emplace(t.name, all.size()); !fresh)
+            throw std::runtime_error(t.origin + ": error: Rocket track '" + t.name +
+                                     "' given twice (expected each track once; the first is at " +
+                                     all[it->second].origin + ")");
         all.push_back(std::move(t));
     }
 }
@@ -168,8 +168,9 @@ int run_import(const ImportArgs& a) {
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
     const Timeline& timeline = loaded.tracks.timeline;
     std::vector<RocketTrack> rocket;
+    std::unordered_map<std::string, std::size_t> seen;
     for (const std::string& f : a.files)
-        read_input(f, a.prefix, timeline, rocket);
+        read_input(f, a.prefix, timeline, rocket, seen);
     // Only the demo's tracks: a file with others would be refused by every command.
     const RocketImportSet s = import_rocket(loaded.tracks, rocket, timeline);
     print_notes(s.notes);

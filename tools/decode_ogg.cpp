@@ -51,6 +51,7 @@ void check_pages(const std::string& bytes) {
     std::size_t at = 0;
     int pages = 0;
     bool ended = false;
+    std::uint32_t serial = 0;
     while (at < size) {
         const std::string where =
             " (page " + std::to_string(pages + 1) + ", byte " + std::to_string(at) + ")";
@@ -71,6 +72,15 @@ void check_pages(const std::string& bytes) {
             page[static_cast<std::size_t>(i)] = 0;
         if (ogg_crc(reinterpret_cast<const unsigned char*>(page.data()), page.size()) != stored)
             throw std::runtime_error("an Ogg page is damaged (its checksum is wrong)" + where);
+        // One logical stream: stb_vorbis plays the first of a chain (files
+        // joined end to end) and fails on one interleaved with video.
+        const std::uint32_t page_serial = read_le(bytes, at + 14, 4);
+        if (pages == 0) serial = page_serial;
+        if (ended || page_serial != serial)
+            throw std::runtime_error(
+                std::string(ended ? "a chained Ogg file: a second stream follows the first"
+                                  : "an Ogg file of several streams (sound and video?)") +
+                where + "; knot plays Ogg files of one Vorbis stream");
         ended = (b[at + 5] & 4) != 0;
         at += length;
         ++pages;
@@ -115,6 +125,18 @@ std::string vorbis_error(int code) {
         return "not Vorbis (Opus, FLAC and other codecs in Ogg are not read)";
     case VORBIS_ogg_skeleton_not_supported:
         return "an Ogg skeleton stream, not plain Vorbis";
+    // An Ogg file with a video stream beside the sound reads as a broken
+    // setup (the video's page comes where the setup's should) or as pages of
+    // another stream.
+    case VORBIS_invalid_setup:
+        return "its setup header is damaged, or another stream (video) is interleaved with it; "
+               "knot reads Ogg files of one Vorbis stream";
+    case VORBIS_incorrect_stream_serial_number:
+        return "another stream (video) is interleaved with it; knot reads Ogg files of one "
+               "Vorbis stream";
+    case VORBIS_cant_find_last_page:
+        return "its last page cannot be found (no sound after its headers, or a last page "
+               "without a position)";
     default:
         return "a broken Vorbis stream (stb_vorbis error " + std::to_string(code) + ")";
     }

@@ -3,6 +3,8 @@
 // keys are kept across a loss and replaced when it sends them again.
 #include "tools/rocket_client.hpp"
 
+#include "splines/track.hpp"
+
 #include <algorithm>
 #include <charconv>
 
@@ -183,6 +185,7 @@ void RocketClient::read(long long now_ms, RocketEvents& ev) {
         // until then, but rows it no longer has must not linger.
         for (RocketTrack& t : tracks_)
             t.keys.clear();
+        full_told_.assign(tracks_.size(), false);
         phase_ = Phase::connected;
         was_connected_ = true;
         told_waiting_ = false;
@@ -202,8 +205,15 @@ void RocketClient::read(long long now_ms, RocketEvents& ev) {
         const rocket::EditorCommand& c = d.command;
         switch (c.command) {
         case rocket::Command::set_key:
-            set_rocket_key(tracks_[c.track], {c.row, c.value, c.type});
-            ev.changed.push_back(c.track);
+            if (set_rocket_key(tracks_[c.track], {c.row, c.value, c.type})) {
+                ev.changed.push_back(c.track);
+            } else if (!full_told_[c.track]) {
+                full_told_[c.track] = true;
+                ev.messages.push_back("rocket: track '" + tracks_[c.track].name + "' has " +
+                                      std::to_string(kMaxKeysPerTrack) +
+                                      " keys, the most a track takes: its further keys are "
+                                      "ignored");
+            }
             break;
         case rocket::Command::delete_key:
             if (delete_rocket_key(tracks_[c.track], c.row)) ev.changed.push_back(c.track);

@@ -96,6 +96,7 @@ class RocketClient {
     RocketTransport& transport_;
     RocketAddress address_;
     std::vector<RocketTrack> tracks_;
+    std::vector<bool> full_told_; // a track's key limit reached, said once a connection
     Phase phase_ = Phase::waiting;
     long long next_attempt_ms_ = 0;
     long long phase_since_ms_ = 0;

@@ -6,8 +6,21 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <string_view>
 
 namespace knot::cli {
+
+namespace {
+
+// A note without the count of more like it (splines/rocket_map.cpp): a
+// track whose editor adds more keys past the limit is not told again.
+std::string_view without_count(std::string_view note) {
+    constexpr std::string_view kEnd = " more like it)";
+    if (!note.ends_with(kEnd)) return note;
+    return note.substr(0, note.rfind(" (and "));
+}
+
+} // namespace
 
 RocketLive::RocketLive(const TrackSet& file_tracks, Timeline clock)
     : base_(file_tracks), clock_(clock), told_(file_tracks.tracks.size()) {
@@ -38,7 +51,9 @@ RocketApplied RocketLive::apply(const std::vector<RocketTrack>& editor,
         RocketImport imp = track_from_rocket(base, comps, clock_);
         const std::vector<std::string>& told = told_[k];
         for (const std::string& n : imp.notes)
-            if (std::find(told.begin(), told.end(), n) == told.end())
+            if (std::none_of(told.begin(), told.end(), [&](const std::string& t) {
+                    return without_count(t) == without_count(n);
+                }))
                 out.messages.push_back("rocket: " + n);
         told_[k] = imp.notes;
         const std::vector<TrackIssue> issues = try_build_track(imp.track);

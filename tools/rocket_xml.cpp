@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <string>
+#include <unordered_set>
 
 namespace knot::cli {
 
@@ -59,6 +61,7 @@ struct Reader {
     bool in_tracks = false;
     bool in_track = false;
     int tracks_depth = 0;
+    std::unordered_set<std::string> names; // the tracks so far, for duplicates
 
     void fail(std::string what, std::string expected) {
         if (!error.empty()) return;
@@ -149,12 +152,10 @@ struct Reader {
                 fail("<track> without a name", "<track name=\"NAME\">");
                 return;
             }
-            for (const RocketTrack& t : out->tracks)
-                if (t.name == track_name) {
-                    fail(std::string("duplicate track '") + clip(track_name) + "'",
-                         "each track once");
-                    return;
-                }
+            if (!names.insert(track_name).second) {
+                fail(std::string("duplicate track '") + clip(track_name) + "'", "each track once");
+                return;
+            }
             out->tracks.push_back(
                 {track_name, {}, file + ":" + std::to_string(XML_GetCurrentLineNumber(parser))});
             in_track = true;

@@ -8,6 +8,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <bit>
 #include <string>
 #include <vector>
@@ -142,6 +143,20 @@ TEST_CASE("set and delete keys keep rows sorted and unique") {
     CHECK(delete_rocket_key(r, 1));
     CHECK_FALSE(delete_rocket_key(r, 1));
     CHECK(r.keys.size() == 1);
+}
+
+TEST_CASE("a Rocket track takes at most kMaxKeysPerTrack keys; one there can still change") {
+    RocketTrack r;
+    for (int row = 0; row < kMaxKeysPerTrack; ++row)
+        REQUIRE(set_rocket_key(r, {row, 1.0f, 0}));
+    CHECK_FALSE(set_rocket_key(r, {kMaxKeysPerTrack, 2.0f, 0}));
+    CHECK_FALSE(set_rocket_key(r, {-1, 2.0f, 0}));
+    CHECK(r.keys.size() == static_cast<std::size_t>(kMaxKeysPerTrack));
+    CHECK(set_rocket_key(r, {7, 5.0f, 3}));
+    CHECK(r.keys[7] == RocketKey{7, 5.0f, 3});
+    CHECK(delete_rocket_key(r, 0));
+    CHECK(set_rocket_key(r, {kMaxKeysPerTrack, 2.0f, 0}));
+    CHECK(r.keys.back() == RocketKey{kMaxKeysPerTrack, 2.0f, 0});
 }
 
 TEST_CASE("key kinds: Rocket linear is the track's rocket= kind") {
@@ -307,23 +322,55 @@ TEST_CASE("import reports clamped values, rows sharing a frame and differing typ
     CHECK(imp2.track.keys.size() == 2); // rows 0 and 2 (frame 1)
 }
 
+TEST_CASE("import: a note that repeats for every key is said once, with how many more") {
+    // An editor can send thousands of keys past the frame limit or the Q
+    // format's range: one note of each kind, not thousands.
+    Track base = parse_one("track v q=8\n 0 0\n");
+    RocketTrack v{"v", {{0, 1.0f, 0}}, ""};
+    for (std::int64_t row = 20000000; row < 20000100; ++row) // frames 60000000..: past the limit
+        v.keys.push_back({row, 1.0f, 0});
+    for (std::int64_t row = 1; row <= 50; ++row)
+        v.keys.push_back({row, 1000.0f, 0});
+    std::sort(v.keys.begin(), v.keys.end(),
+              [](const RocketKey& a, const RocketKey& b) { return a.row < b.row; });
+    const RocketTrack* comps[1] = {&v};
+    const RocketImport imp = track_from_rocket(base, comps, Timeline{});
+    CHECK(imp.notes ==
+          std::vector<std::string>{
+              "track 'v' row 20000000 is frame 60000000, beyond the frame limit 33554432: key "
+              "left out (and 99 more like it)",
+              "track 'v' row 1: value 1000 in 'v' out of range (-128 .. 127.996), clamped to "
+              "127.996 (and 49 more like it)"});
+    CHECK(imp.track.keys.size() == 51);
+    // Only keys past the limit: the track keeps its own, and says so.
+    v.keys.erase(v.keys.begin(), v.keys.begin() + 51);
+    const RocketImport none = track_from_rocket(base, comps, Timeline{});
+    CHECK(none.notes == std::vector<std::string>{
+                            "track 'v' row 20000000 is frame 60000000, beyond the frame limit "
+                            "33554432: key left out (and 99 more like it)",
+                            "track 'v' has no Rocket key knot can use: it keeps its own keys"});
+    CHECK_FALSE(none.replaced);
+    CHECK(same_definition(none.track, base));
+}
+
 TEST_CASE("import: an error names where its Rocket track was read") {
-    const ParsedTracks p = parse_track_file("track fade q=8 interp=linear\n"
-                                            "  0   0\n"
-                                            "  30  1\n",
+    const ParsedTracks p = parse_track_file("track turn angle\n"
+                                            "  0   0\n",
                                             "known.tracks");
     REQUIRE(p.ok());
-    // Row 2^31 - 1 is frame 6442450941 at 3 frames a row, past the frame
-    // limit: the key is left out, and fade has none.
-    const std::vector<RocketTrack> r = {{"fade", {{2147483647, 1.0f, 0}}, "in/sync_fade.track"}};
+    // Three quarters of a turn between two keys: more than an angle
+    // segment may span.
+    const std::vector<RocketTrack> r = {
+        {"turn", {{0, 0.0f, 1}, {10, 270.0f, 1}}, "in/sync_turn.track"}};
+    const std::string error = "track 'turn' key 0: angle segment to the next key spans 270 "
+                              "degrees in dimension 1 (expected a span within -180 .. 179.995 "
+                              "degrees; add a key in between)";
     const RocketImportSet s = import_rocket(p.set, r, Timeline{});
-    CHECK(s.errors == std::vector<std::string>{"in/sync_fade.track: error: track 'fade': track "
-                                               "has no keys (expected at least one key)"});
+    CHECK(s.errors == std::vector<std::string>{"in/sync_turn.track: error: " + error});
     // An editor's track has no origin.
-    const std::vector<RocketTrack> live = {{"fade", {{2147483647, 1.0f, 0}}, ""}};
+    const std::vector<RocketTrack> live = {{"turn", r[0].keys, ""}};
     CHECK(import_rocket(p.set, live, Timeline{}).errors ==
-          std::vector<std::string>{
-              "error: track 'fade': track has no keys (expected at least one key)"});
+          std::vector<std::string>{"error: " + error});
 }
 
 TEST_CASE("round trip tracks -> Rocket -> tracks: same values at every row, both modes") {
@@ -397,6 +444,27 @@ TEST_CASE("import: Rocket tracks the demo does not read are left out, one note p
         has_note(s.notes, "Rocket track 'bad:name' left out: the demo has no track of that name"));
     CHECK(s.notes.size() == 4); // and "1 track with no keys in the Rocket data kept its own keys"
     CHECK(has_note(s.notes, "1 track with no keys in the Rocket data kept its own keys"));
+}
+
+TEST_CASE("import: many Rocket tracks the demo lacks: the first eight named, then a count") {
+    const ParsedTracks p = parse_track_file("track fade q=8\n 0 1\n", "known.tracks");
+    REQUIRE(p.ok());
+    std::vector<RocketTrack> r;
+    for (int i = 0; i < 20000; ++i) // and 10000 of them grouped: c0.x with c0.y, ...
+        r.push_back({(i < 10000 ? "t" + std::to_string(i)
+                                : "c" + std::to_string(i / 2) + (i % 2 ? ".y" : ".x")),
+                     {{0, 1.0f, 0}},
+                     ""});
+    const RocketImportSet s = import_rocket(p.set, r, Timeline{});
+    CHECK(s.errors.empty());
+    REQUIRE(s.notes.size() == 10);
+    CHECK(s.notes[0] == "1 track with no keys in the Rocket data kept its own keys");
+    for (int i = 0; i < 8; ++i)
+        CHECK(s.notes[static_cast<std::size_t>(i) + 1] ==
+              "Rocket track 't" + std::to_string(i) +
+                  "' left out: the demo has no track of that name");
+    CHECK(s.notes[9] ==
+          "and 14992 more Rocket tracks left out: the demo has no tracks of those names");
 }
 
 TEST_CASE(".track file names: PREFIX_NAME.track with -XX escapes") {

@@ -249,31 +249,46 @@ TEST_CASE("export-rocket --track-files writes every .track file or none") {
 
 TEST_CASE("import-rocket errors name the file (and the line) the Rocket track came from") {
     const std::string dir = knot::test::fresh_dir("cmd_rocket_origin");
-    // One key at row 2^31 - 1: frame 6442450941, past the frame limit, so it
-    // is left out (a note) and fade has no key left (an error).
-    const std::string key("\x01\x00\x00\x00\xff\xff\xff\x7f\x00\x00\x80\x3f\x00", 13);
-    knot::test::write_text(dir + "/sync_fade.track", key);
-    auto r = run_knot("tracks import-rocket '" + dir + "/sync_fade.track'", "rocket_origin_track");
+    // light.dir.x turning 270 degrees between rows 0 and 10: more than an
+    // angle segment may span.
+    const std::string error = "error: track 'light.dir' key 0: angle segment to the next key "
+                              "spans 270 degrees in dimension 1 (expected a span within -180 .. "
+                              "179.995 degrees; add a key in between)\n";
+    const std::string keys("\x02\x00\x00\x00"                      // two keys
+                           "\x00\x00\x00\x00\x00\x00\x00\x00\x01"  // row 0: 0
+                           "\x0a\x00\x00\x00\x00\x00\x87\x43\x01", // row 10: 270
+                           22);
+    knot::test::write_text(dir + "/sync_light.dir.x.track", keys);
+    auto r = run_knot("tracks import-rocket '" + dir + "/sync_light.dir.x.track'",
+                      "rocket_origin_track");
     CHECK(r.status == 1);
     CHECK(r.out.empty());
-    CHECK(r.err.find("\nknot: " + dir +
-                     "/sync_fade.track: error: track 'fade': track has no keys (expected at "
-                     "least one key)\nknot: 1 track could not be imported; nothing was "
-                     "written\n") != std::string::npos);
-    knot::test::write_text(dir + "/fade.rocket", "<sync>\n"
+    CHECK(r.err.find("knot: " + dir + "/sync_light.dir.x.track: " + error +
+                     "knot: 1 track could not be imported; nothing was written\n") !=
+          std::string::npos);
+    knot::test::write_text(dir + "/turn.rocket", "<sync>\n"
                                                  " <tracks>\n"
-                                                 "  <track name=\"light.dir.x\"/>\n"
-                                                 "  <track name=\"fade\">\n"
-                                                 "   <key row=\"2147483647\" value=\"1\" "
-                                                 "interpolation=\"0\"/>\n"
+                                                 "  <track name=\"light.dir.x\">\n"
+                                                 "   <key row=\"0\" value=\"0\" "
+                                                 "interpolation=\"1\"/>\n"
+                                                 "   <key row=\"10\" value=\"270\" "
+                                                 "interpolation=\"1\"/>\n"
                                                  "  </track>\n"
                                                  " </tracks>\n"
                                                  "</sync>\n");
-    r = run_knot("tracks import-rocket '" + dir + "/fade.rocket'", "rocket_origin_xml");
+    r = run_knot("tracks import-rocket '" + dir + "/turn.rocket'", "rocket_origin_xml");
     CHECK(r.status == 1);
-    CHECK(r.err.find("\nknot: " + dir +
-                     "/fade.rocket:4: error: track 'fade': track has no keys (expected at "
-                     "least one key)\n") != std::string::npos);
+    CHECK(r.err.find("knot: " + dir + "/turn.rocket:3: " + error) != std::string::npos);
+    // A track whose only key is past the frame limit (row 2^31 - 1, frame
+    // 6442450941) keeps its own keys: two notes, no error.
+    const std::string far("\x01\x00\x00\x00\xff\xff\xff\x7f\x00\x00\x80\x3f\x00", 13);
+    knot::test::write_text(dir + "/sync_fade.track", far);
+    r = run_knot("tracks import-rocket '" + dir + "/sync_fade.track' --out '" + dir + "/f.tracks'",
+                 "rocket_origin_far");
+    CHECK(r.status == 0);
+    CHECK(r.err.find("knot: note: track 'fade' row 2147483647 is frame 6442450941, beyond the "
+                     "frame limit 33554432: key left out\nknot: note: track 'fade' has no Rocket "
+                     "key knot can use: it keeps its own keys\n") != std::string::npos);
 }
 
 TEST_CASE("export-rocket --track-files never writes outside its folder") {

@@ -616,6 +616,36 @@ TEST_CASE("an Ogg cut at a page's end or inside its segment table, and Opus in O
     }
 }
 
+TEST_CASE("an Ogg of several streams, chained or interleaved, is refused, not played in part") {
+    const std::string tone = read_file(std::string(KNOT_TEST_DATA_DIR) + "/tools/data/tone.ogg");
+    // Two files joined end to end: stb_vorbis would play the first alone.
+    const std::string chained = write_music("chained.ogg", tone + tone);
+    CHECK(refusal(chained) == chained +
+                                  ": a chained Ogg file: a second stream follows the first (page "
+                                  "4, byte " +
+                                  std::to_string(tone.size()) +
+                                  "); knot plays Ogg files of one Vorbis stream");
+    // The second page of another stream (a video's, in a real file).
+    std::string mixed = tone;
+    const std::size_t second = mixed.find("OggS", 4);
+    const std::size_t third = mixed.find("OggS", second + 4);
+    REQUIRE(third != std::string::npos);
+    mixed[second + 14] = static_cast<char>(mixed[second + 14] ^ 1);
+    std::string page = mixed.substr(second, third - second);
+    for (int i = 22; i < 26; ++i)
+        page[static_cast<std::size_t>(i)] = 0;
+    const std::uint32_t crc = ogg_crc(page);
+    for (int i = 0; i < 4; ++i)
+        mixed[second + 22 + static_cast<std::size_t>(i)] =
+            static_cast<char>((crc >> (8 * i)) & 0xff);
+    const std::string path = write_music("mixed.ogg", mixed);
+    CHECK(refusal(path) == path +
+                               ": an Ogg file of several streams (sound and video?) (page 2, "
+                               "byte " +
+                               std::to_string(second) +
+                               "); knot plays Ogg files of one Vorbis stream");
+}
+
 TEST_CASE("an Ogg whose last page claims 2^40 samples gets room for its bytes, not for 10 "
           "minutes") {
     std::string ogg = read_file(std::string(KNOT_TEST_DATA_DIR) + "/tools/data/tone.ogg");

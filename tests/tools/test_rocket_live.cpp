@@ -301,6 +301,12 @@ TEST_CASE("scripted editor: an out-of-range value is reported once, not on every
     REQUIRE(pump_until(k, [&] { return sample(k.zoom(), 15, EvalMode::spline)[0] == 256; }));
     editor.write(ScriptedEditor::set_key(0, 5, 1000.0f, 0));
     REQUIRE(pump_until(k, [&] { return told() == 2; }));
+    // Another row clamped the same way is counted into that note ("and 1
+    // more like it"), not told as news.
+    editor.write(ScriptedEditor::set_key(0, 8, 1000.0f, 0));
+    REQUIRE(pump_until(k, [&] { return k.zoom().keys.size() == 4; }));
+    k.pump_for(5);
+    CHECK(told() == 2);
 }
 
 TEST_CASE("scripted editor: garbage drops the connection, knot keeps its tracks") {
@@ -357,6 +363,34 @@ TEST_CASE("scripted editor: half a command is never applied") {
     REQUIRE(pump_until(k, [&] { return k.client->phase() == RocketClient::Phase::waiting; }));
     CHECK(same_definition(k.zoom(), k.file.tracks[0]));
     CHECK(contains(k.messages, "lost"));
+}
+
+TEST_CASE("an editor past a track's key limit: the further keys ignored, said once") {
+    ScriptedEditor editor;
+    Knot k(editor.port());
+    handshake(editor, k);
+    Bytes keys;
+    for (std::uint32_t row = 0; row <= kMaxKeysPerTrack + 10; ++row) {
+        const Bytes key = ScriptedEditor::set_key(0, row, 1.0f, 0);
+        keys.insert(keys.end(), key.begin(), key.end());
+    }
+    std::thread writer([&] {
+        try {
+            editor.write(keys);
+        } catch (const std::runtime_error&) { // the check below fails
+        }
+    });
+    for (int i = 0; i < 2000 && k.client->tracks()[0].keys.size() < kMaxKeysPerTrack; ++i)
+        k.pump();
+    k.pump_for(5);
+    writer.join();
+    CHECK(k.client->tracks()[0].keys.size() == kMaxKeysPerTrack);
+    int told = 0;
+    for (const std::string& m : k.messages)
+        told += m == "rocket: track 'zoom' has 65536 keys, the most a track takes: its further "
+                     "keys are ignored";
+    CHECK(told == 1);
+    CHECK(k.client->phase() == RocketClient::Phase::connected);
 }
 
 TEST_CASE("an editor sending without pause: a frame reads a frame's worth, the rest waits") {
