@@ -78,7 +78,12 @@ std::string in_folder(const std::string& dir, const std::string& name) {
 // be written (a folder that refuses new files is found before any frame).
 void make_output_dir(const std::string& dir, const std::string& first) {
     std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
+    namespace fs = std::filesystem;
+    // A link to nothing is not made into a folder: create_directories would only say "File exists".
+    if (fs::is_symlink(fs::symlink_status(dir, ec)) && !fs::exists(dir, ec))
+        throw std::runtime_error("cannot write " + shown_path(dir) + ": a symlink to nothing (" +
+                                 shown_path(fs::read_symlink(dir, ec).string()) + ")");
+    fs::create_directories(dir, ec);
     if (ec) throw std::runtime_error("cannot write " + shown_path(dir) + ": " + ec.message());
     if (!std::filesystem::is_directory(dir, ec))
         throw std::runtime_error("cannot write " + shown_path(dir) + ": " +

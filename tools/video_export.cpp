@@ -32,7 +32,7 @@ std::string make_own_temp(const std::string& path) {
     std::string name = (folder / "knot-video-XXXXXX").string();
     const int fd = ::mkstemp(name.data());
     if (fd < 0)
-        throw std::runtime_error("cannot write " + shown_path(path) +
+        throw std::runtime_error("cannot write " + (path == "-" ? "stdout" : shown_path(path)) +
                                  ": cannot create a temporary file in " +
                                  shown_path(folder.string()) + " (" + std::strerror(errno) + ")");
     ::close(fd);

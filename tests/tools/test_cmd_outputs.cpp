@@ -348,6 +348,16 @@ TEST_CASE("SIGTERM stops a render waiting for a FIFO's reader, and a --wav - who
     CHECK(read_file(dir + "/err") == interrupted_message(SIGTERM));
 }
 
+TEST_CASE("--out a symlink to nothing: one line saying so, nothing made") {
+    const std::string dir = fresh_dir("out_dangling");
+    fs::create_symlink(dir + "/nowhere/frames", dir + "/link");
+    const auto r = run_knot("render --from 0 --to 0 --out '" + dir + "/link'", "out_dangling");
+    CHECK(r.status == 1);
+    CHECK(r.err == "knot: cannot write " + dir + "/link: a symlink to nothing (" + dir +
+                       "/nowhere/frames)\n");
+    CHECK_FALSE(exists(dir + "/nowhere"));
+}
+
 TEST_CASE("--wav - on a terminal and --out - are usage errors") {
     const std::string dir = fresh_dir("tty_stdout");
     CHECK(run_knot("render --out - --from 0 --to 0", "out_dash").err ==

@@ -264,6 +264,13 @@ TEST_CASE("render --video to a device whose temporary cannot be made: the error 
     CHECK(r.err == "knot: cannot write /dev/null: cannot create a temporary file in /proc/self (No "
                    "such file or directory)\n");
     CHECK_FALSE(exists(bin + "/ran"));
+    // --video - is stdout, by that name.
+    const auto out = run_knot_env("env TMPDIR=/proc/self PATH='" + bin + "'",
+                                  "render --video - --from 0 --to 9", "render_video_tmpdir");
+    CHECK(out.status == 1);
+    CHECK(out.err == "knot: cannot write stdout: cannot create a temporary file in /proc/self (No "
+                     "such file or directory)\n");
+    CHECK_FALSE(exists(bin + "/ran"));
 }
 
 TEST_CASE(
