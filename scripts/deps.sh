@@ -49,7 +49,8 @@ knot_build() {
     local log="$build/build.log" start=$SECONDS
     if cmake --build "$build" -j"$(nproc)" "$@" >"$log" 2>&1; then
         local steps
-        steps=$(grep -c '^\[[0-9]*/[0-9]*\]' "$log" || true)
+        # Not ninja's "[0/2] Re-checking globbed directories...": no work.
+        steps=$(grep -c '^\[[1-9][0-9]*/[0-9]*\]' "$log" || true)
         if [ "$steps" -eq 0 ]; then
             echo "knot: build up to date ($build)" >&2
         else
@@ -65,5 +66,12 @@ knot_build() {
 }
 
 if [ "${BASH_SOURCE[0]}" = "$0" ]; then
+    for arg in "$@"; do
+        case "$arg" in
+            -*) echo "Usage: scripts/deps.sh [extra Debian packages...]: installs what knot needs and they name, if missing" >&2
+                [ "$arg" = -h ] || [ "$arg" = --help ] && exit 0
+                exit 2 ;;
+        esac
+    done
     knot_install_missing "${knot_packages[@]}" "$@"
 fi

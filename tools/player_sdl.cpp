@@ -44,23 +44,30 @@ struct SdlSession {
         // probes (its Wayland probe prints noise of its own). A console user
         // can still ask for a driver, e.g. SDL_VIDEODRIVER=kmsdrm.
         const bool asked = std::getenv("SDL_VIDEODRIVER") != nullptr;
-        if (!asked && std::getenv("DISPLAY") == nullptr &&
-            std::getenv("WAYLAND_DISPLAY") == nullptr)
-            throw std::runtime_error(kNoDisplay);
+        const char* x11 = std::getenv("DISPLAY");
+        const char* wayland = std::getenv("WAYLAND_DISPLAY");
+        if (!asked && x11 == nullptr && wayland == nullptr) throw std::runtime_error(kNoDisplay);
+        // Only DISPLAY: X11 alone, so that SDL's Wayland probe prints nothing.
+        if (!asked && wayland == nullptr) SDL_SetHint(SDL_HINT_VIDEODRIVER, "x11");
+        const std::string on = asked     ? ""
+                               : wayland ? std::string(" on WAYLAND_DISPLAY=") + wayland
+                                         : std::string(" on DISPLAY=") + x11;
         // Ctrl-C and kill become SDL's quit event, as a window's close button.
         cli::restore_default_action(SIGINT);
         cli::restore_default_action(SIGTERM);
         if (SDL_Init(SDL_INIT_VIDEO) != 0)
-            throw std::runtime_error(
-                std::string("cannot open a window (") + SDL_GetError() +
-                "); without a display, `knot render` writes the frames to PNG");
+            throw std::runtime_error("cannot open a window" + on + " (" + SDL_GetError() +
+                                     "); without a display, `knot render` writes the frames to "
+                                     "PNG");
         // With no display SDL quietly falls back to its offscreen driver and
         // would "play" into nothing; only a user who asks for such a driver
         // (SDL_VIDEODRIVER=dummy, as the smoke test does) gets one.
         const std::string driver = SDL_GetCurrentVideoDriver() ? SDL_GetCurrentVideoDriver() : "";
         if ((driver == "offscreen" || driver == "dummy") && !asked) {
             SDL_Quit();
-            throw std::runtime_error(kNoDisplay);
+            throw std::runtime_error("cannot open a window" + on +
+                                     " (no display there); without a display, `knot render` "
+                                     "writes the frames to PNG");
         }
     }
     ~SdlSession() { SDL_Quit(); }

@@ -369,6 +369,12 @@ TEST_CASE(
         CHECK(headless.err ==
               "knot: no display to open a window on (DISPLAY and WAYLAND_DISPLAY are "
               "unset); `knot render` writes the frames to PNG instead\n");
+        // A display named but not there: one line naming it (not "unset").
+        const auto absent = run_knot_env("env -u WAYLAND_DISPLAY DISPLAY=:77", "play --frames 5",
+                                         "play_absent_display");
+        CHECK(absent.status == 1);
+        CHECK(absent.err == "knot: cannot open a window on DISPLAY=:77 (x11 not available); "
+                            "without a display, `knot render` writes the frames to PNG\n");
     } else {
         CHECK(r.status == 1);
         CHECK(r.err.find("knot render") != std::string::npos);
