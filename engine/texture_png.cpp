@@ -2,6 +2,7 @@
 // a power of two a side, else one clear error. (Reading the file is the
 // tools' business: tools/input_file.hpp.)
 #include "engine/texture.hpp"
+#include "splines/byte_order.hpp"
 #include "splines/shown_path.hpp"
 
 #include <cstdlib>
@@ -42,7 +43,13 @@ Texture decode_texture_png(std::string_view bytes, const std::string& name) {
     stbi__g_failure_reason = nullptr;
     const auto* png = reinterpret_cast<const stbi_uc*>(bytes.data());
     const int size = static_cast<int>(bytes.size());
-    auto unreadable = [&name] {
+    const bool signed_png = bytes.starts_with("\x89PNG\r\n\x1a\n");
+    auto unreadable = [&] {
+        // A PNG that stops before its IEND chunk is cut short, whatever stb
+        // calls it ("unknown image type" for one cut inside its header).
+        if (signed_png && bytes.find("IEND") == std::string_view::npos)
+            return std::runtime_error(shown_path(name) +
+                                      ": not a readable PNG (cut short: no IEND chunk)");
         // stb_image leaves no reason for some refusals (a chunk length past
         // the file's end): null, never a string.
         const char* reason = stbi_failure_reason();
@@ -51,18 +58,29 @@ Texture decode_texture_png(std::string_view bytes, const std::string& name) {
             shown_path(name) + ": not a readable PNG (" +
             (why == "outofmem" ? "more image data than its size holds" : why) + ")");
     };
-    // The size from the header, before any pixel is decoded: a 16384 x 16384
-    // image is refused without the gigabyte its pixels would take.
-    int w = 0, h = 0, channels = 0;
-    if (stbi_info_from_memory(png, size, &w, &h, &channels) == 0) throw unreadable();
-    int log2 = 0;
-    while (log2 <= kMaxTextureLog2 && (1 << log2) < w)
-        ++log2;
-    if (w != h || (1 << log2) != w || log2 > kMaxTextureLog2)
-        throw std::runtime_error(
+    const auto wrong_size = [&](std::uint32_t width, std::uint32_t height) {
+        return std::runtime_error(
             shown_path(name) +
             ": a texture must be square with a power-of-two side of 1 to 1024 texels, not " +
-            std::to_string(w) + "x" + std::to_string(h));
+            std::to_string(width) + "x" + std::to_string(height));
+    };
+    const auto texture_side = [](std::uint32_t side) {
+        return side >= 1 && side <= (1u << kMaxTextureLog2) && (side & (side - 1)) == 0;
+    };
+    // The size from the header, before any pixel is decoded: a 16384 x 16384
+    // image is refused without the gigabyte its pixels would take. IHDR's own
+    // numbers first (stb_image calls 2^30 x 2^30 "too large" or worse).
+    if (signed_png && bytes.size() >= 24 && bytes.substr(12, 4) == "IHDR") {
+        const std::uint32_t iw = read_be(bytes, 16), ih = read_be(bytes, 20);
+        if (iw != ih || !texture_side(iw)) throw wrong_size(iw, ih);
+    }
+    int w = 0, h = 0, channels = 0;
+    if (stbi_info_from_memory(png, size, &w, &h, &channels) == 0) throw unreadable();
+    if (w != h || !texture_side(static_cast<std::uint32_t>(w)))
+        throw wrong_size(static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h));
+    int log2 = 0;
+    while ((1 << log2) < w)
+        ++log2;
     stbi_uc* data = stbi_load_from_memory(png, size, &w, &h, &channels, 3);
     if (data == nullptr) throw unreadable();
     Texture t = make_texture(log2);

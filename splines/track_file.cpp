@@ -118,16 +118,21 @@ class Parser {
     // A UTF-16 file or a binary one (gzip, an image) is one error, not one
     // "key outside a track" a line.
     bool text_file() {
-        const bool utf16 = text_.substr(0, 2) == "\xFF\xFE" || text_.substr(0, 2) == "\xFE\xFF";
+        using namespace std::string_view_literals;
+        const char* bom =
+            text_.starts_with("\xFF\xFE\0\0"sv) || text_.starts_with("\0\0\xFE\xFF"sv) ? "UTF-32"
+            : text_.starts_with("\xFF\xFE"sv) || text_.starts_with("\xFE\xFF"sv)       ? "UTF-16"
+                                                                                       : nullptr;
         const std::size_t nul = text_.find('\0');
-        if (!utf16 && nul == std::string_view::npos) return true;
-        const std::size_t at = utf16 ? 0 : nul;
+        if (bom == nullptr && nul == std::string_view::npos) return true;
+        const std::size_t at = bom != nullptr ? 0 : nul;
         const auto line = static_cast<int>(
             1 + std::count(text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
         const auto column = static_cast<int>(at - (text_.rfind('\n', at) + 1) + 1);
-        error(line, utf16 ? 1 : column,
-              utf16 ? "not a text file knot reads: UTF-16 (its byte-order mark)"
-                    : "not a text file: a NUL byte",
+        error(line, column,
+              bom != nullptr
+                  ? std::string("not a text file knot reads: ") + bom + " (its byte-order mark)"
+                  : "not a text file: a NUL byte",
               "UTF-8 text");
         stopped_ = true;
         return false;

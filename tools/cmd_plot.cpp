@@ -295,6 +295,7 @@ void check_png_name(const std::string& out) {
 
 int run_plot(const PlotArgs& a) {
     check_png_name(a.out);
+    refuse_terminal_stdout("--out", a.out);
     refuse_output_clashes({{"--tracks", a.tracks}}, {{"--out", a.out}});
     const Frame last = demo_frame_count() - 1;
     const FrameRange range = parse_frame_range(a.from, a.to, last);
@@ -356,7 +357,8 @@ void add_plot_command(CLI::App& app, Registry& registry) {
         "and under it the change of its angular velocity from frame to frame.");
     sub->add_option("names", a->names, "the tracks to plot (knot tracks sample lists them)")
         ->required();
-    sub->add_option("--out", a->out, "the PNG to write (atomically)")->default_str("plot.png");
+    sub->add_option("--out", a->out, "the PNG to write (atomically), or - for stdout")
+        ->default_str("plot.png");
     sub->add_option("--from", a->from,
                     "first frame (default: the tracks' first key, less a margin)")
         ->type_name("FRAME");

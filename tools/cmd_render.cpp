@@ -186,11 +186,9 @@ RenderPlan plan_render(const RenderArgs& a) {
     p.jobs =
         a.jobs.empty() ? default_jobs() : static_cast<int>(parse_int(a.jobs, 1, 256, "--jobs"));
     p.to_stdout = a.y4m == "-";
-    for (const auto& [flag, value] :
-         {std::pair{"--y4m", &a.y4m}, std::pair{"--wav", &a.wav}, std::pair{"--video", &a.video}})
-        if (*value == "-" && ::isatty(STDOUT_FILENO) == 1)
-            throw UsageError(std::string(flag) +
-                             " -: stdout is a terminal; redirect it to a file or a pipe");
+    refuse_terminal_stdout("--y4m", a.y4m);
+    refuse_terminal_stdout("--wav", a.wav);
+    refuse_terminal_stdout("--video", a.video);
     if (!a.video.empty() && p.step != 1)
         throw UsageError("--video takes every frame: it cannot be used with --step");
     if (!a.video.empty() && video_container(a.video).empty())

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include <unistd.h>
+
 namespace knot::cli {
 
 namespace {
@@ -86,6 +88,11 @@ FrameRange parse_frame_range(const std::string& from, const std::string& to, Fra
         throw UsageError("bad range: --from " + std::to_string(r.from) + " is after --to " +
                          std::to_string(r.to));
     return r;
+}
+
+void refuse_terminal_stdout(const std::string& flag, const std::string& value) {
+    if (value == "-" && ::isatty(STDOUT_FILENO) == 1)
+        throw UsageError(flag + " -: stdout is a terminal; redirect it to a file or a pipe");
 }
 
 } // namespace knot::cli

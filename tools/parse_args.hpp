@@ -27,4 +27,8 @@ struct FrameRange {
 };
 FrameRange parse_frame_range(const std::string& from, const std::string& to, Frame last);
 
+// A binary output to stdout ("FLAG -") when stdout is a terminal: a usage
+// error, before anything is written to it.
+void refuse_terminal_stdout(const std::string& flag, const std::string& value);
+
 } // namespace knot::cli

@@ -261,7 +261,9 @@ int run_player(const PlayArgs& args) {
         state.hud = true; // the connection state and row are on the HUD
     }
     auto fb = std::make_unique<Framebuffer>();
-    long long shown = 0;
+    long long shown = 0; // distinct demo frames shown, for --frames
+    Frame last_shown = -1;
+    long long faded_at = 0;
     while (!state.quit) {
         SDL_Event e;
         while (SDL_PollEvent(&e)) {
@@ -277,11 +279,18 @@ int run_player(const PlayArgs& args) {
         if (rocket) rocket_update(state, *rocket, clock, now);
         watch_tracks(state, now);
         expire_messages(state, now);
-        if (state.dirty || messages_fading(state, now)) {
+        // A fading note redraws at most every 16 ms: without vsync (a dummy
+        // or virtual display) it would redraw as fast as the loop turns.
+        const bool fade = messages_fading(state, now) && now - faded_at >= 16;
+        if (state.dirty || fade) {
             compose(state, now, *fb);
             win.present(*fb);
             state.dirty = false;
-            if (args.frames > 0 && ++shown >= args.frames) break;
+            if (fade) faded_at = now;
+            if (state.frame != last_shown) {
+                last_shown = state.frame;
+                if (args.frames > 0 && ++shown >= args.frames) break;
+            }
         } else {
             SDL_Delay(1);
         }

@@ -336,12 +336,17 @@ void screenshot(PlayerState& s, Framebuffer& fb, long long now_ms) {
     render_frame(*s.loaded.demo, s.frame, RenderOptions{s.mode, s.falcon}, fb);
     char name[32];
     std::snprintf(name, sizeof name, "knot_%05d.png", static_cast<int>(s.frame));
-    std::error_code ec;
-    std::filesystem::create_directories(s.shots_dir, ec);
+    std::error_code made, ec;
+    std::filesystem::create_directories(s.shots_dir, made);
     std::filesystem::path path = std::filesystem::path(s.shots_dir) / name;
     const std::filesystem::path full = std::filesystem::absolute(path, ec);
     if (!ec) path = full.lexically_normal();
     try {
+        // Why the folder is not there, rather than the PNG's "No such file".
+        if (made && !std::filesystem::is_directory(s.shots_dir, ec))
+            throw std::runtime_error("cannot write " + shown_path(path.string()) +
+                                     ": cannot make its folder " + shown_path(s.shots_dir) + " (" +
+                                     made.message() + ")");
         write_png(path.string(), fb);
         post(s, "saved " + shown_path(path.string()), false, now_ms);
         std::printf("knot play: saved %s\n", shown_path(path.string()).c_str());

@@ -19,7 +19,9 @@ bool parse_rocket_address(const std::string& text, RocketAddress& out, std::stri
         }
     RocketAddress a;
     std::string port = text;
+    bool bracketed = false;
     if (text.starts_with('[')) { // [IPv6]:PORT, the usual way to write one with a port
+        bracketed = true;
         const std::size_t close = text.find(']');
         if (close == std::string::npos || text.compare(close + 1, 1, ":") != 0) {
             why = "'" + text + "' has no ]:PORT after an address in brackets (e.g. [::1]:1338)";
@@ -36,10 +38,18 @@ bool parse_rocket_address(const std::string& text, RocketAddress& out, std::stri
             why = "'" + text + "' has no host before ':' (expected [HOST:]PORT)";
             return false;
         }
+        // An IPv6 address (and its %zone) only in brackets: "::1" or
+        // "fe80::1:1338" alone cannot say where the port starts.
+        if (!bracketed && a.host.find_first_of(":%") != std::string::npos) {
+            why = "'" + text.substr(0, 40) + (text.size() > 40 ? "..." : "") +
+                  "' is not HOST:PORT (an IPv6 address goes in brackets: [::1]:1338)";
+            return false;
+        }
         // A DNS name is at most 253 characters; the resolver would only fail later.
         if (a.host.size() > 253 ||
             a.host.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                     "0123456789-._:%") != std::string::npos) {
+                                     "0123456789-._:%") != std::string::npos ||
+            (bracketed && a.host.find(':') == std::string::npos)) {
             why = "host '" + a.host.substr(0, 40) + (a.host.size() > 40 ? "..." : "") +
                   "' is not a host name or address (letters, digits, '-', '.', at most 253 "
                   "characters; IPv6 as [::1]:1338)";
@@ -50,7 +60,8 @@ bool parse_rocket_address(const std::string& text, RocketAddress& out, std::stri
     const auto r = std::from_chars(port.data(), port.data() + port.size(), v);
     if (port.empty() || r.ec != std::errc{} || r.ptr != port.data() + port.size() || v < 1 ||
         v > 65535) {
-        why = "port '" + port + "' is not 1 .. 65535 (expected [HOST:]PORT, e.g. 1338)";
+        why = "port '" + port.substr(0, 40) + (port.size() > 40 ? "..." : "") +
+              "' is not 1 .. 65535 (expected [HOST:]PORT, e.g. 1338)";
         return false;
     }
     a.port = static_cast<std::uint16_t>(v);
@@ -209,10 +220,10 @@ void RocketClient::read(long long now_ms, RocketEvents& ev) {
                 ev.changed.push_back(c.track);
             } else if (!full_told_[c.track]) {
                 full_told_[c.track] = true;
-                ev.messages.push_back("rocket: track '" + tracks_[c.track].name + "' has " +
-                                      std::to_string(kMaxKeysPerTrack) +
-                                      " keys, the most a track takes: its further keys are "
-                                      "ignored");
+                ev.messages.push_back("rocket: the editor sent " +
+                                      std::to_string(kMaxKeysPerTrack) + " keys for track '" +
+                                      tracks_[c.track].name +
+                                      "', the most a track takes: further keys are ignored");
             }
             break;
         case rocket::Command::delete_key:

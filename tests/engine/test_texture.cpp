@@ -305,10 +305,27 @@ TEST_CASE("a hostile texture PNG is refused without decoding its claims") {
           "t.png: not a readable PNG (more image data than its size holds)");
     // An IDAT whose length runs past the file's end (4 GiB): stb_image
     // refuses it without a reason of its own.
-    const std::string head = rgb_png(64, 64, std::string(64 * 193, '\0')).substr(0, 33);
+    const std::string whole = rgb_png(64, 64, std::string(64 * 193, '\0'));
+    const std::string head = whole.substr(0, 33);
+    const std::string iend = whole.substr(whole.size() - 12);
     REQUIRE(head.substr(12, 4) == "IHDR");
-    CHECK(error_of(head + "\xff\xff\xff\xf0IDAT" + std::string(100, '\0')) ==
+    REQUIRE(iend.substr(4, 4) == "IEND");
+    CHECK(error_of(head + "\xff\xff\xff\xf0IDAT" + std::string(100, '\0') + iend) ==
           "t.png: not a readable PNG (corrupt data)");
+    // Cut short inside its header or its image data, or before IEND: said so.
+    const std::size_t idat = whole.find("IDAT");
+    REQUIRE(idat == 37);
+    for (const std::size_t cut : {std::size_t{20}, idat + 8, whole.size() - 12}) {
+        CAPTURE(cut);
+        CHECK(error_of(whole.substr(0, cut)) == "t.png: not a readable PNG (cut short: no IEND "
+                                                "chunk)");
+    }
+    // IHDR's own size, however large: refused by its numbers.
+    CHECK(error_of(rgb_png(0x7fffffff, 0x7fffffff, "")) ==
+          "t.png: a texture must be square with a power-of-two side of 1 to 1024 texels, not "
+          "2147483647x2147483647");
+    CHECK(error_of(rgb_png(0, 0, "")) == "t.png: a texture must be square with a power-of-two "
+                                         "side of 1 to 1024 texels, not 0x0");
 }
 
 TEST_CASE("a user PNG texture from its bytes: exact texels, or one clear error naming it") {

@@ -164,6 +164,12 @@ TEST_CASE("a line that is no header and no key, a file that is not text") {
         {std::string("\xFE\xFF\0t\0r", 6),
          "demo.tracks:1:1: error: not a text file knot reads: UTF-16 (its byte-order mark) "
          "(expected UTF-8 text)"},
+        {std::string("\xFF\xFE\0\0t\0\0\0", 8),
+         "demo.tracks:1:1: error: not a text file knot reads: UTF-32 (its byte-order mark) "
+         "(expected UTF-8 text)"},
+        {std::string("\0\0\xFE\xFF\0\0\0t", 8),
+         "demo.tracks:1:1: error: not a text file knot reads: UTF-32 (its byte-order mark) "
+         "(expected UTF-8 text)"},
         {std::string("track a\n 0 1\n\x1f\x8b\x08\0", 17),
          "demo.tracks:3:4: error: not a text file: a NUL byte (expected UTF-8 text)"},
     });

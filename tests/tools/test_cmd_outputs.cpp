@@ -358,7 +358,7 @@ TEST_CASE("--out a symlink to nothing: one line saying so, nothing made") {
     CHECK_FALSE(exists(dir + "/nowhere"));
 }
 
-TEST_CASE("--wav - on a terminal and --out - are usage errors") {
+TEST_CASE("a binary stream to stdout on a terminal, and render --out -, are usage errors") {
     const std::string dir = fresh_dir("tty_stdout");
     CHECK(run_knot("render --out - --from 0 --to 0", "out_dash").err ==
           "knot: --out -: --out names the folder for the PNG frames (--y4m -, --wav - and --video "
@@ -369,13 +369,17 @@ TEST_CASE("--wav - on a terminal and --out - are usage errors") {
         MESSAGE("script(1) not found: the terminal case is not run");
         return;
     }
-    for (const std::string flag : {"--y4m", "--wav", "--video"}) {
-        CAPTURE(flag);
-        REQUIRE(run_bash("script -qec \"" + kKnot + " render --from 0 --to 1 " + flag +
+    for (const std::string args : {"render --from 0 --to 1 --y4m", "render --from 0 --to 1 --wav",
+                                   "render --from 0 --to 1 --video", "plot fade --out"}) {
+        CAPTURE(args);
+        REQUIRE(run_bash("script -qec \"" + kKnot + " " + args +
                          " -; echo status=\\$?\" /dev/null >'" + dir + "/tty' </dev/null") == 0);
+        const std::string command = args.substr(0, args.find(' '));
+        const std::string flag = args.substr(args.rfind(' ') + 1);
         CHECK(read_file(dir + "/tty") == "knot: " + flag +
                                              " -: stdout is a terminal; redirect it to a file "
-                                             "or a pipe (see knot render --help)\r\nstatus=2\r\n");
+                                             "or a pipe (see knot " +
+                                             command + " --help)\r\nstatus=2\r\n");
     }
 }
 

@@ -300,6 +300,21 @@ TEST_CASE("player: S saves under the shots folder, creating it, and names the fu
 
     PlayerState d = state_for();
     CHECK(d.shots_dir == "out/screenshots");
+
+    // A folder that cannot be made (a file where a folder should be): why,
+    // not the PNG's "No such file or directory".
+    write_text(dir + "/file", "in the way");
+    PlayArgs blocked;
+    blocked.shots = dir + "/file/sub";
+    PlayerState b = make_player_state(blocked);
+    b.frame = 7;
+    apply(b, Action::screenshot, clock, 0);
+    REQUIRE(b.messages.size() == 1);
+    CHECK(b.messages[0].error);
+    CHECK(b.messages[0].text == "cannot write " + dir +
+                                    "/file/sub/knot_00007.png: cannot make its "
+                                    "folder " +
+                                    dir + "/file/sub (Not a directory)");
 }
 
 TEST_CASE("player: the HUD shows angles in degrees, as track files write them") {

@@ -387,8 +387,8 @@ TEST_CASE("an editor past a track's key limit: the further keys ignored, said on
     CHECK(k.client->tracks()[0].keys.size() == kMaxKeysPerTrack);
     int told = 0;
     for (const std::string& m : k.messages)
-        told += m == "rocket: track 'zoom' has 65536 keys, the most a track takes: its further "
-                     "keys are ignored";
+        told += m == "rocket: the editor sent 65536 keys for track 'zoom', the most a track "
+                     "takes: further keys are ignored";
     CHECK(told == 1);
     CHECK(k.client->phase() == RocketClient::Phase::connected);
 }
@@ -723,6 +723,14 @@ TEST_CASE("[HOST:]PORT as a hostile user writes it: one line each, the address k
         {"[::1:1338", "'[::1:1338' has no ]:PORT after an address in brackets (e.g. [::1]:1338)"},
         {"[]:1338", "'[]:1338' has no host before ':'" + usage},
         {"[::1]:", "port ''" + port},
+        // IPv6 without brackets: where would its port start?
+        {"::1", "'::1' is not HOST:PORT (an IPv6 address goes in brackets: [::1]:1338)"},
+        {"::1:9000", "'::1:9000' is not HOST:PORT (an IPv6 address goes in brackets: [::1]:1338)"},
+        {"127.0.0.1:1338:5",
+         "'127.0.0.1:1338:5' is not HOST:PORT (an IPv6 address goes in brackets: [::1]:1338)"},
+        {"%:1", "'%:1' is not HOST:PORT (an IPv6 address goes in brackets: [::1]:1338)"},
+        {"[host]:1338", "host 'host" + host},
+        {std::string(300, '7'), "port '" + std::string(40, '7') + "...'" + port},
     };
     for (const auto& c : bad) {
         const std::string& text = c.first; // not a structured binding: clang 14 cannot CAPTURE one
@@ -735,8 +743,8 @@ TEST_CASE("[HOST:]PORT as a hostile user writes it: one line each, the address k
     CHECK(a.host == "::1");
     CHECK(a.port == 1338);
     CHECK(a.text() == "[::1]:1338");
-    REQUIRE(parse_rocket_address("::1:9000", a, why)); // the last ':' ends the host
-    CHECK(a.host == "::1");
+    REQUIRE(parse_rocket_address("[fe80::1%lo]:9000", a, why)); // a zone, in brackets
+    CHECK(a.host == "fe80::1%lo");
     CHECK(a.port == 9000);
     REQUIRE(parse_rocket_address(std::string(253, 'b') + ":1", a, why));
     CHECK(a.host.size() == 253);
