@@ -214,7 +214,17 @@ OutputFile::OutputFile(const std::string& path, std::function<void()> wait)
         if (fd_ < 0) throw error(path_, std::strerror(errno));
         return;
     case Plan::Kind::temp:
-        fd_ = create_temp(path_, p.target, temp_, slot_);
+        try {
+            fd_ = create_temp(path_, p.target, temp_, slot_);
+        } catch (const std::runtime_error&) {
+            if (!p.copy_in) throw;
+            // Copied in at commit, the temporary may be anywhere: a folder
+            // that refuses new files may hold a file the user may write.
+            std::error_code ec;
+            std::filesystem::path tmp = std::filesystem::temp_directory_path(ec);
+            if (ec) tmp = "/tmp";
+            fd_ = create_temp(path_, (tmp / "knot").string(), temp_, slot_);
+        }
         // A file that was there keeps its mode; a new one gets 0666 less the umask.
         if (p.keep_mode && ::fchmod(fd_, p.mode) != 0) {
             const int err = errno;
@@ -299,17 +309,37 @@ void OutputFile::commit() {
 
 void OutputFile::copy_temp_in() {
     // The finished file, copied over the old contents: only this copy (not
-    // the work that made the file) can leave the target short.
+    // the work that made the file) can leave the target short, and the room
+    // for it is reserved first, while the old contents are still whole.
     const int in = ::open(temp_.c_str(), O_RDONLY | O_CLOEXEC);
     if (in < 0) fail("reopen", errno);
-    const int out = ::open(target_.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+    struct stat st {};
+    if (::fstat(in, &st) != 0) {
+        const int err = errno;
+        ::close(in);
+        fail("reopen", err);
+    }
+    const int out = ::open(target_.c_str(), O_WRONLY | O_CLOEXEC);
     if (out < 0) {
         const int err = errno;
         ::close(in);
+        // Its name went away meanwhile (and the other links with it, or
+        // not): the new file takes the name, as a file of one link would.
+        if (err == ENOENT) {
+            if (::rename(temp_.c_str(), target_.c_str()) != 0) fail("rename", errno);
+            return;
+        }
         throw error(path_, std::strerror(err));
+    }
+    if (const int err = ::posix_fallocate(out, 0, st.st_size);
+        err != 0 && err != EOPNOTSUPP && err != EINVAL) {
+        ::close(in);
+        ::close(out);
+        fail("write", err); // the old contents untouched, the temporary removed
     }
     std::vector<char> buf(1 << 16);
     int err = 0;
+    off_t at = 0;
     for (;;) {
         const ssize_t n = ::read(in, buf.data(), buf.size());
         if (n < 0 && errno == EINTR) continue;
@@ -317,17 +347,28 @@ void OutputFile::copy_temp_in() {
             err = n < 0 ? errno : 0;
             break;
         }
-        for (ssize_t at = 0; at < n && err == 0;) {
-            const ssize_t w = ::write(out, buf.data() + at, static_cast<std::size_t>(n - at));
+        for (ssize_t done = 0; done < n && err == 0;) {
+            const ssize_t w =
+                ::pwrite(out, buf.data() + done, static_cast<std::size_t>(n - done), at);
             if (w < 0 && errno != EINTR) err = errno;
-            if (w > 0) at += w;
+            if (w > 0) done += w, at += w;
         }
         if (err != 0) break;
     }
+    if (err == 0 && ::ftruncate(out, st.st_size) != 0) err = errno;
     ::close(in);
     if (::close(out) != 0 && err == 0) err = errno;
-    ::unlink(temp_.c_str());
-    if (err != 0) fail("write", err);
+    if (err == 0) {
+        ::unlink(temp_.c_str());
+        return;
+    }
+    // The file is now part new, part old: the whole new one stays where it
+    // is, named, and is no longer a temporary to remove.
+    const std::string kept = temp_;
+    if (slot_ < kTempSlots) temp_slots[slot_].store(nullptr);
+    temp_.clear();
+    throw error(path_, std::string("write failed: ") + std::strerror(err) +
+                           "; it is left part written, the whole new file is " + shown_path(kept));
 }
 
 namespace detail {

@@ -68,8 +68,9 @@ knot_build() {
 if [ "${BASH_SOURCE[0]}" = "$0" ]; then
     for arg in "$@"; do
         case "$arg" in
-            -*) echo "Usage: scripts/deps.sh [extra Debian packages...]: installs what knot needs and they name, if missing" >&2
-                [ "$arg" = -h ] || [ "$arg" = --help ] && exit 0
+            -h | --help) echo "Usage: scripts/deps.sh [extra Debian packages...]: installs what knot needs and they name, if missing"
+                exit 0 ;;
+            -*) echo "scripts/deps.sh: unknown option '$arg' (Usage: scripts/deps.sh [extra Debian packages...])" >&2
                 exit 2 ;;
         esac
     done

@@ -304,6 +304,17 @@ RocketImport track_from_rocket(const Track& base, std::span<const RocketTrack* c
     if (rows.empty()) return out;
     std::sort(rows.begin(), rows.end());
     rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+    // The dimensions' rows together may be more than a track takes (each
+    // Rocket track alone is capped): the first ones, and a note.
+    std::string too_many;
+    if (rows.size() > static_cast<std::size_t>(kMaxKeysPerTrack)) {
+        too_many = "track '" + base.name + "' has keys on " + std::to_string(rows.size()) +
+                   " rows, more than the " + std::to_string(kMaxKeysPerTrack) +
+                   " a track takes: rows from " +
+                   std::to_string(rows[static_cast<std::size_t>(kMaxKeysPerTrack)]) +
+                   " on left out";
+        rows.resize(static_cast<std::size_t>(kMaxKeysPerTrack));
+    }
 
     // The base's values where the editor has no keys for a dimension.
     Track sampled = base;
@@ -367,12 +378,14 @@ RocketImport track_from_rocket(const Track& base, std::span<const RocketTrack* c
             key.tcb = b->tcb;
         t.keys.push_back(key);
     }
+    if (!too_many.empty()) out.notes.push_back(too_many);
     for (const RepeatedNote* n : {&beyond, &one_frame, &mixed_types, &clamped})
         n->emit(out.notes);
     if (t.keys.empty()) { // every row left out: rather the track's own keys than none
         out.notes.push_back(prefix + "has no Rocket key knot can use: it keeps its own keys");
         out.track = base;
         out.replaced = false;
+        out.unusable = true;
     }
     return out;
 }
@@ -427,7 +440,7 @@ RocketImportSet import_rocket(const TrackSet& known, const std::vector<RocketTra
         for (const std::string& n : rocket_names(base))
             comps.push_back(find(n));
         RocketImport imp = track_from_rocket(base, comps, clock);
-        kept += imp.replaced ? 0 : 1;
+        kept += imp.replaced || imp.unusable ? 0 : 1;
         finish(std::move(imp), comps);
     }
     if (kept > 0 && !known.tracks.empty())

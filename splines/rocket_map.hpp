@@ -90,10 +90,11 @@ RocketExport export_rocket(const TrackSet& set, const Timeline& clock);
 // the base track's value when it has no keys at all). Keeps a base key's tcb
 // parameters where the kind at its frame did not change. The result is not
 // built; `replaced` is false (and the track is base) when no component has
-// keys.
+// keys, or when none of their keys can be taken (`unusable`, with a note).
 struct RocketImport {
     Track track;
     bool replaced = false;
+    bool unusable = false; // it had Rocket keys, none of which knot could take
     std::vector<std::string> notes;
 };
 RocketImport track_from_rocket(const Track& base, std::span<const RocketTrack* const> components,

@@ -113,8 +113,8 @@ TimeResult parse_time(std::string_view text, const Timeline& tl) {
     const bool whole_only = r.unit == TimeUnit::frames || r.unit == TimeUnit::rows;
     if (whole_only && body.find('.') != std::string_view::npos) return r; // malformed
     const DecimalParts p = parse_decimal_parts(body);
-    if (p.status == DecimalStatus::too_long || p.status == DecimalStatus::too_precise)
-        r.status = S::too_long;
+    if (p.status == DecimalStatus::too_long) r.status = S::too_long;
+    if (p.status == DecimalStatus::too_precise) r.status = S::too_precise;
     if (p.status != DecimalStatus::ok) return r;
     const Wide num = Wide{p.mantissa} * per.num;
     const Wide den = pow10_wide(p.frac_digits) * per.den;

@@ -55,7 +55,8 @@ struct TimeResult {
     enum class Status {
         ok,
         malformed,
-        too_long,
+        too_long,    // more than kMaxDecimalDigits significant digits
+        too_precise, // more than kMaxFractionDigits after the point
         off_grid,
         out_of_range
     } status = Status::malformed;

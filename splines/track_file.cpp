@@ -75,8 +75,12 @@ namespace {
 // rows; or a non-number meant as one. Anything else is no key at all.
 bool time_like(std::string_view s) {
     if (not_a_number(s)) return true;
+    const auto sign = [&] {
+        if (!s.empty() && (s[0] == '+' || s[0] == '-')) s.remove_prefix(1);
+    };
+    sign(); // "-b4": a misplaced sign, still meant as a time
     if (!s.empty() && (s[0] == 'b' || s[0] == 'r')) s.remove_prefix(1);
-    if (!s.empty() && (s[0] == '+' || s[0] == '-')) s.remove_prefix(1);
+    sign();
     return !s.empty() && ((s[0] >= '0' && s[0] <= '9') || s[0] == '.');
 }
 
@@ -517,9 +521,12 @@ class Parser {
             error(line_no, tok.column, "malformed time " + quoted(tok.text), expected);
             return false;
         }
-        if (r.status == S::too_long) {
+        if (r.status == S::too_long || r.status == S::too_precise) {
+            const bool digits = r.status == S::too_long;
             error(line_no, tok.column, "time " + quoted(tok.text) + " has too many digits",
-                  "at most " + std::to_string(kMaxDecimalDigits) + " significant digits");
+                  "at most " +
+                      (digits ? std::to_string(kMaxDecimalDigits) + " significant digits"
+                              : std::to_string(kMaxFractionDigits) + " digits after the point"));
             return false;
         }
         if (r.status == S::off_grid) {

@@ -76,6 +76,10 @@ void check_pages(const std::string& bytes) {
         // joined end to end) and fails on one interleaved with video.
         const std::uint32_t page_serial = read_le(bytes, at + 14, 4);
         if (pages == 0) serial = page_serial;
+        // A skeleton's first packet, before any page of another stream.
+        if (pages == 0 && bytes.compare(at + 27 + segments, 8, std::string("fishead\0", 8)) == 0)
+            throw std::runtime_error("an Ogg skeleton stream, not plain Vorbis (knot plays Ogg "
+                                     "files of one Vorbis stream)");
         if (ended || page_serial != serial)
             throw std::runtime_error(
                 std::string(ended ? "a chained Ogg file: a second stream follows the first"

@@ -3,6 +3,7 @@
 
 #include "engine/atomic_file.hpp"
 
+#include <cstdio>
 #include <ctime>
 #include <pthread.h>
 #include <unistd.h>
@@ -79,7 +80,13 @@ InterruptGuard::~InterruptGuard() {
     pthread_sigmask(SIG_SETMASK, &old_, nullptr);
     // Taken by the watcher after the command's last check(): the command
     // finished its work, but it was asked to stop, and must not exit 0.
-    if (const int s = signal_.load(); s != 0 && !thrown_.load()) ::raise(s);
+    if (const int s = signal_.load(); s != 0 && !thrown_.load()) {
+        std::fflush(stdout); // the summary printed so far is not lost with knot
+        if (sigismember(&old_, s) == 1)
+            ::kill(::getpid(), s); // blocked here still: an enclosing guard's watcher takes it
+        else
+            ::raise(s);
+    }
 }
 
 } // namespace knot::cli

@@ -45,11 +45,16 @@ bool parse_rocket_address(const std::string& text, RocketAddress& out, std::stri
                   "' is not HOST:PORT (an IPv6 address goes in brackets: [::1]:1338)";
             return false;
         }
+        if (bracketed && a.host.find(':') == std::string::npos) {
+            why = "'" + text.substr(0, 40) + (text.size() > 40 ? "..." : "") +
+                  "': brackets are for IPv6 addresses ([::1]:1338); a name or IPv4 address goes "
+                  "without them (localhost:1338)";
+            return false;
+        }
         // A DNS name is at most 253 characters; the resolver would only fail later.
         if (a.host.size() > 253 ||
             a.host.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                     "0123456789-._:%") != std::string::npos ||
-            (bracketed && a.host.find(':') == std::string::npos)) {
+                                     "0123456789-._:%") != std::string::npos) {
             why = "host '" + a.host.substr(0, 40) + (a.host.size() > 40 ? "..." : "") +
                   "' is not a host name or address (letters, digits, '-', '.', at most 253 "
                   "characters; IPv6 as [::1]:1338)";

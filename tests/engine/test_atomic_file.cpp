@@ -149,6 +149,18 @@ TEST_CASE("a file with two hard links: both names see the new contents, and only
     CHECK(read_all(d / "b") == "linked");
     CHECK(fs::is_symlink(d / "link"));
     CHECK(entries(d) == 3);
+    // The name removed while the file was written: the new file takes it,
+    // the other name keeps what it had.
+    {
+        OutputFile out((d / "a").string());
+        out.write("renamed");
+        fs::remove(d / "a");
+        out.commit();
+    }
+    CHECK(read_all(d / "a") == "renamed");
+    CHECK(read_all(d / "b") == "linked");
+    CHECK(fs::hard_link_count(d / "a") == 1);
+    CHECK(entries(d) == 3);
 }
 
 TEST_CASE("devices are written, never replaced, and every write error fails") {

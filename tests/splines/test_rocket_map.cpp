@@ -237,6 +237,22 @@ TEST_CASE("export reports lost tangents, keys off the rows and keys sharing a ro
     CHECK(e.notes == expected);
 }
 
+TEST_CASE("import: the dimensions' rows together are capped at kMaxKeysPerTrack, with a note") {
+    // x and y each within the cap, their rows apart: 80000 rows in all.
+    Track base = parse_one("track v dims=2 q=8\n 0 0 0\n");
+    RocketTrack x{"v.x", {}, ""}, y{"v.y", {}, ""};
+    for (std::int64_t row = 0; row < 40000; ++row) {
+        x.keys.push_back({2 * row, 1.0f, 0});
+        y.keys.push_back({2 * row + 1, 1.0f, 0});
+    }
+    const RocketTrack* comps[2] = {&x, &y};
+    const RocketImport imp = track_from_rocket(base, comps, Timeline{});
+    CHECK(imp.track.keys.size() == static_cast<std::size_t>(kMaxKeysPerTrack));
+    CHECK(imp.notes == std::vector<std::string>{"track 'v' has keys on 80000 rows, more than the "
+                                                "65536 a track takes: rows from 65536 on left "
+                                                "out"});
+}
+
 TEST_CASE("a key at the frame limit exports to the last row within it, and reads back") {
     // 33554432 / 3 frames a row = row 11184810.67; the nearest, 11184811, is
     // frame 33554433, past the limit.

@@ -153,6 +153,11 @@ TEST_CASE("a line that is no header and no key, a file that is not text") {
         {"track a\n 999999999999999 1\n",
          "demo.tracks:2:2: error: time '999999999999999' has too many digits (expected at most "
          "14 significant digits)"},
+        {"track a\n 0.0000000000000000000000000000001s 1\n",
+         "demo.tracks:2:2: error: time '0.0000000000000000000000000000001s' has too many digits "
+         "(expected at most 30 digits after the point)"},
+        {"track a\n -b4 1\n", "demo.tracks:2:2: error: malformed time '-b4' (expected a frame "
+                              "like 150, seconds like 3.5s, beats like b12.5 or rows like r96)"},
         {"track a\n 99999999999999 1\n",
          "demo.tracks:2:2: error: key frame 99999999999999 out of range (expected a frame within "
          "-33554432 .. 33554432)"},

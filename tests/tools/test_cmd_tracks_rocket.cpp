@@ -289,6 +289,12 @@ TEST_CASE("import-rocket errors name the file (and the line) the Rocket track ca
     CHECK(r.err.find("knot: note: track 'fade' row 2147483647 is frame 6442450941, beyond the "
                      "frame limit 33554432: key left out\nknot: note: track 'fade' has no Rocket "
                      "key knot can use: it keeps its own keys\n") != std::string::npos);
+    // Not counted again among the tracks the Rocket data had no keys for.
+    const std::size_t others =
+        parse_track_file(knot::test::dumped_tracks(), "demo").set.tracks.size() - 1;
+    CHECK(r.err.find("knot: note: " + std::to_string(others) +
+                     " tracks with no keys in the Rocket data kept their own keys\n") !=
+          std::string::npos);
 }
 
 TEST_CASE("export-rocket --track-files never writes outside its folder") {

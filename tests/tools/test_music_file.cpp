@@ -608,6 +608,9 @@ TEST_CASE("an Ogg cut at a page's end or inside its segment table, and Opus in O
              ogg_page({std::string("OpusTags\0\0\0\0\0\0\0\0", 16)}, 4, 1),
          "not an Ogg Vorbis file knot can read: not Vorbis (Opus, FLAC and other codecs in Ogg "
          "are not read)"},
+        // A skeleton (always beside another stream) says so before the streams are counted.
+        {ogg_page({std::string("fishead\0\x03\0\0\0", 12)}, 2, 0) + tone,
+         "an Ogg skeleton stream, not plain Vorbis (knot plays Ogg files of one Vorbis stream)"},
     };
     for (const auto& c : cases) {
         CAPTURE(c[1]);

@@ -729,7 +729,8 @@ TEST_CASE("[HOST:]PORT as a hostile user writes it: one line each, the address k
         {"127.0.0.1:1338:5",
          "'127.0.0.1:1338:5' is not HOST:PORT (an IPv6 address goes in brackets: [::1]:1338)"},
         {"%:1", "'%:1' is not HOST:PORT (an IPv6 address goes in brackets: [::1]:1338)"},
-        {"[host]:1338", "host 'host" + host},
+        {"[localhost]:1338", "'[localhost]:1338': brackets are for IPv6 addresses ([::1]:1338); "
+                             "a name or IPv4 address goes without them (localhost:1338)"},
         {std::string(300, '7'), "port '" + std::string(40, '7') + "...'" + port},
     };
     for (const auto& c : bad) {
