@@ -8,9 +8,11 @@
 //   a symlink: followed; its target is written by the rules above (the link
 //       itself stays a link), a target that does not exist yet included.
 //   a regular file with more than one hard link: written to a temporary as
-//       above, which commit copies into the file (a rename would silently
-//       split it from its other names), so every name sees the new contents;
-//       only that last copy, not the work before it, can leave the file short.
+//       above (or in $TMPDIR, when its folder refuses one), which commit
+//       copies into the file (a rename would silently split it from its other
+//       names), so every name sees the new contents. The room is reserved
+//       first (posix_fallocate); a copy that still fails leaves the file part
+//       written and keeps the whole new file, named in the error.
 //   a device, a FIFO or a socket (/dev/null, /dev/stdout, a named pipe):
 //       written directly, never replaced by a regular file.
 //   a folder, or a file the user may not write (read-only): refused; a file
