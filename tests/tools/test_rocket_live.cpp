@@ -380,8 +380,17 @@ TEST_CASE("an editor past a track's key limit: the further keys ignored, said on
         } catch (const std::runtime_error&) { // the check below fails
         }
     });
-    for (int i = 0; i < 2000 && k.client->tracks()[0].keys.size() < kMaxKeysPerTrack; ++i)
+    // Bounded in time, not in pumps: on a loaded machine the writer may not
+    // have sent a byte for many of them.
+    const auto said = [&] {
+        for (const std::string& m : k.messages)
+            if (m.find("the most a track takes") != std::string::npos) return true;
+        return false;
+    };
+    for (int i = 0; i < 20000 && !said(); ++i) {
         k.pump();
+        usleep(1000);
+    }
     k.pump_for(5);
     writer.join();
     CHECK(k.client->tracks()[0].keys.size() == kMaxKeysPerTrack);
