@@ -51,8 +51,8 @@ std::string folder_of(const std::string& path) {
     return parent.empty() ? "." : parent;
 }
 
-// The path a chain of symlinks that ends in nothing names, each link read
-// relative to its own folder.
+} // namespace
+
 std::string dangling_target(const std::string& link) {
     std::string path = link;
     for (int hops = 0; hops < 40; ++hops) {
@@ -68,6 +68,8 @@ std::string dangling_target(const std::string& link) {
     }
     throw error(link, std::strerror(ELOOP));
 }
+
+namespace {
 
 Plan plan_for(const std::string& path) {
     Plan p;

@@ -80,6 +80,11 @@ class OutputFile {
 // their first frame.
 void check_output_path(const std::string& path);
 
+// The path a chain of symlinks that ends in nothing names (what OutputFile
+// creates for it), each link read relative to its own folder; throws
+// "cannot write LINK: reason" for a loop or an unreadable link.
+std::string dangling_target(const std::string& link);
+
 // Removes the temporary of every OutputFile not yet committed, for a signal
 // handler about to end knot (tools/interrupt.hpp): async-signal-safe. It
 // must interrupt the thread that writes (or one that does not write): the

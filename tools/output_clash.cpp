@@ -2,6 +2,7 @@
 #include "tools/output_clash.hpp"
 #include "splines/shown_path.hpp"
 
+#include "engine/atomic_file.hpp"
 #include "tools/commands.hpp"
 
 #include <filesystem>
@@ -29,17 +30,15 @@ bool identity(const std::string& path, struct stat& st) {
 }
 
 // The name a path will be created under: a symlink to nothing yet names the
-// file at the end of its chain (read as engine/atomic_file.cpp writes it).
+// file at the end of its chain, as OutputFile creates it.
 std::string created_name(const std::string& path) {
-    namespace fs = std::filesystem;
-    fs::path at = path;
-    std::error_code e;
-    for (int hops = 0; hops < 40 && fs::is_symlink(fs::symlink_status(at, e)); ++hops) {
-        const fs::path next = fs::read_symlink(at, e);
-        if (e) break;
-        at = next.is_absolute() ? next : at.parent_path() / next;
+    struct stat st {};
+    if (::lstat(path.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return path;
+    try {
+        return dangling_target(path);
+    } catch (const std::runtime_error&) {
+        return path; // a loop: the write itself will say so
     }
-    return at.string();
 }
 
 } // namespace

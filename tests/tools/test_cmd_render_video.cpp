@@ -258,19 +258,21 @@ TEST_CASE("render --video to a device whose temporary cannot be made: the error 
     const std::string dir = fresh_dir("render_video_tmpdir");
     const std::string bin = fake_ffmpeg(dir + "/bin", "exit 0\n");
     fs::remove(bin + "/ran");
-    const auto r = run_knot_env("env TMPDIR=/proc/self PATH='" + bin + "'",
-                                "render --video /dev/null --from 0 --to 9", "render_video_tmpdir");
-    CHECK(r.status == 1);
-    CHECK(r.err == "knot: cannot write /dev/null: cannot create a temporary file in /proc/self (No "
-                   "such file or directory)\n");
-    CHECK_FALSE(exists(bin + "/ran"));
     // --video - is stdout, by that name.
-    const auto out = run_knot_env("env TMPDIR=/proc/self PATH='" + bin + "'",
-                                  "render --video - --from 0 --to 9", "render_video_tmpdir");
-    CHECK(out.status == 1);
-    CHECK(out.err == "knot: cannot write stdout: cannot create a temporary file in /proc/self (No "
-                     "such file or directory)\n");
-    CHECK_FALSE(exists(bin + "/ran"));
+    for (const std::pair<const char*, const char*>& c :
+         {std::pair{"/dev/null", "/dev/null"}, std::pair{"-", "stdout"}}) {
+        const char* video = c.first; // not a structured binding: clang 14 cannot CAPTURE one
+        const char* shown = c.second;
+        CAPTURE(video);
+        const auto r = run_knot_env("env TMPDIR=/proc/self PATH='" + bin + "'",
+                                    std::string("render --video ") + video + " --from 0 --to 9",
+                                    "render_video_tmpdir");
+        CHECK(r.status == 1);
+        CHECK(r.err == std::string("knot: cannot write ") + shown +
+                           ": cannot create a temporary file in /proc/self (No such file or "
+                           "directory)\n");
+        CHECK_FALSE(exists(bin + "/ran"));
+    }
 }
 
 TEST_CASE(
