@@ -63,9 +63,9 @@ void add_play_command(CLI::App& app, Registry& registry) {
            "play a music file instead of the demo's own synth: WAV, Ogg Vorbis, or a MOD/XM/S3M/IT "
            "module (checked before the window opens; docs/music.md)")
         ->type_name("FILE");
-    sub->add_option(
-           "--frames", *frames,
-           "quit once N frames of the demo have been shown, each counted once (for smoke tests)")
+    sub->add_option("--frames", *frames,
+                    "quit once N frames have been shown (for smoke tests): each demo frame once, a "
+                    "paused one once a frame period")
         ->type_name("N");
     sub->add_option(
         "--rocket", a->rocket,

@@ -261,8 +261,12 @@ int run_player(const PlayArgs& args) {
         state.hud = true; // the connection state and row are on the HUD
     }
     auto fb = std::make_unique<Framebuffer>();
-    long long shown = 0; // distinct demo frames shown, for --frames
+    // For --frames: each demo frame shown counts once, and a frame that stays
+    // on screen (paused, or an editor that has not said where to be) counts
+    // once per frame period, so a paused run still ends.
+    long long shown = 0;
     Frame last_shown = -1;
+    long long counted_at = 0;
     long long faded_at = 0;
     while (!state.quit) {
         SDL_Event e;
@@ -289,10 +293,16 @@ int run_player(const PlayArgs& args) {
             if (fade) faded_at = now;
             if (state.frame != last_shown) {
                 last_shown = state.frame;
+                counted_at = now;
                 if (args.frames > 0 && ++shown >= args.frames) break;
             }
         } else {
             SDL_Delay(1);
+        }
+        if (last_shown >= 0 && state.frame == last_shown &&
+            now - counted_at >= 1000 / kFramesPerSecond) {
+            counted_at = now;
+            if (args.frames > 0 && ++shown >= args.frames) break;
         }
     }
     return 0;

@@ -6,6 +6,7 @@
 #include "splines/track_file.hpp"
 #include "tests/support/files.hpp"
 #include "tests/support/mini_json.hpp"
+#include "tests/support/rocket_editor.hpp"
 #include "tests/tools/image.hpp"
 #include "tests/tools/tools_test_util.hpp"
 
@@ -13,6 +14,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <future>
 #include <string>
 #include <vector>
 
@@ -381,6 +383,36 @@ TEST_CASE(
     }
     ::unsetenv("SDL_VIDEODRIVER");
     ::unsetenv("SDL_AUDIODRIVER");
+}
+
+TEST_CASE(
+    "play --frames ends while the frame stays put: an editor that connects and says nothing") {
+    const bool has_player =
+        run_knot("--version", "version").out.find("with the SDL2 player") != std::string::npos;
+    if (!has_player) return;
+    // Connected, the player shows the row the editor names; this one names
+    // none (nor plays), so the frame never changes. Each frame period on
+    // screen counts: the run ends instead of waiting forever (the timeout
+    // only bounds a failure).
+    ScriptedEditor editor;
+    const std::string port = std::to_string(editor.port());
+    auto run = std::async(std::launch::async, [port] {
+        return run_knot_env("env SDL_VIDEODRIVER=dummy SDL_AUDIODRIVER=dummy timeout 120",
+                            "play --frames 5 --rocket 127.0.0.1:" + port, "play_still");
+    });
+    bool accepted = false;
+    for (int i = 0; i < 30 && !accepted; ++i) // up to a minute for a slow (sanitizer) start
+        accepted = editor.accept([] {});
+    REQUIRE(accepted);
+    CHECK(editor.read(19, [] {}) ==
+          std::vector<std::uint8_t>({'h', 'e', 'l', 'l', 'o', ',', ' ', 's', 'y', 'n', 'c', 't',
+                                     'r', 'a', 'c', 'k', 'e', 'r', '!'}));
+    editor.write("hello, demo!");
+    editor.write(ScriptedEditor::pause(true));
+    const auto r = run.get();
+    CHECK(r.status == 0);
+    CHECK(r.err.find("knot play: rocket: connected to 127.0.0.1:" + port + ", asked for ") !=
+          std::string::npos);
 }
 
 TEST_CASE("knot --help and every command's --help describe the commands") {
