@@ -1,6 +1,8 @@
 // File names in messages (see shown_path.hpp).
 #include "splines/shown_path.hpp"
 
+#include "splines/utf8.hpp"
+
 #include <cstddef>
 
 namespace knot {
@@ -10,23 +12,11 @@ namespace {
 // The length of the well-formed UTF-8 sequence at s[i] that is not a control
 // character (C0, DEL or C1), or 0.
 std::size_t plain_char(std::string_view s, std::size_t i) {
-    const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[i + k]); };
-    const unsigned char c = b(0);
+    const auto c = static_cast<unsigned char>(s[i]);
     if (c < 0x20 || c == 0x7f) return 0;
-    if (c < 0x80) return 1;
-    const std::size_t n = c >= 0xc2 && c <= 0xdf   ? 2
-                          : c >= 0xe0 && c <= 0xef ? 3
-                          : c >= 0xf0 && c <= 0xf4 ? 4
-                                                   : 0;
-    if (n == 0 || i + n > s.size()) return 0;
-    for (std::size_t k = 1; k < n; ++k)
-        if ((b(k) & 0xc0) != 0x80) return 0;
-    if (c == 0xc2 && b(1) < 0xa0) return 0;  // C1 controls U+0080..U+009F
-    if (c == 0xe0 && b(1) < 0xa0) return 0;  // overlong
-    if (c == 0xed && b(1) >= 0xa0) return 0; // UTF-16 surrogates
-    if (c == 0xf0 && b(1) < 0x90) return 0;  // overlong
-    if (c == 0xf4 && b(1) >= 0x90) return 0; // past U+10FFFF
-    return n;
+    if (c == 0xc2 && i + 1 < s.size() && static_cast<unsigned char>(s[i + 1]) < 0xa0)
+        return 0; // C1 controls U+0080..U+009F
+    return utf8_sequence_length(s, i);
 }
 
 bool plain(std::string_view s) {

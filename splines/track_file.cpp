@@ -3,10 +3,11 @@
 // any problem is left out of the set (and its later build errors are not
 // reported, since its keys are incomplete).
 #include "splines/track_file.hpp"
-#include "splines/shown_path.hpp"
 
 #include "splines/decimal.hpp"
 #include "splines/orientation.hpp"
+#include "splines/shown_path.hpp"
+#include "splines/utf8.hpp"
 
 #include <algorithm>
 
@@ -119,8 +120,8 @@ class Parser {
     }
 
   private:
-    // A UTF-16 file or a binary one (gzip, an image) is one error, not one
-    // "key outside a track" a line.
+    // A UTF-16 file, a binary one (gzip, an image) or one in another
+    // encoding (Latin-1) is one error, not one "unknown line" a line.
     bool text_file() {
         using namespace std::string_view_literals;
         const char* bom =
@@ -128,15 +129,24 @@ class Parser {
             : text_.starts_with("\xFF\xFE"sv) || text_.starts_with("\xFE\xFF"sv)       ? "UTF-16"
                                                                                        : nullptr;
         const std::size_t nul = text_.find('\0');
-        if (bom == nullptr && nul == std::string_view::npos) return true;
-        const std::size_t at = bom != nullptr ? 0 : nul;
+        const std::size_t bad = bom != nullptr || nul != std::string_view::npos
+                                    ? std::string_view::npos
+                                    : first_bad_utf8(text_);
+        if (bom == nullptr && nul == std::string_view::npos && bad == std::string_view::npos)
+            return true;
+        const std::size_t at = bom != nullptr ? 0 : nul != std::string_view::npos ? nul : bad;
         const auto line = static_cast<int>(
             1 + std::count(text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
         const auto column = static_cast<int>(at - (text_.rfind('\n', at) + 1) + 1);
+        static const char hex[] = "0123456789ABCDEF";
+        const auto byte = static_cast<unsigned char>(text_[at]);
         error(line, column,
               bom != nullptr
                   ? std::string("not a text file knot reads: ") + bom + " (its byte-order mark)"
-                  : "not a text file: a NUL byte",
+              : nul != std::string_view::npos
+                  ? "not a text file: a NUL byte"
+                  : std::string("not UTF-8 text: byte 0x") + hex[byte >> 4] + hex[byte & 15] +
+                        " (another encoding, such as Latin-1, or a binary file)",
               "UTF-8 text");
         stopped_ = true;
         return false;

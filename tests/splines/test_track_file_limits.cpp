@@ -177,6 +177,21 @@ TEST_CASE("a line that is no header and no key, a file that is not text") {
          "(expected UTF-8 text)"},
         {std::string("track a\n 0 1\n\x1f\x8b\x08\0", 17),
          "demo.tracks:3:4: error: not a text file: a NUL byte (expected UTF-8 text)"},
+        // Another encoding: one error at the first byte that is not UTF-8,
+        // however many lines follow (Latin-1's e-acute in a comment, then in
+        // every later line). Well-formed UTF-8 in a comment is text like any.
+        {"track a # caf\xC3\xA9 \xE9t\xE9\n" + std::string(200, '\xE9') + "\n",
+         "demo.tracks:1:17: error: not UTF-8 text: byte 0xE9 (another encoding, such as Latin-1, "
+         "or a binary file) (expected UTF-8 text)"},
+        {"track a\n 0 1\n 1 \xC0\xAF\n", // an overlong '/'
+         "demo.tracks:3:4: error: not UTF-8 text: byte 0xC0 (another encoding, such as Latin-1, "
+         "or a binary file) (expected UTF-8 text)"},
+        {"track a\n 0 1 # \xED\xA0\x80\n", // a UTF-16 surrogate
+         "demo.tracks:2:8: error: not UTF-8 text: byte 0xED (another encoding, such as Latin-1, "
+         "or a binary file) (expected UTF-8 text)"},
+        {"track a\n 0 1 # \xF0\x9F\x98\n", // cut short at the line's end
+         "demo.tracks:2:8: error: not UTF-8 text: byte 0xF0 (another encoding, such as Latin-1, "
+         "or a binary file) (expected UTF-8 text)"},
     });
 }
 
@@ -195,4 +210,11 @@ TEST_CASE("a track name of 128 characters is taken, 129 is refused naming the li
           Lines{"demo.tracks:1:7: error: invalid track name "
                 "'aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa...' (expected a name of at most 128 "
                 "letters, digits, '_', '.' or '-' starting with a letter or '_')"});
+}
+
+TEST_CASE("UTF-8 beyond ASCII in a comment is text like any other") {
+    CHECK(parse_track_file(
+              "# caf\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x8E\xB5\ntrack a # \xC3\xA9t\xC3\xA9\n 0 1\n",
+              "utf8.tracks")
+              .ok());
 }
