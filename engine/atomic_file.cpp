@@ -21,6 +21,10 @@
 
 namespace knot {
 
+std::string shown_output(const std::string& path) {
+    return path == "-" ? "stdout" : shown_path(path);
+}
+
 namespace {
 
 // The permission bits a new file gets: read once, before any thread runs,
@@ -32,7 +36,7 @@ const mode_t kUmask = [] {
 }();
 
 std::runtime_error error(const std::string& path, const std::string& reason) {
-    return std::runtime_error("cannot write " + shown_path(path) + ": " + reason);
+    return std::runtime_error("cannot write " + shown_output(path) + ": " + reason);
 }
 
 // How one path is written.
@@ -208,7 +212,6 @@ OutputFile::OutputFile(const std::string& path, std::function<void()> wait)
         is_stdout_ = true;
         fd_ = STDOUT_FILENO;
         std::fflush(stdout); // whatever stdio holds goes first
-        path_ = "stdout";
         return;
     case Plan::Kind::direct:
         fd_ = p.fifo && on_wait ? open_fifo(p.target, on_wait)

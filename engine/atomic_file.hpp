@@ -73,6 +73,9 @@ class OutputFile {
     bool done_ = false;
 };
 
+// An output's name in messages: "-" is stdout, anything else shown_path's.
+std::string shown_output(const std::string& path);
+
 // Throws what OutputFile(path) would throw for a path that cannot be written
 // (a folder, a missing or read-only parent folder, a folder that refuses new
 // files), leaving nothing behind (a temporary file is made and removed; a

@@ -1,5 +1,7 @@
 // The MP4 export through ffmpeg (see video_export.hpp).
 #include "tools/video_export.hpp"
+
+#include "engine/atomic_file.hpp"
 #include "splines/shown_path.hpp"
 
 #include <cctype>
@@ -32,7 +34,7 @@ std::string make_own_temp(const std::string& path) {
     std::string name = (folder / "knot-video-XXXXXX").string();
     const int fd = ::mkstemp(name.data());
     if (fd < 0)
-        throw std::runtime_error("cannot write " + (path == "-" ? "stdout" : shown_path(path)) +
+        throw std::runtime_error("cannot write " + shown_output(path) +
                                  ": cannot create a temporary file in " +
                                  shown_path(folder.string()) + " (" + std::strerror(errno) + ")");
     ::close(fd);
