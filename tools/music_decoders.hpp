@@ -39,7 +39,7 @@ DecodedSound decode_ogg(const std::string& bytes, std::int64_t max_frames);
 // A module libxmp recognises (MOD, XM, S3M, IT and the others it knows).
 bool looks_like_module(const std::string& bytes);
 
-// Throws "the XM module is cut short (...)" when a part an XM, S3M or IT
+// Throws "the XM module is cut short (...)" when a part a MOD, XM, S3M or IT
 // module's headers place (a pattern, an instrument, a sample's data) does
 // not lie inside the file: libxmp would play it silent or shorter
 // (tools/module_layout.cpp). Other formats pass.

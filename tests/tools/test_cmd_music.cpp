@@ -160,7 +160,8 @@ TEST_CASE("a bad music file: one line naming it, exit 1, nothing written, no win
         {"short.ogg", ogg.substr(0, 20), "the Ogg file is cut short (page 1, byte 0)"},
         {"damaged.ogg", damaged_ogg, "an Ogg page is damaged (its checksum is wrong) " + page3},
         {"cut.mod", mod.substr(0, 1084 + 500),
-         "libxmp cannot load it (a broken or truncated module)"},
+         "the MOD module is cut short (pattern 1 at byte 1084 needs 1024 bytes, the file has 500 "
+         "after it)"},
         // Cut inside its sample's 64 bytes at 682 (test_music_file.cpp says
         // where the parts are): libxmp would play it with a shorter sample.
         {"cut.xm", xm_file("knot xm", 16, 4, 150, {{5, 49}}).substr(0, 700),

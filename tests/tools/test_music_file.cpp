@@ -1030,6 +1030,55 @@ TEST_CASE("an XM, S3M or IT cut short inside an instrument or a sample's data is
           load_music_file(write_music("new.xm", xm)).pcm);
 }
 
+TEST_CASE("a MOD cut short inside a pattern or its sample's data is refused, naming the part "
+          "(libxmp plays it with a shorter sample, or as another format); the channels come from "
+          "its tag") {
+    // test_mod(): 1084 bytes of header, order list and "M.K." (4 channels),
+    // patterns 0 and 1 of 64 rows x 4 channels x 4 bytes, then sample 1's
+    // 32 words.
+    const std::string mod = test_mod();
+    REQUIRE(mod.size() == 1084 + 2 * 1024 + 64);
+    const auto tagged = [&](const char* tag) {
+        std::string b = mod;
+        b.replace(1080, 4, tag);
+        return b;
+    };
+    const auto cut = [](const std::string& part, int at, int needs, int has) {
+        return "the MOD module is cut short (" + part + " at byte " + std::to_string(at) +
+               " needs " + std::to_string(needs) + " bytes, the file has " + std::to_string(has) +
+               " after it)";
+    };
+    const auto refusal_of = [](const std::string& bytes) {
+        try {
+            check_module_layout(bytes);
+        } catch (const std::exception& e) {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    CHECK(refusal_of(mod) == "accepted");
+    CHECK(refusal_of(mod + "trailing bytes") == "accepted");
+    CHECK(refusal_of(mod.substr(0, 3132 + 30)) == cut("sample 1's data", 3132, 64, 30));
+    CHECK(refusal_of(mod.substr(0, 3132)) == cut("sample 1's data", 3132, 64, 0));
+    CHECK(refusal_of(mod.substr(0, 2108 + 100)) == cut("pattern 2", 2108, 1024, 100));
+    // 6 channels (FastTracker's tag): patterns of 1536 bytes; 12 ("12CH"): 3072.
+    CHECK(refusal_of(tagged("6CHN")) == cut("pattern 2", 2620, 1536, 576));
+    CHECK(refusal_of(tagged("12CH")) == cut("pattern 1", 1084, 3072, 2112));
+    CHECK(refusal_of(tagged("FA08")) == cut("pattern 2", 3132, 2048, 64));
+    // Not a MOD as libxmp's Protracker loader reads it: other loaders decide.
+    // A UNIC Tracker module of the same tag (768-byte patterns, this exact
+    // size); a sample volume over 64; no tag libxmp knows.
+    CHECK(refusal_of(mod.substr(0, 1084 + 2 * 768 + 64)) == "accepted");
+    std::string loud = mod.substr(0, 3132 + 30);
+    loud[20 + 30 * 2 + 25] = 65;
+    CHECK(refusal_of(loud) == "accepted");
+    CHECK(refusal_of(tagged("0CHN").substr(0, 2000)) == "accepted");
+    CHECK(refusal_of(tagged("33CH").substr(0, 2000)) == "accepted");
+    // And through the loader: the same line, naming the file.
+    const std::string path = write_music("sample.mod", mod.substr(0, 3132 + 30));
+    CHECK(refusal(path) == path + ": " + cut("sample 1's data", 3132, 64, 30));
+}
+
 TEST_CASE("docs/music.md's timeline for a module at speed 6, 125 bpm: rows_per_beat=4 bpm=125 puts "
           "row r on the module's row r") {
     const MusicFile music = load_music_file(write_music("timeline.mod", test_mod()));
