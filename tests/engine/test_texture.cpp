@@ -254,28 +254,35 @@ TEST_CASE("feedback: one step of the recurrence, and how far back a trail must s
 
 namespace {
 
-// A PNG file (8-bit RGB) of the given header size whose one IDAT chunk is
+std::string be32(std::uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16),
+                       static_cast<char>(v >> 8), static_cast<char>(v)};
+}
+
+// A PNG chunk: length, type, data and the CRC zlib computes.
+std::string png_chunk(const std::string& type, const std::string& data) {
+    const std::string body = type + data;
+    const auto crc =
+        crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()));
+    return be32(static_cast<std::uint32_t>(data.size())) + body +
+           be32(static_cast<std::uint32_t>(crc));
+}
+
+// A PNG file of the given header size (8-bit RGB, or `colour` type at `depth`
+// bits with `before_idat` chunks, such as a PLTE) whose one IDAT chunk is
 // `raw` deflated: raw need not match the size, to make hostile files.
-std::string rgb_png(std::uint32_t w, std::uint32_t h, const std::string& raw) {
-    auto be32 = [](std::uint32_t v) {
-        return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16),
-                           static_cast<char>(v >> 8), static_cast<char>(v)};
-    };
-    auto chunk = [&](const std::string& type, const std::string& data) {
-        const std::string body = type + data;
-        const auto crc =
-            crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()));
-        return be32(static_cast<std::uint32_t>(data.size())) + body +
-               be32(static_cast<std::uint32_t>(crc));
-    };
+std::string rgb_png(std::uint32_t w, std::uint32_t h, const std::string& raw, char depth = 8,
+                    char colour = 2, const std::string& before_idat = "") {
+    const auto chunk = png_chunk;
     uLongf size = compressBound(static_cast<uLong>(raw.size()));
     std::string z(size, '\0');
     REQUIRE(compress2(reinterpret_cast<Bytef*>(z.data()), &size,
                       reinterpret_cast<const Bytef*>(raw.data()), static_cast<uLong>(raw.size()),
                       9) == Z_OK);
     z.resize(size);
-    const std::string ihdr = be32(w) + be32(h) + std::string{8, 2, 0, 0, 0}; // 8-bit RGB
-    return "\x89PNG\r\n\x1a\n" + chunk("IHDR", ihdr) + chunk("IDAT", z) + chunk("IEND", "");
+    const std::string ihdr = be32(w) + be32(h) + std::string{depth, colour, 0, 0, 0};
+    return "\x89PNG\r\n\x1a\n" + chunk("IHDR", ihdr) + before_idat + chunk("IDAT", z) +
+           chunk("IEND", "");
 }
 
 // The error decoding `bytes` as t.png gives, or "no error".
@@ -326,6 +333,46 @@ TEST_CASE("a hostile texture PNG is refused without decoding its claims") {
           "2147483647x2147483647");
     CHECK(error_of(rgb_png(0, 0, "")) == "t.png: a texture must be square with a power-of-two "
                                          "side of 1 to 1024 texels, not 0x0");
+}
+
+TEST_CASE("a palette PNG indexing past its PLTE, or a chunk failing its CRC, is refused; a short "
+          "palette its pixels stay inside decodes exactly") {
+    // 2 x 2 texels, 8-bit palette indices: rows of a filter byte (0) and two indices.
+    const std::string two = png_chunk("PLTE", std::string("\x10\x20\x30\xa0\xb0\xc0", 6));
+    const auto indices = [](char a, char b, char c, char d) {
+        return std::string{0, a, b, 0, c, d};
+    };
+    // Two entries of the 256 an 8-bit index reaches, every pixel inside them.
+    CHECK(decode_texture_png(rgb_png(2, 2, indices(0, 1, 1, 0), 8, 3, two), "t.png").texels ==
+          std::vector<Pixel>{rgb(0x10, 0x20, 0x30), rgb(0xa0, 0xb0, 0xc0), rgb(0xa0, 0xb0, 0xc0),
+                             rgb(0x10, 0x20, 0x30)});
+    // Index 2, 17 or 255 has no entry: stb_image would read its palette's
+    // uninitialised rest (a frame that changed from run to run).
+    for (const char past : {'\x02', '\x11', '\xff'}) {
+        CAPTURE(static_cast<int>(static_cast<unsigned char>(past)));
+        CHECK(error_of(rgb_png(2, 2, indices(0, 1, past, 0), 8, 3, two)) ==
+              "t.png: not a readable PNG (a pixel indexes past its 2-entry palette)");
+    }
+    // 2-bit indices (4 reachable), 3 entries: index 3 is past them. One
+    // byte a row: pixels (0, 3) are 0b00'11 << 4.
+    const std::string three = png_chunk("PLTE", std::string(9, '\x40'));
+    CHECK(error_of(rgb_png(2, 2, std::string{0, 0x30, 0, 0x10}, 2, 3, three)) ==
+          "t.png: not a readable PNG (a pixel indexes past its 3-entry palette)");
+    CHECK(decode_texture_png(rgb_png(2, 2, std::string{0, 0x20, 0, 0x10}, 2, 3, three), "t.png")
+              .texels == std::vector<Pixel>(4, rgb(0x40, 0x40, 0x40)));
+    // A CRC that does not match its chunk: the byte-flipped file is damaged,
+    // whichever chunk it is in.
+    const std::string good = rgb_png(1, 1, std::string("\0\x10\x20\x30", 4));
+    REQUIRE(good.substr(12, 4) == "IHDR");
+    std::string bad_ihdr = good;
+    bad_ihdr[29] = static_cast<char>(bad_ihdr[29] ^ 1); // IHDR's CRC
+    CHECK(error_of(bad_ihdr) ==
+          "t.png: not a readable PNG (its IHDR chunk fails its CRC check: a damaged file)");
+    std::string bad_idat = good;
+    const std::size_t idat = good.find("IDAT");
+    bad_idat[idat + 6] = static_cast<char>(bad_idat[idat + 6] ^ 0x40); // inside the data
+    CHECK(error_of(bad_idat) ==
+          "t.png: not a readable PNG (its IDAT chunk fails its CRC check: a damaged file)");
 }
 
 TEST_CASE("a user PNG texture from its bytes: exact texels, or one clear error naming it") {
