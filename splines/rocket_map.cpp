@@ -105,17 +105,19 @@ int rocket_type_of(Interp interp) {
 }
 
 bool frame_on_row(const Timeline& c, std::int64_t frame, std::int64_t& row) {
-    // The rows whose frame could be this one: the row at the frame and the next.
-    const std::int64_t r = frame_to_row(c, frame);
-    for (std::int64_t cand : {r, r + 1})
+    // The row nearest the frame's exact position, frame / frames_per_row
+    // (halves up): with several rows a frame, the row the key is written at
+    // (r2000 is row 2000, not the last row of its frame).
+    const Ratio fpr = frames_per_row(c);
+    row = static_cast<std::int64_t>(
+        floor_div_wide(2 * Wide{frame} * fpr.den + fpr.num, 2 * Wide{fpr.num}));
+    // A tie of rounding can put the row that reads back as this frame one to
+    // either side of the nearest.
+    for (std::int64_t cand : {row, row - 1, row + 1})
         if (row_to_frame(c, cand) == frame) {
             row = cand;
             return true;
         }
-    // Not on a row: the nearest one (halves up): frame / frames_per_row.
-    const Ratio fpr = frames_per_row(c);
-    row = static_cast<std::int64_t>(
-        floor_div_wide(2 * Wide{frame} * fpr.den + fpr.num, 2 * Wide{fpr.num}));
     return false;
 }
 
@@ -207,22 +209,30 @@ RocketExport export_rocket(const TrackSet& set, const Timeline& clock) {
         std::vector<Frame> tangents, changed, params, inexact;
         std::int64_t last_row = std::numeric_limits<std::int64_t>::min();
         Frame last_frame = 0;
+        // One line a track for keys off the rows (a fine track on a coarse
+        // timeline has one a key): the first said in full, the rest listed.
+        std::vector<Frame> off_rows;
+        std::string first_off_row;
         for (std::size_t i = 0; i < t.keys.size(); ++i) {
             const Key& k = t.keys[i];
             std::int64_t row = 0;
-            if (!frame_on_row(clock, k.frame, row)) {
+            const bool on_row = frame_on_row(clock, k.frame, row);
+            if (!on_row) {
                 // The nearest row may lie past the frame limit (a key at the
                 // limit itself): the row before it reads back.
                 while (row_to_frame(clock, row) > kFrameLimit)
                     --row;
-                out.notes.push_back("track '" + t.name + "' key at frame " +
-                                    std::to_string(k.frame) + " is not on a row: exported at row " +
-                                    std::to_string(row) + " (frame " +
-                                    std::to_string(row_to_frame(clock, row)) + ")");
             }
             if (row < 0) {
                 out.notes.push_back("track '" + t.name + "' key at frame " +
                                     std::to_string(k.frame) + " is before row 0: not exported");
+                continue;
+            }
+            if (row > kMaxRocketRow) {
+                out.notes.push_back("track '" + t.name + "' key at frame " +
+                                    std::to_string(k.frame) + " is at row " + std::to_string(row) +
+                                    ", past Rocket's last row " + std::to_string(kMaxRocketRow) +
+                                    ": not exported");
                 continue;
             }
             if (row == last_row) {
@@ -233,6 +243,13 @@ RocketExport export_rocket(const TrackSet& set, const Timeline& clock) {
                 continue;
             }
             last_row = row, last_frame = k.frame;
+            if (!on_row) {
+                if (off_rows.empty())
+                    first_off_row = "frame " + std::to_string(k.frame) + " at row " +
+                                    std::to_string(row) + ", frame " +
+                                    std::to_string(row_to_frame(clock, row));
+                off_rows.push_back(k.frame);
+            }
             const int type = rocket_type_of(k.interp);
             if (k.interp == Interp::hermite || k.interp == Interp::bezier)
                 tangents.push_back(k.frame);
@@ -250,6 +267,14 @@ RocketExport export_rocket(const TrackSet& set, const Timeline& clock) {
             out.rows = std::max(out.rows, row + 1);
         }
         const std::string prefix = "track '" + t.name + "' ";
+        if (off_rows.size() == 1)
+            out.notes.push_back(prefix + "key at " + frame_list(off_rows) +
+                                " is not on a row: exported at the nearest row (" + first_off_row +
+                                ")");
+        else if (!off_rows.empty())
+            out.notes.push_back(prefix + "keys at " + frame_list(off_rows) +
+                                " are not on a row: each exported at the nearest row (" +
+                                first_off_row + ")");
         if (!tangents.empty())
             out.notes.push_back(prefix + "hermite/bezier keys at " + frame_list(tangents) +
                                 ": their tangents are lost (exported as Rocket linear)");

@@ -48,9 +48,15 @@ Interp interp_of_rocket_type(const Track& track, int type);
 // The Rocket type a knot kind exports as: step 0, smooth 2, ramp 3, all others 1.
 int rocket_type_of(Interp interp);
 
+// Rocket rows are 32-bit: the last row a key may have, so that a file's row
+// count (one past its last key) is 32-bit too.
+inline constexpr std::int64_t kMaxRocketRow = 2147483646;
+
 // Rows and frames: the track file's timeline (splines/timeline.hpp).
-// True when frame is exactly some row's frame (row_to_frame(row) == frame).
-// Otherwise false, with row the nearest row (halves up).
+// True when frame is exactly some row's frame (row_to_frame(row) == frame),
+// with row the one nearest frame / frames_per_row (with several rows a frame,
+// the row a key written as rNNN came from). Otherwise false, with row the
+// nearest row (halves up).
 bool frame_on_row(const Timeline& clock, std::int64_t frame, std::int64_t& row);
 
 // The Rocket names of a track's dimensions (none for an orientation track:

@@ -95,7 +95,9 @@ int run_export(const ExportArgs& a) {
     std::size_t keys = 0;
     for (const RocketTrack& t : e.tracks)
         keys += t.keys.size();
-    const std::int64_t rows = std::max(e.rows, frame_to_row(clock, demo_frame_count() - 1) + 1);
+    // Rows enough for the whole demo, within Rocket's 32 bits.
+    const std::int64_t rows = std::max(
+        e.rows, std::min(frame_to_row(clock, demo_frame_count() - 1) + 1, kMaxRocketRow + 1));
     if (!a.file.empty()) {
         write_file_atomic(a.file, bytes_of(write_rocket_xml(e.tracks, rows)));
         std::printf("wrote %s: %zu Rocket tracks, %zu keys, %lld rows\n",

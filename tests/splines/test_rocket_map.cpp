@@ -224,9 +224,9 @@ TEST_CASE("export reports lost tangents, keys off the rows and keys sharing a ro
     CHECK(e.tracks[0].keys ==
           std::vector<RocketKey>{{0, 1.0f, 1}, {1, 2.0f, 1}, {2, 2.5f, 1}, {3, 3.0f, 1}});
     const std::vector<std::string> expected = {
-        "track 'z' key at frame 4 is not on a row: exported at row 1 (frame 3)",
-        "track 'z' key at frame 5 is not on a row: exported at row 2 (frame 6)",
         "track 'z' keys at frames 5 and 6 land on one row 2: only frame 5 is exported",
+        "track 'z' keys at frames 4, 5 are not on a row: each exported at the nearest row (frame "
+        "4 at row 1, frame 3)",
         "track 'z' hermite/bezier keys at frame 0: their tangents are lost (exported as Rocket "
         "linear)",
         "track 'z' keys at frames 4, 5, 9 export as Rocket linear and come back as auto-clamped "
@@ -235,6 +235,50 @@ TEST_CASE("export reports lost tangents, keys off the rows and keys sharing a ro
         "track 'z' loops; Rocket holds its first and last keys",
     };
     CHECK(e.notes == expected);
+}
+
+TEST_CASE("export with several rows a frame puts each key on its own row, not its frame's last") {
+    // 250 bpm x 48 rows a beat = 200 rows a second: 4 rows a frame, so rows
+    // 40..43 all read back as frame 10; a key at frame 10 is at row 40, and
+    // one written as r2000 at row 2000 (frame 500).
+    const ParsedTracks p = parse_track_file("timeline bpm=250 rows_per_beat=48\n"
+                                            "track fade q=8 interp=step\n 0 0\n 10 1\n r2000 0.5\n",
+                                            "t.tracks");
+    REQUIRE(p.ok());
+    const RocketExport e = export_rocket(p.set, p.set.timeline);
+    REQUIRE(e.tracks.size() == 1);
+    CHECK(e.tracks[0].keys == std::vector<RocketKey>{{0, 0.0f, 0}, {40, 1.0f, 0}, {2000, 0.5f, 0}});
+    CHECK(e.notes.empty());
+    CHECK(e.rows == 2001);
+    // 1000 bpm x 4.5 rows a beat: 1.5 rows a frame. Frame 2 is row 3
+    // exactly; frame 1 is row 1.5, and rows 1 and 2 both read back as frame
+    // 1 (round(2/3) = round(4/3) = 1): the nearest, halves up, is row 2.
+    Timeline t15;
+    t15.bpm = {1000, 1};
+    t15.rows_per_beat = {9, 2};
+    REQUIRE(frames_per_row(t15) == Ratio{2, 3});
+    std::int64_t row = -1;
+    CHECK(frame_on_row(t15, 2, row));
+    CHECK(row == 3);
+    CHECK(frame_on_row(t15, 1, row));
+    CHECK(row == 2);
+    CHECK(row_to_frame(t15, 2) == 1);
+}
+
+TEST_CASE("export leaves out a key past Rocket's last 32-bit row, with a note") {
+    // 1000 bpm x 256 rows a beat: 256/3 rows a frame; frame 33554432 is row
+    // 2863311530.67, past 2147483646.
+    const ParsedTracks p = parse_track_file("timeline bpm=1000 rows_per_beat=256\n"
+                                            "track fade q=8 interp=step\n 0 0\n 33554432 1\n",
+                                            "t.tracks");
+    REQUIRE(p.ok());
+    const RocketExport e = export_rocket(p.set, p.set.timeline);
+    REQUIRE(e.tracks.size() == 1);
+    CHECK(e.tracks[0].keys == std::vector<RocketKey>{{0, 0.0f, 0}});
+    CHECK(e.rows == 1);
+    CHECK(e.notes == std::vector<std::string>{
+                         "track 'fade' key at frame 33554432 is at row 2863311531, past Rocket's "
+                         "last row 2147483646: not exported"});
 }
 
 TEST_CASE("import: the dimensions' rows together are capped at kMaxKeysPerTrack, with a note") {
@@ -263,8 +307,8 @@ TEST_CASE("a key at the frame limit exports to the last row within it, and reads
     REQUIRE(e.tracks.size() == 1);
     CHECK(e.tracks[0].keys == std::vector<RocketKey>{{0, 1.0f, 1}, {11184810, 2.0f, 1}});
     CHECK(e.notes == std::vector<std::string>{
-                         "track 'z' key at frame 33554432 is not on a row: exported at row "
-                         "11184810 (frame 33554430)",
+                         "track 'z' key at frame 33554432 is not on a row: exported at the "
+                         "nearest row (frame 33554432 at row 11184810, frame 33554430)",
                          "track 'z' keys at frames 0, 33554432 export as Rocket linear and come "
                          "back as auto-clamped (the track's rocket= kind)"});
     const RocketTrack back{"z", e.tracks[0].keys, ""};

@@ -141,9 +141,12 @@ TEST_CASE("export-rocket of the demo itself reports what Rocket cannot carry") {
     const std::string dir = knot::test::fresh_dir("cmd_rocket_demo");
     const auto r = run_knot("tracks export-rocket '" + dir + "/demo.rocket'", "rocket_export_demo");
     REQUIRE(r.status == 0);
-    // The demo's keys are on frames, not all on rows: each one is named.
+    // The demo's keys are on frames, not all on rows: one line a track
+    // names them (it was one a key: 188 lines in all, now 53).
     CHECK(r.err.find("knot: note: track '") != std::string::npos);
-    CHECK(r.err.find(" is not on a row: exported at row ") != std::string::npos);
+    CHECK(r.err.find(" are not on a row: each exported at the nearest row (frame ") !=
+          std::string::npos);
+    CHECK(knot::test::line_count(r.err) < 80);
 }
 
 TEST_CASE("import-rocket and export-rocket: bad files and flags") {
