@@ -305,8 +305,7 @@ int run_plot(const PlotArgs& a) {
         const TrackRequirement* req = nullptr;
         for (const TrackRequirement& r : demo_requirements())
             if (r.name == n) req = &r;
-        if (!req)
-            throw UsageError("unknown track '" + n + "' (knot tracks sample lists the tracks)");
+        if (!req) throw UsageError("unknown track '" + n + "' (knot tracks list names them all)");
         pairs += req->orientation ? 1 : req->dims; // an orientation is one angular-speed pair
     }
     if (pairs > kMaxPairs)
@@ -315,12 +314,27 @@ int run_plot(const PlotArgs& a) {
     const LoadedDemo loaded = load_demo_or_fail(a.tracks);
     const TrackSet& set = loaded.tracks;
     check_output_path(a.out); // before the drawing, not after
-    if (a.from.empty() && a.to.empty()) {
-        // By default the tracks' own keys, not the whole demo: a scene's track
-        // would otherwise fill a fifth of the width.
-        const KeyRange keys = key_range(set, a.names, last);
-        from = keys.from;
-        to = keys.to;
+    // An end not given is the tracks' own keys', not the whole demo's: a
+    // scene's track would otherwise fill a fifth of the width. (Where that
+    // falls on the wrong side of the end that is given, the demo's edge.)
+    const KeyRange keys = key_range(set, a.names, last);
+    if (a.from.empty()) from = keys.from <= to ? keys.from : 0;
+    if (a.to.empty()) to = keys.to >= from ? keys.to : last;
+    if (from == to)
+        throw UsageError("a plot needs two frames or more, not frame " + std::to_string(from) +
+                         " alone");
+    for (const std::string& n : a.names) {
+        const Track& t = set.tracks[static_cast<std::size_t>(set.find(n))];
+        const bool inside = std::any_of(t.keys.begin(), t.keys.end(), [&](const Key& k) {
+            return k.frame >= from && k.frame <= to;
+        });
+        if (!t.keys.empty() && !inside)
+            std::fprintf(stderr,
+                         "knot plot: note: track '%s' has no key within frames %d..%d (its keys: "
+                         "frames %d..%d)\n",
+                         n.c_str(), static_cast<int>(from), static_cast<int>(to),
+                         static_cast<int>(t.keys.front().frame),
+                         static_cast<int>(t.keys.back().frame));
     }
 
     Canvas canvas(kPlotW, kPairH * pairs, kBackground);
@@ -355,7 +369,7 @@ void add_plot_command(CLI::App& app, Registry& registry) {
         "An orientation track is one pair: its angular speed in degrees per frame (slerp and "
         "squad),\n"
         "and under it the change of its angular velocity from frame to frame.");
-    sub->add_option("names", a->names, "the tracks to plot (knot tracks sample lists them)")
+    sub->add_option("names", a->names, "the tracks to plot (knot tracks list names them)")
         ->required();
     sub->add_option("--out", a->out, "the PNG to write (atomically), or - for stdout")
         ->default_str("plot.png");

@@ -122,9 +122,7 @@ void check_names(const std::vector<std::string>& names) {
         bool known = false;
         for (const TrackRequirement& r : demo_requirements())
             known = known || r.name == n;
-        if (!known)
-            throw UsageError("unknown track '" + n +
-                             "' (knot tracks sample lists every track when none is named)");
+        if (!known) throw UsageError("unknown track '" + n + "' (knot tracks list names them all)");
     }
 }
 

@@ -294,8 +294,7 @@ TEST_CASE("tracks sample: an unknown track name or a bad range exits 2 with one 
     const auto r = run_knot("tracks sample fade no.such.track", "tracks_sample_unknown");
     CHECK(r.status == 2);
     CHECK(r.out == "");
-    CHECK(r.err == "knot: unknown track 'no.such.track' (knot tracks sample lists every track when "
-                   "none is named) "
+    CHECK(r.err == "knot: unknown track 'no.such.track' (knot tracks list names them all) "
                    "(see knot tracks sample --help)\n");
     for (const char* args : {"tracks sample --from 9 --to 3", "tracks sample --interp cubic",
                              "tracks sample --bogus", "tracks", "tracks check"}) {
@@ -330,7 +329,7 @@ TEST_CASE("plot: a PNG of 960x540 per dimension, and one-line errors") {
 
     const auto unknown = run_knot("plot nope --out '" + dir + "/x.png'", "plot_unknown");
     CHECK(unknown.status == 2);
-    CHECK(unknown.err == "knot: unknown track 'nope' (knot tracks sample lists the tracks) (see "
+    CHECK(unknown.err == "knot: unknown track 'nope' (knot tracks list names them all) (see "
                          "knot plot --help)\n");
     const auto none = run_knot("plot --out '" + dir + "/x.png'", "plot_none");
     CHECK(none.status == 2);
@@ -589,4 +588,42 @@ TEST_CASE("plot: PNG only, and one track's default range is its own keys plus a 
     CHECK(r.out == "knot plot: " + dir + "/z.png (960x540, frames " +
                        std::to_string(first - margin) + ".." + std::to_string(last_key + margin) +
                        ")\n");
+    // One end given: the other is still the keys' (it was the demo's edge).
+    const auto from = run_knot("plot torus.camera.zoom --from " + std::to_string(first + 100) +
+                                   " --out '" + dir + "/z.png'",
+                               "plot_from");
+    CHECK(from.out == "knot plot: " + dir + "/z.png (960x540, frames " +
+                          std::to_string(first + 100) + ".." + std::to_string(last_key + margin) +
+                          ")\n");
+    const auto to = run_knot("plot torus.camera.zoom --to " + std::to_string(last_key - 100) +
+                                 " --out '" + dir + "/z.png'",
+                             "plot_to");
+    CHECK(to.out == "knot plot: " + dir + "/z.png (960x540, frames " +
+                        std::to_string(first - margin) + ".." + std::to_string(last_key - 100) +
+                        ")\n");
+    // The keys' end on the wrong side of the given one: the demo's edge.
+    const auto before =
+        run_knot("plot torus.camera.zoom --to " + std::to_string(first - margin - 5) + " --out '" +
+                     dir + "/z.png'",
+                 "plot_before");
+    CHECK(before.out == "knot plot: " + dir + "/z.png (960x540, frames 0.." +
+                            std::to_string(first - margin - 5) + ")\n");
+    // ... and there, no key of the track in sight: said so.
+    CHECK(before.err == "knot plot: note: track 'torus.camera.zoom' has no key within frames 0.." +
+                            std::to_string(first - margin - 5) + " (its keys: frames " +
+                            std::to_string(first) + ".." + std::to_string(last_key) + ")\n");
+    // One frame is no plot: a usage error, not a picture with one pixel of curve.
+    const auto one = run_knot(
+        "plot torus.camera.zoom --from 800 --to 800 --out '" + dir + "/one.png'", "plot_one");
+    CHECK(one.status == 2);
+    CHECK(one.err == "knot: a plot needs two frames or more, not frame 800 alone (see knot plot "
+                     "--help)\n");
+    CHECK(!exists(dir + "/one.png"));
+    // Keys all past the demo's end (a track file may hold them): the note says where they are.
+    write_text(dir + "/late.tracks", "track fade q=8\n  5000 1\n  6000 0\n");
+    const auto late = run_knot(
+        "plot fade --tracks '" + dir + "/late.tracks' --out '" + dir + "/late.png'", "plot_late");
+    CHECK(late.status == 0);
+    CHECK(late.err.find("knot plot: note: track 'fade' has no key within frames 4687..4749 (its "
+                        "keys: frames 5000..6000)\n") != std::string::npos);
 }
