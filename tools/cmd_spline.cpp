@@ -60,7 +60,8 @@ Controls parse_controls(const SplineKind& kind, const std::vector<std::string>& 
         if (r == 0) dims = static_cast<int>(row.size());
         if (static_cast<int>(row.size()) != dims)
             throw UsageError("row " + std::to_string(r + 1) + " has " + std::to_string(row.size()) +
-                             " values, row 1 has " + std::to_string(dims) + "; " + kUsage);
+                             (row.size() == 1 ? " value" : " values") + ", row 1 has " +
+                             std::to_string(dims) + "; " + kUsage);
         for (int d = 0; d < dims; ++d)
             controls[r][d] = static_cast<Value>(row[static_cast<std::size_t>(d)]);
     }

@@ -44,8 +44,27 @@ std::string chosen_command(const CLI::App& app) {
 // or no option.
 std::string usage_message(const CLI::App& app, const CLI::ParseError& e) {
     const CLI::App& at = chosen_app(app);
-    if (at.get_require_subcommand_min() == 0 || std::string(e.what()).rfind("A subcommand", 0) != 0)
-        return e.what();
+    const std::string what = e.what();
+    // CLI11's own words for a command's flags, in knot's: the first word
+    // that is no option of the command, and a flag left without its value.
+    if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
+        const std::vector<std::string> extra = at.remaining();
+        if (!extra.empty())
+            return (extra[0].rfind('-', 0) == 0 ? "unknown option '" : "unexpected argument '") +
+                   extra[0] + "'";
+    }
+    if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) != nullptr) {
+        const std::size_t colon = what.find(": ");
+        const std::string flag = what.substr(0, colon);
+        if (colon != std::string::npos && what.ends_with(" missing"))
+            return flag + " needs a value";
+        if (colon != std::string::npos && what.find("At Most 1 required") != std::string::npos)
+            return flag + " given more than once";
+    }
+    if (dynamic_cast<const CLI::RequiredError*>(&e) != nullptr && what.ends_with(" is required") &&
+        what.rfind('-', 0) != 0 && what.rfind("A subcommand", 0) != 0)
+        return "missing <" + what.substr(0, what.size() - 12) + ">";
+    if (at.get_require_subcommand_min() == 0 || what.rfind("A subcommand", 0) != 0) return what;
     const std::vector<std::string> extra = at.remaining();
     if (!extra.empty() && extra[0].rfind('-', 0) == 0) return "unknown option '" + extra[0] + "'";
     std::string names;

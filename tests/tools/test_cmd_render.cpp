@@ -286,8 +286,14 @@ TEST_CASE("render: bad arguments exit 2 with one line") {
          "knot: bad --jobs '257': expected a whole number 1..256 (see knot render --help)\n"},
         {"--interp cubic", ""},
         {"--y4m-chroma 422", ""},
-        {"--bogus",
-         "knot: The following argument was not expected: --bogus (see knot render --help)\n"},
+        {"--bogus", "knot: unknown option '--bogus' (see knot render --help)\n"},
+        // CLI11's own words ("The following arguments were not expected: 0
+        // --form", "--out: 1 required TEXT missing") in knot's.
+        {"--form 0", "knot: unknown option '--form' (see knot render --help)\n"},
+        {"--to 3 --form 0 x", "knot: unknown option '--form' (see knot render --help)\n"},
+        {"extra", "knot: unexpected argument 'extra' (see knot render --help)\n"},
+        {"--out", "knot: --out needs a value (see knot render --help)\n"},
+        {"--from 1 --from 2", "knot: --from given more than once (see knot render --help)\n"},
         // --trail makes one still: no video, no sound, no second way to show both paths.
         {"--trail --from 780 --to 920 --y4m '" + dir + "/never.y4m'",
          "knot: --trail excludes --y4m (see knot render --help)\n"},

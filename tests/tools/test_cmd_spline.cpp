@@ -112,9 +112,8 @@ TEST_CASE("knot spline: malformed arguments exit 2 with one line on stderr") {
          "knot: bad row '50,40000': 40000 is outside the int16 range -32768..32767"},
         {"spline hermite 0,0 50,100 10,20 15,25 --t 40000",
          "knot: bad t '40000': expected 0..32768"},
-        {"spline hermite 0,0 50 10,20 15,25", "knot: row 2 has 1 values, row 1 has 2"},
-        {"spline hermite 0,0 50,100 10,20 15,25 --bogus",
-         "knot: The following argument was not expected: --bogus"},
+        {"spline hermite 0,0 50 10,20 15,25", "knot: row 2 has 1 value, row 1 has 2"},
+        {"spline hermite 0,0 50,100 10,20 15,25 --bogus", "knot: unknown option '--bogus'"},
     };
     for (const auto& c : cases) {
         CAPTURE(c.args);

@@ -333,7 +333,7 @@ TEST_CASE("plot: a PNG of 960x540 per dimension, and one-line errors") {
                          "knot plot --help)\n");
     const auto none = run_knot("plot --out '" + dir + "/x.png'", "plot_none");
     CHECK(none.status == 2);
-    CHECK(line_count(none.err) == 1);
+    CHECK(none.err == "knot: missing <names> (see knot plot --help)\n");
     const auto unwritable = run_knot("plot fade --out /proc/knot.png", "plot_unwritable");
     CHECK(unwritable.status == 1);
     CHECK(line_count(unwritable.err) == 1);
@@ -447,9 +447,7 @@ TEST_CASE("bare knot prints its version and the commands; --version the version;
     CHECK(version.out.rfind("knot 0.1.0 (with", 0) == 0);
     const auto nested = run_knot("tracks check x --bogus", "nested_hint");
     CHECK(nested.status == 2);
-    CHECK(
-        nested.err ==
-        "knot: The following argument was not expected: --bogus (see knot tracks check --help)\n");
+    CHECK(nested.err == "knot: unknown option '--bogus' (see knot tracks check --help)\n");
 }
 
 TEST_CASE("a word that is no command, a missing command: the line says which commands there are") {
