@@ -60,6 +60,9 @@ std::string usage_message(const CLI::App& app, const CLI::ParseError& e) {
             return flag + " needs a value";
         if (colon != std::string::npos && what.find("At Most 1 required") != std::string::npos)
             return flag + " given more than once";
+        constexpr std::string_view kOverride = " was given a disallowed flag override";
+        if (what.ends_with(kOverride))
+            return "--" + what.substr(0, what.size() - kOverride.size()) + " takes no value";
     }
     if (dynamic_cast<const CLI::RequiredError*>(&e) != nullptr && what.ends_with(" is required") &&
         what.rfind('-', 0) != 0 && what.rfind("A subcommand", 0) != 0)
@@ -95,6 +98,15 @@ int print_exit(const CLI::App& app, const CLI::Error& e) {
     return status;
 }
 
+// A flag takes no value: `--quick=0` would run the whole bench, `--json=2`
+// print JSON. Refused for every flag of every command alike.
+void refuse_flag_values(CLI::App& app) {
+    for (CLI::App* sub : app.get_subcommands({}))
+        refuse_flag_values(*sub);
+    for (CLI::Option* opt : app.get_options())
+        if (opt->nonpositional() && opt->get_expected_max() == 0) opt->disable_flag_override();
+}
+
 // An empty value is never "not given": `--tracks ""` or `tracks check ""` is a
 // mistake (an unset shell variable, most often), not a request for the default.
 void refuse_empty_values(const CLI::App& app) {
@@ -124,6 +136,7 @@ int run(int argc, char** argv) {
     app.set_version_flag("--version", kVersion);
     knot::cli::Registry registry;
     knot::cli::register_commands(app, registry);
+    refuse_flag_values(app);
     if (argc <= 1) {
         // A bare `knot`: what it is and what it can do, not just "a subcommand is required".
         std::printf("%s\n\n%s", kVersion, app.help().c_str());

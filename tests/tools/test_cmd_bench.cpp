@@ -67,6 +67,11 @@ TEST_CASE("knot bench rejects unknown flags with exit status 2") {
     const auto r = knot::test::run_knot("bench --fast", "bench_badflag");
     CHECK(r.status == 2);
     CHECK(r.out.empty());
+    // --quick=0 ran the whole 40-second bench; a flag takes no value.
+    const auto q = knot::test::run_knot("bench --quick=0", "bench_flagvalue");
+    CHECK(q.status == 2);
+    CHECK(q.out.empty());
+    CHECK(q.err == "knot: --quick takes no value (see knot bench --help)\n");
 }
 
 TEST_CASE("knot bench whose render cannot write says why, in one line") {

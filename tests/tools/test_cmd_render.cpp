@@ -294,6 +294,8 @@ TEST_CASE("render: bad arguments exit 2 with one line") {
         {"extra", "knot: unexpected argument 'extra' (see knot render --help)\n"},
         {"--out", "knot: --out needs a value (see knot render --help)\n"},
         {"--from 1 --from 2", "knot: --from given more than once (see knot render --help)\n"},
+        // A flag takes no value (`bench --quick=0` ran the whole bench).
+        {"--falcon=0", "knot: --falcon takes no value (see knot render --help)\n"},
         // --trail makes one still: no video, no sound, no second way to show both paths.
         {"--trail --from 780 --to 920 --y4m '" + dir + "/never.y4m'",
          "knot: --trail excludes --y4m (see knot render --help)\n"},
