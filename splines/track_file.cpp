@@ -615,6 +615,16 @@ class Parser {
         while (i < tokens_.size() && number_like(tokens_[i].text))
             ++i;
         const std::size_t nvalues = i - 1;
+        // A value that is no number ("0 abc", a digit of another script) is
+        // that, not too few values and then an unknown interpolation.
+        Interp ignored{};
+        if (nvalues < dims && i < tokens_.size() &&
+            tokens_[i].text.find('=') == std::string_view::npos &&
+            !interp_from_name(tokens_[i].text, ignored)) {
+            error(line_no, tokens_[i].column, "malformed number " + quoted(tokens_[i].text),
+                  "a decimal number like -12.5");
+            return tokens_.size();
+        }
         for (std::size_t v = 0; v < nvalues && v < dims; ++v) {
             std::int64_t raw = 0;
             if (number(line_no, tokens_[1 + v], scale, lo, hi, track_.angle ? "angle" : "value",

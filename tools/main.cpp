@@ -2,6 +2,7 @@
 #include "splines/shown_path.hpp"
 #include "tools/commands.hpp"
 #include "tools/interrupt.hpp"
+#include "tools/track_source.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -159,6 +160,9 @@ int run(int argc, char** argv) {
         return registry.run();
     } catch (const knot::cli::UsageError& e) {
         return usage_error(app, e.what());
+    } catch (const knot::cli::TracksFailed& e) {
+        if (*e.what() != '\0') std::fprintf(stderr, "knot: %s\n", knot::one_line(e.what()).c_str());
+        return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "knot: %s\n", knot::one_line(e.what()).c_str());
         return 1;

@@ -103,9 +103,11 @@ LoadedDemo load_demo_or_fail(const std::string& path, const UserTextures& textur
     }
     for (const std::string& e : out.errors)
         std::fprintf(stderr, "%s\n", e.c_str());
+    // One error is its own line (it names the file); several get a count.
     const std::size_t n = out.errors.size();
-    throw TracksFailed(std::to_string(n) + (n == 1 ? " error" : " errors") + " in " + out.name +
-                       "; nothing was done");
+    throw TracksFailed(n == 1
+                           ? std::string()
+                           : std::to_string(n) + " errors in " + out.name + "; nothing was done");
 }
 
 } // namespace knot::cli

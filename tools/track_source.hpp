@@ -44,13 +44,15 @@ LoadOutcome load_demo(const std::string& path, const UserTextures& textures = {}
 inline constexpr long long kMaxTrackFileBytes = 16LL << 20;
 bool read_track_text(const std::string& path, std::string& text, std::string& why);
 
-// A track file with errors: every diagnostic is already printed on stderr.
+// A track file with errors: every diagnostic is already printed on stderr;
+// what() is the summary to print after them, empty for a single error.
 struct TracksFailed : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
 // load_demo, printing the note (if any) or every error on stderr, and
-// throwing TracksFailed ("N errors in FILE; nothing was done") on errors.
+// throwing TracksFailed ("N errors in FILE; nothing was done", or nothing
+// more for one error) on errors.
 LoadedDemo load_demo_or_fail(const std::string& path, const UserTextures& textures = {});
 
 } // namespace knot::cli

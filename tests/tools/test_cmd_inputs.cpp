@@ -52,8 +52,7 @@ TEST_CASE("kernel files (/proc, /sys) are refused before they are read") {
         run_knot("render --tracks /proc/kmsg --from 0 --to 0", "kernel_file_render");
     CHECK(render.status == 1);
     CHECK(render.err == "/proc/kmsg: error: cannot read the track file: it is a kernel file "
-                        "(/proc, /sys), not a track "
-                        "file\nknot: 1 error in /proc/kmsg; nothing was done\n");
+                        "(/proc, /sys), not a track file\n");
 }
 
 TEST_CASE("a track or music file over its size limit is refused before it is read") {

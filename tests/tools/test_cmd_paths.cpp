@@ -37,10 +37,7 @@ TEST_CASE("a path with control characters stays on one line in every message tha
              "in (knot tracks list shows them all)\n",
          ""},
         {"render --from 0 --to 0 --tracks '" + d + "/a\tb'", 1, "",
-         q +
-             "/a\\tb\": error: cannot read the track file: No such file or directory\nknot: 1 "
-             "error in " +
-             q + "/a\\tb\"; nothing was done\n"},
+         q + "/a\\tb\": error: cannot read the track file: No such file or directory\n"},
         {"render --from 0 --to 0 --y4m '" + d + "/no\ndir/v.y4m'", 1, "",
          "knot: cannot write " + q + "/no\\ndir/v.y4m\": No such file or directory\n"},
         {"render --from 0 --to 0 --out '" + d + "/f\nx'", 0,

@@ -163,7 +163,11 @@ TEST_CASE("malformed track files: every command prints the error and changes not
             CHECK(r.status == 1);
             CHECK(r.out == "");
             CHECK(r.err.substr(0, r.err.find('\n')) == first);
-            CHECK(r.err.find("knot: ") != std::string::npos);
+            // One error is that one line; several end with their count.
+            if (check.err.ends_with(": 1 error\n"))
+                CHECK(r.err == first + "\n");
+            else
+                CHECK(r.err.find("knot: ") != std::string::npos);
         }
         CHECK(!exists(out_dir));
         CHECK(!exists(plot));
@@ -182,8 +186,7 @@ TEST_CASE("malformed track files: every command prints the error and changes not
     const auto device =
         run_knot("render --tracks /dev/zero --to 0 --out '" + dir + "/dev'", "tracks_device");
     CHECK(device.status == 1);
-    CHECK(device.err == "/dev/zero: error: cannot read the track file: it is not a regular file\n"
-                        "knot: 1 error in /dev/zero; nothing was done\n");
+    CHECK(device.err == "/dev/zero: error: cannot read the track file: it is not a regular file\n");
     CHECK(!exists(dir + "/dev"));
 }
 
