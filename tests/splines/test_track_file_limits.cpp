@@ -161,7 +161,7 @@ TEST_CASE("a line that is no header and no key, a file that is not text") {
         {"track a\n 0 abc\n",
          "demo.tracks:2:4: error: malformed number 'abc' (expected a decimal number like -12.5)"},
         {"track a dims=2\n 0 1 \xD9\xA1\n", // an Arabic-Indic digit one
-         "demo.tracks:2:6: error: malformed number '??' (expected a decimal number like "
+         "demo.tracks:2:6: error: malformed number '?\?' (expected a decimal number like "
          "-12.5)"},
         {"track a\n -b4 1\n", "demo.tracks:2:2: error: malformed time '-b4' (expected a frame "
                               "like 150, seconds like 3.5s, beats like b12.5 or rows like r96)"},
