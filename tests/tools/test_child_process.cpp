@@ -40,15 +40,15 @@ TEST_CASE("a child that exits while its background program holds the pipes: its 
           "the program killed") {
     std::signal(SIGPIPE, SIG_IGN); // as in knot: the shell's exit breaks the pipe
     const std::string dir = fresh_dir("child_background");
-    // The subshell holds the child's stdout and stderr. Without the group
-    // killed, wait() read on until it closed them, a second later, after it
-    // had written `late`.
-    ChildProcess child("/bin/sh", {"sh", "-c", "(sleep 1; echo late >'" + dir + "/late') & exit 3"},
-                       1);
+    // The background program holds the child's stdout and stderr. Without
+    // the group killed, wait() read on until it closed them, 30 s later.
+    ChildProcess child("/bin/sh", {"sh", "-c", lingering_program(dir + "/pid") + " exit 3"}, 1);
+    const auto started = std::chrono::steady_clock::now();
     child.send(0, std::vector<std::uint8_t>(1 << 20, 'y')); // the shell never reads it
     CHECK(child.wait([] {}) == 3);
     CHECK_FALSE(child.stalled());
-    CHECK_FALSE(exists(dir + "/late"));
+    CHECK(std::chrono::steady_clock::now() - started < std::chrono::seconds(25));
+    CHECK(lingering_program_gone(dir + "/pid"));
 }
 
 TEST_CASE("VideoExport: an ffmpeg that never reads fails the export after the stall limit, "

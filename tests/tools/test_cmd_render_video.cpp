@@ -240,7 +240,10 @@ TEST_CASE("render --video: an ffmpeg that exits leaving a program of its own on 
     // Before, knot read ffmpeg's stdout and stderr (the background program
     // holds them) until that program exited, after writing `late`; an endless
     // one hung knot for good.
-    fake_ffmpeg(bin, "(/bin/sleep 1; echo late >'" + bin + "/late') &\nexit 1\n");
+    // (A program that wrote a file a second later failed under load: a
+    // sanitizer build could take that second to see ffmpeg exit.)
+    fake_ffmpeg(bin, lingering_program(bin + "/pid") + "\nexit 1\n");
+    const auto started = std::chrono::steady_clock::now();
     const auto r = run_knot_env("env PATH='" + bin + "'",
                                 "render --video '" + dir + "/v.mp4' --from 0 --to 99",
                                 "render_video_leftover");
@@ -248,7 +251,9 @@ TEST_CASE("render --video: an ffmpeg that exits leaving a program of its own on 
     CHECK(r.err == "knot: ffmpeg failed: exit status 1\n");
     CHECK(r.out == "");
     CHECK(fs::is_empty(dir));
-    CHECK_FALSE(exists(bin + "/late"));
+    // Not after the program's 30 s: knot did not wait for the pipes to close.
+    CHECK(std::chrono::steady_clock::now() - started < std::chrono::seconds(25));
+    CHECK(lingering_program_gone(bin + "/pid"));
 }
 
 TEST_CASE("render --video to a device whose temporary cannot be made: the error names the "

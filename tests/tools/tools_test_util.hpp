@@ -4,11 +4,15 @@
 
 #include "tests/support/files.hpp"
 
+#include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -21,6 +25,31 @@ inline void write_text(const std::string& path, const std::string& text) {
 
 inline bool exists(const std::string& path) {
     return std::filesystem::exists(path);
+}
+
+// The shell line that starts a background program holding the shell's
+// stdout and stderr for 30 s, the shell writing its PID to pid_file before
+// going on: a program the shell's parent must kill (it would not end on its
+// own for 30 s).
+inline std::string lingering_program(const std::string& pid_file) {
+    return "/bin/sleep 30 & echo $! >'" + pid_file + "';";
+}
+
+// Whether the program lingering_program(pid_file) started is gone within 10
+// s (a zombie counts as gone): bounded by time, not by a guess of how fast
+// the machine is.
+inline bool lingering_program_gone(const std::string& pid_file) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    long pid = 0;
+    if (!(std::ifstream(pid_file) >> pid) || pid <= 0) return false;
+    while (std::chrono::steady_clock::now() < deadline) {
+        if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) return true;
+        std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+        std::string field, name, state;
+        if (stat >> field >> name >> state && state == "Z") return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return false;
 }
 
 inline int line_count(const std::string& s) {
