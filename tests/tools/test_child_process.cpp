@@ -92,7 +92,7 @@ TEST_CASE("a child that prints for ever once its input has ended is killed after
     // Before, what it printed counted as progress while wait() waited for it
     // to exit: knot waited until Ctrl-C.
     ChildProcess child("/bin/sh", {"sh", "-c", kPrintsForEver}, 1);
-    child.set_stall_limit(300);
+    child.set_stall_limit(1000); // time for a loaded machine to start it and let it print
     child.send(0, std::vector<std::uint8_t>(1000, 'y'));
     int status = -1;
     try {

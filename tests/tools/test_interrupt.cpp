@@ -75,8 +75,16 @@ int child_with_late_signal(const std::string& dir, bool check_at_end) {
         try {
             knot::cli::InterruptGuard guard;
             ::kill(::getpid(), SIGTERM);
-            ::usleep(300 * 1000); // the watcher takes it within 20 ms
-            if (check_at_end) guard.check();
+            if (check_at_end) {
+                // The watcher takes it within 20 ms; a loaded (sanitizer)
+                // machine gets 10 s before the signal counts as lost.
+                for (int i = 0; i < 1000; ++i) {
+                    guard.check();
+                    ::usleep(10 * 1000);
+                }
+            } else {
+                ::usleep(300 * 1000); // taken by then, or delivered once the guard is gone
+            }
         } catch (const knot::cli::Interrupted& stop) {
             ::_exit(stop.signal == SIGTERM ? 8 : 9); // reported once, as the command does
         }
