@@ -145,7 +145,7 @@ TEST_CASE("SIGTERM stops a render whose --y4m - reader has stopped reading") {
         "( " +
         kKnot +
         " render --y4m - --jobs 1 --out \"$d/frames\" --from 0 --to 600 2>\"$d/err\" & "
-        "echo $! >\"$d/pid\"; wait $!; echo $? >\"$d/status\" ) | sleep 30 &\n"
+        "echo $! >\"$d/pid\"; wait $!; echo $? >\"$d/status\" ) | sleep 300 &\n"
         "reader=$!\n"
         "wait_for \"$d/frames/frame_00002.png\"\n"
         "sleep 0.3\n"

@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -420,16 +421,20 @@ TEST_CASE("an editor sending without pause: a frame reads a frame's worth, the r
         }
     });
     // Until the socket's buffers are full (hundreds of KiB; the writer then
-    // waits): a fixed sleep was too short on a loaded machine.
-    for (int i = 0; i < 200; ++i) {
+    // waits): more than a frame's worth sent, then no progress for three
+    // windows in a row, within 10 s. (A fixed sleep, and then one still
+    // window, were too short on a loaded machine.)
+    int still = 0;
+    for (int i = 0; i < 200 && still < 3; ++i) {
         const std::size_t before = sent.load();
         usleep(50 * 1000);
-        if (before > 0 && sent.load() == before) break;
+        still = before >= kRocketReceiveMax && sent.load() == before ? still + 1 : 0;
     }
     Bytes got;
     CHECK(t->receive(got, why));
     CHECK(got.size() == kRocketReceiveMax);
-    for (int i = 0; i < 4000 && got.size() < total; ++i) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (got.size() < total && std::chrono::steady_clock::now() < deadline) {
         const std::size_t before = got.size();
         REQUIRE(t->receive(got, why));
         CHECK(got.size() - before <= kRocketReceiveMax);
