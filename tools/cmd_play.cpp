@@ -55,9 +55,12 @@ void add_play_command(CLI::App& app, Registry& registry) {
     sub->add_flag("--falcon", a->falcon, "start with the Falcon look (F toggles)");
     sub->add_option("--scale", *scale, "integer window scale 1..16 (default 3)")->type_name("K");
     sub->add_option("--tracks", a->tracks,
-                    "a track file to play (watched and reloaded when it changes)");
+                    "a track file to play (watched and reloaded when it changes; the tracks it "
+                    "lacks stay built in)")
+        ->type_name("FILE");
     sub->add_option("--shots", a->shots,
-                    "folder for S's screenshots (default out/screenshots, created on the first S)");
+                    "folder for S's screenshots (default out/screenshots, created on the first S)")
+        ->type_name("DIR");
     sub->add_option(
            "--music", a->music,
            "play a music file instead of the demo's own synth: WAV, Ogg Vorbis, or a MOD/XM/S3M/IT "
@@ -68,9 +71,10 @@ void add_play_command(CLI::App& app, Registry& registry) {
                     "paused one once a frame period")
         ->type_name("N");
     sub->add_option(
-        "--rocket", a->rocket,
-        "follow a GNU Rocket editor at [HOST:]PORT (default host 127.0.0.1, Rocket's port "
-        "1338): its keys, rows, pause and save (docs/rocket.md)");
+           "--rocket", a->rocket,
+           "follow a GNU Rocket editor at [HOST:]PORT (default host 127.0.0.1, Rocket's port "
+           "1338): its keys, rows, pause and save (docs/rocket.md)")
+        ->type_name("[HOST:]PORT");
     add_texture_option(sub, a->texture_specs);
     registry.add(sub, [a, scale, frames] {
         a->scale = static_cast<int>(parse_int(*scale, 1, 16, "--scale"));

@@ -370,8 +370,10 @@ void add_plot_command(CLI::App& app, Registry& registry) {
         "squad),\n"
         "and under it the change of its angular velocity from frame to frame.");
     sub->add_option("names", a->names, "the tracks to plot (knot tracks list names them)")
+        ->type_name("NAME")
         ->required();
     sub->add_option("--out", a->out, "the PNG to write (atomically), or - for stdout")
+        ->type_name("FILE.png")
         ->default_str("plot.png");
     sub->add_option("--from", a->from,
                     "first frame (default: the tracks' first key, less a margin)")
@@ -379,7 +381,7 @@ void add_plot_command(CLI::App& app, Registry& registry) {
     sub->add_option("--to", a->to,
                     "last frame, inclusive (default: the tracks' last key, plus a margin)")
         ->type_name("FRAME");
-    sub->add_option("--tracks", a->tracks, "a track file to use instead of the built-in tracks");
+    sub->add_option("--tracks", a->tracks, kTracksOptionHelp)->type_name("FILE");
     registry.add(sub, [a] { return run_plot(*a); });
 }
 

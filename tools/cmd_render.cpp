@@ -426,11 +426,12 @@ void add_render_command(CLI::App& app, Registry& registry) {
                 std::to_string(demo_frame_count() - 1) + ", 50 per second) is rendered.");
     a->out_option =
         sub->add_option("--out", a->out, "directory for the PNG frames (created if missing)")
+            ->type_name("DIR")
             ->default_str("out/frames");
     sub->add_option("--from", a->from, "first frame (default 0)")->type_name("FRAME");
     sub->add_option("--to", a->to, "last frame, inclusive (default: the demo's last frame)")
         ->type_name("FRAME");
-    sub->add_option("--step", a->step, "render every S-th frame (default 1)")->type_name("N");
+    sub->add_option("--step", a->step, "render every N-th frame (default 1)")->type_name("N");
     CLI::Option* interp =
         sub->add_option("--interp", a->interp, "spline (each key's own interpolation) or linear")
             ->check(CLI::IsMember({"spline", "linear"}))
@@ -450,7 +451,8 @@ void add_render_command(CLI::App& app, Registry& registry) {
     CLI::Option* trail =
         sub->add_flag(
                "--trail", a->trail,
-               "one PNG, DIR/trail_FROM_TO.png: an onion-skin trail of every N-th frame of "
+               "one PNG, DIR/trail_FROM_TO.png (five digits each): an onion-skin trail of every "
+               "N-th frame of "
                "--from..--to (older ghosts fainter), linear and spline side by side; at most " +
                    std::to_string(kMaxTrailFrames) + " frames")
             ->excludes(interp)
@@ -462,16 +464,18 @@ void add_render_command(CLI::App& app, Registry& registry) {
                     "threads rendering and encoding frames, 1..256 (default: the cores, " +
                         std::to_string(default_jobs()) + " here)")
         ->type_name("N");
-    sub->add_option("--tracks", a->tracks,
-                    "a track file to use instead of the built-in tracks (see knot tracks dump)");
+    sub->add_option("--tracks", a->tracks, kTracksOptionHelp)->type_name("FILE");
     add_texture_option(sub, a->textures);
-    sub->add_option("--y4m", a->y4m,
-                    "also write a YUV4MPEG2 video to FILE (atomically), or to stdout for '-'; "
-                    "with --y4m and no --out no PNG frames are written");
+    CLI::Option* y4m =
+        sub->add_option("--y4m", a->y4m,
+                        "also write a YUV4MPEG2 video to FILE (atomically), or to stdout for '-'; "
+                        "with --y4m and no --out no PNG frames are written")
+            ->type_name("FILE");
     sub->add_option("--wav", a->wav,
                     "also write the soundtrack of frames --from..--to (960 samples a frame, "
-                    "48000 Hz 16-bit stereo) to FILE.wav, atomically; with --wav and no --out "
-                    "no PNG frames are written");
+                    "48000 Hz 16-bit stereo) to FILE.wav, atomically, or to stdout for '-'; with "
+                    "--wav and no --out no PNG frames are written")
+        ->type_name("FILE.wav");
     sub->add_option("--music", a->music,
                     "the soundtrack from a music file instead of the demo's own synth: WAV, Ogg "
                     "Vorbis, or a MOD/XM/S3M/IT module (decoded to 48000 Hz stereo; silence after "
@@ -482,13 +486,16 @@ void add_render_command(CLI::App& app, Registry& registry) {
                     "nearest-neighbour 3x; AAC, 50 fps) of frames "
                     "--from..--to with their sound to FILE.mp4 (.m4v, .mov or .mkv: the name "
                     "chooses the container), atomically, through ffmpeg (Debian "
-                    "package ffmpeg); with --video and no --out no PNG frames are written")
+                    "package ffmpeg), or an MP4 to stdout for '-'; with --video and no --out no "
+                    "PNG frames are written")
         ->type_name("FILE.mp4");
     sub->add_option(
            "--y4m-chroma", a->chroma,
-           "chroma of the video: 420jpeg (C420jpeg, default: playable H.264 from ffmpeg) or 444")
+           "chroma of the --y4m stream: 420jpeg (C420jpeg, default: playable H.264 from ffmpeg) "
+           "or 444")
         ->check(CLI::IsMember({"444", "420jpeg"}))
-        ->default_str("420jpeg");
+        ->default_str("420jpeg")
+        ->needs(y4m);
     // One still: no video, no sound, no frames to spread over threads.
     for (const char* name : {"--y4m", "--wav", "--video", "--music", "--y4m-chroma", "--jobs"})
         trail->excludes(sub->get_option(name));

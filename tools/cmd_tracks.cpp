@@ -247,19 +247,21 @@ void add_tracks_command(CLI::App& app, Registry& registry) {
     auto dump = std::make_shared<DumpArgs>();
     CLI::App* d = tracks->add_subcommand(
         "dump", "Write the built-in track file (to edit it and use it with --tracks)");
-    d->add_option("--out", dump->out, "write to FILE (atomically) instead of stdout");
+    d->add_option("--out", dump->out, "write to FILE (atomically) instead of stdout")
+        ->type_name("FILE");
     registry.add(d, [dump] { return run_dump(*dump); });
 
     auto list = std::make_shared<ListArgs>();
     CLI::App* l = tracks->add_subcommand(
         "list", "The tracks the demo reads: name, dimensions, unit, scene, key count");
-    l->add_option("--tracks", list->tracks, "a track file: also say which tracks come from it");
+    l->add_option("--tracks", list->tracks, "a track file: also say which tracks come from it")
+        ->type_name("FILE");
     registry.add(l, [list] { return run_list(*list); });
 
     auto check = std::make_shared<CheckArgs>();
     CLI::App* c = tracks->add_subcommand("check", "Validate a track file against the demo: print "
                                                   "every error (exit 1), or a one-line OK summary");
-    c->add_option("file", check->file, "the track file")->required();
+    c->add_option("file", check->file, "the track file")->required()->type_name("FILE");
     registry.add(c, [check] { return run_check(*check); });
 
     auto s = std::make_shared<SampleArgs>();
@@ -274,7 +276,7 @@ void add_tracks_command(CLI::App& app, Registry& registry) {
         "/ 2^q; angle tracks in turns)}]}.\n"
         "CSV: a header row (frame, then each track, NAME[d] per dimension), one row per frame, "
         "real units.");
-    sm->add_option("names", s->names, "tracks to sample (default: every track)");
+    sm->add_option("names", s->names, "tracks to sample (default: every track)")->type_name("NAME");
     sm->add_option("--from", s->from, "first frame (default 0)")->type_name("FRAME");
     sm->add_option("--to", s->to, "last frame, inclusive (default: the demo's last frame)")
         ->type_name("FRAME");
@@ -282,7 +284,7 @@ void add_tracks_command(CLI::App& app, Registry& registry) {
         ->check(CLI::IsMember({"spline", "linear"}))
         ->default_str("spline");
     sm->add_flag("--csv", s->csv, "one row per frame instead of JSON");
-    sm->add_option("--tracks", s->tracks, "a track file to use instead of the built-in tracks");
+    sm->add_option("--tracks", s->tracks, kTracksOptionHelp)->type_name("FILE");
     registry.add(sm, [s] { return run_sample(*s); });
 
     add_tracks_rocket_commands(*tracks, registry);

@@ -8,6 +8,7 @@
 #include "splines/track_file.hpp"
 #include "tools/commands.hpp"
 #include "tools/output_clash.hpp"
+#include "tools/parse_args.hpp"
 #include "tools/rocket_xml.hpp"
 #include "tools/track_source.hpp"
 
@@ -201,13 +202,15 @@ void add_tracks_rocket_commands(CLI::App& tracks, Registry& registry) {
         "rows are frames through the timeline line (default 125 bpm, 8 rows a beat: 3 frames a "
         "row);\n"
         "what Rocket cannot carry (tangents, keys off the rows) is reported on stderr.");
-    ex->add_option("file", e->file, "the Qt editor project to write (FILE.rocket)");
+    ex->add_option("file", e->file, "the Qt editor project to write (FILE.rocket)")
+        ->type_name("FILE.rocket");
     ex->add_option("--track-files", e->track_files,
-                   "also (or instead) write Rocket's binary PREFIX_NAME.track files into DIR");
+                   "also (or instead) write Rocket's binary PREFIX_NAME.track files into DIR")
+        ->type_name("DIR");
     ex->add_option("--prefix", e->prefix,
                    "the .track files' prefix (the demo's sync_create_device base)")
         ->default_str("sync");
-    ex->add_option("--tracks", e->tracks, "a track file to export instead of the built-in tracks");
+    ex->add_option("--tracks", e->tracks, kTracksOptionHelp)->type_name("FILE");
     registry.add(ex, [e] { return run_export(*e); });
 
     auto i = std::make_shared<ImportArgs>();
@@ -219,11 +222,14 @@ void add_tracks_rocket_commands(CLI::App& tracks, Registry& registry) {
         "(columns the demo does not read) are left out, each with a note.");
     im->add_option("files", i->files,
                    "FILE.rocket (Qt editor or RocketEditor) or PREFIX_NAME.track files")
-        ->required();
-    im->add_option("--out", i->out, "write the track file here (atomically) instead of stdout");
+        ->required()
+        ->type_name("FILE");
+    im->add_option("--out", i->out, "write the track file here (atomically) instead of stdout")
+        ->type_name("FILE");
     im->add_option("--prefix", i->prefix, "the .track files' prefix")->default_str("sync");
     im->add_option("--tracks", i->tracks,
-                   "the track file whose tracks the demo knows (default: built-in)");
+                   "the track file whose tracks the demo knows (default: built-in)")
+        ->type_name("FILE");
     registry.add(im, [i] { return run_import(*i); });
 }
 

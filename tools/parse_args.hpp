@@ -31,4 +31,8 @@ FrameRange parse_frame_range(const std::string& from, const std::string& to, Fra
 // error, before anything is written to it.
 void refuse_terminal_stdout(const std::string& flag, const std::string& value);
 
+// --tracks FILE of the commands that run the demo's tracks: one wording.
+inline constexpr const char* kTracksOptionHelp =
+    "a track file: its tracks replace the built-in ones, the others stay (see knot tracks dump)";
+
 } // namespace knot::cli

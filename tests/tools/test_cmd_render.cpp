@@ -296,6 +296,10 @@ TEST_CASE("render: bad arguments exit 2 with one line") {
         {"--from 1 --from 2", "knot: --from given more than once (see knot render --help)\n"},
         // A flag takes no value (`bench --quick=0` ran the whole bench).
         {"--falcon=0", "knot: --falcon takes no value (see knot render --help)\n"},
+        // --y4m-chroma changes only the --y4m stream: alone (or with --video) it did nothing.
+        {"--y4m-chroma 444", "knot: --y4m-chroma requires --y4m (see knot render --help)\n"},
+        {"--y4m-chroma 444 --video '" + dir + "/never.mp4'",
+         "knot: --y4m-chroma requires --y4m (see knot render --help)\n"},
         // --trail makes one still: no video, no sound, no second way to show both paths.
         {"--trail --from 780 --to 920 --y4m '" + dir + "/never.y4m'",
          "knot: --trail excludes --y4m (see knot render --help)\n"},
