@@ -12,7 +12,7 @@
 #include <cstring>
 #include <limits>
 #include <string>
-#include <unordered_set>
+#include <unordered_map>
 
 namespace knot::cli {
 
@@ -61,7 +61,8 @@ struct Reader {
     bool in_tracks = false;
     bool in_track = false;
     int tracks_depth = 0;
-    std::unordered_set<std::string> names; // the tracks so far, for duplicates
+    std::unordered_map<std::string, long>
+        names; // the tracks so far and their lines, for duplicates
 
     void fail(std::string what, std::string expected) {
         if (!error.empty()) return;
@@ -152,8 +153,11 @@ struct Reader {
                 fail("<track> without a name", "<track name=\"NAME\">");
                 return;
             }
-            if (!names.insert(track_name).second) {
-                fail(std::string("duplicate track '") + clip(track_name) + "'", "each track once");
+            const long line = static_cast<long>(XML_GetCurrentLineNumber(parser));
+            if (const auto [at, fresh] = names.emplace(track_name, line); !fresh) {
+                fail(std::string("duplicate track '") + clip(track_name) + "', first on line " +
+                         std::to_string(at->second),
+                     "each track once");
                 return;
             }
             out->tracks.push_back(

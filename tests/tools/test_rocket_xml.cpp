@@ -145,7 +145,12 @@ TEST_CASE("malformed projects: one error with line and column") {
                 "<key row=\"1\" value=\"2\" interpolation=\"0\"/></track></tracks>") ==
           "bad.rocket:1:67: error: track 'a' has two keys on row 1 (expected one key a row)");
     CHECK(error("<tracks><track name=\"a\"/><track name=\"a\"/></tracks>") ==
-          "bad.rocket:1:26: error: duplicate track 'a' (expected each track once)");
+          "bad.rocket:1:26: error: duplicate track 'a', first on line 1 (expected each track "
+          "once)");
+    CHECK(error("<tracks>\n<track name=\"a\"/>\n<track name=\"b\"/>\n  <track name=\"a\"/>\n"
+                "</tracks>") ==
+          "bad.rocket:4:3: error: duplicate track 'a', first on line 2 (expected each track "
+          "once)");
     CHECK(error("<tracks><track/></tracks>") ==
           "bad.rocket:1:9: error: <track> without a name (expected <track name=\"NAME\">)");
     CHECK(error("<tracks rowsPerBeat=\"0\"/>") ==
