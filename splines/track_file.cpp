@@ -128,6 +128,23 @@ class Parser {
             text_.starts_with("\xFF\xFE\0\0"sv) || text_.starts_with("\0\0\xFE\xFF"sv) ? "UTF-32"
             : text_.starts_with("\xFF\xFE"sv) || text_.starts_with("\xFE\xFF"sv)       ? "UTF-16"
                                                                                        : nullptr;
+        // A Rocket project given where a track file goes (its XML would be
+        // 100 "unknown line" errors).
+        const std::size_t start =
+            text_.find_first_not_of(" \t\r\n", text_.starts_with("\xEF\xBB\xBF") ? 3 : 0);
+        if (start != std::string_view::npos &&
+            (text_.substr(start).starts_with("<?xml") || text_.substr(start).starts_with("<sync") ||
+             text_.substr(start).starts_with("<rootElement") ||
+             text_.substr(start).starts_with("<tracks"))) {
+            const auto line = static_cast<int>(
+                1 + std::count(text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(start),
+                               '\n'));
+            error(line, static_cast<int>(start - (text_.rfind('\n', start) + 1) + 1),
+                  "an XML file (a Rocket project?), not a track file",
+                  "a knot track file; knot tracks import-rocket reads Rocket projects");
+            stopped_ = true;
+            return false;
+        }
         const std::size_t nul = text_.find('\0');
         const std::size_t bad = bom != nullptr || nul != std::string_view::npos
                                     ? std::string_view::npos

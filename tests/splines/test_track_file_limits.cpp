@@ -184,6 +184,14 @@ TEST_CASE("a line that is no header and no key, a file that is not text") {
          "(expected UTF-8 text)"},
         {std::string("track a\n 0 1\n\x1f\x8b\x08\0", 17),
          "demo.tracks:3:4: error: not a text file: a NUL byte (expected UTF-8 text)"},
+        // A Rocket project where a track file goes: one error pointing to
+        // import-rocket, not 100 "unknown line" errors.
+        {"<?xml version=\"1.0\"?>\n<sync>\n <tracks/>\n</sync>\n",
+         "demo.tracks:1:1: error: an XML file (a Rocket project?), not a track file (expected a "
+         "knot track file; knot tracks import-rocket reads Rocket projects)"},
+        {"\n  <rootElement>\n", "demo.tracks:2:3: error: an XML file (a Rocket project?), not a "
+                                "track file (expected a knot track file; knot tracks "
+                                "import-rocket reads Rocket projects)"},
         // Another encoding: one error at the first byte that is not UTF-8,
         // however many lines follow (Latin-1's e-acute in a comment, then in
         // every later line). Well-formed UTF-8 in a comment is text like any.
