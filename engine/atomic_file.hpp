@@ -76,6 +76,15 @@ class OutputFile {
 // An output's name in messages: "-" is stdout, anything else shown_path's.
 std::string shown_output(const std::string& path);
 
+// The first of dir and the folders above it that exists and is no folder (a
+// file where a folder should be), or "" when there is none.
+std::string file_in_the_way(const std::string& dir);
+
+// Makes dir and the folders above it, as std::filesystem::create_directories;
+// throws "cannot write DIR: F is a file, not a folder" (F being dir itself or
+// a folder above it), or "cannot write DIR: reason".
+void make_folder(const std::string& dir);
+
 // Throws what OutputFile(path) would throw for a path that cannot be written
 // (a folder, a missing or read-only parent folder, a folder that refuses new
 // files), leaving nothing behind (a temporary file is made and removed; a

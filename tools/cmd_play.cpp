@@ -1,5 +1,7 @@
 // `knot play`: the demo in an SDL2 window. The options live here so that
 // `knot play --help` works in builds without the player.
+#include "engine/atomic_file.hpp"
+#include "splines/shown_path.hpp"
 #include "tools/commands.hpp"
 #include "tools/music_file.hpp"
 #include "tools/parse_args.hpp"
@@ -9,6 +11,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 namespace knot::cli {
@@ -83,6 +86,11 @@ void add_play_command(CLI::App& app, Registry& registry) {
         if (!a->rocket.empty() && !parse_rocket_address(a->rocket, address, why))
             throw UsageError("--rocket: " + why);
         if (!frames->empty()) a->frames = parse_int(*frames, 1, 1000000000, "--frames");
+        // A --shots that cannot become a folder is told now, not at the first S.
+        if (!a->shots.empty())
+            if (const std::string in_the_way = file_in_the_way(a->shots); !in_the_way.empty())
+                throw std::runtime_error("--shots " + shown_path(a->shots) + ": " +
+                                         shown_path(in_the_way) + " is a file, not a folder");
         a->textures = load_user_textures(a->texture_specs); // before the window opens
         return run_play(*a);
     });

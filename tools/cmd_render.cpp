@@ -83,8 +83,7 @@ void make_output_dir(const std::string& dir, const std::string& first) {
     if (fs::is_symlink(fs::symlink_status(dir, ec)) && !fs::exists(dir, ec))
         throw std::runtime_error("cannot write " + shown_path(dir) + ": a symlink to nothing (" +
                                  shown_path(fs::read_symlink(dir, ec).string()) + ")");
-    fs::create_directories(dir, ec);
-    if (ec) throw std::runtime_error("cannot write " + shown_path(dir) + ": " + ec.message());
+    make_folder(dir);
     if (!std::filesystem::is_directory(dir, ec))
         throw std::runtime_error("cannot write " + shown_path(dir) + ": " +
                                  std::make_error_code(std::errc::not_a_directory).message());

@@ -82,12 +82,7 @@ int run_export(const ExportArgs& a) {
             // Each .track file is an output like FILE.rocket (distinct names for distinct tracks).
             refuse_output_clashes({{"--tracks", a.tracks}},
                                   {{"", a.file}, {"--track-files", path.string()}});
-            std::error_code ec;
-            fs::create_directories(path.parent_path(), ec);
-            if (ec)
-                throw std::runtime_error("cannot create folder " +
-                                         shown_path(path.parent_path().string()) + ": " +
-                                         ec.message());
+            make_folder(path.parent_path().string());
             files.push_back(std::make_unique<OutputFile>(path.string()));
             const std::vector<std::uint8_t> bytes = write_rocket_track(t);
             files.back()->write(bytes.data(), bytes.size());

@@ -344,8 +344,11 @@ TEST_CASE("render: an output that cannot be written exits 1 with one line") {
     };
     const Case cases[] = {
         {"--out /proc/knot", "knot: cannot write /proc/knot: "},
+        // A file where the folder goes, or above it: named, not "Not a directory".
         {"--out '" + dir + "/plain/sub'",
-         "knot: cannot write " + dir + "/plain/sub: Not a directory\n"},
+         "knot: cannot write " + dir + "/plain/sub: " + dir + "/plain is a file, not a folder\n"},
+        {"--out '" + dir + "/plain'",
+         "knot: cannot write " + dir + "/plain: it is a file, not a folder\n"},
         {"--y4m /proc/knot.y4m", "knot: cannot write /proc/knot.y4m: "},
     };
     for (const auto& c : cases) {

@@ -355,6 +355,14 @@ TEST_CASE(
         CHECK(r.status == 0);
         CHECK(r.err ==
               "knot play: no audio device (SDL audio driver 'dummy'): playing silently at 50 Hz\n");
+        // A --shots folder a file stands in the way of: told at the start,
+        // not at the first S.
+        const std::string plain = fresh_dir("play_shots") + "/plain";
+        write_text(plain, "x");
+        const auto shots = run_knot("play --frames 1 --shots '" + plain + "/sub'", "play_shots");
+        CHECK(shots.status == 1);
+        CHECK(shots.err ==
+              "knot: --shots " + plain + "/sub: " + plain + " is a file, not a folder\n");
         const auto bad = run_knot("play --scale 0", "play_bad_scale");
         CHECK(bad.status == 2);
         CHECK(bad.err ==

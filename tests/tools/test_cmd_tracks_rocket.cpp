@@ -351,7 +351,7 @@ TEST_CASE("export-rocket: the .track files are checked before FILE.rocket is wri
         run_knot("tracks export-rocket '" + dir + "/x.rocket' --track-files '" + dir + "/file'",
                  "rocket_order_file");
     CHECK(r.status == 1);
-    CHECK(r.err == "knot: cannot create folder " + dir + "/file: Not a directory\n");
+    CHECK(r.err == "knot: cannot write " + dir + "/file: it is a file, not a folder\n");
     CHECK_FALSE(knot::test::exists(dir + "/x.rocket"));
     // A .track file that is the --tracks input is refused like any output.
     knot::test::write_text(dir + "/sync_fade.track", "track fade q=8\n  0 1\n");
