@@ -171,7 +171,7 @@ int run_spline(const SplineArgs& args) {
     try {
         seg = kind.make(dims, controls);
     } catch (const SegmentRangeError& e) {
-        std::fprintf(stderr, "knot spline: %s\n", e.what());
+        std::fprintf(stderr, "knot: %s\n", e.what());
         return 1;
     }
     if (args.json)

@@ -1,6 +1,7 @@
 // Value syntaxes of the knot command line.
 #include "tools/parse_args.hpp"
 
+#include "splines/decimal.hpp"
 #include "tools/commands.hpp"
 
 #include <charconv>
@@ -54,13 +55,19 @@ Param parse_param(const std::string& text) {
     if (text.size() > 2 && (text[0] == '0') && (text[1] == 'x' || text[1] == 'X')) {
         if (!parse_whole(text.substr(2), 16, v)) throw UsageError(bad);
     } else if (text.find('.') != std::string::npos) {
-        // A fraction: digits '.' digits, 0..1 inclusive.
+        // A fraction: digits '.' digits, 0..1 inclusive as written (exactly,
+        // as track files read numbers: 1.00000000000000000001 is above 1).
         for (char c : text)
             if (!(c == '.' || (c >= '0' && c <= '9'))) throw UsageError(bad);
-        char* end = nullptr;
-        const double f = std::strtod(text.c_str(), &end);
-        if (end != text.c_str() + text.size() || !(f >= 0.0 && f <= 1.0)) throw UsageError(bad);
-        v = static_cast<long long>(std::floor(f * kParamOne + 0.5));
+        const DecimalResult r = parse_decimal(text, DecimalScale{kParamOne, 1});
+        if (r.status == DecimalStatus::too_long || r.status == DecimalStatus::too_precise)
+            throw UsageError("bad t '" + text + "': at most " + std::to_string(kMaxDecimalDigits) +
+                             " significant digits and " + std::to_string(kMaxFractionDigits) +
+                             " after the point");
+        if (r.status != DecimalStatus::ok || r.raw < 0 || r.raw > kParamOne ||
+            (r.raw == kParamOne && r.residue > 0))
+            throw UsageError(bad);
+        v = r.raw;
     } else if (!parse_whole(text, 10, v)) {
         throw UsageError(bad);
     } else if (v == 1) {

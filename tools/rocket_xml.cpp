@@ -198,6 +198,11 @@ struct Reader {
         const char* end = text + std::strlen(text);
         const char* begin = text + (*text == '+' ? 1 : 0);
         const auto r = std::from_chars(begin, end, v);
+        if (r.ec == std::errc::result_out_of_range && r.ptr == end) {
+            fail("<key> value=\"" + clip(text) + "\" is outside a float's range",
+                 "a Rocket value: a 32-bit float");
+            return;
+        }
         if (r.ec != std::errc{} || r.ptr != end || begin == end || !std::isfinite(v)) {
             fail("<key> value=\"" + clip(text) + "\" is not a finite number",
                  "a decimal number like -1.25");

@@ -113,6 +113,13 @@ TEST_CASE("knot spline: malformed arguments exit 2 with one line on stderr") {
         {"spline hermite 0,0 50,100 10,20 15,25 --t 40000",
          "knot: bad t '40000': expected 0..32768"},
         {"spline hermite 0,0 50 10,20 15,25", "knot: row 2 has 1 value, row 1 has 2"},
+        // A fraction's range is checked as written, exactly: just above 1 is
+        // above 1 (through a double it rounded to 1.0), too many digits say so.
+        {"spline hermite 0 1 2 3 --t 1.0000000000001",
+         "knot: bad t '1.0000000000001': expected 0..32768"},
+        {"spline hermite 0 1 2 3 --t 1.00000000000000000001",
+         "knot: bad t '1.00000000000000000001': at most 14 significant digits and 30 after the "
+         "point"},
         {"spline hermite 0,0 50,100 10,20 15,25 --bogus", "knot: unknown option '--bogus'"},
     };
     for (const auto& c : cases) {
@@ -129,7 +136,7 @@ TEST_CASE("knot spline: an overshooting segment exits 1 naming dimension 1") {
     const auto r = run_knot("spline hermite 30000 32000 20000 -20000", "spline_overshoot");
     CHECK(r.status == 1);
     CHECK(r.out == "");
-    CHECK(r.err == "knot spline: segment leaves the int16 range in dimension 1: reaches 36111, "
+    CHECK(r.err == "knot: segment leaves the int16 range in dimension 1: reaches 36111, "
                    "3344 above the maximum 32767\n");
 }
 

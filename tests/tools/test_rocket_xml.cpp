@@ -130,6 +130,12 @@ TEST_CASE("malformed projects: one error with line and column") {
                 "interpolation=\"0\"/></track></tracks>") ==
           "bad.rocket:1:25: error: <key> value=\"nan\" is not a finite number (expected a "
           "decimal number like -1.25)");
+    // Finite, but no float (1e-50 underflows, 1e39 overflows): said so.
+    for (const char* v : {"1e-50", "-1e39"})
+        CHECK(error(std::string("<tracks><track name=\"a\"><key row=\"1\" value=\"") + v +
+                    "\" interpolation=\"0\"/></track></tracks>") ==
+              std::string("bad.rocket:1:25: error: <key> value=\"") + v +
+                  "\" is outside a float's range (expected a Rocket value: a 32-bit float)");
     CHECK(error("<tracks><track name=\"a\"><key row=\"-1\" value=\"1\" "
                 "interpolation=\"0\"/></track></tracks>") ==
           "bad.rocket:1:25: error: <key> row=\"-1\" is not a whole number in range (expected 0 "
