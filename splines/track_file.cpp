@@ -755,10 +755,13 @@ class Parser {
             const std::string d = std::to_string(dims);
             error(line_no, tokens_[i].column,
                   std::string(interp_name(k.interp)) + " key has " + std::to_string(count) +
-                      (hermite ? " tangent" : " handle") + " numbers",
+                      (hermite ? " tangent" : " handle") + (count == 1 ? " number" : " numbers"),
                   "none or " + std::to_string(2 * dims) + ": " + d +
-                      (hermite ? " tangents leaving this key, then " + d + " arriving at the next"
-                               : " handle offsets from this key, then " + d + " from the next"));
+                      (hermite ? (dims == 1 ? " tangent" : " tangents") +
+                                     std::string(" leaving this key, then ") + d +
+                                     " arriving at the next"
+                               : (dims == 1 ? " handle offset" : " handle offsets") +
+                                     std::string(" from this key, then ") + d + " from the next"));
             return j;
         }
         for (std::size_t n = 0; n < count; ++n) {

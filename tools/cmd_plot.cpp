@@ -282,19 +282,8 @@ KeyRange key_range(const TrackSet& set, const std::vector<std::string>& names, F
     return {std::max<Frame>(0, lo - margin), std::min(last, hi + margin)};
 }
 
-// plot writes PNG only: a name that says otherwise is a mistake, not a PNG under another name.
-void check_png_name(const std::string& out) {
-    const std::string ext = std::filesystem::path(out).extension().string();
-    std::string lower;
-    for (char c : ext)
-        lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-    if (!ext.empty() && lower != ".png")
-        throw UsageError("--out " + shown_path(out) +
-                         ": knot plot writes PNG only (name the file .png)");
-}
-
 int run_plot(const PlotArgs& a) {
-    check_png_name(a.out);
+    refuse_other_extension("--out", a.out, ".png", "knot plot writes PNG");
     refuse_terminal_stdout("--out", a.out);
     refuse_output_clashes({{"--tracks", a.tracks}}, {{"--out", a.out}});
     const Frame last = demo_frame_count() - 1;

@@ -201,6 +201,7 @@ RenderPlan plan_render(const RenderArgs& a) {
     std::vector<NamedPath> outputs = {{"--video", a.video}, {"--y4m", a.y4m}, {"--wav", a.wav}};
     if (p.write_pngs) add_frames_named(p, a.out, inputs, outputs);
     refuse_output_clashes(inputs, outputs);
+    refuse_other_extension("--wav", a.wav, ".wav", "--wav writes WAV");
     p.chroma = a.chroma == "420jpeg" ? Chroma::c420jpeg : Chroma::c444;
     p.options = RenderOptions{a.interp == "linear" ? EvalMode::linear : EvalMode::spline, a.falcon};
     if (a.compare) {

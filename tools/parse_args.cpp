@@ -2,11 +2,13 @@
 #include "tools/parse_args.hpp"
 
 #include "splines/decimal.hpp"
+#include "splines/shown_path.hpp"
 #include "tools/commands.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 
 #include <unistd.h>
 
@@ -95,6 +97,16 @@ FrameRange parse_frame_range(const std::string& from, const std::string& to, Fra
         throw UsageError("bad range: --from " + std::to_string(r.from) + " is after --to " +
                          std::to_string(r.to));
     return r;
+}
+
+void refuse_other_extension(const std::string& flag, const std::string& path,
+                            const std::string& ext, const std::string& what_is_written) {
+    std::string lower = std::filesystem::path(path).extension().string();
+    for (char& c : lower)
+        c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+    if (!lower.empty() && lower != ext)
+        throw UsageError(flag + " " + shown_path(path) + ": " + what_is_written +
+                         " only (name the file " + ext + ")");
 }
 
 void refuse_terminal_stdout(const std::string& flag, const std::string& value) {

@@ -31,6 +31,12 @@ FrameRange parse_frame_range(const std::string& from, const std::string& to, Fra
 // error, before anything is written to it.
 void refuse_terminal_stdout(const std::string& flag, const std::string& value);
 
+// Refuses an output whose name has an extension other than ext (".png";
+// case aside): a name that says otherwise is a mistake, not a PNG under
+// another name. Names without an extension pass (and "-", /dev/null).
+void refuse_other_extension(const std::string& flag, const std::string& path,
+                            const std::string& ext, const std::string& what_is_written);
+
 // --tracks FILE of the commands that run the demo's tracks: one wording.
 inline constexpr const char* kTracksOptionHelp =
     "a track file: its tracks replace the built-in ones, the others stay (see knot tracks dump)";

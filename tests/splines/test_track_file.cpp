@@ -176,6 +176,11 @@ TEST_CASE("the error table: every malformed line reported with its position") {
           "demo.tracks:4:16: error: tension '2' out of range (expected -1 .. 1)",
           "demo.tracks:4:18: error: unexpected 'wobble=1' (expected tension=X, continuity=X or "
           "bias=X after the values and interpolation)"}},
+        {"track a\n 0 1 hermite 1\n 1 1 bezier 1 2 3\n",
+         {"demo.tracks:2:14: error: hermite key has 1 tangent number (expected none or 2: 1 "
+          "tangent leaving this key, then 1 arriving at the next)",
+          "demo.tracks:3:13: error: bezier key has 3 handle numbers (expected none or 2: 1 handle "
+          "offset from this key, then 1 from the next)"}},
         {"track a\n 0 0 hermite 0 40000\n 10 30000\n",
          {"demo.tracks:2:16: error: tangent '40000' out of the 16-bit range for q=0 (expected "
           "-32768 .. 32767)"}},

@@ -407,26 +407,32 @@ TEST_CASE("a read-only output file is refused, not replaced behind its back, roo
     for (const Run& run : runs) {
         const std::string& dir = run.dir;
         ::chmod(dir.c_str(), 0777);
-        for (const std::string& args : {std::string("tracks dump --out '" + dir + "/ro.png'"),
-                                        "render --from 0 --to 0 --wav '" + dir + "/ro.png'",
-                                        "render --from 0 --to 0 --y4m '" + dir + "/ro.png'",
-                                        "plot fade --from 0 --to 5 --out '" + dir + "/ro.png'"}) {
+        struct Output {
+            std::string args, name;
+        };
+        for (const Output& o : std::vector<Output>{
+                 {"tracks dump --out '" + dir + "/ro.png'", "ro.png"},
+                 {"render --from 0 --to 0 --wav '" + dir + "/ro.wav'", "ro.wav"},
+                 {"render --from 0 --to 0 --y4m '" + dir + "/ro.png'", "ro.png"},
+                 {"plot fade --from 0 --to 5 --out '" + dir + "/ro.png'", "ro.png"}}) {
+            const std::string& args = o.args;
             CAPTURE(run.prefix);
             CAPTURE(args);
-            write_text(dir + "/ro.png", "protected");
-            ::chmod((dir + "/ro.png").c_str(), 0444);
+            const std::string file = dir + "/" + o.name;
+            write_text(file, "protected");
+            ::chmod(file.c_str(), 0444);
             const std::string err = output_dir() + "/read_only.err";
             const int raw = std::system((run.prefix + " '" + run.knot + "' " + args +
                                          " >/dev/null 2>'" + err + "' </dev/null")
                                             .c_str());
             CHECK(WIFEXITED(raw));
             CHECK(WEXITSTATUS(raw) == 1);
-            CHECK(read_file(err) == "knot: cannot write " + dir +
-                                        "/ro.png: the file is read-only (no write permission "
+            CHECK(read_file(err) == "knot: cannot write " + file +
+                                        ": the file is read-only (no write permission "
                                         "for anyone)\n");
-            CHECK(read_file(dir + "/ro.png") == "protected");
+            CHECK(read_file(file) == "protected");
             CHECK(temporaries_in(dir) == 0);
-            fs::remove(dir + "/ro.png");
+            fs::remove(file);
         }
     }
     if (!nobody_home.empty()) fs::remove_all(nobody_home);

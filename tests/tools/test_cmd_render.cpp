@@ -296,6 +296,10 @@ TEST_CASE("render: bad arguments exit 2 with one line") {
         {"--from 1 --from 2", "knot: --from given more than once (see knot render --help)\n"},
         // A flag takes no value (`bench --quick=0` ran the whole bench).
         {"--falcon=0", "knot: --falcon takes no value (see knot render --help)\n"},
+        // WAV data under another format's name is a mistake (as plot's PNG).
+        {"--wav '" + dir + "/never.mp3'", "knot: --wav " + dir +
+                                              "/never.mp3: --wav writes WAV only (name the file "
+                                              ".wav) (see knot render --help)\n"},
         // --y4m-chroma changes only the --y4m stream: alone (or with --video) it did nothing.
         {"--y4m-chroma 444", "knot: --y4m-chroma requires --y4m (see knot render --help)\n"},
         {"--y4m-chroma 444 --video '" + dir + "/never.mp4'",
