@@ -66,7 +66,7 @@ int run_check(const CheckArgs& a) {
 
 // One row per track the demo reads: where its values come from and what they mean.
 int run_list(const ListArgs& a) {
-    const LoadedDemo loaded = load_demo_or_fail(a.tracks);
+    const LoadedDemo loaded = load_demo_or_fail(a.tracks, {}, false);
     const TrackSet& set = loaded.tracks;
     std::vector<std::string> from_file;
     if (!a.tracks.empty()) from_file = load_demo(a.tracks).from_file;

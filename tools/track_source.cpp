@@ -95,10 +95,11 @@ LoadOutcome load_demo(const std::string& path, const UserTextures& textures) {
     return out;
 }
 
-LoadedDemo load_demo_or_fail(const std::string& path, const UserTextures& textures) {
+LoadedDemo load_demo_or_fail(const std::string& path, const UserTextures& textures,
+                             bool say_where) {
     LoadOutcome out = load_demo(path, textures);
     if (out.loaded) {
-        if (!out.note.empty()) std::fprintf(stderr, "%s\n", out.note.c_str());
+        if (say_where && !out.note.empty()) std::fprintf(stderr, "%s\n", out.note.c_str());
         return std::move(*out.loaded);
     }
     for (const std::string& e : out.errors)

@@ -166,6 +166,7 @@ TEST_CASE("tracks list: every track the demo reads, with dims, unit, scene and k
     const auto from =
         run_knot("tracks list --tracks '" + dir + "/part.tracks'", "tracks_list_from");
     CHECK(from.status == 0);
+    CHECK(from.err.empty()); // the table says where each track is from: no note besides
     const std::vector<std::string> rows = split_lines(from.out);
     REQUIRE(rows.size() == knot::demo_requirements().size() + 1);
     CHECK(words(rows[0]).back() == "from");
