@@ -24,6 +24,13 @@ Track parse_one(const std::string& text) {
     return p.set.tracks.front();
 }
 
+// The export of a track file's tracks through its own timeline.
+RocketExport export_text(const std::string& text) {
+    const ParsedTracks p = parse_track_file(text, "t.tracks");
+    REQUIRE(p.ok());
+    return export_rocket(p.set, p.set.timeline);
+}
+
 bool has_note(const std::vector<std::string>& notes, const std::string& text) {
     for (const std::string& n : notes)
         if (n == text) return true;
@@ -241,11 +248,8 @@ TEST_CASE("export with several rows a frame puts each key on its own row, not it
     // 250 bpm x 48 rows a beat = 200 rows a second: 4 rows a frame, so rows
     // 40..43 all read back as frame 10; a key at frame 10 is at row 40, and
     // one written as r2000 at row 2000 (frame 500).
-    const ParsedTracks p = parse_track_file("timeline bpm=250 rows_per_beat=48\n"
-                                            "track fade q=8 interp=step\n 0 0\n 10 1\n r2000 0.5\n",
-                                            "t.tracks");
-    REQUIRE(p.ok());
-    const RocketExport e = export_rocket(p.set, p.set.timeline);
+    const RocketExport e = export_text("timeline bpm=250 rows_per_beat=48\n"
+                                       "track fade q=8 interp=step\n 0 0\n 10 1\n r2000 0.5\n");
     REQUIRE(e.tracks.size() == 1);
     CHECK(e.tracks[0].keys == std::vector<RocketKey>{{0, 0.0f, 0}, {40, 1.0f, 0}, {2000, 0.5f, 0}});
     CHECK(e.notes.empty());
@@ -268,11 +272,8 @@ TEST_CASE("export with several rows a frame puts each key on its own row, not it
 TEST_CASE("export leaves out a key past Rocket's last 32-bit row, with a note") {
     // 1000 bpm x 256 rows a beat: 256/3 rows a frame; frame 33554432 is row
     // 2863311530.67, past 2147483646.
-    const ParsedTracks p = parse_track_file("timeline bpm=1000 rows_per_beat=256\n"
-                                            "track fade q=8 interp=step\n 0 0\n 33554432 1\n",
-                                            "t.tracks");
-    REQUIRE(p.ok());
-    const RocketExport e = export_rocket(p.set, p.set.timeline);
+    const RocketExport e = export_text("timeline bpm=1000 rows_per_beat=256\n"
+                                       "track fade q=8 interp=step\n 0 0\n 33554432 1\n");
     REQUIRE(e.tracks.size() == 1);
     CHECK(e.tracks[0].keys == std::vector<RocketKey>{{0, 0.0f, 0}});
     CHECK(e.rows == 1);
