@@ -136,6 +136,11 @@ if(KNOT_FUZZ)
   if(SDL2_FOUND)
     target_link_libraries(knot_fuzz_music_core PUBLIC SDL2::SDL2)
   endif()
+  # A user texture PNG: knot's checks and stb_image, compiled in.
+  add_executable(knot_fuzz_texture_png ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_texture_png.cpp
+                 ${PROJECT_SOURCE_DIR}/engine/texture_png.cpp ${PROJECT_SOURCE_DIR}/engine/texture.cpp)
+  target_include_directories(knot_fuzz_texture_png SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+  target_link_libraries(knot_fuzz_texture_png PRIVATE ZLIB::ZLIB)
   add_executable(knot_fuzz_wav ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_wav.cpp)
   add_executable(knot_fuzz_music ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_music.cpp)
   foreach(target knot_fuzz_wav knot_fuzz_music)
@@ -144,7 +149,7 @@ if(KNOT_FUZZ)
 
   foreach(target knot_fuzz_splines knot_fuzz_tracks knot_fuzz_score knot_fuzz_rocket_track
                  knot_fuzz_rocket_xml knot_fuzz_rocket_live knot_fuzz_music_core knot_fuzz_wav
-                 knot_fuzz_music)
+                 knot_fuzz_music knot_fuzz_texture_png)
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
     target_compile_options(${target} PRIVATE ${fuzz_compile})
     target_link_options(${target} PRIVATE ${fuzz_link})
