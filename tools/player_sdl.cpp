@@ -261,12 +261,8 @@ int run_player(const PlayArgs& args) {
         state.hud = true; // the connection state and row are on the HUD
     }
     auto fb = std::make_unique<Framebuffer>();
-    // For --frames: each demo frame shown counts once, and a frame that stays
-    // on screen (paused, or an editor that has not said where to be) counts
-    // once per frame period, so a paused run still ends.
-    long long shown = 0;
-    Frame last_shown = -1;
-    long long counted_at = 0;
+    ShownFrames shown; // for --frames
+    Frame on_screen = -1;
     long long faded_at = 0;
     while (!state.quit) {
         SDL_Event e;
@@ -291,19 +287,12 @@ int run_player(const PlayArgs& args) {
             win.present(*fb);
             state.dirty = false;
             if (fade) faded_at = now;
-            if (state.frame != last_shown) {
-                last_shown = state.frame;
-                counted_at = now;
-                if (args.frames > 0 && ++shown >= args.frames) break;
-            }
+            on_screen = state.frame;
         } else {
             SDL_Delay(1);
         }
-        if (last_shown >= 0 && state.frame == last_shown &&
-            now - counted_at >= 1000 / kFramesPerSecond) {
-            counted_at = now;
-            if (args.frames > 0 && ++shown >= args.frames) break;
-        }
+        shown.update(on_screen, state.paused, now);
+        if (args.frames > 0 && shown.count >= args.frames) break;
     }
     return 0;
 }

@@ -332,6 +332,18 @@ void reload(PlayerState& s, long long now_ms) {
          true, now_ms);
 }
 
+void ShownFrames::update(Frame on_screen, bool paused, long long now_ms) {
+    if (on_screen < 0) return;
+    if (on_screen != last) {
+        last = on_screen;
+        counted_at = now_ms;
+        ++count;
+    } else if (paused && now_ms - counted_at >= 1000 / kFramesPerSecond) {
+        counted_at = now_ms;
+        ++count;
+    }
+}
+
 void screenshot(PlayerState& s, Framebuffer& fb, long long now_ms) {
     render_frame(*s.loaded.demo, s.frame, RenderOptions{s.mode, s.falcon}, fb);
     char name[32];

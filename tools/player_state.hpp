@@ -162,4 +162,17 @@ std::vector<std::string> hud_lines(const PlayerState& s);
 // The picture: the frame, the HUD when on, the messages (faded).
 void compose(const PlayerState& s, long long now_ms, Framebuffer& fb);
 
+// What --frames counts: each demo frame shown once, and while paused (by the
+// user or an editor) the frame on screen once a frame period, so a paused
+// run still ends. Only a pause counts time: a playing demo whose clock holds
+// a frame a little longer (a timer's jitter, an audio device's chunks) counts
+// each of its frames once.
+struct ShownFrames {
+    long long count = 0;
+    Frame last = -1; // the frame last presented, -1 before the first
+    long long counted_at = 0;
+    // After a loop turn: `on_screen` the frame presented last (-1: none yet).
+    void update(Frame on_screen, bool paused, long long now_ms);
+};
+
 } // namespace knot::cli

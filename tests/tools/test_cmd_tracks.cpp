@@ -395,15 +395,13 @@ TEST_CASE(
     ::unsetenv("SDL_AUDIODRIVER");
 }
 
-TEST_CASE(
-    "play --frames ends while the frame stays put: an editor that connects and says nothing") {
+TEST_CASE("play --frames ends while the demo is paused: an editor that connects and pauses it") {
     const bool has_player =
         run_knot("--version", "version").out.find("with the SDL2 player") != std::string::npos;
     if (!has_player) return;
-    // Connected, the player shows the row the editor names; this one names
-    // none (nor plays), so the frame never changes. Each frame period on
-    // screen counts: the run ends instead of waiting forever (the timeout
-    // only bounds a failure).
+    // The editor pauses the demo, so the frame never changes. Each frame
+    // period of a paused frame on screen counts: the run ends instead of
+    // waiting forever (the timeout only bounds a failure).
     ScriptedEditor editor;
     const std::string port = std::to_string(editor.port());
     auto run = std::async(std::launch::async, [port] {

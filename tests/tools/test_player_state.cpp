@@ -337,3 +337,28 @@ TEST_CASE("player: the HUD shows angles in degrees, as track files write them") 
     CHECK(lines[0] == "frame 850/" + std::to_string(demo_frame_count() - 1));
     CHECK(lines[1] == "scene torus");
 }
+
+TEST_CASE("--frames counts each demo frame once while playing, and a paused frame once a frame "
+          "period") {
+    // Playing: a frame held past 20 ms (timer jitter, an audio device's
+    // chunks of 85 ms) is still one frame. Frames 0, 1, 2 over 200 ms.
+    ShownFrames playing;
+    for (long long ms = 0; ms < 200; ++ms)
+        playing.update(static_cast<Frame>(ms < 90 ? 0 : ms < 175 ? 1 : 2), false, ms);
+    CHECK(playing.count == 3);
+    // Nothing presented yet: nothing counted, paused or not.
+    ShownFrames none;
+    for (long long ms = 0; ms < 100; ++ms)
+        none.update(-1, true, ms);
+    CHECK(none.count == 0);
+    // Paused on frame 7 for 100 ms (loop turns every millisecond): the frame
+    // once, then once each 20 ms after it: at 20, 40, 60, 80 and 100 ms.
+    ShownFrames paused;
+    for (long long ms = 0; ms <= 100; ++ms)
+        paused.update(7, true, ms);
+    CHECK(paused.count == 6);
+    // Resumed: the next frame counts once, a held one no more.
+    paused.update(8, false, 101);
+    paused.update(8, false, 150);
+    CHECK(paused.count == 7);
+}
