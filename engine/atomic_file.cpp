@@ -28,7 +28,12 @@ std::string shown_output(const std::string& path) {
 std::string file_in_the_way(const std::string& dir) {
     namespace fs = std::filesystem;
     std::error_code ec;
-    for (fs::path p = fs::path(dir).lexically_normal(); !p.empty(); p = p.parent_path()) {
+    // The path as written, not normalised on paper: "link/.." is the link
+    // target's parent, which only the file system knows.
+    fs::path p(dir);
+    while (!p.empty() && !p.has_filename() && p != p.root_path())
+        p = p.parent_path(); // "shots/" is "shots"
+    for (; !p.empty(); p = p.parent_path()) {
         const fs::file_status st = fs::status(p, ec);
         if (fs::exists(st)) return fs::is_directory(st) ? std::string() : p.string();
         if (p == p.parent_path()) break;
@@ -38,12 +43,11 @@ std::string file_in_the_way(const std::string& dir) {
 
 void make_folder(const std::string& dir) {
     if (const std::string in_the_way = file_in_the_way(dir); !in_the_way.empty())
-        throw std::runtime_error(
-            "cannot write " + shown_path(dir) + ": " +
-            (in_the_way == std::filesystem::path(dir).lexically_normal().string()
-                 ? std::string("it is a file")
-                 : shown_path(in_the_way) + " is a file") +
-            ", not a folder");
+        throw std::runtime_error("cannot write " + shown_path(dir) + ": " +
+                                 (in_the_way == dir.substr(0, dir.find_last_not_of('/') + 1)
+                                      ? std::string("it is a file")
+                                      : shown_path(in_the_way) + " is a file") +
+                                 ", not a folder");
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) throw std::runtime_error("cannot write " + shown_path(dir) + ": " + ec.message());

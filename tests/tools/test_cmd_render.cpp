@@ -363,6 +363,15 @@ TEST_CASE("render: an output that cannot be written exits 1 with one line") {
         CHECK(r.err.rfind(c.err, 0) == 0);
     }
     CHECK(read_file(dir + "/plain") == "a regular file\n");
+    // "link/../plain" is the link target's parent's "plain", a folder knot
+    // may make: the file system decides, not the name on paper.
+    std::filesystem::create_directories(dir + "/other/deep");
+    std::filesystem::create_directory_symlink("other/deep", dir + "/link");
+    const auto r =
+        run_knot("render --from 0 --to 0 --out '" + dir + "/link/../plain'", "render_link_parent");
+    CHECK(r.status == 0);
+    CHECK(exists(dir + "/other/plain/frame_00000.png"));
+    CHECK(read_file(dir + "/plain") == "a regular file\n");
 }
 
 TEST_CASE(
