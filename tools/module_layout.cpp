@@ -182,44 +182,48 @@ void check_it(const Layout& f) {
     }
 }
 
-// The channels of a 31-sample MOD from the tag at byte 1080, as libxmp's
-// Protracker loader reads it, or 0 for a file it is not.
-int mod_channels(const std::string& b) {
-    if (b.size() < 1084) return 0;
+// A 31-sample MOD as libxmp's Protracker loader reads it, from the tag at
+// byte 1080: its channels, and where its patterns start.
+struct ModTag {
+    int channels = 0; // 0: not such a MOD
+    std::uint64_t patterns_at = 1084;
+    bool mk = false; // "M.K.": it may also be a UNIC Tracker module
+};
+
+ModTag mod_tag(const std::string& b) {
+    if (b.size() < 1084) return {};
     const std::string tag = b.substr(1080, 4);
     const auto digit = [](char c) { return c >= '0' && c <= '9'; };
     if (digit(tag[0]) && digit(tag[1]) && tag.compare(2, 2, "CH") == 0) {
         const int n = (tag[0] - '0') * 10 + (tag[1] - '0');
-        return n >= 1 && n <= 32 ? n : 0;
+        return n >= 1 && n <= 32 ? ModTag{n} : ModTag{};
     }
-    if (digit(tag[0]) && tag[0] != '0' && tag.compare(1, 3, "CHN") == 0) return tag[0] - '0';
-    struct Tag {
+    if (digit(tag[0]) && tag[0] != '0' && tag.compare(1, 3, "CHN") == 0) return {tag[0] - '0'};
+    struct Known {
         const char* tag;
         int channels;
+        std::uint64_t skip; // Digital Tracker keeps 4 bytes of its own after the tag
     };
-    static constexpr Tag kTags[] = {{"M.K.", 4}, {"M!K!", 4}, {"M&K!", 4}, {"N.T.", 4}, {"6CHN", 6},
-                                    {"8CHN", 8}, {"CD61", 6}, {"CD81", 8}, {"TDZ4", 4}, {"FA04", 4},
-                                    {"FA06", 6}, {"FA08", 8}, {"NSMS", 4}};
-    for (const Tag& t : kTags) {
-        if (tag != t.tag) continue;
-        // libxmp takes these tags only with sane sample headers (a finetune
-        // nibble, a volume up to 64): other formats put bytes there too.
-        for (std::size_t i = 0; i < 31; ++i) {
-            const std::size_t at = 20 + 30 * i;
-            if ((static_cast<unsigned char>(b[at + 24]) & 0xf0) != 0 ||
-                static_cast<unsigned char>(b[at + 25]) > 64)
-                return 0;
-        }
-        return t.channels;
+    static constexpr Known kTags[] = {
+        {"M.K.", 4, 0}, {"M!K!", 4, 0}, {"M&K!", 4, 0}, {"N.T.", 4, 0}, {"6CHN", 6, 0},
+        {"8CHN", 8, 0}, {"CD61", 6, 0}, {"CD81", 8, 0}, {"TDZ4", 4, 0}, {"FA04", 4, 4},
+        {"FA06", 6, 4}, {"FA08", 8, 4}, {"NSMS", 4, 0}};
+    for (const Known& k : kTags) {
+        if (tag != k.tag) continue;
+        // libxmp takes these tags only with sample volumes up to 64: other
+        // formats put bytes there too.
+        for (std::size_t i = 0; i < 31; ++i)
+            if (static_cast<unsigned char>(b[20 + 30 * i + 25]) > 64) return {};
+        return {k.channels, 1084 + k.skip, tag == "M.K."};
     }
-    return 0;
+    return {};
 }
 
-// Protracker MOD (31 samples): 1084 bytes of header, order list and tag,
-// then the patterns (64 rows of 4 bytes a channel; as many as the highest
-// order, counted up to the first order over 127), then each sample's data
-// in turn (its length in 2-byte words in its header).
-void check_mod(const Layout& f, int channels) {
+// Protracker MOD (31 samples): the header, order list and tag, then the
+// patterns (64 rows of 4 bytes a channel; as many as the highest order,
+// counted up to the first order over 127), then each sample's data in turn
+// (its length in 2-byte words in its header).
+void check_mod(const Layout& f, const ModTag& tag) {
     std::uint64_t patterns = 0, sample_bytes = 0;
     for (std::size_t i = 0; i < 128; ++i) {
         const auto order = static_cast<unsigned char>(f.b[952 + i]);
@@ -229,11 +233,11 @@ void check_mod(const Layout& f, int channels) {
     ++patterns;
     for (std::size_t s = 0; s < 31; ++s)
         sample_bytes += 2 * read_be(f.b, 20 + 30 * s + 22, 2);
-    // A UNIC Tracker module carries the same tag with 768-byte patterns;
-    // libxmp tells it by this exact size.
-    if (f.b.size() == 1084 + patterns * 768 + sample_bytes) return;
-    const std::uint64_t pattern_bytes = 64 * 4 * static_cast<std::uint64_t>(channels);
-    std::uint64_t at = 1084;
+    // A UNIC Tracker module carries "M.K." with 768-byte patterns; libxmp
+    // tells it by this exact size.
+    if (tag.mk && f.b.size() == 1084 + patterns * 768 + sample_bytes) return;
+    const std::uint64_t pattern_bytes = 64 * 4 * static_cast<std::uint64_t>(tag.channels);
+    std::uint64_t at = tag.patterns_at;
     for (std::uint64_t p = 0; p < patterns; ++p, at += pattern_bytes)
         f.need(at, pattern_bytes, nth("pattern", p));
     for (std::size_t s = 0; s < 31; ++s) {
@@ -253,8 +257,8 @@ void check_module_layout(const std::string& bytes) {
         check_s3m({bytes, "S3M"});
     } else if (bytes.compare(0, 4, "IMPM") == 0) {
         check_it({bytes, "IT"});
-    } else if (const int channels = mod_channels(bytes); channels > 0) {
-        check_mod({bytes, "MOD"}, channels);
+    } else if (const ModTag tag = mod_tag(bytes); tag.channels > 0) {
+        check_mod({bytes, "MOD"}, tag);
     }
 }
 

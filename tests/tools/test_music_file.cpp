@@ -1064,11 +1064,20 @@ TEST_CASE("a MOD cut short inside a pattern or its sample's data is refused, nam
     // 6 channels (FastTracker's tag): patterns of 1536 bytes; 12 ("12CH"): 3072.
     CHECK(refusal_of(tagged("6CHN")) == cut("pattern 2", 2620, 1536, 576));
     CHECK(refusal_of(tagged("12CH")) == cut("pattern 1", 1084, 3072, 2112));
-    CHECK(refusal_of(tagged("FA08")) == cut("pattern 2", 3132, 2048, 64));
+    // Digital Tracker's tags: 4 bytes of its own after the tag, then the patterns.
+    CHECK(refusal_of(tagged("FA08")) == cut("pattern 2", 3136, 2048, 60));
+    CHECK(refusal_of(tagged("FA04")) == cut("sample 1's data", 3136, 64, 60));
+    // A finetune byte past its nibble: libxmp still reads the file as a MOD.
+    std::string fine = mod.substr(0, 3132 + 30);
+    fine[20 + 24] = 0x20;
+    CHECK(refusal_of(fine) == cut("sample 1's data", 3132, 64, 30));
     // Not a MOD as libxmp's Protracker loader reads it: other loaders decide.
     // A UNIC Tracker module of the same tag (768-byte patterns, this exact
     // size); a sample volume over 64; no tag libxmp knows.
     CHECK(refusal_of(mod.substr(0, 1084 + 2 * 768 + 64)) == "accepted");
+    // ... only with "M.K." (libxmp tells a UNIC by that tag and size).
+    CHECK(refusal_of(tagged("8CHN").substr(0, 1084 + 2 * 768 + 64)) ==
+          cut("pattern 1", 1084, 2048, 1600));
     std::string loud = mod.substr(0, 3132 + 30);
     loud[20 + 30 * 2 + 25] = 65;
     CHECK(refusal_of(loud) == "accepted");
