@@ -45,6 +45,7 @@ namespace {
 struct PngChunks {
     std::string bad_crc; // the chunk's type, "" when every CRC holds
     std::size_t plte_at = 0, plte_length = 0;
+    std::size_t trns_length = 0; // the first tRNS's, 0 without one
 };
 
 // Walks the chunks after the signature up to IEND, or to one that runs past
@@ -66,6 +67,7 @@ PngChunks walk_chunks(std::string_view b) {
             out.plte_at = at;
             out.plte_length = length;
         }
+        if (type == "tRNS" && out.trns_length == 0) out.trns_length = length;
         if (type == "IEND") break;
         at += 12 + length;
     }
@@ -153,6 +155,10 @@ Texture decode_texture_png(std::string_view bytes, const std::string& name) {
         t.texels = decode(png, size);
         return t;
     }
+    // stb_image checks a tRNS against the PLTE's entries: against the grown
+    // PLTE a tRNS too long for the file's own would pass.
+    if (chunks.trns_length > entries)
+        throw std::runtime_error(shown_path(name) + ": not a readable PNG (bad tRNS len)");
     // The PLTE grown to every entry the depth indexes (its CRC is not read
     // again: stb_image reads none).
     const std::size_t old_length = chunks.plte_length, new_length = 3 * indexable;

@@ -353,6 +353,15 @@ TEST_CASE("a palette PNG indexing past its PLTE, or a chunk failing its CRC, is 
         CHECK(error_of(rgb_png(2, 2, indices(0, 1, past, 0), 8, 3, two)) ==
               "t.png: not a readable PNG (a pixel indexes past its 2-entry palette)");
     }
+    // A tRNS longer than the PLTE (5 alphas for 2 entries) is refused as
+    // stb_image refuses it in a full palette.
+    CHECK(error_of(rgb_png(2, 2, indices(0, 1, 1, 0), 8, 3,
+                           two + png_chunk("tRNS", std::string(5, '\x80')))) ==
+          "t.png: not a readable PNG (bad tRNS len)");
+    CHECK(decode_texture_png(rgb_png(2, 2, indices(0, 1, 1, 0), 8, 3,
+                                     two + png_chunk("tRNS", std::string(2, '\x80'))),
+                             "t.png")
+              .texels.size() == 4);
     // 2-bit indices (4 reachable), 3 entries: index 3 is past them. One
     // byte a row: pixels (0, 3) are 0b00'11 << 4.
     const std::string three = png_chunk("PLTE", std::string(9, '\x40'));
