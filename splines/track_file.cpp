@@ -128,18 +128,26 @@ class Parser {
             text_.starts_with("\xFF\xFE\0\0"sv) || text_.starts_with("\0\0\xFE\xFF"sv) ? "UTF-32"
             : text_.starts_with("\xFF\xFE"sv) || text_.starts_with("\xFE\xFF"sv)       ? "UTF-16"
                                                                                        : nullptr;
+        // The line and column of byte `at`, as the parser counts them (a
+        // UTF-8 byte-order mark is not in the first line's columns).
+        const std::size_t utf8_bom = text_.starts_with("\xEF\xBB\xBF") ? 3 : 0;
+        const auto line_of = [&](std::size_t at) {
+            return static_cast<int>(1 + std::count(text_.begin(),
+                                                   text_.begin() + static_cast<std::ptrdiff_t>(at),
+                                                   '\n'));
+        };
+        const auto column_of = [&](std::size_t at) {
+            const std::size_t line_start = text_.rfind('\n', at) + 1; // 0 when none
+            return static_cast<int>(at - line_start + 1 - (line_start == 0 ? utf8_bom : 0));
+        };
         // A Rocket project given where a track file goes (its XML would be
         // 100 "unknown line" errors).
-        const std::size_t start =
-            text_.find_first_not_of(" \t\r\n", text_.starts_with("\xEF\xBB\xBF") ? 3 : 0);
+        const std::size_t start = text_.find_first_not_of(" \t\r\n", utf8_bom);
         if (start != std::string_view::npos &&
             (text_.substr(start).starts_with("<?xml") || text_.substr(start).starts_with("<sync") ||
              text_.substr(start).starts_with("<rootElement") ||
              text_.substr(start).starts_with("<tracks"))) {
-            const auto line = static_cast<int>(
-                1 + std::count(text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(start),
-                               '\n'));
-            error(line, static_cast<int>(start - (text_.rfind('\n', start) + 1) + 1),
+            error(line_of(start), column_of(start),
                   "an XML file (a Rocket project?), not a track file",
                   "a knot track file; knot tracks import-rocket reads Rocket projects");
             stopped_ = true;
@@ -152,12 +160,9 @@ class Parser {
         if (bom == nullptr && nul == std::string_view::npos && bad == std::string_view::npos)
             return true;
         const std::size_t at = bom != nullptr ? 0 : nul != std::string_view::npos ? nul : bad;
-        const auto line = static_cast<int>(
-            1 + std::count(text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
-        const auto column = static_cast<int>(at - (text_.rfind('\n', at) + 1) + 1);
         static const char hex[] = "0123456789ABCDEF";
         const auto byte = static_cast<unsigned char>(text_[at]);
-        error(line, column,
+        error(line_of(at), column_of(at),
               bom != nullptr
                   ? std::string("not a text file knot reads: ") + bom + " (its byte-order mark)"
               : nul != std::string_view::npos

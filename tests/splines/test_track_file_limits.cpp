@@ -198,6 +198,13 @@ TEST_CASE("a line that is no header and no key, a file that is not text") {
         {"track a # caf\xC3\xA9 \xE9t\xE9\n" + std::string(200, '\xE9') + "\n",
          "demo.tracks:1:17: error: not UTF-8 text: byte 0xE9 (another encoding, such as Latin-1, "
          "or a binary file) (expected UTF-8 text)"},
+        // After a UTF-8 byte-order mark: columns as the parser counts them.
+        {"\xEF\xBB\xBFtrack a # \xE9\n",
+         "demo.tracks:1:11: error: not UTF-8 text: byte 0xE9 (another encoding, such as Latin-1, "
+         "or a binary file) (expected UTF-8 text)"},
+        {"\xEF\xBB\xBF<?xml version=\"1.0\"?>\n",
+         "demo.tracks:1:1: error: an XML file (a Rocket project?), not a track file (expected a "
+         "knot track file; knot tracks import-rocket reads Rocket projects)"},
         {"track a\n 0 1\n 1 \xC0\xAF\n", // an overlong '/'
          "demo.tracks:3:4: error: not UTF-8 text: byte 0xC0 (another encoding, such as Latin-1, "
          "or a binary file) (expected UTF-8 text)"},
