@@ -197,11 +197,17 @@ struct Reader {
         float v = 0;
         const char* end = text + std::strlen(text);
         const char* begin = text + (*text == '+' ? 1 : 0);
-        const auto r = std::from_chars(begin, end, v);
+        auto r = std::from_chars(begin, end, v);
         if (r.ec == std::errc::result_out_of_range && r.ptr == end) {
-            fail("<key> value=\"" + clip(text) + "\" is outside a float's range",
-                 "a Rocket value: a 32-bit float");
-            return;
+            // Too small for a float is 0, as the editor's float would be;
+            // too large is no value at all.
+            if (!(std::fabs(std::strtod(begin, nullptr)) < 1.0)) {
+                fail("<key> value=\"" + clip(text) + "\" is outside a float's range",
+                     "a Rocket value: a 32-bit float");
+                return;
+            }
+            v = 0;
+            r.ec = std::errc{};
         }
         if (r.ec != std::errc{} || r.ptr != end || begin == end || !std::isfinite(v)) {
             fail("<key> value=\"" + clip(text) + "\" is not a finite number",

@@ -41,6 +41,11 @@ TEST_CASE("written projects read back to the same floats") {
     // Each track knows its file and line, for the messages of import-rocket.
     CHECK(p.tracks[0].origin == "t.rocket:4");
     CHECK(p.tracks[1].origin == "t.rocket:9");
+    // A value too small for a float is 0, as the editor's float would be.
+    REQUIRE(read_rocket_xml("<tracks><track name=\"a\"><key row=\"1\" value=\"-1e-50\" "
+                            "interpolation=\"0\"/></track></tracks>",
+                            "t.rocket", p, err));
+    CHECK(p.tracks[0].keys == std::vector<RocketKey>{{1, 0.0f, 0}});
 }
 
 TEST_CASE("RocketEditor before 2014: <tracks> at the root, keys unsorted") {
@@ -130,8 +135,8 @@ TEST_CASE("malformed projects: one error with line and column") {
                 "interpolation=\"0\"/></track></tracks>") ==
           "bad.rocket:1:25: error: <key> value=\"nan\" is not a finite number (expected a "
           "decimal number like -1.25)");
-    // Finite, but no float (1e-50 underflows, 1e39 overflows): said so.
-    for (const char* v : {"1e-50", "-1e39"})
+    // Finite, but too large for a float: said so.
+    for (const char* v : {"1e39", "-1e39"})
         CHECK(error(std::string("<tracks><track name=\"a\"><key row=\"1\" value=\"") + v +
                     "\" interpolation=\"0\"/></track></tracks>") ==
               std::string("bad.rocket:1:25: error: <key> value=\"") + v +
