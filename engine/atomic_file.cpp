@@ -25,29 +25,29 @@ std::string shown_output(const std::string& path) {
     return path == "-" ? "stdout" : shown_path(path);
 }
 
-std::string file_in_the_way(const std::string& dir) {
+std::string folder_blocker(const std::string& dir) {
     namespace fs = std::filesystem;
     std::error_code ec;
-    // The path as written, not normalised on paper: "link/.." is the link
-    // target's parent, which only the file system knows.
     fs::path p(dir);
     while (!p.empty() && !p.has_filename() && p != p.root_path())
         p = p.parent_path(); // "shots/" is "shots"
+    const std::string named = p.string();
     for (; !p.empty(); p = p.parent_path()) {
+        const std::string who = p.string() == named ? "it is" : shown_path(p.string()) + " is";
         const fs::file_status st = fs::status(p, ec);
-        if (fs::exists(st)) return fs::is_directory(st) ? std::string() : p.string();
+        if (fs::exists(st))
+            return fs::is_directory(st) ? std::string() : who + " a file, not a folder";
+        if (fs::is_symlink(fs::symlink_status(p, ec)))
+            return who + " a symlink to nothing (" + shown_path(fs::read_symlink(p, ec).string()) +
+                   ")";
         if (p == p.parent_path()) break;
     }
     return {};
 }
 
 void make_folder(const std::string& dir) {
-    if (const std::string in_the_way = file_in_the_way(dir); !in_the_way.empty())
-        throw std::runtime_error("cannot write " + shown_path(dir) + ": " +
-                                 (in_the_way == dir.substr(0, dir.find_last_not_of('/') + 1)
-                                      ? std::string("it is a file")
-                                      : shown_path(in_the_way) + " is a file") +
-                                 ", not a folder");
+    if (const std::string why = folder_blocker(dir); !why.empty())
+        throw std::runtime_error("cannot write " + shown_path(dir) + ": " + why);
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) throw std::runtime_error("cannot write " + shown_path(dir) + ": " + ec.message());

@@ -76,13 +76,14 @@ class OutputFile {
 // An output's name in messages: "-" is stdout, anything else shown_path's.
 std::string shown_output(const std::string& path);
 
-// The first of dir and the folders above it that exists and is no folder (a
-// file where a folder should be), or "" when there is none.
-std::string file_in_the_way(const std::string& dir);
+// Why dir cannot be made a folder, or "": dir or a folder above it is a file
+// ("it is a file, not a folder", "F is a file, not a folder") or a symlink
+// to nothing ("F is a symlink to nothing (T)"). Walks the path as written:
+// "link/.." is the link target's parent, which only the file system knows.
+std::string folder_blocker(const std::string& dir);
 
 // Makes dir and the folders above it, as std::filesystem::create_directories;
-// throws "cannot write DIR: F is a file, not a folder" (F being dir itself or
-// a folder above it), or "cannot write DIR: reason".
+// throws "cannot write DIR: " and folder_blocker's reason, or the system's.
 void make_folder(const std::string& dir);
 
 // Throws what OutputFile(path) would throw for a path that cannot be written

@@ -88,9 +88,8 @@ void add_play_command(CLI::App& app, Registry& registry) {
         if (!frames->empty()) a->frames = parse_int(*frames, 1, 1000000000, "--frames");
         // A --shots that cannot become a folder is told now, not at the first S.
         if (!a->shots.empty())
-            if (const std::string in_the_way = file_in_the_way(a->shots); !in_the_way.empty())
-                throw std::runtime_error("--shots " + shown_path(a->shots) + ": " +
-                                         shown_path(in_the_way) + " is a file, not a folder");
+            if (const std::string why = folder_blocker(a->shots); !why.empty())
+                throw std::runtime_error("--shots " + shown_path(a->shots) + ": " + why);
         a->textures = load_user_textures(a->texture_specs); // before the window opens
         return run_play(*a);
     });

@@ -78,11 +78,6 @@ std::string in_folder(const std::string& dir, const std::string& name) {
 // be written (a folder that refuses new files is found before any frame).
 void make_output_dir(const std::string& dir, const std::string& first) {
     std::error_code ec;
-    namespace fs = std::filesystem;
-    // A link to nothing is not made into a folder: create_directories would only say "File exists".
-    if (fs::is_symlink(fs::symlink_status(dir, ec)) && !fs::exists(dir, ec))
-        throw std::runtime_error("cannot write " + shown_path(dir) + ": a symlink to nothing (" +
-                                 shown_path(fs::read_symlink(dir, ec).string()) + ")");
     make_folder(dir);
     if (!std::filesystem::is_directory(dir, ec))
         throw std::runtime_error("cannot write " + shown_path(dir) + ": " +

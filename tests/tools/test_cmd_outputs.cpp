@@ -348,14 +348,29 @@ TEST_CASE("SIGTERM stops a render waiting for a FIFO's reader, and a --wav - who
     CHECK(read_file(dir + "/err") == interrupted_message(SIGTERM));
 }
 
-TEST_CASE("--out a symlink to nothing: one line saying so, nothing made") {
+TEST_CASE("--out a symlink to nothing, or a folder under one, or under a file: one line saying "
+          "so, nothing made") {
     const std::string dir = fresh_dir("out_dangling");
     fs::create_symlink(dir + "/nowhere/frames", dir + "/link");
+    write_text(dir + "/file", "x");
     const auto r = run_knot("render --from 0 --to 0 --out '" + dir + "/link'", "out_dangling");
     CHECK(r.status == 1);
-    CHECK(r.err == "knot: cannot write " + dir + "/link: a symlink to nothing (" + dir +
+    CHECK(r.err == "knot: cannot write " + dir + "/link: it is a symlink to nothing (" + dir +
                        "/nowhere/frames)\n");
+    // Beneath it, and for export-rocket's folder and play's --shots alike
+    // (create_directories said "File exists", "Not a directory").
+    const std::string below = "'" + dir + "/link/x'";
+    const std::string under =
+        dir + "/link/x: " + dir + "/link is a symlink to nothing (" + dir + "/nowhere/frames)\n";
+    CHECK(run_knot("render --from 0 --to 0 --out " + below, "out_dangling_below").err ==
+          "knot: cannot write " + under);
+    CHECK(run_knot("tracks export-rocket '" + dir + "/x.rocket' --track-files " + below,
+                   "out_dangling_export")
+              .err == "knot: cannot write " + under);
+    CHECK(run_knot("render --from 0 --to 0 --out '" + dir + "/file/..'", "out_file_parent").err ==
+          "knot: cannot write " + dir + "/file/..: " + dir + "/file is a file, not a folder\n");
     CHECK_FALSE(exists(dir + "/nowhere"));
+    CHECK_FALSE(exists(dir + "/x.rocket"));
 }
 
 TEST_CASE("a binary stream to stdout on a terminal, and render --out -, are usage errors") {
