@@ -192,6 +192,28 @@ double rocket_value_at(const RocketTrack& t, std::int64_t row) {
     return a.value + (static_cast<double>(b.value) - a.value) * w;
 }
 
+namespace {
+
+// A note that may repeat for every key (an editor can send thousands): the
+// first one, and how many more there were like it.
+struct RepeatedNote {
+    std::string first;
+    std::size_t more = 0;
+    void add(std::string text) {
+        if (first.empty())
+            first = std::move(text);
+        else
+            ++more;
+    }
+    void emit(std::vector<std::string>& notes) const {
+        if (first.empty()) return;
+        notes.push_back(more == 0 ? first
+                                  : first + " (and " + std::to_string(more) + " more like it)");
+    }
+};
+
+} // namespace
+
 RocketExport export_rocket(const TrackSet& set, const Timeline& clock) {
     RocketExport out;
     for (const Track& t : set.tracks) {
@@ -213,6 +235,8 @@ RocketExport export_rocket(const TrackSet& set, const Timeline& clock) {
         // timeline has one a key): the first said in full, the rest listed.
         std::vector<Frame> off_rows;
         std::string first_off_row;
+        // Keys left out: the first of each kind in full, then how many more.
+        RepeatedNote before_zero, past_last, shared;
         for (std::size_t i = 0; i < t.keys.size(); ++i) {
             const Key& k = t.keys[i];
             std::int64_t row = 0;
@@ -224,22 +248,21 @@ RocketExport export_rocket(const TrackSet& set, const Timeline& clock) {
                     --row;
             }
             if (row < 0) {
-                out.notes.push_back("track '" + t.name + "' key at frame " +
-                                    std::to_string(k.frame) + " is before row 0: not exported");
+                before_zero.add("track '" + t.name + "' key at frame " + std::to_string(k.frame) +
+                                " is before row 0: not exported");
                 continue;
             }
             if (row > kMaxRocketRow) {
-                out.notes.push_back("track '" + t.name + "' key at frame " +
-                                    std::to_string(k.frame) + " is at row " + std::to_string(row) +
-                                    ", past Rocket's last row " + std::to_string(kMaxRocketRow) +
-                                    ": not exported");
+                past_last.add("track '" + t.name + "' key at frame " + std::to_string(k.frame) +
+                              " is at row " + std::to_string(row) + ", past Rocket's last row " +
+                              std::to_string(kMaxRocketRow) + ": not exported");
                 continue;
             }
             if (row == last_row) {
-                out.notes.push_back("track '" + t.name + "' keys at frames " +
-                                    std::to_string(last_frame) + " and " + std::to_string(k.frame) +
-                                    " land on one row " + std::to_string(row) + ": only frame " +
-                                    std::to_string(last_frame) + " is exported");
+                shared.add("track '" + t.name + "' keys at frames " + std::to_string(last_frame) +
+                           " and " + std::to_string(k.frame) + " land on one row " +
+                           std::to_string(row) + ": only frame " + std::to_string(last_frame) +
+                           " is exported");
                 continue;
             }
             last_row = row, last_frame = k.frame;
@@ -266,6 +289,8 @@ RocketExport export_rocket(const TrackSet& set, const Timeline& clock) {
             if (!exact) inexact.push_back(k.frame);
             out.rows = std::max(out.rows, row + 1);
         }
+        for (const RepeatedNote* n : {&before_zero, &past_last, &shared})
+            n->emit(out.notes);
         const std::string prefix = "track '" + t.name + "' ";
         if (off_rows.size() == 1)
             out.notes.push_back(prefix + "key at " + frame_list(off_rows) +
@@ -293,28 +318,6 @@ RocketExport export_rocket(const TrackSet& set, const Timeline& clock) {
     }
     return out;
 }
-
-namespace {
-
-// A note that may repeat for every key (an editor can send thousands): the
-// first one, and how many more there were like it.
-struct RepeatedNote {
-    std::string first;
-    std::size_t more = 0;
-    void add(std::string text) {
-        if (first.empty())
-            first = std::move(text);
-        else
-            ++more;
-    }
-    void emit(std::vector<std::string>& notes) const {
-        if (first.empty()) return;
-        notes.push_back(more == 0 ? first
-                                  : first + " (and " + std::to_string(more) + " more like it)");
-    }
-};
-
-} // namespace
 
 RocketImport track_from_rocket(const Track& base, std::span<const RocketTrack* const> components,
                                const Timeline& clock) {

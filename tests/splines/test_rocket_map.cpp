@@ -269,6 +269,19 @@ TEST_CASE("export with several rows a frame puts each key on its own row, not it
     CHECK(row_to_frame(t15, 2) == 1);
 }
 
+TEST_CASE("export: keys left out are one note a kind and track, not one a key") {
+    // 3000 keys on rows -3000 .. -1 (3 frames a row), then one on row 0.
+    std::string text = "track fade q=8 interp=step\n";
+    for (int k = 3000; k >= 1; --k)
+        text += " " + std::to_string(-3 * k) + " 0\n";
+    text += " 0 1\n";
+    const RocketExport e = export_text(text);
+    REQUIRE(e.tracks.size() == 1);
+    CHECK(e.tracks[0].keys == std::vector<RocketKey>{{0, 1.0f, 0}});
+    CHECK(e.notes == std::vector<std::string>{"track 'fade' key at frame -9000 is before row 0: "
+                                              "not exported (and 2999 more like it)"});
+}
+
 TEST_CASE("export leaves out a key past Rocket's last 32-bit row, with a note") {
     // 1000 bpm x 256 rows a beat: 256/3 rows a frame; frame 33554432 is row
     // 2863311530.67, past 2147483646.
