@@ -47,13 +47,19 @@ std::string usage_message(const CLI::App& app, const CLI::ParseError& e) {
     const CLI::App& at = chosen_app(app);
     const std::string what = e.what();
     // CLI11's own words for a command's flags, in knot's: the first word
-    // that is no option of the command, and a flag left without its value.
-    if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
-        const std::vector<std::string> extra = at.remaining();
-        if (!extra.empty())
-            return (extra[0].rfind('-', 0) == 0 ? "unknown option '" : "unexpected argument '") +
-                   extra[0] + "'";
-    }
+    // that is no option of the command (also when a required argument is
+    // missing too: the typo is the news), and a flag left without its value.
+    const std::vector<std::string> extra = at.remaining();
+    const bool extras = dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr;
+    if (!extra.empty() &&
+        (extras || (dynamic_cast<const CLI::RequiredError*>(&e) != nullptr &&
+                    extra[0].rfind('-', 0) == 0 && what.rfind("A subcommand", 0) != 0)))
+        return (extra[0].rfind('-', 0) == 0 ? "unknown option '" : "unexpected argument '") +
+               extra[0] + "'";
+    // After "--" CLI11 keeps the words to itself: "...not expected: y x",
+    // the first given last.
+    if (extras && what.find("not expected: ") != std::string::npos)
+        return "unexpected argument '" + what.substr(what.find_last_of(' ') + 1) + "'";
     if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) != nullptr) {
         const std::size_t colon = what.find(": ");
         const std::string flag = what.substr(0, colon);
@@ -69,7 +75,6 @@ std::string usage_message(const CLI::App& app, const CLI::ParseError& e) {
         what.rfind('-', 0) != 0 && what.rfind("A subcommand", 0) != 0)
         return "missing <" + what.substr(0, what.size() - 12) + ">";
     if (at.get_require_subcommand_min() == 0 || what.rfind("A subcommand", 0) != 0) return what;
-    const std::vector<std::string> extra = at.remaining();
     if (!extra.empty() && extra[0].rfind('-', 0) == 0) return "unknown option '" + extra[0] + "'";
     std::string names;
     for (const CLI::App* sub : at.get_subcommands({}))
