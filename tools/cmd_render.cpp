@@ -197,6 +197,7 @@ RenderPlan plan_render(const RenderArgs& a) {
     if (p.write_pngs) add_frames_named(p, a.out, inputs, outputs);
     refuse_output_clashes(inputs, outputs);
     refuse_other_extension("--wav", a.wav, ".wav", "--wav writes WAV");
+    refuse_other_extension("--y4m", a.y4m, ".y4m", "--y4m writes YUV4MPEG2");
     p.chroma = a.chroma == "420jpeg" ? Chroma::c420jpeg : Chroma::c444;
     p.options = RenderOptions{a.interp == "linear" ? EvalMode::linear : EvalMode::spline, a.falcon};
     if (a.compare) {

@@ -428,7 +428,7 @@ TEST_CASE("a read-only output file is refused, not replaced behind its back, roo
         for (const Output& o : std::vector<Output>{
                  {"tracks dump --out '" + dir + "/ro.png'", "ro.png"},
                  {"render --from 0 --to 0 --wav '" + dir + "/ro.wav'", "ro.wav"},
-                 {"render --from 0 --to 0 --y4m '" + dir + "/ro.png'", "ro.png"},
+                 {"render --from 0 --to 0 --y4m '" + dir + "/ro.y4m'", "ro.y4m"},
                  {"plot fade --from 0 --to 5 --out '" + dir + "/ro.png'", "ro.png"}}) {
             const std::string& args = o.args;
             CAPTURE(run.prefix);

@@ -297,7 +297,10 @@ TEST_CASE("render: bad arguments exit 2 with one line") {
         {"--from 1 --from 2", "knot: --from given more than once (see knot render --help)\n"},
         // A flag takes no value (`bench --quick=0` ran the whole bench).
         {"--falcon=0", "knot: --falcon takes no value (see knot render --help)\n"},
-        // WAV data under another format's name is a mistake (as plot's PNG).
+        // WAV or YUV4MPEG2 data under another format's name is a mistake (as plot's PNG).
+        {"--y4m '" + dir + "/never.mp4'", "knot: --y4m " + dir +
+                                              "/never.mp4: --y4m writes YUV4MPEG2 only (name the "
+                                              "file .y4m) (see knot render --help)\n"},
         {"--wav '" + dir + "/never.mp3'", "knot: --wav " + dir +
                                               "/never.mp3: --wav writes WAV only (name the file "
                                               ".wav) (see knot render --help)\n"},
