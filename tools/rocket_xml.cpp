@@ -209,7 +209,12 @@ struct Reader {
             v = 0;
             r.ec = std::errc{};
         }
-        if (r.ec != std::errc{} || r.ptr != end || begin == end || !std::isfinite(v)) {
+        if (r.ec != std::errc{} || r.ptr != end || begin == end) {
+            fail("<key> value=\"" + clip(text) + "\" is not a number",
+                 "a decimal number like -1.25");
+            return;
+        }
+        if (!std::isfinite(v)) {
             fail("<key> value=\"" + clip(text) + "\" is not a finite number",
                  "a decimal number like -1.25");
             return;

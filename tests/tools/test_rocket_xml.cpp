@@ -129,7 +129,7 @@ TEST_CASE("malformed projects: one error with line and column") {
         "bad.rocket:1:1: error: no <tracks> element (expected <sync><tracks>...</tracks></sync>)");
     CHECK(error("<sync><tracks>\n<track name=\"a\">\n  <key row=\"1\" value=\"x\" "
                 "interpolation=\"0\"/></track></tracks></sync>") ==
-          "bad.rocket:3:3: error: <key> value=\"x\" is not a finite number (expected a decimal "
+          "bad.rocket:3:3: error: <key> value=\"x\" is not a number (expected a decimal "
           "number like -1.25)");
     CHECK(error("<tracks><track name=\"a\"><key row=\"1\" value=\"nan\" "
                 "interpolation=\"0\"/></track></tracks>") ==
