@@ -157,6 +157,18 @@ class Parser {
         const std::size_t bad = bom != nullptr || nul != std::string_view::npos
                                     ? std::string_view::npos
                                     : first_bad_utf8(text_);
+        // Lines ended by CR alone (classic Mac OS) are one line to the parser.
+        std::size_t cr = text_.find('\r');
+        while (cr != std::string_view::npos && cr + 1 < text_.size() && text_[cr + 1] == '\n')
+            cr = text_.find('\r', cr + 1);
+        if (bom == nullptr && nul == std::string_view::npos && bad == std::string_view::npos &&
+            cr != std::string_view::npos) {
+            error(line_of(cr), column_of(cr),
+                  "a carriage return that ends no line (classic Mac OS line ends?)",
+                  "lines ended by LF or CR LF");
+            stopped_ = true;
+            return false;
+        }
         if (bom == nullptr && nul == std::string_view::npos && bad == std::string_view::npos)
             return true;
         const std::size_t at = bom != nullptr ? 0 : nul != std::string_view::npos ? nul : bad;

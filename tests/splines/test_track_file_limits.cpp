@@ -198,6 +198,10 @@ TEST_CASE("a line that is no header and no key, a file that is not text") {
         {"track a # caf\xC3\xA9 \xE9t\xE9\n" + std::string(200, '\xE9') + "\n",
          "demo.tracks:1:17: error: not UTF-8 text: byte 0xE9 (another encoding, such as Latin-1, "
          "or a binary file) (expected UTF-8 text)"},
+        // Lines ended by CR alone: one error at the first (a CR LF is a line end).
+        {"track a\r\n 0 1\r 1 2\r", "demo.tracks:2:5: error: a carriage return that ends no "
+                                    "line (classic Mac OS line ends?) (expected lines ended by LF "
+                                    "or CR LF)"},
         // After a UTF-8 byte-order mark: columns as the parser counts them.
         {"\xEF\xBB\xBFtrack a # \xE9\n",
          "demo.tracks:1:11: error: not UTF-8 text: byte 0xE9 (another encoding, such as Latin-1, "
