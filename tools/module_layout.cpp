@@ -182,8 +182,10 @@ void check_it(const Layout& f) {
     }
 }
 
-// A 31-sample MOD as libxmp's Protracker loader reads it, from the tag at
-// byte 1080: its channels, and where its patterns start.
+// A 31-sample MOD as libxmp's Protracker loader reads it (and its Startrekker
+// loader the 4-channel FLT4 and EXO4, laid out alike), from the tag at byte
+// 1080: its channels, and where its patterns start. (FLT8 keeps its 8
+// channels as pairs of 4-channel patterns: left to libxmp.)
 struct ModTag {
     int channels = 0; // 0: not such a MOD
     std::uint64_t patterns_at = 1084;
@@ -207,7 +209,7 @@ ModTag mod_tag(const std::string& b) {
     static constexpr Known kTags[] = {
         {"M.K.", 4, 0}, {"M!K!", 4, 0}, {"M&K!", 4, 0}, {"N.T.", 4, 0}, {"6CHN", 6, 0},
         {"8CHN", 8, 0}, {"CD61", 6, 0}, {"CD81", 8, 0}, {"TDZ4", 4, 0}, {"FA04", 4, 4},
-        {"FA06", 6, 4}, {"FA08", 8, 4}, {"NSMS", 4, 0}};
+        {"FA06", 6, 4}, {"FA08", 8, 4}, {"NSMS", 4, 0}, {"FLT4", 4, 0}, {"EXO4", 4, 0}};
     for (const Known& k : kTags) {
         if (tag != k.tag) continue;
         // libxmp takes these tags only with sample volumes up to 64: other

@@ -1064,6 +1064,8 @@ TEST_CASE("a MOD cut short inside a pattern or its sample's data is refused, nam
     // 6 channels (FastTracker's tag): patterns of 1536 bytes; 12 ("12CH"): 3072.
     CHECK(refusal_of(tagged("6CHN")) == cut("pattern 2", 2620, 1536, 576));
     CHECK(refusal_of(tagged("12CH")) == cut("pattern 1", 1084, 3072, 2112));
+    // Startrekker's 4-channel tag (another libxmp loader, the same layout).
+    CHECK(refusal_of(tagged("FLT4").substr(0, 3150)) == cut("sample 1's data", 3132, 64, 18));
     // Digital Tracker's tags: 4 bytes of its own after the tag, then the patterns.
     CHECK(refusal_of(tagged("FA08")) == cut("pattern 2", 3136, 2048, 60));
     CHECK(refusal_of(tagged("FA04")) == cut("sample 1's data", 3136, 64, 60));
