@@ -46,8 +46,12 @@ void print_notes(const std::vector<std::string>& notes) {
         std::fprintf(stderr, "knot: note: %s\n", one_line(n).c_str());
 }
 
+// The last n characters of s, lower case (".ROCKET" is ".rocket").
 std::string ends(const std::string& s, std::size_t n) {
-    return s.size() >= n ? s.substr(s.size() - n) : std::string{};
+    std::string e = s.size() >= n ? s.substr(s.size() - n) : std::string{};
+    for (char& c : e)
+        c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+    return e;
 }
 
 // A .track file goes into the --track-files folder, never beside or above it

@@ -149,6 +149,18 @@ TEST_CASE("export-rocket of the demo itself reports what Rocket cannot carry") {
     CHECK(knot::test::line_count(r.err) < 80);
 }
 
+TEST_CASE("export-rocket and import-rocket take an upper-case .ROCKET as other outputs take .PNG") {
+    const std::string dir = knot::test::fresh_dir("cmd_rocket_upper");
+    const auto out = run_knot("tracks export-rocket '" + dir + "/DEMO.ROCKET'", "rocket_upper");
+    CHECK(out.status == 0);
+    CHECK(knot::test::exists(dir + "/DEMO.ROCKET"));
+    const auto in =
+        run_knot("tracks import-rocket '" + dir + "/DEMO.ROCKET' --out '" + dir + "/back.tracks'",
+                 "rocket_upper_in");
+    CHECK(in.status == 0);
+    CHECK(knot::test::exists(dir + "/back.tracks"));
+}
+
 TEST_CASE("import-rocket and export-rocket: bad files and flags") {
     const std::string dir = knot::test::fresh_dir("cmd_rocket_bad");
     knot::test::write_text(dir + "/bad.rocket",
