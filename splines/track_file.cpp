@@ -86,11 +86,24 @@ bool time_like(std::string_view s) {
 }
 
 // Quote a token for a message, cut short so garbage cannot make huge messages.
+// A token as messages show it: its first 40 characters (UTF-8 kept whole),
+// a control character or a byte that is no UTF-8 as '?', so the message
+// stays one line and says nothing to the terminal.
 std::string quoted(std::string_view s) {
     std::string out = "'";
-    for (char c : s.substr(0, 40))
-        out += (c >= 32 && c < 127) ? c : '?';
-    if (s.size() > 40) out += "...";
+    std::size_t i = 0;
+    for (int shown = 0; i < s.size() && shown < 40; ++shown) {
+        const std::size_t n = utf8_sequence_length(s, i);
+        const auto c = static_cast<unsigned char>(s[i]);
+        const bool control = c < 32 || c == 127 ||
+                             (c == 0xc2 && n == 2 && static_cast<unsigned char>(s[i + 1]) < 0xa0);
+        if (n == 0 || control)
+            out += '?';
+        else
+            out.append(s.substr(i, n));
+        i += n == 0 ? 1 : n;
+    }
+    if (i < s.size()) out += "...";
     return out + "'";
 }
 

@@ -27,6 +27,13 @@ struct OneError {
     std::string text;
     std::string error;
 };
+std::string repeat(const std::string& s, int n) {
+    std::string out;
+    for (int i = 0; i < n; ++i)
+        out += s;
+    return out;
+}
+
 void check_errors(const std::vector<OneError>& cases) {
     for (const OneError& c : cases) {
         CAPTURE(c.text);
@@ -161,8 +168,17 @@ TEST_CASE("a line that is no header and no key, a file that is not text") {
         {"track a\n 0 abc\n",
          "demo.tracks:2:4: error: malformed number 'abc' (expected a decimal number like -12.5)"},
         {"track a dims=2\n 0 1 \xD9\xA1\n", // an Arabic-Indic digit one
-         "demo.tracks:2:6: error: malformed number '?\?' (expected a decimal number like "
+         "demo.tracks:2:6: error: malformed number '\xD9\xA1' (expected a decimal number like "
          "-12.5)"},
+        // A token in messages: 40 characters, UTF-8 kept whole (it was one
+        // '?' a byte), a control character as '?'.
+        {"track a\n 0 1 " + repeat("\xC3\xA9", 41) + "\n",
+         "demo.tracks:2:6: error: unknown interpolation '" + repeat("\xC3\xA9", 40) +
+             "...' (expected step, linear, smooth, hermite, bezier, catmull-rom, tcb, "
+             "auto-clamped or ramp)"},
+        {"track a\n 0 1 x\x1b[2Jy\n",
+         "demo.tracks:2:6: error: unknown interpolation 'x?[2Jy' (expected step, linear, smooth, "
+         "hermite, bezier, catmull-rom, tcb, auto-clamped or ramp)"},
         {"track a\n -b4 1\n", "demo.tracks:2:2: error: malformed time '-b4' (expected a frame "
                               "like 150, seconds like 3.5s, beats like b12.5 or rows like r96)"},
         {"track a\n 99999999999999 1\n",
