@@ -2,6 +2,7 @@
 #include "tools/player_state.hpp"
 #include "splines/shown_path.hpp"
 
+#include "engine/atomic_file.hpp"
 #include "engine/draw2d.hpp"
 #include "engine/fixed_math.hpp"
 #include "engine/font8x8.hpp"
@@ -348,17 +349,14 @@ void screenshot(PlayerState& s, Framebuffer& fb, long long now_ms) {
     render_frame(*s.loaded.demo, s.frame, RenderOptions{s.mode, s.falcon}, fb);
     char name[32];
     std::snprintf(name, sizeof name, "knot_%05d.png", static_cast<int>(s.frame));
-    std::error_code made, ec;
-    std::filesystem::create_directories(s.shots_dir, made);
+    std::error_code ec;
     std::filesystem::path path = std::filesystem::path(s.shots_dir) / name;
     const std::filesystem::path full = std::filesystem::absolute(path, ec);
     if (!ec) path = full.lexically_normal();
     try {
-        // Why the folder is not there, rather than the PNG's "No such file".
-        if (made && !std::filesystem::is_directory(s.shots_dir, ec))
-            throw std::runtime_error("cannot write " + shown_path(path.string()) +
-                                     ": cannot make its folder " + shown_path(s.shots_dir) + " (" +
-                                     made.message() + ")");
+        // Why the folder cannot be there (make_folder's words), rather than
+        // the PNG's "No such file or directory".
+        make_folder(s.shots_dir);
         write_png(path.string(), fb);
         post(s, "saved " + shown_path(path.string()), false, now_ms);
         std::printf("knot play: saved %s\n", shown_path(path.string()).c_str());

@@ -311,10 +311,8 @@ TEST_CASE("player: S saves under the shots folder, creating it, and names the fu
     apply(b, Action::screenshot, clock, 0);
     REQUIRE(b.messages.size() == 1);
     CHECK(b.messages[0].error);
-    CHECK(b.messages[0].text == "cannot write " + dir +
-                                    "/file/sub/knot_00007.png: cannot make its "
-                                    "folder " +
-                                    dir + "/file/sub (Not a directory)");
+    CHECK(b.messages[0].text ==
+          "cannot write " + dir + "/file/sub: " + dir + "/file is a file, not a folder");
 }
 
 TEST_CASE("player: the HUD shows angles in degrees, as track files write them") {
