@@ -64,8 +64,9 @@ void refuse_outside(const std::string& prefix, const std::string& name, const st
 int run_export(const ExportArgs& a) {
     if (a.file.empty() && a.track_files.empty())
         throw UsageError("export-rocket needs FILE.rocket, --track-files DIR or both");
-    if (!a.file.empty() && ends(a.file, 7) != ".rocket")
+    if (!a.file.empty() && a.file != "-" && ends(a.file, 7) != ".rocket")
         throw UsageError("export-rocket writes FILE.rocket, not '" + shown_path(a.file) + "'");
+    refuse_terminal_stdout("export-rocket", a.file);
     refuse_output_clashes({{"--tracks", a.tracks}}, {{"", a.file}});
     if (!a.track_files.empty())
         refuse_outside(a.prefix, "NAME", "--prefix " + shown_path(a.prefix));
@@ -98,18 +99,20 @@ int run_export(const ExportArgs& a) {
     // Rows enough for the whole demo, within Rocket's 32 bits.
     const std::int64_t rows = std::max(
         e.rows, std::min(frame_to_row(clock, demo_frame_count() - 1) + 1, kMaxRocketRow + 1));
+    // With the project on stdout ("-"), what was written is said on stderr.
+    std::FILE* said = a.file == "-" ? stderr : stdout;
     if (!a.file.empty()) {
         write_file_atomic(a.file, bytes_of(write_rocket_xml(e.tracks, rows)));
-        std::printf("wrote %s: %zu Rocket tracks, %zu keys, %lld rows\n",
-                    shown_path(a.file).c_str(), e.tracks.size(), keys,
-                    static_cast<long long>(rows));
+        std::fprintf(said, "wrote %s: %zu Rocket tracks, %zu keys, %lld rows\n",
+                     shown_output(a.file).c_str(), e.tracks.size(), keys,
+                     static_cast<long long>(rows));
     }
     if (!a.track_files.empty()) {
         for (const auto& f : files)
             f->commit();
-        std::printf("wrote %zu .track files (%zu keys) into %s as %s\n", e.tracks.size(), keys,
-                    shown_path(a.track_files).c_str(),
-                    shown_path(rocket_track_file_name(a.prefix, "NAME")).c_str());
+        std::fprintf(said, "wrote %zu .track files (%zu keys) into %s as %s\n", e.tracks.size(),
+                     keys, shown_path(a.track_files).c_str(),
+                     shown_path(rocket_track_file_name(a.prefix, "NAME")).c_str());
     }
     return 0;
 }
@@ -201,7 +204,7 @@ void add_tracks_rocket_commands(CLI::App& tracks, Registry& registry) {
         "rows are frames through the timeline line (default 125 bpm, 8 rows a beat: 3 frames a "
         "row);\n"
         "what Rocket cannot carry (tangents, keys off the rows) is reported on stderr.");
-    ex->add_option("file", e->file, "the Qt editor project to write (FILE.rocket)")
+    ex->add_option("file", e->file, "the Qt editor project to write (FILE.rocket, or - for stdout)")
         ->type_name("FILE.rocket");
     ex->add_option("--track-files", e->track_files,
                    "also (or instead) write Rocket's binary PREFIX_NAME.track files into DIR")

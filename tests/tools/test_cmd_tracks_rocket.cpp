@@ -161,6 +161,18 @@ TEST_CASE("export-rocket and import-rocket take an upper-case .ROCKET as other o
     CHECK(knot::test::exists(dir + "/back.tracks"));
 }
 
+TEST_CASE("export-rocket - writes the project to stdout and says so on stderr") {
+    const std::string dir = knot::test::fresh_dir("cmd_rocket_stdout");
+    const auto r = run_knot("tracks export-rocket -", "rocket_stdout");
+    CHECK(r.status == 0);
+    // The same bytes as the file export.
+    REQUIRE(
+        run_knot("tracks export-rocket '" + dir + "/demo.rocket'", "rocket_stdout_file").status ==
+        0);
+    CHECK(r.out == knot::test::read_file(dir + "/demo.rocket"));
+    CHECK(r.err.find("wrote stdout: 90 Rocket tracks, ") != std::string::npos);
+}
+
 TEST_CASE("import-rocket and export-rocket: bad files and flags") {
     const std::string dir = knot::test::fresh_dir("cmd_rocket_bad");
     knot::test::write_text(dir + "/bad.rocket",
