@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -49,7 +50,8 @@ std::string usage_message(const CLI::App& app, const CLI::ParseError& e) {
     // CLI11's own words for a command's flags, in knot's: the first word
     // that is no option of the command (also when a required argument is
     // missing too: the typo is the news), and a flag left without its value.
-    const std::vector<std::string> extra = at.remaining();
+    std::vector<std::string> extra = at.remaining();
+    extra.erase(std::remove(extra.begin(), extra.end(), "--"), extra.end()); // the separator
     const bool extras = dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr;
     if (!extra.empty() &&
         (extras || (dynamic_cast<const CLI::RequiredError*>(&e) != nullptr &&
@@ -149,7 +151,21 @@ int run(int argc, char** argv) {
         return 0;
     }
     try {
-        app.parse(argc, argv);
+        // "--out=" is an empty value (CLI11 would take the next word for it),
+        // refused like --out "" (refuse_empty_values).
+        std::vector<std::string> args;
+        for (int i = argc - 1; i >= 1; --i) {
+            const std::string a = argv[i];
+            const bool empty_value = a.size() > 3 && a.rfind("--", 0) == 0 && a.back() == '=' &&
+                                     a.find('=') == a.size() - 1;
+            if (empty_value) {
+                args.push_back("");
+                args.push_back(a.substr(0, a.size() - 1));
+            } else {
+                args.push_back(a);
+            }
+        }
+        app.parse(args); // CLI11 takes them last first
     } catch (const CLI::CallForHelp& e) {
         return print_exit(app, e);
     } catch (const CLI::CallForAllHelp& e) {

@@ -67,7 +67,8 @@ void refuse_output_clashes(const std::vector<NamedPath>& inputs,
         const NamedPath& out = outputs[i];
         if (out.path.empty()) continue;
         for (const NamedPath& in : inputs)
-            if (!in.path.empty() && same_file(out.path, in.path))
+            // An input named "-" is a file of that name (knot reads no stdin).
+            if (!in.path.empty() && same_file(out.path, in.path == "-" ? "./-" : in.path))
                 throw UsageError(label(out) + " is the input " + label(in) +
                                  ": knot never writes over its inputs");
         for (std::size_t j = 0; j < i; ++j) {

@@ -184,6 +184,17 @@ TEST_CASE("a signal ignored at start (nohup, a script's background job) stays ig
     CHECK(fs::file_size(dir + "/v.y4m") > 0);
 }
 
+TEST_CASE("--tracks - is a file named '-', not stdout: an output to stdout is no clash with it") {
+    const std::string dir = fresh_dir("tracks_dash");
+    write_text(dir + "/-", "track fade q=8\n  0 1\n");
+    REQUIRE(run_bash("cd '" + dir + "' && '" + std::string(KNOT_BINARY) +
+                     "' tracks export-rocket - --tracks - >out.rocket 2>err; echo $? >status") ==
+            0);
+    CHECK(read_file(dir + "/status") == "0\n");
+    CHECK(read_file(dir + "/out.rocket").rfind("<?xml", 0) == 0);
+    CHECK(read_file(dir + "/-") == "track fade q=8\n  0 1\n");
+}
+
 TEST_CASE("an output that is an input or another output is a usage error; nothing changes") {
     const std::string dir = fresh_dir("clash");
     const std::string d = "'" + dir + "/";

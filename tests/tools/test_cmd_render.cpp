@@ -293,6 +293,8 @@ TEST_CASE("render: bad arguments exit 2 with one line") {
         {"--to 3 --form 0 x", "knot: unknown option '--form' (see knot render --help)\n"},
         {"extra", "knot: unexpected argument 'extra' (see knot render --help)\n"},
         {"-- x y", "knot: unexpected argument 'x' (see knot render --help)\n"},
+        // "--out=" is an empty value, not a request to take the next word.
+        {"--y4m= --to 0", "knot: empty value for --y4m (see knot render --help)\n"},
         {"--out", "knot: --out needs a value (see knot render --help)\n"},
         {"--from 1 --from 2", "knot: --from given more than once (see knot render --help)\n"},
         // A flag takes no value (`bench --quick=0` ran the whole bench).

@@ -337,6 +337,8 @@ TEST_CASE("plot: a PNG of 960x540 per dimension, and one-line errors") {
     const auto none = run_knot("plot --out '" + dir + "/x.png'", "plot_none");
     CHECK(none.status == 2);
     CHECK(none.err == "knot: missing <names> (see knot plot --help)\n");
+    CHECK(run_knot("tracks check -- a b", "check_dashdash").err ==
+          "knot: unexpected argument 'b' (see knot tracks check --help)\n");
     // A mistyped option beside a missing name: the typo is what to say.
     CHECK(run_knot("plot --frm 3", "plot_typo").err ==
           "knot: unknown option '--frm' (see knot plot --help)\n");
