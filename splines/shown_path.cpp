@@ -9,14 +9,11 @@ namespace knot {
 
 namespace {
 
-// The length of the well-formed UTF-8 sequence at s[i] that is not a control
-// character (C0, DEL or C1), or 0.
+// The length of the well-formed UTF-8 sequence at s[i] that prints as it is
+// (utf8.hpp's unprintable), or 0.
 std::size_t plain_char(std::string_view s, std::size_t i) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    if (c < 0x20 || c == 0x7f) return 0;
-    if (c == 0xc2 && i + 1 < s.size() && static_cast<unsigned char>(s[i + 1]) < 0xa0)
-        return 0; // C1 controls U+0080..U+009F
-    return utf8_sequence_length(s, i);
+    const std::size_t n = utf8_sequence_length(s, i);
+    return n == 0 || unprintable(utf8_code_point(s, i, n)) ? 0 : n;
 }
 
 bool plain(std::string_view s) {

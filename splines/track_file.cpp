@@ -87,17 +87,15 @@ bool time_like(std::string_view s) {
 
 // Quote a token for a message, cut short so garbage cannot make huge messages.
 // A token as messages show it: its first 40 characters (UTF-8 kept whole),
-// a control character or a byte that is no UTF-8 as '?', so the message
-// stays one line and says nothing to the terminal.
+// an unprintable character (utf8.hpp) or a byte that is no UTF-8 as '?', so
+// the message stays one line, reads as written and says nothing to the
+// terminal.
 std::string quoted(std::string_view s) {
     std::string out = "'";
     std::size_t i = 0;
     for (int shown = 0; i < s.size() && shown < 40; ++shown) {
         const std::size_t n = utf8_sequence_length(s, i);
-        const auto c = static_cast<unsigned char>(s[i]);
-        const bool control = c < 32 || c == 127 ||
-                             (c == 0xc2 && n == 2 && static_cast<unsigned char>(s[i + 1]) < 0xa0);
-        if (n == 0 || control)
+        if (n == 0 || unprintable(utf8_code_point(s, i, n)))
             out += '?';
         else
             out.append(s.substr(i, n));

@@ -28,6 +28,28 @@ constexpr std::size_t utf8_sequence_length(std::string_view s, std::size_t i) {
     return n;
 }
 
+// The code point of the n-byte well-formed sequence at s[i].
+constexpr char32_t utf8_code_point(std::string_view s, std::size_t i, std::size_t n) {
+    const auto b = [&](std::size_t k) {
+        return static_cast<char32_t>(static_cast<unsigned char>(s[i + k]));
+    };
+    if (n == 1) return b(0);
+    char32_t cp = b(0) & (0x7fu >> n);
+    for (std::size_t k = 1; k < n; ++k)
+        cp = cp << 6 | (b(k) & 0x3f);
+    return cp;
+}
+
+// A character a message must not print as it is: a control (C0, DEL, C1),
+// or one that turns or breaks the line on a terminal (bidirectional marks,
+// embeddings, overrides and isolates, the line and paragraph separators, the
+// byte-order mark), so a file name or token cannot make a message lie.
+constexpr bool unprintable(char32_t cp) {
+    return cp < 0x20 || (cp >= 0x7f && cp <= 0x9f) || cp == 0x061c || cp == 0x200e ||
+           cp == 0x200f || (cp >= 0x2028 && cp <= 0x202e) || (cp >= 0x2066 && cp <= 0x2069) ||
+           cp == 0xfeff;
+}
+
 // The offset of the first byte that is not part of well-formed UTF-8, or npos.
 constexpr std::size_t first_bad_utf8(std::string_view s) {
     for (std::size_t i = 0; i < s.size();) {

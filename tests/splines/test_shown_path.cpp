@@ -29,6 +29,14 @@ TEST_CASE("shown_path: control bytes and bytes that are not UTF-8 are escaped in
     CHECK(shown_path("cut\xE2\x82") == "\"cut\\xe2\\x82\"");          // a sequence cut short
     CHECK(shown_path("long\xC0\xAF") == "\"long\\xc0\\xaf\"");        // an overlong '/'
     CHECK(shown_path("sur\xED\xA0\x80") == "\"sur\\xed\\xa0\\x80\""); // a UTF-16 surrogate
+    // Characters that turn or break the line: a right-to-left override
+    // (U+202E) would print "gpj.exe" as "exe.jpg"; U+2028 is a line separator.
+    CHECK(shown_path("a\xE2\x80\xAEgpj.exe") == "\"a\\xe2\\x80\\xaegpj.exe\"");
+    CHECK(shown_path("l\xE2\x80\xA8m") == "\"l\\xe2\\x80\\xa8m\"");
+    CHECK(shown_path("i\xE2\x81\xA6j") == "\"i\\xe2\\x81\\xa6j\""); // U+2066, an isolate
+    CHECK(shown_path("\xEF\xBB\xBF"
+                     "bom") == "\"\\xef\\xbb\\xbfbom\"");
+    CHECK(shown_path("\xE2\x80\x8Czw") == "\xE2\x80\x8Czw"); // U+200C, a joiner: prints as is
     // Inside the quotes a quote and a backslash are escaped, so the text reads back.
     CHECK(shown_path("q\"\\\n") == "\"q\\\"\\\\\\n\"");
     // A plain name that starts with a quote is quoted, so none passes for a quoted one.

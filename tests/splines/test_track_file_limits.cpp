@@ -176,6 +176,9 @@ TEST_CASE("a line that is no header and no key, a file that is not text") {
          "demo.tracks:2:6: error: unknown interpolation '" + repeat("\xC3\xA9", 40) +
              "...' (expected step, linear, smooth, hermite, bezier, catmull-rom, tcb, "
              "auto-clamped or ramp)"},
+        {"track a\n 0 1 x\xE2\x80\xAEy\n", // a right-to-left override: '?'
+         "demo.tracks:2:6: error: unknown interpolation 'x?y' (expected step, linear, smooth, "
+         "hermite, bezier, catmull-rom, tcb, auto-clamped or ramp)"},
         {"track a\n 0 1 x\x1b[2Jy\n",
          "demo.tracks:2:6: error: unknown interpolation 'x?[2Jy' (expected step, linear, smooth, "
          "hermite, bezier, catmull-rom, tcb, auto-clamped or ramp)"},
