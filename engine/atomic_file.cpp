@@ -32,17 +32,26 @@ std::string folder_blocker(const std::string& dir) {
     while (!p.empty() && !p.has_filename() && p != p.root_path())
         p = p.parent_path(); // "shots/" is "shots"
     const std::string named = p.string();
+    const auto who = [&](const fs::path& at) {
+        return at.string() == named ? std::string("it is") : shown_path(at.string()) + " is";
+    };
+    fs::path loop; // the last path found inside a loop of symlinks, going up
     for (; !p.empty(); p = p.parent_path()) {
-        const std::string who = p.string() == named ? "it is" : shown_path(p.string()) + " is";
         const fs::file_status st = fs::status(p, ec);
+        if (ec == std::errc::too_many_symbolic_link_levels) {
+            loop = p;
+            if (p == p.parent_path()) break;
+            continue;
+        }
+        if (!loop.empty()) return who(loop) + " a symlink loop";
         if (fs::exists(st))
-            return fs::is_directory(st) ? std::string() : who + " a file, not a folder";
+            return fs::is_directory(st) ? std::string() : who(p) + " a file, not a folder";
         if (fs::is_symlink(fs::symlink_status(p, ec)))
-            return who + " a symlink to nothing (" + shown_path(fs::read_symlink(p, ec).string()) +
-                   ")";
+            return who(p) + " a symlink to nothing (" +
+                   shown_path(fs::read_symlink(p, ec).string()) + ")";
         if (p == p.parent_path()) break;
     }
-    return {};
+    return loop.empty() ? std::string() : who(loop) + " a symlink loop";
 }
 
 void make_folder(const std::string& dir) {

@@ -42,7 +42,8 @@ struct Context {
 
 bool looks_like_module(const std::string& bytes) {
     xmp_test_info info{};
-    return xmp_test_module_from_memory(bytes.data(), static_cast<long>(bytes.size()), &info) == 0;
+    return xmp_test_module_from_memory(bytes.data(), static_cast<long>(bytes.size()), &info) == 0 ||
+           has_mod_tag(bytes);
 }
 
 ModuleMusic decode_module(const std::string& bytes, std::int64_t max_frames) {

@@ -251,6 +251,10 @@ void check_mod(const Layout& f, const ModTag& tag) {
 
 } // namespace
 
+bool has_mod_tag(const std::string& bytes) {
+    return mod_tag(bytes).channels > 0;
+}
+
 void check_module_layout(const std::string& bytes) {
     // The magic libxmp's loaders test for; other formats are left to libxmp.
     if (bytes.compare(0, 17, "Extended Module: ") == 0) {

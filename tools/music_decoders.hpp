@@ -45,6 +45,11 @@ bool looks_like_module(const std::string& bytes);
 // (tools/module_layout.cpp). Other formats pass.
 void check_module_layout(const std::string& bytes);
 
+// Whether bytes carry a MOD's tag at byte 1080 (as check_module_layout reads
+// it): a module even when libxmp's own test fails on it (a MOD cut inside a
+// pattern), so that it is told cut short, not "not a music file".
+bool has_mod_tag(const std::string& bytes);
+
 // One tick of a module: where it starts and where the song is.
 struct ModuleTick {
     std::int64_t sample = 0; // first sample frame at 48000 Hz

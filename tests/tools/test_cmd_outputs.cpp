@@ -380,6 +380,11 @@ TEST_CASE("--out a symlink to nothing, or a folder under one, or under a file: o
               .err == "knot: cannot write " + under);
     CHECK(run_knot("render --from 0 --to 0 --out '" + dir + "/file/..'", "out_file_parent").err ==
           "knot: cannot write " + dir + "/file/..: " + dir + "/file is a file, not a folder\n");
+    // A loop of symlinks is named as one, itself or above.
+    fs::create_symlink(dir + "/loop2", dir + "/loop1");
+    fs::create_symlink(dir + "/loop1", dir + "/loop2");
+    CHECK(run_knot("render --from 0 --to 0 --out '" + dir + "/loop1/x'", "out_loop").err ==
+          "knot: cannot write " + dir + "/loop1/x: " + dir + "/loop1 is a symlink loop\n");
     CHECK_FALSE(exists(dir + "/nowhere"));
     CHECK_FALSE(exists(dir + "/x.rocket"));
 }

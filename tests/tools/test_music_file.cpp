@@ -1085,6 +1085,10 @@ TEST_CASE("a MOD cut short inside a pattern or its sample's data is refused, nam
     CHECK(refusal_of(loud) == "accepted");
     CHECK(refusal_of(tagged("0CHN").substr(0, 2000)) == "accepted");
     CHECK(refusal_of(tagged("33CH").substr(0, 2000)) == "accepted");
+    // Cut inside its first pattern libxmp's own test no longer knows the
+    // file (it said "not a music file"): the tag makes it a MOD, cut short.
+    const std::string early = write_music("early.mod", mod.substr(0, 1500));
+    CHECK(refusal(early) == early + ": " + cut("pattern 1", 1084, 1024, 416));
     // And through the loader: the same line, naming the file.
     const std::string path = write_music("sample.mod", mod.substr(0, 3132 + 30));
     CHECK(refusal(path) == path + ": " + cut("sample 1's data", 3132, 64, 30));
