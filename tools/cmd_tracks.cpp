@@ -66,10 +66,11 @@ int run_check(const CheckArgs& a) {
 
 // One row per track the demo reads: where its values come from and what they mean.
 int run_list(const ListArgs& a) {
-    const LoadedDemo loaded = load_demo_or_fail(a.tracks, {}, false);
+    // One load: the table says where each track is from, no note besides.
+    LoadOutcome outcome = load_demo(a.tracks);
+    const std::vector<std::string> from_file = outcome.from_file;
+    const LoadedDemo loaded = loaded_or_fail(std::move(outcome));
     const TrackSet& set = loaded.tracks;
-    std::vector<std::string> from_file;
-    if (!a.tracks.empty()) from_file = load_demo(a.tracks).from_file;
     int width = 5; // the longest name, for the columns
     for (const TrackRequirement& r : demo_requirements())
         width = std::max(width, static_cast<int>(r.name.size()));

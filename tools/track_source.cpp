@@ -95,13 +95,14 @@ LoadOutcome load_demo(const std::string& path, const UserTextures& textures) {
     return out;
 }
 
-LoadedDemo load_demo_or_fail(const std::string& path, const UserTextures& textures,
-                             bool say_where) {
+LoadedDemo load_demo_or_fail(const std::string& path, const UserTextures& textures) {
     LoadOutcome out = load_demo(path, textures);
-    if (out.loaded) {
-        if (say_where && !out.note.empty()) std::fprintf(stderr, "%s\n", out.note.c_str());
-        return std::move(*out.loaded);
-    }
+    if (out.loaded && !out.note.empty()) std::fprintf(stderr, "%s\n", out.note.c_str());
+    return loaded_or_fail(std::move(out));
+}
+
+LoadedDemo loaded_or_fail(LoadOutcome out) {
+    if (out.loaded) return std::move(*out.loaded);
     for (const std::string& e : out.errors)
         std::fprintf(stderr, "%s\n", e.c_str());
     // One error is its own line (it names the file); several get a count.

@@ -53,9 +53,10 @@ struct TracksFailed : std::runtime_error {
 // load_demo, printing the note (if any) or every error on stderr, and
 // throwing TracksFailed ("N errors in FILE; nothing was done", or nothing
 // more for one error) on errors.
-// `say_where` false leaves out the note of which tracks came from the file
-// (for `tracks list`, whose table says it for every track).
-LoadedDemo load_demo_or_fail(const std::string& path, const UserTextures& textures = {},
-                             bool say_where = true);
+LoadedDemo load_demo_or_fail(const std::string& path, const UserTextures& textures = {});
+
+// The demo an outcome loaded (its note not printed: for a command that says
+// where each track is from itself), or its errors as load_demo_or_fail's.
+LoadedDemo loaded_or_fail(LoadOutcome out);
 
 } // namespace knot::cli
