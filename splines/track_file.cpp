@@ -85,7 +85,6 @@ bool time_like(std::string_view s) {
     return !s.empty() && ((s[0] >= '0' && s[0] <= '9') || s[0] == '.');
 }
 
-// Quote a token for a message, cut short so garbage cannot make huge messages.
 // A token as messages show it: its first 40 characters (UTF-8 kept whole),
 // an unprintable character (utf8.hpp) or a byte that is no UTF-8 as '?', so
 // the message stays one line, reads as written and says nothing to the
@@ -131,70 +130,55 @@ class Parser {
     }
 
   private:
-    // A UTF-16 file, a binary one (gzip, an image) or one in another
-    // encoding (Latin-1) is one error, not one "unknown line" a line.
+    // A UTF-16 file, a binary one (gzip, an image), one in another encoding
+    // (Latin-1), a Rocket project or one of CR line ends is one error, not
+    // one "unknown line" a line.
     bool text_file() {
         using namespace std::string_view_literals;
-        const char* bom =
-            text_.starts_with("\xFF\xFE\0\0"sv) || text_.starts_with("\0\0\xFE\xFF"sv) ? "UTF-32"
-            : text_.starts_with("\xFF\xFE"sv) || text_.starts_with("\xFE\xFF"sv)       ? "UTF-16"
-                                                                                       : nullptr;
         // The line and column of byte `at`, as the parser counts them (a
         // UTF-8 byte-order mark is not in the first line's columns).
         const std::size_t utf8_bom = text_.starts_with("\xEF\xBB\xBF") ? 3 : 0;
-        const auto line_of = [&](std::size_t at) {
-            return static_cast<int>(1 + std::count(text_.begin(),
-                                                   text_.begin() + static_cast<std::ptrdiff_t>(at),
-                                                   '\n'));
-        };
-        const auto column_of = [&](std::size_t at) {
+        const auto refuse = [&](std::size_t at, const std::string& what, const char* expected) {
             const std::size_t line_start = text_.rfind('\n', at) + 1; // 0 when none
-            return static_cast<int>(at - line_start + 1 - (line_start == 0 ? utf8_bom : 0));
+            error(static_cast<int>(1 + std::count(text_.begin(),
+                                                  text_.begin() + static_cast<std::ptrdiff_t>(at),
+                                                  '\n')),
+                  static_cast<int>(at - line_start + 1 - (line_start == 0 ? utf8_bom : 0)), what,
+                  expected);
+            stopped_ = true;
+            return false;
         };
-        // A Rocket project given where a track file goes (its XML would be
-        // 100 "unknown line" errors).
+        if (text_.starts_with("\xFF\xFE\0\0"sv) || text_.starts_with("\0\0\xFE\xFF"sv))
+            return refuse(0, "not a text file knot reads: UTF-32 (its byte-order mark)",
+                          "UTF-8 text");
+        if (text_.starts_with("\xFF\xFE"sv) || text_.starts_with("\xFE\xFF"sv))
+            return refuse(0, "not a text file knot reads: UTF-16 (its byte-order mark)",
+                          "UTF-8 text");
+        // A Rocket project given where a track file goes.
         const std::size_t start = text_.find_first_not_of(" \t\r\n", utf8_bom);
-        if (start != std::string_view::npos &&
-            (text_.substr(start).starts_with("<?xml") || text_.substr(start).starts_with("<sync") ||
-             text_.substr(start).starts_with("<rootElement") ||
-             text_.substr(start).starts_with("<tracks"))) {
-            error(line_of(start), column_of(start),
-                  "an XML file (a Rocket project?), not a track file",
-                  "a knot track file; knot tracks import-rocket reads Rocket projects");
-            stopped_ = true;
-            return false;
+        if (start != std::string_view::npos)
+            for (const std::string_view xml : {"<?xml"sv, "<sync"sv, "<rootElement"sv, "<tracks"sv})
+                if (text_.substr(start).starts_with(xml))
+                    return refuse(start, "an XML file (a Rocket project?), not a track file",
+                                  "a knot track file; knot tracks import-rocket reads Rocket "
+                                  "projects");
+        if (const std::size_t nul = text_.find('\0'); nul != std::string_view::npos)
+            return refuse(nul, "not a text file: a NUL byte", "UTF-8 text");
+        if (const std::size_t bad = first_bad_utf8(text_); bad != std::string_view::npos) {
+            static const char hex[] = "0123456789ABCDEF";
+            const auto byte = static_cast<unsigned char>(text_[bad]);
+            return refuse(bad,
+                          std::string("not UTF-8 text: byte 0x") + hex[byte >> 4] + hex[byte & 15] +
+                              " (another encoding, such as Latin-1, or a binary file)",
+                          "UTF-8 text");
         }
-        const std::size_t nul = text_.find('\0');
-        const std::size_t bad = bom != nullptr || nul != std::string_view::npos
-                                    ? std::string_view::npos
-                                    : first_bad_utf8(text_);
         // Lines ended by CR alone (classic Mac OS) are one line to the parser.
-        std::size_t cr = text_.find('\r');
-        while (cr != std::string_view::npos && cr + 1 < text_.size() && text_[cr + 1] == '\n')
-            cr = text_.find('\r', cr + 1);
-        if (bom == nullptr && nul == std::string_view::npos && bad == std::string_view::npos &&
-            cr != std::string_view::npos) {
-            error(line_of(cr), column_of(cr),
-                  "a carriage return that ends no line (classic Mac OS line ends?)",
-                  "lines ended by LF or CR LF");
-            stopped_ = true;
-            return false;
-        }
-        if (bom == nullptr && nul == std::string_view::npos && bad == std::string_view::npos)
-            return true;
-        const std::size_t at = bom != nullptr ? 0 : nul != std::string_view::npos ? nul : bad;
-        static const char hex[] = "0123456789ABCDEF";
-        const auto byte = static_cast<unsigned char>(text_[at]);
-        error(line_of(at), column_of(at),
-              bom != nullptr
-                  ? std::string("not a text file knot reads: ") + bom + " (its byte-order mark)"
-              : nul != std::string_view::npos
-                  ? "not a text file: a NUL byte"
-                  : std::string("not UTF-8 text: byte 0x") + hex[byte >> 4] + hex[byte & 15] +
-                        " (another encoding, such as Latin-1, or a binary file)",
-              "UTF-8 text");
-        stopped_ = true;
-        return false;
+        for (std::size_t cr = text_.find('\r'); cr != std::string_view::npos;
+             cr = text_.find('\r', cr + 1))
+            if (cr + 1 == text_.size() || text_[cr + 1] != '\n')
+                return refuse(cr, "a carriage return that ends no line (classic Mac OS line ends?)",
+                              "lines ended by LF or CR LF");
+        return true;
     }
 
     // One line however many are missing: an empty file is one error, not 32.
