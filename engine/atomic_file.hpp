@@ -77,8 +77,8 @@ class OutputFile {
 std::string shown_output(const std::string& path);
 
 // Why dir cannot be made a folder, or "": dir or a folder above it is a file
-// ("it is a file, not a folder", "F is a file, not a folder") or a symlink
-// to nothing ("F is a symlink to nothing (T)"). Walks the path as written:
+// ("it is a file, not a folder", "F is a file, not a folder"), a symlink to
+// nothing ("F is a symlink to nothing (T)") or in a loop of symlinks. Walks the path as written:
 // "link/.." is the link target's parent, which only the file system knows.
 std::string folder_blocker(const std::string& dir);
 

@@ -77,11 +77,7 @@ std::string in_folder(const std::string& dir, const std::string& name) {
 // Makes the folder, then checks that `first`, the first file to go in it, can
 // be written (a folder that refuses new files is found before any frame).
 void make_output_dir(const std::string& dir, const std::string& first) {
-    std::error_code ec;
     make_folder(dir);
-    if (!std::filesystem::is_directory(dir, ec))
-        throw std::runtime_error("cannot write " + shown_path(dir) + ": " +
-                                 std::make_error_code(std::errc::not_a_directory).message());
     check_output_path(first);
 }
 

@@ -53,11 +53,10 @@ std::string usage_message(const CLI::App& app, const CLI::ParseError& e) {
     std::vector<std::string> extra = at.remaining();
     extra.erase(std::remove(extra.begin(), extra.end(), "--"), extra.end()); // the separator
     const bool extras = dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr;
-    if (!extra.empty() &&
-        (extras || (dynamic_cast<const CLI::RequiredError*>(&e) != nullptr &&
-                    extra[0].rfind('-', 0) == 0 && what.rfind("A subcommand", 0) != 0)))
-        return (extra[0].rfind('-', 0) == 0 ? "unknown option '" : "unexpected argument '") +
-               extra[0] + "'";
+    const bool required = dynamic_cast<const CLI::RequiredError*>(&e) != nullptr;
+    const bool option_first = !extra.empty() && extra[0].rfind('-', 0) == 0;
+    if (option_first && (extras || required)) return "unknown option '" + extra[0] + "'";
+    if (extras && !extra.empty()) return "unexpected argument '" + extra[0] + "'";
     // After "--" CLI11 keeps the words to itself: "...not expected: y x",
     // the first given last.
     if (extras && what.find("not expected: ") != std::string::npos)
@@ -73,11 +72,10 @@ std::string usage_message(const CLI::App& app, const CLI::ParseError& e) {
         if (what.ends_with(kOverride))
             return "--" + what.substr(0, what.size() - kOverride.size()) + " takes no value";
     }
-    if (dynamic_cast<const CLI::RequiredError*>(&e) != nullptr && what.ends_with(" is required") &&
-        what.rfind('-', 0) != 0 && what.rfind("A subcommand", 0) != 0)
+    if (required && what.ends_with(" is required") && what.rfind('-', 0) != 0 &&
+        what.rfind("A subcommand", 0) != 0)
         return "missing <" + what.substr(0, what.size() - 12) + ">";
     if (at.get_require_subcommand_min() == 0 || what.rfind("A subcommand", 0) != 0) return what;
-    if (!extra.empty() && extra[0].rfind('-', 0) == 0) return "unknown option '" + extra[0] + "'";
     std::string names;
     for (const CLI::App* sub : at.get_subcommands({}))
         names += (names.empty() ? "" : ", ") + sub->get_name();

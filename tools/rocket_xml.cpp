@@ -61,8 +61,8 @@ struct Reader {
     bool in_tracks = false;
     bool in_track = false;
     int tracks_depth = 0;
-    std::unordered_map<std::string, long>
-        names; // the tracks so far and their lines, for duplicates
+    // The tracks so far and their lines, for duplicates.
+    std::unordered_map<std::string, long> names;
 
     void fail(std::string what, std::string expected) {
         if (!error.empty()) return;
