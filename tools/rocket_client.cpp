@@ -10,6 +10,15 @@
 
 namespace knot::cli {
 
+namespace {
+
+// A value of the user's in a message: at most 40 characters of it.
+std::string clipped(const std::string& s) {
+    return s.substr(0, 40) + (s.size() > 40 ? "..." : "");
+}
+
+} // namespace
+
 bool parse_rocket_address(const std::string& text, RocketAddress& out, std::string& why) {
     // Checked first, so the messages below can quote the text on one line.
     for (const char c : text)
@@ -41,12 +50,12 @@ bool parse_rocket_address(const std::string& text, RocketAddress& out, std::stri
         // An IPv6 address (and its %zone) only in brackets: "::1" or
         // "fe80::1:1338" alone cannot say where the port starts.
         if (!bracketed && a.host.find_first_of(":%") != std::string::npos) {
-            why = "'" + text.substr(0, 40) + (text.size() > 40 ? "..." : "") +
+            why = "'" + clipped(text) +
                   "' is not HOST:PORT (an IPv6 address goes in brackets: [::1]:1338)";
             return false;
         }
         if (bracketed && a.host.find(':') == std::string::npos) {
-            why = "'" + text.substr(0, 40) + (text.size() > 40 ? "..." : "") +
+            why = "'" + clipped(text) +
                   "': brackets are for IPv6 addresses ([::1]:1338); a name or IPv4 address goes "
                   "without them (localhost:1338)";
             return false;
@@ -55,7 +64,7 @@ bool parse_rocket_address(const std::string& text, RocketAddress& out, std::stri
         if (a.host.size() > 253 ||
             a.host.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
                                      "0123456789-._:%") != std::string::npos) {
-            why = "host '" + a.host.substr(0, 40) + (a.host.size() > 40 ? "..." : "") +
+            why = "host '" + clipped(a.host) +
                   "' is not a host name or address (letters, digits, '-', '.', at most 253 "
                   "characters; IPv6 as [::1]:1338)";
             return false;
@@ -65,8 +74,7 @@ bool parse_rocket_address(const std::string& text, RocketAddress& out, std::stri
     const auto r = std::from_chars(port.data(), port.data() + port.size(), v);
     if (port.empty() || r.ec != std::errc{} || r.ptr != port.data() + port.size() || v < 1 ||
         v > 65535) {
-        why = "port '" + port.substr(0, 40) + (port.size() > 40 ? "..." : "") +
-              "' is not 1 .. 65535 (expected [HOST:]PORT, e.g. 1338)";
+        why = "port '" + clipped(port) + "' is not 1 .. 65535 (expected [HOST:]PORT, e.g. 1338)";
         return false;
     }
     a.port = static_cast<std::uint16_t>(v);
