@@ -358,10 +358,12 @@ TEST_CASE("a palette PNG indexing past its PLTE, or a chunk failing its CRC, is 
     CHECK(error_of(rgb_png(2, 2, indices(0, 1, 1, 0), 8, 3,
                            two + png_chunk("tRNS", std::string(5, '\x80')))) ==
           "t.png: not a readable PNG (bad tRNS len)");
+    // A tRNS within the PLTE: the colours as without it (knot keeps no alpha).
     CHECK(decode_texture_png(rgb_png(2, 2, indices(0, 1, 1, 0), 8, 3,
                                      two + png_chunk("tRNS", std::string(2, '\x80'))),
                              "t.png")
-              .texels.size() == 4);
+              .texels == std::vector<Pixel>{rgb(0x10, 0x20, 0x30), rgb(0xa0, 0xb0, 0xc0),
+                                            rgb(0xa0, 0xb0, 0xc0), rgb(0x10, 0x20, 0x30)});
     // 2-bit indices (4 reachable), 3 entries: index 3 is past them. One
     // byte a row: pixels (0, 3) are 0b00'11 << 4.
     const std::string three = png_chunk("PLTE", std::string(9, '\x40'));
