@@ -149,16 +149,32 @@ TEST_CASE("export-rocket of the demo itself reports what Rocket cannot carry") {
     CHECK(knot::test::line_count(r.err) < 80);
 }
 
-TEST_CASE("export-rocket and import-rocket take an upper-case .ROCKET as other outputs take .PNG") {
+TEST_CASE("export-rocket and import-rocket take an upper-case .ROCKET as other outputs take .PNG; "
+          "a .track keeps Rocket's own name") {
     const std::string dir = knot::test::fresh_dir("cmd_rocket_upper");
     const auto out = run_knot("tracks export-rocket '" + dir + "/DEMO.ROCKET'", "rocket_upper");
     CHECK(out.status == 0);
-    CHECK(knot::test::exists(dir + "/DEMO.ROCKET"));
-    const auto in =
-        run_knot("tracks import-rocket '" + dir + "/DEMO.ROCKET' --out '" + dir + "/back.tracks'",
-                 "rocket_upper_in");
+    REQUIRE(run_knot("tracks export-rocket '" + dir + "/demo.rocket'", "rocket_lower").status == 0);
+    CHECK(knot::test::read_file(dir + "/DEMO.ROCKET") ==
+          knot::test::read_file(dir + "/demo.rocket"));
+    // Read back as the lower-case name is: the same track file.
+    const auto in = run_knot("tracks import-rocket '" + dir + "/DEMO.ROCKET'", "rocket_upper_in");
     CHECK(in.status == 0);
-    CHECK(knot::test::exists(dir + "/back.tracks"));
+    CHECK(!in.out.empty());
+    CHECK(in.out ==
+          run_knot("tracks import-rocket '" + dir + "/demo.rocket'", "rocket_lower_in").out);
+    // A .track file's name is Rocket's own (a player opens sync_NAME.track by
+    // that name): an upper-case one is refused, saying so.
+    REQUIRE(
+        run_knot("tracks export-rocket --track-files '" + dir + "/t'", "rocket_upper_tf").status ==
+        0);
+    std::filesystem::copy_file(dir + "/t/sync_fade.track", dir + "/t/sync_fade.TRACK");
+    const auto upper_track =
+        run_knot("tracks import-rocket '" + dir + "/t/sync_fade.TRACK'", "rocket_upper_track");
+    CHECK(upper_track.status == 1);
+    CHECK(upper_track.err == "knot: " + dir +
+                                 "/t/sync_fade.TRACK: error: not named sync_NAME.track (see "
+                                 "--prefix)\n");
 }
 
 TEST_CASE("export-rocket - writes the project to stdout and says so on stderr") {
